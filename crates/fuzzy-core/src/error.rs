@@ -1,0 +1,101 @@
+//! Errors of the fuzzy-core crate: one variant per way to fail, each message naming the field
+//! and the value found.
+
+use thiserror::Error;
+
+/// What can go wrong when building, evaluating or updating a [`crate::Fis`].
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum FisError {
+    /// `n_inputs` was zero.
+    #[error("a FIS needs at least one input, got n_inputs = 0")]
+    NoInputs,
+    /// `n_mfs` was zero.
+    #[error("a FIS needs at least one membership function per input, got n_mfs = 0")]
+    NoMfs,
+    /// $h^n$ exceeds [`crate::fis::MAX_RULES`].
+    #[error("n_mfs^n_inputs = {n_mfs}^{n_inputs} rules is more than the {max} allowed", max = crate::fis::MAX_RULES)]
+    TooManyRules {
+        /// inputs
+        n_inputs: usize,
+        /// MFs per input
+        n_mfs: usize,
+    },
+    /// A vector had the wrong length.
+    #[error("{field} has length {found}, expected {expected}")]
+    Length {
+        /// which vector
+        field: &'static str,
+        /// the length it must have
+        expected: usize,
+        /// the length it had
+        found: usize,
+    },
+    /// A parameter was NaN or infinite.
+    #[error("{field}[{index}] = {value} is not finite")]
+    NonFinite {
+        /// which vector
+        field: &'static str,
+        /// position in it
+        index: usize,
+        /// the value found
+        value: f64,
+    },
+    /// A width was zero or negative.
+    #[error("sigmas[{index}] = {value}: every width sigma must be > 0")]
+    NonPositiveSigma {
+        /// position in the widths
+        index: usize,
+        /// the value found
+        value: f64,
+    },
+    /// An input value was NaN or infinite.
+    #[error("input x[{index}] = {value} is not finite")]
+    NonFiniteInput {
+        /// which input
+        index: usize,
+        /// the value found
+        value: f64,
+    },
+    /// An input so far from every mean that $((x - m)/\sigma)^2$ overflows.
+    #[error(
+        "input x[{index}] = {value} is so far from every mean that ((x - m)/sigma)^2 overflows"
+    )]
+    InputOutOfRange {
+        /// which input
+        index: usize,
+        /// the value found
+        value: f64,
+    },
+    /// The input vector had the wrong length.
+    #[error("input has {found} values, the FIS has {expected} inputs")]
+    InputLength {
+        /// the number of inputs
+        expected: usize,
+        /// the length given
+        found: usize,
+    },
+    /// A learning step would have produced a non-finite parameter.
+    #[error("learning step rejected: parameter {index} would become non-finite (gradient or scale {value})")]
+    NonFiniteStep {
+        /// the parameter's flat index
+        index: usize,
+        /// the offending gradient entry or scale
+        value: f64,
+    },
+    /// An input range for [`crate::Fis::grid`] was empty or not finite.
+    #[error("input {input}: range ({lo}, {hi}) must be finite with lo < hi")]
+    BadRange {
+        /// which input
+        input: usize,
+        /// lower end
+        lo: f64,
+        /// upper end
+        hi: f64,
+    },
+    /// The width floor was not a positive finite number.
+    #[error("sigma_floor = {value} must be finite and > 0")]
+    BadSigmaFloor {
+        /// the value found
+        value: f64,
+    },
+}

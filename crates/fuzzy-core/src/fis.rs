@@ -1,0 +1,621 @@
+//! Zero-order Takagi–Sugeno fuzzy inference system (paper Section 2.2, Eqs. 11–17) with exact
+//! gradients with respect to every mean, width and consequent (Eqs. 39–40, 61–62, 77–78).
+//!
+//! # The model
+//!
+//! Rule $l$ (Eq. 11): IF $s_1$ is $F_1^l$ and … and $s_n$ is $F_n^l$ THEN $z_l = k_l$.
+//!
+//! Gaussian membership function (Eq. 12), one per (input $i$, MF $a$), indexed
+//! $j = i\,h + a$ as in Eq. 13 ($\Omega(s_i)$ holds $j = (i-1)h+1,\dots,ih$ in the paper's 1-based
+//! numbering):
+//! $$ \mu_j(s_i) = \exp\left(-\left(\frac{s_i - m_j}{\sigma_j}\right)^2\right) \tag{12} $$
+//!
+//! Firing strength (Eq. 16), normalised firing strength (Eq. 15) and the centre-average output
+//! with product inference (Eq. 14):
+//! $$ \omega_l(\mathbf s) = \prod_{i=1}^n \mu^{F_i^l}(s_i), \qquad
+//!    \Phi_l(\mathbf s) = \frac{\omega_l(\mathbf s)}{\sum_l \omega_l(\mathbf s)}, \qquad
+//!    Z(\mathbf s) = \sum_{l=1}^{L} \Phi_l(\mathbf s)\, k_l . $$
+//!
+//! There are $L = h^n$ rules in the paper's order: the **first input varies slowest**, so
+//! rule $l$ (0-based here) uses MF $a_i = \lfloor l / h^{n-1-i} \rfloor \bmod h$ of input $i$.
+//! For $n = 2$, $h = 3$ this gives Eq. 92 and the incidence matrix $\xi_{j,l}$ of Eq. 93
+//! (see [`Fis::incidence`]).
+//!
+//! # Gradients
+//!
+//! With $\xi_{j,l} = 1$ when MF $j$ takes part in rule $l$ (Eq. 60):
+//! $$ \frac{\partial Z}{\partial k_l} = \Phi_l(\mathbf s) \tag{39} $$
+//! $$ \frac{\partial Z}{\partial \sigma_j} = \frac{2(s_i - m_j)^2}{\sigma_j^3}
+//!    \sum_{l=1}^L \xi_{j,l}\,\frac{k_l - Z(\mathbf s)}{\sum_l \omega_l(\mathbf s)}\,\omega_l(\mathbf s) \tag{61} $$
+//! $$ \frac{\partial Z}{\partial m_j} = \frac{2(s_i - m_j)}{\sigma_j^2}
+//!    \sum_{l=1}^L \xi_{j,l}\,\frac{k_l - Z(\mathbf s)}{\sum_l \omega_l(\mathbf s)}\,\omega_l(\mathbf s) \tag{77} $$
+//! Eqs. 40, 62 and 78 are the same expressions at $\mathbf s_{t+1}$; Eqs. 20–22, 24–26 and
+//! 83–85 are the same expressions for the QLFIS FIS and for the actor.
+//!
+//! # Numerical safety
+//!
+//! Far from every mean the $\omega_l$ underflow to zero and Eq. 15 would divide $0/0$. Every
+//! quantity above is invariant to scaling all $\omega_l$ by one positive constant, so we work with
+//! the exponents $e_j = -((s_i - m_j)/\sigma_j)^2$ and shift each input's exponents by their
+//! maximum before exponentiating. The shifted firing strengths are
+//! $\tilde\omega_l = \omega_l / \max_l \omega_l$ (the maximum of a product of per-input factors
+//! is the product of their maxima), so the largest is exactly 1, $\sum_l \tilde\omega_l \ge 1$,
+//! and output and gradients stay finite.
+//!
+//! # Parameter layout
+//!
+//! All parameters live in one flat vector `[means (H), sigmas (H), consequents (L)]` with
+//! $H = nh$; gradients use the same layout, so a learning step is one scaled vector addition
+//! ([`Fis::apply_step`]). [`Fis::eval_grad`] fills a caller-owned gradient slice in one pass; the
+//! FIS owns its scratch buffers, so nothing allocates per call.
+
+use nalgebra::DMatrix;
+use serde::{Deserialize, Serialize};
+
+use crate::error::FisError;
+
+/// Default lower bound kept on every width by [`Fis::apply_step`]. A width this small already
+/// makes a membership function a near-spike; the gradient of Eq. 61 grows as $1/\sigma^3$, so
+/// letting widths approach zero would make learning steps explode.
+pub const DEFAULT_SIGMA_FLOOR: f64 = 1e-3;
+
+/// Largest number of rules accepted, so that a typo (say 30 inputs) fails cleanly instead of
+/// trying to allocate $h^n$ rules.
+pub const MAX_RULES: usize = 1 << 20;
+
+/// Which parameters a learning step changes (the paper's Table 1 "tuned parameters" column).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Tuned {
+    /// Means, widths and consequents (QLFIS, RGFACL).
+    All,
+    /// Consequents only, premises fixed (FACL).
+    Consequents,
+}
+
+/// A zero-order TSK fuzzy inference system with Gaussian MFs, product inference and the
+/// centre-average defuzzifier. See the module documentation for the equations.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "FisSpec", into = "FisSpec")]
+pub struct Fis {
+    n_inputs: usize,
+    n_mfs: usize,
+    /// `[means (H), sigmas (H), consequents (L)]`.
+    params: Vec<f64>,
+    sigma_floor: f64,
+    scratch: Scratch,
+}
+
+/// Per-call working memory (not part of the model; equal for any two FIS of the same shape).
+#[derive(Debug, Clone)]
+struct Scratch {
+    /// Shifted membership values, length H.
+    mu: Vec<f64>,
+    /// Shifted firing strengths, then reused for $(k_l - Z)\tilde\omega_l / \sum\tilde\omega$; length L.
+    w: Vec<f64>,
+    /// Per-MF sums over the rules it takes part in, length H.
+    acc: Vec<f64>,
+    /// $1/\sigma_j$, length H; derived from the widths, refreshed whenever they change.
+    inv_sigma: Vec<f64>,
+}
+
+impl PartialEq for Scratch {
+    fn eq(&self, _other: &Self) -> bool {
+        true
+    }
+}
+
+/// The serialised form of a [`Fis`]: plain fields, checked on the way in.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FisSpec {
+    /// Number of inputs $n$.
+    pub n_inputs: usize,
+    /// Membership functions per input $h$.
+    pub n_mfs: usize,
+    /// Means, $H = nh$ values, input-major (Eq. 13 order).
+    pub means: Vec<f64>,
+    /// Widths, same order as the means.
+    pub sigmas: Vec<f64>,
+    /// Consequents $k_l$, $L = h^n$ values, first input slowest.
+    pub consequents: Vec<f64>,
+    /// Lower bound kept on widths by learning steps.
+    #[serde(default = "default_floor")]
+    pub sigma_floor: f64,
+}
+
+fn default_floor() -> f64 {
+    DEFAULT_SIGMA_FLOOR
+}
+
+impl TryFrom<FisSpec> for Fis {
+    type Error = FisError;
+    fn try_from(s: FisSpec) -> Result<Self, FisError> {
+        let mut fis = Fis::new(s.n_inputs, s.n_mfs, s.means, s.sigmas, s.consequents)?;
+        fis.set_sigma_floor(s.sigma_floor)?;
+        Ok(fis)
+    }
+}
+
+impl From<Fis> for FisSpec {
+    fn from(f: Fis) -> Self {
+        FisSpec {
+            n_inputs: f.n_inputs,
+            n_mfs: f.n_mfs,
+            means: f.means().to_vec(),
+            sigmas: f.sigmas().to_vec(),
+            consequents: f.consequents().to_vec(),
+            sigma_floor: f.sigma_floor,
+        }
+    }
+}
+
+fn check_finite(field: &'static str, v: &[f64]) -> Result<(), FisError> {
+    match v.iter().position(|x| !x.is_finite()) {
+        Some(index) => Err(FisError::NonFinite {
+            field,
+            index,
+            value: v[index],
+        }),
+        None => Ok(()),
+    }
+}
+
+fn check_sigmas(v: &[f64]) -> Result<(), FisError> {
+    check_finite("sigmas", v)?;
+    match v.iter().position(|&s| s <= 0.0) {
+        Some(index) => Err(FisError::NonPositiveSigma {
+            index,
+            value: v[index],
+        }),
+        None => Ok(()),
+    }
+}
+
+fn check_len(field: &'static str, expected: usize, found: usize) -> Result<(), FisError> {
+    if expected == found {
+        Ok(())
+    } else {
+        Err(FisError::Length {
+            field,
+            expected,
+            found,
+        })
+    }
+}
+
+/// $h^n$, or an error if it exceeds [`MAX_RULES`].
+pub fn rule_count(n_inputs: usize, n_mfs: usize) -> Result<usize, FisError> {
+    if n_inputs == 0 {
+        return Err(FisError::NoInputs);
+    }
+    if n_mfs == 0 {
+        return Err(FisError::NoMfs);
+    }
+    let mut l: usize = 1;
+    for _ in 0..n_inputs {
+        l = l
+            .checked_mul(n_mfs)
+            .filter(|&l| l <= MAX_RULES)
+            .ok_or(FisError::TooManyRules { n_inputs, n_mfs })?;
+    }
+    Ok(l)
+}
+
+impl Fis {
+    /// Build a FIS from its parameters. `means` and `sigmas` hold $H = nh$ values, input-major
+    /// (MF $a$ of input $i$ at index $ih + a$); `consequents` holds $L = h^n$ values, first input
+    /// slowest.
+    ///
+    /// ```
+    /// use fuzzy_core::Fis;
+    /// let mut fis = Fis::new(1, 2, vec![-1.0, 1.0], vec![1.0, 1.0], vec![0.0, 2.0]).unwrap();
+    /// assert!((fis.eval(&[0.0]).unwrap() - 1.0).abs() < 1e-12);
+    /// ```
+    pub fn new(
+        n_inputs: usize,
+        n_mfs: usize,
+        means: Vec<f64>,
+        sigmas: Vec<f64>,
+        consequents: Vec<f64>,
+    ) -> Result<Self, FisError> {
+        let l = rule_count(n_inputs, n_mfs)?;
+        let h_total = n_inputs * n_mfs;
+        check_len("means", h_total, means.len())?;
+        check_len("sigmas", h_total, sigmas.len())?;
+        check_len("consequents", l, consequents.len())?;
+        check_finite("means", &means)?;
+        check_sigmas(&sigmas)?;
+        check_finite("consequents", &consequents)?;
+        let mut params = means;
+        params.extend_from_slice(&sigmas);
+        params.extend_from_slice(&consequents);
+        let mut fis = Fis {
+            n_inputs,
+            n_mfs,
+            params,
+            sigma_floor: DEFAULT_SIGMA_FLOOR,
+            scratch: Scratch {
+                mu: vec![0.0; h_total],
+                w: vec![0.0; l],
+                acc: vec![0.0; h_total],
+                inv_sigma: vec![0.0; h_total],
+            },
+        };
+        fis.refresh_inv_sigma();
+        Ok(fis)
+    }
+
+    fn refresh_inv_sigma(&mut self) {
+        let ht = self.h_total();
+        for (inv, s) in self
+            .scratch
+            .inv_sigma
+            .iter_mut()
+            .zip(&self.params[ht..2 * ht])
+        {
+            *inv = 1.0 / s;
+        }
+    }
+
+    /// A FIS whose $h$ means are spread evenly over each input's range `(lo, hi)` (end points
+    /// included) and whose widths make neighbouring MFs cross at $\mu = 1/2$:
+    /// $\sigma = \Delta / (2\sqrt{\ln 2})$ with $\Delta$ the spacing of the means. With $h = 1$
+    /// the single MF sits at the centre with $\sigma = (hi - lo)/(2\sqrt{\ln 2})$. All
+    /// consequents start at `consequent`.
+    pub fn grid(ranges: &[(f64, f64)], n_mfs: usize, consequent: f64) -> Result<Self, FisError> {
+        let l = rule_count(ranges.len(), n_mfs)?;
+        let mut means = Vec::with_capacity(ranges.len() * n_mfs);
+        let mut sigmas = Vec::with_capacity(ranges.len() * n_mfs);
+        let k = 2.0 * std::f64::consts::LN_2.sqrt();
+        for (i, &(lo, hi)) in ranges.iter().enumerate() {
+            if !(lo.is_finite() && hi.is_finite() && hi > lo) {
+                return Err(FisError::BadRange { input: i, lo, hi });
+            }
+            if n_mfs == 1 {
+                means.push(0.5 * (lo + hi));
+                sigmas.push((hi - lo) / k);
+            } else {
+                let step = (hi - lo) / (n_mfs - 1) as f64;
+                for a in 0..n_mfs {
+                    means.push(lo + step * a as f64);
+                    sigmas.push(step / k);
+                }
+            }
+        }
+        Fis::new(ranges.len(), n_mfs, means, sigmas, vec![consequent; l])
+    }
+
+    /// Number of inputs $n$.
+    pub fn n_inputs(&self) -> usize {
+        self.n_inputs
+    }
+    /// Membership functions per input $h$.
+    pub fn n_mfs(&self) -> usize {
+        self.n_mfs
+    }
+    /// Number of rules $L = h^n$.
+    pub fn n_rules(&self) -> usize {
+        self.scratch.w.len()
+    }
+    /// Number of parameters $2H + L$ (the length of a gradient).
+    pub fn n_params(&self) -> usize {
+        self.params.len()
+    }
+    fn h_total(&self) -> usize {
+        self.n_inputs * self.n_mfs
+    }
+    /// Means $m_j$, input-major.
+    pub fn means(&self) -> &[f64] {
+        &self.params[..self.h_total()]
+    }
+    /// Widths $\sigma_j$, input-major.
+    pub fn sigmas(&self) -> &[f64] {
+        let h = self.h_total();
+        &self.params[h..2 * h]
+    }
+    /// Consequents $k_l$, first input slowest.
+    pub fn consequents(&self) -> &[f64] {
+        &self.params[2 * self.h_total()..]
+    }
+    /// All parameters, `[means, sigmas, consequents]`.
+    pub fn params(&self) -> &[f64] {
+        &self.params
+    }
+    /// Split a gradient (or any parameter-shaped slice) into `(means, sigmas, consequents)`.
+    pub fn split<'a>(&self, v: &'a [f64]) -> (&'a [f64], &'a [f64], &'a [f64]) {
+        let h = self.h_total();
+        (&v[..h], &v[h..2 * h], &v[2 * h..])
+    }
+    /// The lower bound [`Fis::apply_step`] keeps on every width.
+    pub fn sigma_floor(&self) -> f64 {
+        self.sigma_floor
+    }
+    /// Change the width floor; it must be finite and positive.
+    pub fn set_sigma_floor(&mut self, floor: f64) -> Result<(), FisError> {
+        if !(floor.is_finite() && floor > 0.0) {
+            return Err(FisError::BadSigmaFloor { value: floor });
+        }
+        self.sigma_floor = floor;
+        Ok(())
+    }
+
+    /// Replace all parameters at once (same layout as [`Fis::params`]), checked as in
+    /// [`Fis::new`]. On error nothing changes.
+    pub fn set_params(&mut self, params: &[f64]) -> Result<(), FisError> {
+        check_len("params", self.params.len(), params.len())?;
+        let h = self.h_total();
+        check_finite("means", &params[..h])?;
+        check_sigmas(&params[h..2 * h])?;
+        check_finite("consequents", &params[2 * h..])?;
+        self.params.copy_from_slice(params);
+        self.refresh_inv_sigma();
+        Ok(())
+    }
+
+    /// Replace the consequents, checked. On error nothing changes.
+    pub fn set_consequents(&mut self, k: &[f64]) -> Result<(), FisError> {
+        check_len("consequents", self.n_rules(), k.len())?;
+        check_finite("consequents", k)?;
+        let h = self.h_total();
+        self.params[2 * h..].copy_from_slice(k);
+        Ok(())
+    }
+
+    /// The incidence matrix $\xi_{j,l}$ (Eq. 60): $H \times L$, entry 1 when MF $j$ takes part in
+    /// rule $l$. For $n = 2$, $h = 3$ it is the matrix of Eq. 93.
+    pub fn incidence(&self) -> DMatrix<f64> {
+        let (n, h, l) = (self.n_inputs, self.n_mfs, self.n_rules());
+        let mut xi = DMatrix::zeros(n * h, l);
+        for rule in 0..l {
+            for i in 0..n {
+                xi[(i * h + self.rule_mf(rule, i), rule)] = 1.0;
+            }
+        }
+        xi
+    }
+
+    /// The MF index $a_i$ (0-based) that rule `rule` uses for input `input`.
+    pub fn rule_mf(&self, rule: usize, input: usize) -> usize {
+        let stride = self.n_mfs.pow((self.n_inputs - 1 - input) as u32);
+        (rule / stride) % self.n_mfs
+    }
+
+    /// The output $Z(\mathbf s)$ of Eq. 14.
+    pub fn eval(&mut self, x: &[f64]) -> Result<f64, FisError> {
+        let s = self.dispatch_fire(x)?;
+        let k = &self.params[2 * self.h_total()..];
+        let num: f64 = self.scratch.w.iter().zip(k).map(|(w, k)| w * k).sum();
+        Ok(num / s)
+    }
+
+    /// The normalised firing strengths $\Phi_l(\mathbf s)$ of Eq. 15, written into `out`
+    /// (length $L$).
+    pub fn normalized_firing(&mut self, x: &[f64], out: &mut [f64]) -> Result<(), FisError> {
+        check_len("out", self.n_rules(), out.len())?;
+        let s = self.dispatch_fire(x)?;
+        for (o, w) in out.iter_mut().zip(&self.scratch.w) {
+            *o = w / s;
+        }
+        Ok(())
+    }
+
+    /// The output $Z(\mathbf s)$ and, in `grad` (length [`Fis::n_params`], layout
+    /// `[means, sigmas, consequents]`), its exact gradient: Eqs. 77, 61 and 39. One pass, no
+    /// allocation.
+    pub fn eval_grad(&mut self, x: &[f64], grad: &mut [f64]) -> Result<f64, FisError> {
+        check_len("grad", self.params.len(), grad.len())?;
+        match (self.n_inputs, self.n_mfs) {
+            (2, 3) => eval_grad_impl(Fixed::<2, 3>, &self.params, &mut self.scratch, x, grad),
+            (n, h) => eval_grad_impl(Dyn { n, h }, &self.params, &mut self.scratch, x, grad),
+        }
+    }
+
+    fn dispatch_fire(&mut self, x: &[f64]) -> Result<f64, FisError> {
+        match (self.n_inputs, self.n_mfs) {
+            (2, 3) => fire_impl(Fixed::<2, 3>, &self.params, &mut self.scratch, x),
+            (n, h) => fire_impl(Dyn { n, h }, &self.params, &mut self.scratch, x),
+        }
+    }
+
+    /// One learning step $\psi \leftarrow \psi + \text{scale}\cdot g$ on the parameters selected
+    /// by `tuned`, then every width is raised to at least [`Fis::sigma_floor`]. A non-finite
+    /// scale or a step that would make any parameter non-finite is rejected and nothing changes.
+    pub fn apply_step(&mut self, scale: f64, grad: &[f64], tuned: Tuned) -> Result<(), FisError> {
+        check_len("grad", self.params.len(), grad.len())?;
+        if !scale.is_finite() {
+            return Err(FisError::NonFiniteStep {
+                index: 0,
+                value: scale,
+            });
+        }
+        let ht = self.h_total();
+        let start = match tuned {
+            Tuned::All => 0,
+            Tuned::Consequents => 2 * ht,
+        };
+        if let Some(index) =
+            (start..self.params.len()).find(|&p| !(self.params[p] + scale * grad[p]).is_finite())
+        {
+            return Err(FisError::NonFiniteStep {
+                index,
+                value: grad[index],
+            });
+        }
+        for (p, g) in self.params[start..].iter_mut().zip(&grad[start..]) {
+            *p += scale * g;
+        }
+        if start < 2 * ht {
+            let floor = self.sigma_floor;
+            for s in &mut self.params[ht..2 * ht] {
+                if *s < floor {
+                    *s = floor;
+                }
+            }
+            self.refresh_inv_sigma();
+        }
+        Ok(())
+    }
+}
+
+/// The FIS shape seen by the kernels below. The kernels are written once; [`Fixed`] makes the
+/// loop bounds compile-time constants for the paper's shape (2 inputs, 3 MFs) so the compiler
+/// unrolls them, [`Dyn`] serves every other shape.
+trait Shape: Copy {
+    fn n(self) -> usize;
+    fn h(self) -> usize;
+}
+
+#[derive(Clone, Copy)]
+struct Fixed<const N: usize, const H: usize>;
+impl<const N: usize, const H: usize> Shape for Fixed<N, H> {
+    #[inline(always)]
+    fn n(self) -> usize {
+        N
+    }
+    #[inline(always)]
+    fn h(self) -> usize {
+        H
+    }
+}
+
+#[derive(Clone, Copy)]
+struct Dyn {
+    n: usize,
+    h: usize,
+}
+impl Shape for Dyn {
+    #[inline(always)]
+    fn n(self) -> usize {
+        self.n
+    }
+    #[inline(always)]
+    fn h(self) -> usize {
+        self.h
+    }
+}
+
+/// Fill `scratch.mu` with shifted memberships and `scratch.w` with shifted firing strengths
+/// $\tilde\omega_l = \omega_l / \max_l \omega_l$; return $\sum_l \tilde\omega_l \ge 1$.
+#[inline(always)]
+fn fire_impl<S: Shape>(
+    shape: S,
+    params: &[f64],
+    scratch: &mut Scratch,
+    x: &[f64],
+) -> Result<f64, FisError> {
+    let (n, h) = (shape.n(), shape.h());
+    if x.len() != n {
+        return Err(FisError::InputLength {
+            expected: n,
+            found: x.len(),
+        });
+    }
+    let ht = n * h;
+    let means = &params[..ht];
+    let inv_sigma = &scratch.inv_sigma[..ht];
+    let mu = &mut scratch.mu[..ht];
+    for i in 0..n {
+        let xi = x[i];
+        if !xi.is_finite() {
+            return Err(FisError::NonFiniteInput {
+                index: i,
+                value: xi,
+            });
+        }
+        let base = i * h;
+        let mut emax = f64::NEG_INFINITY;
+        for j in base..base + h {
+            let d = (xi - means[j]) * inv_sigma[j];
+            let e = -(d * d);
+            mu[j] = e;
+            emax = emax.max(e);
+        }
+        if !emax.is_finite() {
+            return Err(FisError::InputOutOfRange {
+                index: i,
+                value: xi,
+            });
+        }
+        for m in &mut mu[base..base + h] {
+            *m = (*m - emax).exp();
+        }
+    }
+    // Outer product, first input slowest: after input i, w[0..h^(i+1)] holds the partial
+    // products, built in place from the back.
+    let w = &mut scratch.w;
+    w[0] = 1.0;
+    let mut len = 1;
+    for i in 0..n {
+        let mu_i = &mu[i * h..(i + 1) * h];
+        for p in (0..len).rev() {
+            let wp = w[p];
+            for a in (0..h).rev() {
+                w[p * h + a] = wp * mu_i[a];
+            }
+        }
+        len *= h;
+    }
+    Ok(w[..len].iter().sum())
+}
+
+/// Output and gradient (Eqs. 14, 39, 61, 77) in one pass over the shifted firing strengths.
+#[inline(always)]
+fn eval_grad_impl<S: Shape>(
+    shape: S,
+    params: &[f64],
+    scratch: &mut Scratch,
+    x: &[f64],
+    grad: &mut [f64],
+) -> Result<f64, FisError> {
+    let s = fire_impl(shape, params, scratch, x)?;
+    let (n, h) = (shape.n(), shape.h());
+    let ht = n * h;
+    let means = &params[..ht];
+    let k = &params[2 * ht..];
+    let l = k.len();
+    let w = &mut scratch.w[..l];
+    let inv_s = 1.0 / s;
+    let mut z = 0.0;
+    let (g_prem, g_k) = grad.split_at_mut(2 * ht);
+    for ((g, w), k) in g_k.iter_mut().zip(w.iter()).zip(k) {
+        let phi = w * inv_s;
+        *g = phi; // Eq. 39
+        z += phi * k;
+    }
+    // c_l = (k_l - Z) * omega_l / sum(omega), the summand shared by Eqs. 61 and 77.
+    for (wl, k) in w.iter_mut().zip(k) {
+        *wl = (k - z) * *wl * inv_s;
+    }
+    // Input i's MF a takes part in the rules whose i-th digit (base h, first input most
+    // significant) is a: blocks of `stride = h^(n-1-i)` consecutive rules, every h*stride.
+    let acc = &mut scratch.acc[..ht];
+    acc.fill(0.0);
+    let mut stride = 1;
+    for i in (0..n).rev() {
+        let block = stride * h;
+        let acc_i = &mut acc[i * h..(i + 1) * h];
+        let mut outer = 0;
+        while outer < l {
+            for (a, acc_ia) in acc_i.iter_mut().enumerate() {
+                let start = outer + a * stride;
+                *acc_ia += w[start..start + stride].iter().sum::<f64>();
+            }
+            outer += block;
+        }
+        stride = block;
+    }
+    let inv_sigma = &scratch.inv_sigma[..ht];
+    let (g_m, g_s) = g_prem.split_at_mut(ht);
+    for i in 0..n {
+        let xi = x[i];
+        for j in i * h..(i + 1) * h {
+            let dx = xi - means[j];
+            let inv_sig = inv_sigma[j];
+            let t = 2.0 * dx * inv_sig * inv_sig * acc[j];
+            g_m[j] = t; // Eq. 77
+            g_s[j] = t * dx * inv_sig; // Eq. 61
+        }
+    }
+    Ok(z)
+}
