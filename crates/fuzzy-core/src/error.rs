@@ -99,3 +99,37 @@ pub enum FisError {
         value: f64,
     },
 }
+
+/// What can go wrong when configuring or running a learner.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum LearnerError {
+    /// An error from a fuzzy system (bad state, rejected step, ...).
+    #[error(transparent)]
+    Fis(#[from] FisError),
+    /// A hyperparameter outside its allowed range.
+    #[error("{field} = {value}: {expected}")]
+    Hyper {
+        /// which hyperparameter
+        field: &'static str,
+        /// the value found
+        value: f64,
+        /// what was expected
+        expected: &'static str,
+    },
+    /// A linear approximator was given a feature vector of the wrong length.
+    #[error("feature vector has {found} values, the approximator has {expected} weights")]
+    FeatureLength {
+        /// number of weights
+        expected: usize,
+        /// length given
+        found: usize,
+    },
+    /// The TD error or a value became non-finite (the learner diverged).
+    #[error("learning diverged: {what} = {value} is not finite")]
+    Diverged {
+        /// what became non-finite
+        what: &'static str,
+        /// its value
+        value: f64,
+    },
+}

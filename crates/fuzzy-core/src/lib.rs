@@ -1,15 +1,30 @@
 //! # fuzzy-core
 //!
 //! Zero-order Takagi–Sugeno fuzzy inference systems with exact gradients ([`fis`]), and the
-//! fuzzy actor–critic learners of Awheda & Schwartz (2017): RGFACL, QLFIS and FACL. Nothing
-//! here knows about pursuit or evasion: a learner sees a state vector, chooses an action,
-//! receives a reward and a terminal flag.
+//! fuzzy actor–critic learners of Awheda & Schwartz (2017): RGFACL, QLFIS and FACL
+//! ([`learner`]). Nothing here knows about pursuit or evasion: a learner sees a state vector,
+//! chooses an action, receives a reward and a terminal flag.
+//!
+//! | module | what |
+//! | --- | --- |
+//! | [`fis`] | the FIS, Eqs. 11–17, and its gradients, Eqs. 39, 61, 77 |
+//! | [`approx`] | the differentiable value-approximator trait the critic is written against |
+//! | [`learner`] | critic (direct / residual, Eqs. 34–38) and actor (Eq. 82) updates |
+//! | [`hyperparams`] | the learners' settings, checked once |
+//! | [`schedule`] | per-episode learning-rate and exploration schedules |
 #![warn(missing_docs)]
 // Index loops mirror the paper's subscripts (i, j, l); iterator chains would hide them.
 #![allow(clippy::needless_range_loop)]
 
+pub mod approx;
 pub mod error;
 pub mod fis;
+pub mod hyperparams;
+pub mod learner;
+pub mod schedule;
 
-pub use error::FisError;
+pub use error::{FisError, LearnerError};
 pub use fis::{Fis, FisSpec, Tuned};
+pub use hyperparams::{ActorRule, Algorithm, CriticGradient, LearnerConfig};
+pub use learner::{Action, ActorCritic, Critic};
+pub use schedule::Schedule;
