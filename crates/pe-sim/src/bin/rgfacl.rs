@@ -1,0 +1,2 @@
+//! `rgfacl`: placeholder until the `play` subcommand lands.
+fn main() {}

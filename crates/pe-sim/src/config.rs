@@ -1,0 +1,431 @@
+//! Game configuration: the constants of Section 6 of the paper as checked defaults.
+//!
+//! [`GameConfig::default()`] is the paper's game: a pursuer with $V_p = 2$ m/s, $L_p = 0.3$ m,
+//! $|u_p| \le 0.5$ rad starting at $(0, 0)$ with heading $0$; an evader with $V_e = 1$ m/s,
+//! $L_e = 0.3$ m, $|u_e| \le 1$ rad and heading $0$; sampling time $T = 0.05$ s and capture
+//! radius $d_c = 0.1$ m. Every field can be changed from a TOML file; unknown keys are rejected.
+//!
+//! ```toml
+//! dt = 0.05                 # sampling time T (s)
+//! capture_radius = 0.1      # d_c (m)
+//! reward = "closing_distance"
+//!
+//! [pursuer]                 # a partial table keeps the pursuer's other defaults
+//! speed = 2.0               # V (m/s)
+//! wheelbase = 0.3           # L (m)
+//! max_steer = 0.5           # u_max (rad)
+//! x = 0.0                   # start (m)
+//! y = 0.0
+//! theta = 0.0               # start heading (rad)
+//!
+//! [evader]
+//! speed = 1.0
+//! ```
+//!
+//! A partial `[pursuer]` or `[evader]` table is filled from *that robot's* paper defaults, not from
+//! a shared robot default.
+
+use std::f64::consts::FRAC_PI_2;
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Deserializer, Serialize};
+
+/// Ways a configuration can be wrong. Each message names the field and the value found.
+#[derive(Debug, thiserror::Error)]
+pub enum ConfigError {
+    /// A quantity that must be a positive, finite number is not.
+    #[error("`{field}` must be a finite number > 0, found {value}")]
+    NotPositive {
+        /// Dotted path of the field, e.g. `pursuer.speed`.
+        field: &'static str,
+        /// The value found.
+        value: f64,
+    },
+    /// A quantity that must be finite (a start position or heading) is not.
+    #[error("`{field}` must be a finite number, found {value}")]
+    NotFinite {
+        /// Dotted path of the field, e.g. `evader.x`.
+        field: &'static str,
+        /// The value found.
+        value: f64,
+    },
+    /// A steering limit at or beyond $\pi/2$, where $\tan u$ of Eq. (27) is unbounded.
+    #[error("`{field}` must be below pi/2 = 1.5707963 rad (tan(u) in Eq. 27 is unbounded there), found {value}")]
+    SteerTooLarge {
+        /// Dotted path of the field, e.g. `evader.max_steer`.
+        field: &'static str,
+        /// The value found.
+        value: f64,
+    },
+    /// The TOML text could not be parsed or had an unknown key or a wrong type.
+    #[error("invalid config{}: {message}", location.as_deref().map(|l| format!(" at {l}")).unwrap_or_default())]
+    Toml {
+        /// `file:line:column` or `line:column` of the problem, when known.
+        location: Option<String>,
+        /// The parser's message on one line (e.g. "unknown field `spede`, expected one of ...").
+        message: String,
+    },
+    /// The config file could not be read.
+    #[error("cannot read config file `{}`: {source}", path.display())]
+    Io {
+        /// The file asked for.
+        path: PathBuf,
+        /// The underlying error.
+        source: std::io::Error,
+    },
+}
+
+/// What the learner is rewarded for; see [`crate::game`] for the formulas.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RewardKind {
+    /// $r_t = (D_t - D_{t+1}) / ((V_p + V_e) T)$ for the pursuer, its negative for the evader
+    /// (PARAMETERS.md; traced to the authors' group). Lies in $[-1, 1]$.
+    #[default]
+    ClosingDistance,
+    /// $r_t = 1$ for the pursuer on the step that captures, $0$ otherwise; negated for the evader.
+    Sparse,
+}
+
+/// One car-like robot: its parameters (Eq. 27) and its starting pose.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RobotConfig {
+    /// Speed $V$ (m/s), constant.
+    pub speed: f64,
+    /// Wheelbase $L$ (m).
+    pub wheelbase: f64,
+    /// Steering limit $u_{\max}$ (rad); steering is clamped to $[-u_{\max}, u_{\max}]$.
+    pub max_steer: f64,
+    /// Start position $x$ (m). For the evader this is only the fallback start: games take an
+    /// explicit evader start.
+    pub x: f64,
+    /// Start position $y$ (m) (see `x`).
+    pub y: f64,
+    /// Start heading $\theta$ (rad).
+    pub theta: f64,
+}
+
+impl RobotConfig {
+    /// The paper's pursuer: $V_p = 2$, $L_p = 0.3$, $u_{p\max} = 0.5$, start $(0, 0)$, heading 0.
+    pub const PAPER_PURSUER: RobotConfig = RobotConfig {
+        speed: 2.0,
+        wheelbase: 0.3,
+        max_steer: 0.5,
+        x: 0.0,
+        y: 0.0,
+        theta: 0.0,
+    };
+
+    /// The paper's evader: $V_e = 1$, $L_e = 0.3$, $u_{e\max} = 1$, heading 0. The paper draws its
+    /// start at random; the fallback start $(-10, -10)$ is the one of its Figs. 4-9.
+    pub const PAPER_EVADER: RobotConfig = RobotConfig {
+        speed: 1.0,
+        wheelbase: 0.3,
+        max_steer: 1.0,
+        x: -10.0,
+        y: -10.0,
+        theta: 0.0,
+    };
+
+    /// Checks this robot; `names` are the dotted field names used in error messages, in the
+    /// order speed, wheelbase, max_steer, x, y, theta.
+    fn validate(&self, names: [&'static str; 6]) -> Result<(), ConfigError> {
+        positive(names[0], self.speed)?;
+        positive(names[1], self.wheelbase)?;
+        positive(names[2], self.max_steer)?;
+        if self.max_steer >= FRAC_PI_2 {
+            return Err(ConfigError::SteerTooLarge {
+                field: names[2],
+                value: self.max_steer,
+            });
+        }
+        finite(names[3], self.x)?;
+        finite(names[4], self.y)?;
+        finite(names[5], self.theta)?;
+        Ok(())
+    }
+
+    /// The smallest turning radius $L / \tan(u_{\max})$ (m).
+    pub fn min_turn_radius(&self) -> f64 {
+        self.wheelbase / self.max_steer.tan()
+    }
+}
+
+/// A partial robot table read from TOML; missing fields keep the robot's own defaults.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RobotPatch {
+    speed: Option<f64>,
+    wheelbase: Option<f64>,
+    max_steer: Option<f64>,
+    x: Option<f64>,
+    y: Option<f64>,
+    theta: Option<f64>,
+}
+
+impl RobotPatch {
+    fn apply(self, mut base: RobotConfig) -> RobotConfig {
+        let fields = [
+            (self.speed, &mut base.speed),
+            (self.wheelbase, &mut base.wheelbase),
+            (self.max_steer, &mut base.max_steer),
+            (self.x, &mut base.x),
+            (self.y, &mut base.y),
+            (self.theta, &mut base.theta),
+        ];
+        for (patch, slot) in fields {
+            if let Some(v) = patch {
+                *slot = v;
+            }
+        }
+        base
+    }
+}
+
+fn de_pursuer<'de, D: Deserializer<'de>>(d: D) -> Result<RobotConfig, D::Error> {
+    Ok(RobotPatch::deserialize(d)?.apply(RobotConfig::PAPER_PURSUER))
+}
+
+fn de_evader<'de, D: Deserializer<'de>>(d: D) -> Result<RobotConfig, D::Error> {
+    Ok(RobotPatch::deserialize(d)?.apply(RobotConfig::PAPER_EVADER))
+}
+
+/// The whole game's configuration. `Default` is the paper's Section 6.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct GameConfig {
+    /// The pursuer's parameters and start pose.
+    #[serde(deserialize_with = "de_pursuer")]
+    pub pursuer: RobotConfig,
+    /// The evader's parameters, start heading and fallback start position.
+    #[serde(deserialize_with = "de_evader")]
+    pub evader: RobotConfig,
+    /// Sampling time $T$ (s): controllers act and the state is integrated every $T$.
+    pub dt: f64,
+    /// Capture radius $d_c$ (m): capture when $d < d_c$ (Eq. 33), checked after each step.
+    pub capture_radius: f64,
+    /// The learner's reward (default: the closing distance).
+    pub reward: RewardKind,
+    /// Optional override of the intelligent evader's switching distance $\bar d$ (m). When absent
+    /// (the default), $\bar d = L_p / \tan(u_{p\max})$ (Eq. 32), derived from the pursuer.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub d_bar: Option<f64>,
+}
+
+impl Default for GameConfig {
+    fn default() -> Self {
+        Self {
+            pursuer: RobotConfig::PAPER_PURSUER,
+            evader: RobotConfig::PAPER_EVADER,
+            dt: 0.05,
+            capture_radius: 0.1,
+            reward: RewardKind::ClosingDistance,
+            d_bar: None,
+        }
+    }
+}
+
+impl GameConfig {
+    /// Checks every field: positive and finite $T$, speeds, wheelbases, steering limits (below
+    /// $\pi/2$), capture radius and $\bar d$ override; finite start poses.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        positive("dt", self.dt)?;
+        positive("capture_radius", self.capture_radius)?;
+        self.pursuer.validate([
+            "pursuer.speed",
+            "pursuer.wheelbase",
+            "pursuer.max_steer",
+            "pursuer.x",
+            "pursuer.y",
+            "pursuer.theta",
+        ])?;
+        self.evader.validate([
+            "evader.speed",
+            "evader.wheelbase",
+            "evader.max_steer",
+            "evader.x",
+            "evader.y",
+            "evader.theta",
+        ])?;
+        if let Some(d) = self.d_bar {
+            positive("d_bar", d)?;
+        }
+        Ok(())
+    }
+
+    /// The intelligent evader's switching distance $\bar d$ (Eq. 32) unless overridden.
+    pub fn d_bar(&self) -> f64 {
+        self.d_bar.unwrap_or_else(|| self.pursuer.min_turn_radius())
+    }
+
+    /// Parses TOML (unknown keys rejected, missing keys defaulted) and validates the result.
+    pub fn from_toml_str(text: &str) -> Result<Self, ConfigError> {
+        Self::parse(text, None)
+    }
+
+    /// Reads and parses a TOML file, then validates it; errors name the file and line.
+    pub fn from_toml_file(path: impl AsRef<Path>) -> Result<Self, ConfigError> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Self::parse(&text, Some(path))
+    }
+
+    /// The configuration as TOML text (round-trips through [`GameConfig::from_toml_str`]).
+    pub fn to_toml_string(&self) -> String {
+        toml::to_string(self).expect("a GameConfig always serialises to TOML")
+    }
+
+    fn parse(text: &str, path: Option<&Path>) -> Result<Self, ConfigError> {
+        let cfg: GameConfig = toml::from_str(text).map_err(|e| {
+            let line_col = e.span().map(|span| {
+                let upto = &text[..span.start.min(text.len())];
+                let line = upto.matches('\n').count() + 1;
+                let col = upto.len() - upto.rfind('\n').map_or(0, |i| i + 1) + 1;
+                format!("{line}:{col}")
+            });
+            let location = match (path, line_col) {
+                (Some(p), Some(lc)) => Some(format!("{}:{lc}", p.display())),
+                (Some(p), None) => Some(p.display().to_string()),
+                (None, lc) => lc,
+            };
+            ConfigError::Toml {
+                location,
+                message: one_line(e.message()),
+            }
+        })?;
+        cfg.validate()?;
+        Ok(cfg)
+    }
+}
+
+/// Collapses whitespace runs (including newlines) to single spaces.
+fn one_line(s: &str) -> String {
+    s.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+fn positive(field: &'static str, value: f64) -> Result<(), ConfigError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(ConfigError::NotPositive { field, value })
+    }
+}
+
+fn finite(field: &'static str, value: f64) -> Result<(), ConfigError> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(ConfigError::NotFinite { field, value })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_is_the_papers_section_6() {
+        let c = GameConfig::default();
+        assert_eq!(c.pursuer.speed, 2.0);
+        assert_eq!(c.pursuer.wheelbase, 0.3);
+        assert_eq!(c.pursuer.max_steer, 0.5);
+        assert_eq!((c.pursuer.x, c.pursuer.y, c.pursuer.theta), (0.0, 0.0, 0.0));
+        assert_eq!(c.evader.speed, 1.0);
+        assert_eq!(c.evader.wheelbase, 0.3);
+        assert_eq!(c.evader.max_steer, 1.0);
+        assert_eq!(c.evader.theta, 0.0);
+        assert_eq!(c.dt, 0.05);
+        assert_eq!(c.capture_radius, 0.1);
+        assert_eq!(c.reward, RewardKind::ClosingDistance);
+        c.validate().unwrap();
+    }
+
+    #[test]
+    fn d_bar_is_eq_32_unless_overridden() {
+        let mut c = GameConfig::default();
+        assert!((c.d_bar() - 0.3 / 0.5f64.tan()).abs() < 1e-15);
+        c.d_bar = Some(0.7);
+        assert_eq!(c.d_bar(), 0.7);
+    }
+
+    #[test]
+    fn empty_toml_is_the_default() {
+        assert_eq!(
+            GameConfig::from_toml_str("").unwrap(),
+            GameConfig::default()
+        );
+    }
+
+    #[test]
+    fn toml_round_trips() {
+        let c = GameConfig {
+            dt: 0.01,
+            reward: RewardKind::Sparse,
+            d_bar: Some(0.4),
+            ..GameConfig::default()
+        };
+        assert_eq!(GameConfig::from_toml_str(&c.to_toml_string()).unwrap(), c);
+    }
+
+    #[test]
+    fn partial_robot_table_keeps_that_robots_defaults() {
+        let c = GameConfig::from_toml_str("[evader]\nspeed = 1.5\n").unwrap();
+        assert_eq!(c.evader.speed, 1.5);
+        assert_eq!(
+            c.evader.max_steer, 1.0,
+            "evader default, not the pursuer's 0.5"
+        );
+        assert_eq!(c.pursuer, RobotConfig::PAPER_PURSUER);
+    }
+
+    #[test]
+    fn unknown_top_level_key_is_rejected_with_its_name_and_line() {
+        let err = GameConfig::from_toml_str("dt = 0.05\nsampling = 3\n").unwrap_err();
+        let msg = err.to_string();
+        assert!(msg.contains("unknown field `sampling`"), "{msg}");
+        assert!(msg.contains("2:1"), "{msg}");
+        assert!(!msg.contains('\n'), "{msg}");
+    }
+
+    #[test]
+    fn unknown_robot_key_is_rejected() {
+        let msg = GameConfig::from_toml_str("[pursuer]\nspede = 2\n")
+            .unwrap_err()
+            .to_string();
+        assert!(msg.contains("unknown field `spede`"), "{msg}");
+    }
+
+    #[test]
+    fn bad_values_name_the_field_and_value() {
+        for (toml, field) in [
+            ("dt = 0.0", "`dt`"),
+            ("dt = -0.05", "`dt`"),
+            ("dt = nan", "`dt`"),
+            ("capture_radius = 0", "`capture_radius`"),
+            ("[pursuer]\nspeed = -2.0", "`pursuer.speed`"),
+            ("[evader]\nwheelbase = 0.0", "`evader.wheelbase`"),
+            ("[evader]\nmax_steer = 0.0", "`evader.max_steer`"),
+            ("[evader]\nmax_steer = 2.0", "`evader.max_steer`"),
+            ("[pursuer]\nx = inf", "`pursuer.x`"),
+            ("d_bar = -1.0", "`d_bar`"),
+        ] {
+            let msg = GameConfig::from_toml_str(toml).unwrap_err().to_string();
+            assert!(msg.contains(field), "{toml:?} gave {msg}");
+        }
+    }
+
+    #[test]
+    fn unknown_reward_kind_is_rejected() {
+        assert!(GameConfig::from_toml_str("reward = \"dense\"").is_err());
+        assert_eq!(
+            GameConfig::from_toml_str("reward = \"sparse\"")
+                .unwrap()
+                .reward,
+            RewardKind::Sparse
+        );
+    }
+}

@@ -1,0 +1,185 @@
+//! Car-like kinematics of one robot (Eq. 27), sampled every $T$.
+//!
+//! For robot $\kappa \in \{p, e\}$ with speed $V_\kappa$, wheelbase $L_\kappa$ and steering
+//! angle $u_\kappa \in [-u_{\kappa\max}, u_{\kappa\max}]$:
+//!
+//! $$
+//! \begin{aligned}
+//! \dot x_\kappa &= V_\kappa \cos\theta_\kappa \\
+//! \dot y_\kappa &= V_\kappa \sin\theta_\kappa \\
+//! \dot\theta_\kappa &= \frac{V_\kappa}{L_\kappa} \tan u_\kappa
+//! \end{aligned}
+//! \tag{27}
+//! $$
+//!
+//! # Integrator: explicit Euler
+//!
+//! The steering is held for one sampling period $T$ and the state is advanced by one explicit
+//! Euler step, every right-hand side evaluated at the *old* heading:
+//!
+//! $$
+//! x_{t+1} = x_t + T V \cos\theta_t,\quad
+//! y_{t+1} = y_t + T V \sin\theta_t,\quad
+//! \theta_{t+1} = \operatorname{wrap}\bigl(\theta_t + T \tfrac{V}{L} \tan(\operatorname{clamp}(u_t))\bigr).
+//! $$
+//!
+//! Why Euler: the paper gives the sampling time but no integrator; its reported capture times are
+//! whole multiples of $T$, and with this scheme (and capture checked after each step, $d < d_c$)
+//! the classical pursuer's capture times land within one sample of its Table 2 (see
+//! `tests/paper_tables.rs`). The whole scheme lives in [`step_car`], so swapping it (e.g. for the
+//! exact arc of constant steering) is a one-function change.
+//!
+//! Headings are kept in $(-\pi, \pi]$ by [`wrap_angle`].
+
+use std::f64::consts::{PI, TAU};
+
+use serde::{Deserialize, Serialize};
+
+use crate::config::RobotConfig;
+
+/// Pose of one car: position (m) and heading (rad) in $(-\pi, \pi]$.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct CarState {
+    /// Position $x$ (m).
+    pub x: f64,
+    /// Position $y$ (m).
+    pub y: f64,
+    /// Heading $\theta$ (rad), measured from the $x$ axis, in $(-\pi, \pi]$.
+    pub theta: f64,
+}
+
+impl CarState {
+    /// A pose; the heading is wrapped into $(-\pi, \pi]$.
+    pub fn new(x: f64, y: f64, theta: f64) -> Self {
+        Self {
+            x,
+            y,
+            theta: wrap_angle(theta),
+        }
+    }
+}
+
+/// Wraps an angle into $(-\pi, \pi]$. Angles already in range are returned unchanged (bit for
+/// bit); non-finite input gives NaN.
+#[inline]
+pub fn wrap_angle(a: f64) -> f64 {
+    if a > -PI && a <= PI {
+        return a;
+    }
+    // (a + pi) mod 2pi lies in [0, 2pi]; shifting gives [-pi, pi]; -pi is moved to +pi.
+    let r = (a + PI).rem_euclid(TAU) - PI;
+    if r <= -PI {
+        r + TAU
+    } else {
+        r
+    }
+}
+
+/// Clamps a steering angle to $[-u_{\max}, u_{\max}]$ (the saturation of Eq. 28).
+#[inline]
+pub fn clamp_steer(steer: f64, max_steer: f64) -> f64 {
+    steer.clamp(-max_steer, max_steer)
+}
+
+/// One explicit-Euler step of Eq. (27) over `dt` with `steer` clamped to the robot's limit and
+/// the new heading wrapped into $(-\pi, \pi]$.
+///
+/// ```
+/// use pe_sim::config::RobotConfig;
+/// use pe_sim::dynamics::{step_car, CarState};
+/// let car = CarState::new(0.0, 0.0, 0.0);
+/// let next = step_car(&car, 5.0, &RobotConfig::PAPER_PURSUER, 0.05); // steer clamped to 0.5
+/// assert_eq!((next.x, next.y), (0.1, 0.0));
+/// assert!((next.theta - 0.05 * 2.0 / 0.3 * 0.5f64.tan()).abs() < 1e-15);
+/// ```
+#[inline]
+pub fn step_car(state: &CarState, steer: f64, robot: &RobotConfig, dt: f64) -> CarState {
+    let u = clamp_steer(steer, robot.max_steer);
+    let (sin, cos) = state.theta.sin_cos();
+    let v = robot.speed;
+    CarState {
+        x: state.x + dt * v * cos,
+        y: state.y + dt * v * sin,
+        theta: wrap_angle(state.theta + dt * v / robot.wheelbase * u.tan()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    #[test]
+    fn wrap_edges() {
+        assert_eq!(wrap_angle(PI), PI);
+        assert_eq!(wrap_angle(-PI), PI);
+        assert_eq!(wrap_angle(0.0), 0.0);
+        assert_eq!(wrap_angle(3.0 * PI), PI);
+        // One ulp beyond either end lands on +pi: a computed half turn always reads as +pi.
+        assert_eq!(wrap_angle(f64::from_bits(PI.to_bits() + 1)), PI);
+        assert_eq!(wrap_angle(-f64::from_bits(PI.to_bits() + 1)), PI);
+        assert!((wrap_angle(TAU + 0.25) - 0.25).abs() < 1e-15);
+        assert!((wrap_angle(-TAU - 0.25) + 0.25).abs() < 1e-15);
+        assert!(wrap_angle(f64::NAN).is_nan());
+        assert!(wrap_angle(f64::INFINITY).is_nan());
+    }
+
+    #[test]
+    fn steering_is_clamped_both_ways() {
+        let r = RobotConfig::PAPER_EVADER;
+        let s = CarState::default();
+        assert_eq!(step_car(&s, 10.0, &r, 0.05), step_car(&s, 1.0, &r, 0.05));
+        assert_eq!(step_car(&s, -10.0, &r, 0.05), step_car(&s, -1.0, &r, 0.05));
+        assert_ne!(step_car(&s, 0.5, &r, 0.05), step_car(&s, 1.0, &r, 0.05));
+    }
+
+    #[test]
+    fn straight_line_at_speed() {
+        let r = RobotConfig::PAPER_PURSUER;
+        let mut s = CarState::new(1.0, 2.0, PI / 2.0);
+        for _ in 0..20 {
+            s = step_car(&s, 0.0, &r, 0.05);
+        }
+        assert!((s.x - 1.0).abs() < 1e-12);
+        assert!((s.y - 4.0).abs() < 1e-12);
+        assert_eq!(s.theta, PI / 2.0);
+    }
+
+    #[test]
+    fn full_lock_circles_with_the_turning_radius() {
+        // With a fine step, Euler follows the circle of radius L / tan(u_max).
+        let r = RobotConfig::PAPER_PURSUER;
+        let radius = r.min_turn_radius();
+        let dt = 1e-4;
+        let period = TAU * radius / r.speed;
+        let n = (period / dt).round() as usize;
+        let mut s = CarState::default();
+        let mut max_y: f64 = 0.0;
+        for _ in 0..n {
+            s = step_car(&s, r.max_steer, &r, dt);
+            max_y = max_y.max(s.y);
+        }
+        assert!(
+            (max_y - 2.0 * radius).abs() < 1e-3,
+            "{max_y} vs {}",
+            2.0 * radius
+        );
+        assert!(s.x.abs() < 1e-3 && s.y.abs() < 1e-3, "{s:?}");
+    }
+
+    proptest! {
+        #[test]
+        fn wrap_is_in_range_and_differs_by_whole_turns(a in -1e4f64..1e4) {
+            let w = wrap_angle(a);
+            prop_assert!(w > -PI && w <= PI);
+            let turns = (a - w) / TAU;
+            prop_assert!((turns - turns.round()).abs() < 1e-9);
+        }
+
+        #[test]
+        fn heading_stays_wrapped(theta in -PI..=PI, u in -3.0f64..3.0, dt in 0.001f64..1.0) {
+            let s = step_car(&CarState::new(0.0, 0.0, theta), u, &RobotConfig::PAPER_EVADER, dt);
+            prop_assert!(s.theta > -PI && s.theta <= PI);
+        }
+    }
+}
