@@ -1,0 +1,67 @@
+//! numpy in, plain Rust values out, and back: the conversions every binding shares.
+//!
+//! Inputs are taken as any array-like (numpy array, list, tuple; integers are cast to `float64`)
+//! and their shape is checked here, so a wrong shape is a `ValueError` that names the argument
+//! and the shape expected and found. Outputs are fresh numpy arrays that own their data (moved
+//! out of a `Vec` with no copy), so no two calls ever share memory.
+
+use numpy::ndarray::{ArrayD, IxDyn};
+use numpy::{AllowTypeChange, IntoPyArray, PyArrayDyn, PyArrayLikeDyn, PyUntypedArrayMethods};
+use pyo3::prelude::*;
+
+use crate::error::{arg, Result};
+
+/// Any array-like of floats, any number of dimensions.
+pub type ArrayIn<'py> = PyArrayLikeDyn<'py, f64, AllowTypeChange>;
+
+/// Shape as Python prints it: `(2, 3)`, `(6,)`, `()`.
+pub fn shape_str(shape: &[usize]) -> String {
+    match shape {
+        [n] => format!("({n},)"),
+        _ => format!(
+            "({})",
+            shape
+                .iter()
+                .map(|d| d.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    }
+}
+
+/// The shape and the values (in C order, whatever the memory layout) of an array argument.
+pub fn take(a: &ArrayIn<'_>) -> (Vec<usize>, Vec<f64>) {
+    (a.shape().to_vec(), a.as_array().iter().copied().collect())
+}
+
+/// The values of `a`, which must have `ndim` dimensions; `what` describes the expected shape in
+/// the error message, e.g. `"means must have shape (n, h)"`.
+pub fn take_ndim(a: &ArrayIn<'_>, ndim: usize, what: &str) -> Result<(Vec<usize>, Vec<f64>)> {
+    let (shape, v) = take(a);
+    if shape.len() != ndim {
+        return Err(arg(format!(
+            "{what}, got a {}-D array of shape {}",
+            shape.len(),
+            shape_str(&shape)
+        )));
+    }
+    Ok((shape, v))
+}
+
+/// A fresh numpy array of the given shape owning `data` (which must hold exactly the product of
+/// `shape` values).
+pub fn array_out<'py>(
+    py: Python<'py>,
+    shape: &[usize],
+    data: Vec<f64>,
+) -> Result<Bound<'py, PyArrayDyn<f64>>> {
+    let n = data.len();
+    ArrayD::from_shape_vec(IxDyn(shape), data)
+        .map(|a| a.into_pyarray(py))
+        .map_err(|_| {
+            arg(format!(
+                "internal error: {n} values do not fill shape {}",
+                shape_str(shape)
+            ))
+        })
+}

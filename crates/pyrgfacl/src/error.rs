@@ -1,0 +1,59 @@
+//! Every error that crosses into Python is mapped here, and only here (the pattern of polars'
+//! `error.rs`). A local newtype is needed because of the orphan rule: neither `PyErr` nor the
+//! library error enums belong to this crate.
+//!
+//! Library errors (bad parameters, bad inputs, bad configurations) and argument errors found by
+//! the bindings themselves (wrong shapes, unknown names) become `ValueError` with the library's
+//! message. Errors that are already Python exceptions (a `TypeError` from argument extraction,
+//! say) pass through unchanged. Nothing here panics, so no `PanicException` reaches Python for
+//! bad input.
+
+use pyo3::exceptions::PyValueError;
+use pyo3::PyErr;
+
+/// The error type of every fallible binding.
+#[derive(Debug)]
+pub enum Error {
+    /// A fuzzy-core error: bad FIS parameters or inputs.
+    Fis(fuzzy_core::FisError),
+    /// A bad argument caught by the bindings (shape, name, range), with its message.
+    Arg(String),
+    /// Already a Python exception; passed through as is.
+    Py(PyErr),
+}
+
+/// Shorthand for binding results.
+pub type Result<T> = std::result::Result<T, Error>;
+
+/// A `ValueError` for a bad argument, with the given message.
+pub fn arg(msg: impl Into<String>) -> Error {
+    Error::Arg(msg.into())
+}
+
+impl From<fuzzy_core::FisError> for Error {
+    fn from(e: fuzzy_core::FisError) -> Self {
+        Error::Fis(e)
+    }
+}
+
+impl From<PyErr> for Error {
+    fn from(e: PyErr) -> Self {
+        Error::Py(e)
+    }
+}
+
+impl From<serde_json::Error> for Error {
+    fn from(e: serde_json::Error) -> Self {
+        Error::Arg(format!("invalid FIS JSON: {e}"))
+    }
+}
+
+impl From<Error> for PyErr {
+    fn from(e: Error) -> PyErr {
+        match e {
+            Error::Fis(e) => PyValueError::new_err(e.to_string()),
+            Error::Arg(msg) => PyValueError::new_err(msg),
+            Error::Py(e) => e,
+        }
+    }
+}

@@ -1,0 +1,5 @@
+"""Shared test settings: headless matplotlib."""
+
+import os
+
+os.environ.setdefault("MPLBACKEND", "Agg")

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# The Python half of scripts/check.sh; also runnable alone:
+#   bash scripts/python-tests.sh
+# 1. .venv (made with `python3 -m venv` if missing) gets the test dependencies of
+#    python/requirements-test.txt;
+# 2. maturin builds the extension module from source into a wheel (release profile), which is
+#    installed into .venv;
+# 3. pytest runs python/tests (the notebook in examples/ included), then mypy's stubtest checks
+#    python/rgfacl/_core.pyi against the built module;
+# 4. the fuzzylite cross-check: .venv-fll gets pyfuzzylite with numpy<2 and the same wheel, and
+#    runs python/tests/test_fll.py. RGFACL_FLL_CHECK=0 skips it, =1 makes a failure to install
+#    pyfuzzylite an error (by default such a failure is reported and the check skipped).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+step() { printf '\n==> %s\n' "$*"; }
+PYTHON=${PYTHON:-python3}
+VENV=.venv
+FLL_VENV=.venv-fll
+WHEELS=target/wheels/rgfacl-python-tests
+PIP_FLAGS=(--quiet --disable-pip-version-check --no-input)
+export PIP_NO_PYTHON_VERSION_WARNING=1 MPLBACKEND=Agg
+
+make_venv() {
+  if [ ! -x "$1/bin/python" ]; then
+    step "creating $1"
+    "$PYTHON" -m venv "$1"
+  fi
+}
+
+step "python test environment ($VENV)"
+make_venv "$VENV"
+"$VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" -r python/requirements-test.txt
+
+step "building the extension module (maturin, release)"
+rm -rf "$WHEELS"
+"$VENV/bin/maturin" build --release --quiet --interpreter "$VENV/bin/python" --out "$WHEELS"
+WHEEL=$(ls "$WHEELS"/rgfacl-*.whl)
+"$VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" --force-reinstall --no-deps "$WHEEL"
+# The wheel's own dependencies (numpy, gymnasium) are test dependencies already.
+"$VENV/bin/python" -m pip check >/dev/null || "$VENV/bin/python" -m pip check
+
+step "pytest"
+"$VENV/bin/python" -m pytest python/tests -q -p no:cacheprovider
+
+step "stubtest (python/rgfacl/_core.pyi against the built module)"
+"$VENV/bin/python" -m mypy.stubtest rgfacl._core
+
+case "${RGFACL_FLL_CHECK:-auto}" in
+  0) step "fuzzylite cross-check skipped (RGFACL_FLL_CHECK=0)" ;;
+  *)
+    step "fuzzylite cross-check ($FLL_VENV: pyfuzzylite, numpy<2)"
+    make_venv "$FLL_VENV"
+    if "$FLL_VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" -r python/requirements-fll.txt; then
+      "$FLL_VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" --force-reinstall --no-deps "$WHEEL"
+      RGFACL_REQUIRE_FUZZYLITE=1 "$FLL_VENV/bin/python" -m pytest python/tests/test_fll.py -q -p no:cacheprovider
+    elif [ "${RGFACL_FLL_CHECK:-auto}" = 1 ]; then
+      echo "error: could not install pyfuzzylite into $FLL_VENV (RGFACL_FLL_CHECK=1)" >&2
+      exit 1
+    else
+      echo "note: pyfuzzylite could not be installed; fuzzylite cross-check skipped"
+    fi
+    ;;
+esac
+step "python tests passed"
