@@ -74,6 +74,7 @@ pub mod output;
 pub mod paper;
 pub mod play;
 pub mod strategy;
+pub mod train;
 
 pub use config::{ConfigError, GameConfig, RewardKind, RobotConfig};
 pub use dynamics::{step_car, wrap_angle, CarState};
