@@ -3,15 +3,47 @@
 A Rust implementation of Awheda & Schwartz (2017) with Python bindings. The numerics live in
 the Rust crates ``fuzzy-core`` (the fuzzy inference system and its learners) and ``pe-sim``
 (the pursuit-evasion game); this package re-exports them from the native module
-``rgfacl._core`` and adds the Gymnasium and PettingZoo environments and plots.
-
-Names:
+``rgfacl._core`` (names mirror the Rust types) and adds the Gymnasium and PettingZoo
+environments and plots.
 
 - :class:`Fis` -- zero-order Takagi-Sugeno FIS (Eqs. 12-17) with exact gradients.
+- :class:`GameConfig`, :class:`Game`, :class:`Strategy`, :class:`PaperGame` -- the game
+  (Eqs. 27-33), its fixed strategies and the paper's three games.
+- :func:`play` -- one noise-free game, like ``rgfacl play`` on the command line.
+- ``rgfacl/PursuitEvasion-v0`` -- the Gymnasium environment (registered on import),
+  :class:`rgfacl.envs.PursuitEvasionEnv`; :class:`rgfacl.envs.PursuitEvasionParallelEnv` is the
+  PettingZoo version of game 3 (needs ``pettingzoo``).
+- :mod:`rgfacl.plot` -- the paper's path figures, learning curves, membership functions (needs
+  ``matplotlib``: ``pip install .[plot]``).
 """
 
 from __future__ import annotations
 
-from rgfacl._core import Fis, __version__
+from rgfacl._core import Fis, Game, GameConfig, PaperGame, Strategy, __version__
+from rgfacl._play import game_config, play
 
-__all__ = ["Fis", "__version__"]
+__all__ = [
+    "ENV_ID",
+    "Fis",
+    "Game",
+    "GameConfig",
+    "PaperGame",
+    "Strategy",
+    "__version__",
+    "game_config",
+    "play",
+]
+
+ENV_ID = "rgfacl/PursuitEvasion-v0"
+
+
+def _register() -> None:
+    try:
+        import gymnasium
+    except ImportError:  # the Fis and the game work without gymnasium
+        return
+    if ENV_ID not in gymnasium.registry:
+        gymnasium.register(id=ENV_ID, entry_point="rgfacl.envs.pursuit_evasion:PursuitEvasionEnv")
+
+
+_register()

@@ -16,6 +16,12 @@ use pyo3::PyErr;
 pub enum Error {
     /// A fuzzy-core error: bad FIS parameters or inputs.
     Fis(fuzzy_core::FisError),
+    /// A pe-sim configuration error: a bad field, bad TOML or JSON, an unreadable file.
+    Config(pe_sim::ConfigError),
+    /// A pe-sim game that cannot be set up (bad config, start or strategy).
+    Play(pe_sim::PlayError),
+    /// A strategy used for a robot it cannot steer.
+    Strategy(pe_sim::strategy::StrategyError),
     /// A bad argument caught by the bindings (shape, name, range), with its message.
     Arg(String),
     /// Already a Python exception; passed through as is.
@@ -36,22 +42,42 @@ impl From<fuzzy_core::FisError> for Error {
     }
 }
 
+impl From<pe_sim::ConfigError> for Error {
+    fn from(e: pe_sim::ConfigError) -> Self {
+        Error::Config(e)
+    }
+}
+
+impl From<pe_sim::PlayError> for Error {
+    fn from(e: pe_sim::PlayError) -> Self {
+        Error::Play(e)
+    }
+}
+
+impl From<pe_sim::strategy::StrategyError> for Error {
+    fn from(e: pe_sim::strategy::StrategyError) -> Self {
+        Error::Strategy(e)
+    }
+}
+
 impl From<PyErr> for Error {
     fn from(e: PyErr) -> Self {
         Error::Py(e)
     }
 }
 
-impl From<serde_json::Error> for Error {
-    fn from(e: serde_json::Error) -> Self {
-        Error::Arg(format!("invalid FIS JSON: {e}"))
-    }
+/// A JSON reading error, prefixed with what was being read (`"FIS"`, `"game config"`).
+pub fn json(what: &str, e: serde_json::Error) -> Error {
+    Error::Arg(format!("invalid {what} JSON: {e}"))
 }
 
 impl From<Error> for PyErr {
     fn from(e: Error) -> PyErr {
         match e {
             Error::Fis(e) => PyValueError::new_err(e.to_string()),
+            Error::Config(e) => PyValueError::new_err(e.to_string()),
+            Error::Play(e) => PyValueError::new_err(e.to_string()),
+            Error::Strategy(e) => PyValueError::new_err(e.to_string()),
             Error::Arg(msg) => PyValueError::new_err(msg),
             Error::Py(e) => e,
         }

@@ -11,7 +11,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyFloat, PyTuple, PyType};
 
 use crate::convert::{array_out, shape_str, take, take_ndim, ArrayIn};
-use crate::error::{arg, Error, Result};
+use crate::error::{arg, json, Error, Result};
 
 /// Zero-order Takagi-Sugeno fuzzy inference system with Gaussian MFs, product inference and the
 /// centre-average defuzzifier (the paper's Eqs. 12-17).
@@ -342,14 +342,14 @@ impl Fis {
 
     /// The FIS as JSON (every float exact); `Fis.from_json` reads it back.
     fn to_json(&self) -> Result<String> {
-        Ok(serde_json::to_string(&self.inner)?)
+        serde_json::to_string(&self.inner).map_err(|e| json("FIS", e))
     }
 
     /// Read a FIS written by `to_json`, checked as in the constructor.
     #[classmethod]
     fn from_json(_cls: &Bound<'_, PyType>, text: &str) -> Result<Self> {
         Ok(Fis {
-            inner: serde_json::from_str(text)?,
+            inner: serde_json::from_str(text).map_err(|e| json("FIS", e))?,
         })
     }
 
@@ -357,8 +357,8 @@ impl Fis {
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> Result<Bound<'py, PyTuple>> {
         let py = slf.py();
         let from_json = slf.get_type().getattr("from_json")?;
-        let json = slf.borrow().to_json()?;
-        let args = PyTuple::new(py, [json])?;
+        let text = slf.borrow().to_json()?;
+        let args = PyTuple::new(py, [text])?;
         Ok(PyTuple::new(py, [from_json, args.into_any()])?)
     }
 

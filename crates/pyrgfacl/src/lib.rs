@@ -1,21 +1,41 @@
 //! Python bindings (`rgfacl._core`) for `fuzzy-core` and `pe-sim`. Bindings only: each class
-//! converts its arguments, calls the library and converts the result back; class names mirror
-//! the Rust types one to one (`fuzzy_core::Fis` is `rgfacl._core.Fis`). Errors are mapped to
-//! Python exceptions in one place, [`error`].
+//! converts its arguments, calls the library and converts the result back; names mirror the
+//! Rust ones one to one:
+//!
+//! | Python | Rust |
+//! |---|---|
+//! | `_core.Fis` | [`fuzzy_core::Fis`] |
+//! | `_core.GameConfig` | [`pe_sim::config::GameConfig`] |
+//! | `_core.Game` | [`pe_sim::game::Game`] |
+//! | `_core.Strategy` | [`pe_sim::strategy::Strategy`] |
+//! | `_core.PaperGame` | [`pe_sim::paper::PaperGame`] |
+//! | `_core.play_game` | [`pe_sim::play::play_game`] |
+//!
+//! Errors are mapped to Python exceptions in one place, [`error`].
 //!
 //! Built by maturin from the repository's `pyproject.toml` (`pip install .`), which also turns on
 //! `pyo3/extension-module`; without it this crate still links for `cargo test`.
 
 use pyo3::prelude::*;
 
+pub mod config;
 pub mod convert;
 pub mod error;
 pub mod fis;
 pub mod fll;
+pub mod game;
+pub mod paper;
+pub mod play;
+pub mod strategy;
 
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_class::<fis::Fis>()?;
+    m.add_class::<config::GameConfig>()?;
+    m.add_class::<game::Game>()?;
+    m.add_class::<strategy::Strategy>()?;
+    m.add_class::<paper::PaperGame>()?;
+    m.add_function(wrap_pyfunction!(play::play_game, m)?)?;
     Ok(())
 }

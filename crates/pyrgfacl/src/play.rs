@@ -1,0 +1,71 @@
+//! `rgfacl._core.play_game`, the binding of [`pe_sim::play::play_game`]: one noise-free game
+//! between two fixed strategies, with its recorded path as numpy arrays.
+
+use pe_sim::play::{play_game as rplay_game, PlayResult};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use crate::config::GameConfig;
+use crate::convert::array_out;
+use crate::error::{arg, Result};
+use crate::strategy::parse_strategy;
+
+/// Reads one column of a path row.
+type Column = fn(&pe_sim::PathRow) -> f64;
+
+/// The result as a dict: `captured`, `capture_time` (None without capture), `steps`,
+/// `min_distance`, `final_distance`, and `path`, a dict of arrays `t, x_p, y_p, theta_p, x_e,
+/// y_e, theta_e, d` (the start and every step; empty arrays when not recorded).
+pub fn result_dict<'py>(py: Python<'py>, r: &PlayResult) -> Result<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("captured", r.captured)?;
+    d.set_item("capture_time", r.capture_time)?;
+    d.set_item("steps", r.steps)?;
+    d.set_item("min_distance", r.min_distance)?;
+    d.set_item("final_distance", r.final_distance)?;
+    let path = PyDict::new(py);
+    let n = r.path.len();
+    let columns: [(&str, Column); 8] = [
+        ("t", |p| p.t),
+        ("x_p", |p| p.x_p),
+        ("y_p", |p| p.y_p),
+        ("theta_p", |p| p.theta_p),
+        ("x_e", |p| p.x_e),
+        ("y_e", |p| p.y_e),
+        ("theta_e", |p| p.theta_e),
+        ("d", |p| p.d),
+    ];
+    for (name, get) in columns {
+        path.set_item(name, array_out(py, &[n], r.path.iter().map(get).collect())?)?;
+    }
+    d.set_item("path", path)?;
+    Ok(d)
+}
+
+/// Play one game from `evader_start` for at most `max_steps` steps or until capture, the GIL
+/// released while it runs. Checks the config, the start and that each strategy can steer its
+/// side.
+#[pyfunction]
+#[pyo3(signature = (config, pursuer, evader, evader_start, max_steps, record_path = true))]
+pub fn play_game<'py>(
+    py: Python<'py>,
+    config: Option<&GameConfig>,
+    pursuer: &str,
+    evader: &str,
+    evader_start: (f64, f64),
+    max_steps: i64,
+    record_path: bool,
+) -> Result<Bound<'py, PyDict>> {
+    let cfg = config.map(|c| c.inner.clone()).unwrap_or_default();
+    let (p, e) = (parse_strategy(pursuer)?, parse_strategy(evader)?);
+    let steps = usize::try_from(max_steps)
+        .ok()
+        .filter(|&s| s >= 1)
+        .ok_or_else(|| {
+            arg(format!(
+                "steps must be a whole number >= 1, got {max_steps}"
+            ))
+        })?;
+    let result = py.detach(|| rplay_game(&cfg, p, e, evader_start, steps, record_path))?;
+    result_dict(py, &result)
+}

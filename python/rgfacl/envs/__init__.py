@@ -1,0 +1,26 @@
+"""Environments over the Rust game: :class:`PursuitEvasionEnv` (Gymnasium, registered as
+``rgfacl/PursuitEvasion-v0``) and :class:`PursuitEvasionParallelEnv` (PettingZoo, game 3; needs
+``pettingzoo``, imported on first use)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+__all__ = ["PursuitEvasionEnv", "PursuitEvasionParallelEnv"]
+
+
+def __getattr__(name: str) -> Any:
+    # Lazy, so that `import rgfacl.envs` needs neither gymnasium nor pettingzoo until used.
+    if name == "PursuitEvasionEnv":
+        from rgfacl.envs.pursuit_evasion import PursuitEvasionEnv
+
+        return PursuitEvasionEnv
+    if name == "PursuitEvasionParallelEnv":
+        try:
+            from rgfacl.envs.parallel import PursuitEvasionParallelEnv
+        except ImportError as e:
+            raise ImportError(
+                "PursuitEvasionParallelEnv needs pettingzoo: pip install 'rgfacl[pettingzoo]'"
+            ) from e
+        return PursuitEvasionParallelEnv
+    raise AttributeError(f"module 'rgfacl.envs' has no attribute {name!r}")

@@ -1,0 +1,160 @@
+"""What the Gymnasium and PettingZoo environments share: spaces, random starts, drawing."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from rgfacl import _core
+
+RENDER_FPS = 20  # one frame per sample at the paper's T = 0.05 s
+
+
+def observation_bounds(cfg: _core.GameConfig) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Bounds of (delta, delta_dot): delta in (-pi, pi], delta_dot = wrap(diff) / T."""
+    high = np.array([math.pi, math.pi / cfg.dt], dtype=np.float64)
+    return -high, high
+
+
+def check_start_options(
+    start_range: float, min_start_distance: float
+) -> tuple[float, float]:
+    start_range = float(start_range)
+    min_start_distance = float(min_start_distance)
+    if not (math.isfinite(start_range) and start_range > 0):
+        raise ValueError(f"start_range must be a finite number > 0, got {start_range}")
+    if not (math.isfinite(min_start_distance) and 0 <= min_start_distance < start_range):
+        raise ValueError(
+            f"min_start_distance must be >= 0 and below start_range = {start_range}, "
+            f"got {min_start_distance}"
+        )
+    return start_range, min_start_distance
+
+
+def draw_start(
+    rng: np.random.Generator,
+    pursuer_xy: tuple[float, float],
+    start_range: float,
+    min_start_distance: float,
+) -> tuple[float, float]:
+    """An evader start drawn uniformly from the square ``[-start_range, start_range]^2`` around
+    the origin, redrawn while it is closer than ``min_start_distance`` to the pursuer."""
+    while True:
+        x, y = rng.uniform(-start_range, start_range, size=2)
+        if math.hypot(x - pursuer_xy[0], y - pursuer_xy[1]) >= min_start_distance:
+            return float(x), float(y)
+
+
+def evader_start_option(options: dict[str, Any] | None) -> tuple[float, float] | None:
+    if not options or options.get("evader_start") is None:
+        return None
+    start = options["evader_start"]
+    try:
+        x, y = (float(v) for v in start)
+    except (TypeError, ValueError):
+        raise ValueError(f'options["evader_start"] must be two numbers (x, y), got {start!r}') from None
+    return x, y
+
+
+# -- drawing ---------------------------------------------------------------------------------
+
+PURSUER_RGB = (214, 39, 40)
+EVADER_RGB = (31, 119, 180)
+GRID_RGB = (225, 225, 225)
+AXIS_RGB = (170, 170, 170)
+
+
+def render_frame(
+    trail_p: list[tuple[float, float]],
+    trail_e: list[tuple[float, float]],
+    pursuer: tuple[float, float, float],
+    evader: tuple[float, float, float],
+    capture_radius: float,
+    size: int = 400,
+) -> NDArray[np.uint8]:
+    """The arena as an RGB image ``(size, size, 3)``: both trails, both cars (discs with a
+    heading tick), the capture radius around the pursuer, a 1 m grid when it is not too dense.
+    The view fits both trails with a margin, equal scale on both axes."""
+    pts = np.array(trail_p + trail_e + [pursuer[:2], evader[:2]], dtype=np.float64)
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    centre = (lo + hi) / 2
+    half = max(float((hi - lo).max()) / 2 * 1.15, 2.0)
+    scale = size / (2 * half)  # pixels per metre
+
+    def to_px(xy: NDArray[np.float64]) -> NDArray[np.float64]:
+        col = (xy[..., 0] - centre[0] + half) * scale
+        row = (centre[1] + half - xy[..., 1]) * scale
+        return np.stack([row, col], axis=-1)
+
+    img = np.full((size, size, 3), 255, dtype=np.uint8)
+    grid_step = 1.0 if scale >= 8 else 10.0 ** math.ceil(math.log10(8 / scale))
+    for axis in range(2):
+        first = math.ceil((centre[axis] - half) / grid_step)
+        last = math.floor((centre[axis] + half) / grid_step)
+        for k in range(first, last + 1):
+            v = k * grid_step
+            colour = AXIS_RGB if k == 0 else GRID_RGB
+            if axis == 0:
+                c = int(round((v - centre[0] + half) * scale))
+                if 0 <= c < size:
+                    img[:, c] = colour
+            else:
+                r = int(round((centre[1] + half - v) * scale))
+                if 0 <= r < size:
+                    img[r, :] = colour
+    for trail, rgb in ((trail_p, PURSUER_RGB), (trail_e, EVADER_RGB)):
+        if len(trail) >= 2:
+            _polyline(img, to_px(np.array(trail, dtype=np.float64)), rgb)
+    rc = max(capture_radius * scale, 1.0)
+    _ring(img, to_px(np.array(pursuer[:2])), rc, PURSUER_RGB)
+    for (x, y, th), rgb in ((pursuer, PURSUER_RGB), (evader, EVADER_RGB)):
+        centre_px = to_px(np.array([x, y]))
+        tip = to_px(np.array([x + math.cos(th) * 12 / scale, y + math.sin(th) * 12 / scale]))
+        _polyline(img, np.stack([centre_px, tip]), rgb, radius=1.5)
+        _disc(img, centre_px, 5.0, rgb)
+    return img
+
+
+def _disc(img: NDArray[np.uint8], rc: NDArray[np.float64], radius: float, rgb: tuple[int, int, int]) -> None:
+    h, w, _ = img.shape
+    r0, r1 = max(int(rc[0] - radius), 0), min(int(rc[0] + radius) + 2, h)
+    c0, c1 = max(int(rc[1] - radius), 0), min(int(rc[1] + radius) + 2, w)
+    if r0 >= r1 or c0 >= c1:
+        return
+    rr, cc = np.mgrid[r0:r1, c0:c1]
+    mask = (rr - rc[0]) ** 2 + (cc - rc[1]) ** 2 <= radius**2
+    img[r0:r1, c0:c1][mask] = rgb
+
+
+def _ring(img: NDArray[np.uint8], rc: NDArray[np.float64], radius: float, rgb: tuple[int, int, int]) -> None:
+    n = max(int(2 * math.pi * radius), 8)
+    a = np.linspace(0, 2 * math.pi, n, endpoint=False)
+    pts = np.stack([rc[0] + radius * np.sin(a), rc[1] + radius * np.cos(a)], axis=-1)
+    _stamp(img, pts, rgb)
+
+
+def _polyline(
+    img: NDArray[np.uint8], pts: NDArray[np.float64], rgb: tuple[int, int, int], radius: float = 1.0
+) -> None:
+    seg = np.diff(pts, axis=0)
+    lengths = np.hypot(seg[:, 0], seg[:, 1])
+    n = np.maximum(np.ceil(lengths * 2).astype(int), 1)
+    idx = np.repeat(np.arange(len(seg)), n)
+    frac = (np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)) / np.repeat(n, n)
+    samples = pts[idx] + seg[idx] * frac[:, None]
+    samples = np.concatenate([samples, pts[-1:]])
+    for dr in np.arange(-radius, radius + 1e-9):
+        for dc in np.arange(-radius, radius + 1e-9):
+            if dr * dr + dc * dc <= radius * radius + 1e-9:
+                _stamp(img, samples + (dr, dc), rgb)
+
+
+def _stamp(img: NDArray[np.uint8], pts: NDArray[np.float64], rgb: tuple[int, int, int]) -> None:
+    h, w, _ = img.shape
+    p = np.rint(pts).astype(np.int64)
+    keep = (p[:, 0] >= 0) & (p[:, 0] < h) & (p[:, 1] >= 0) & (p[:, 1] < w)
+    p = p[keep]
+    img[p[:, 0], p[:, 1]] = rgb
