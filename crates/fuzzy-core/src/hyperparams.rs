@@ -119,12 +119,26 @@ pub struct LearnerConfig {
 }
 
 impl Default for LearnerConfig {
+    /// The defaults picked by the sweeps in `docs/hyperparameters.md` (game 2, RGFACL, scored on
+    /// seeded random validation starts, never on the paper's evaluation starts).
     fn default() -> Self {
         LearnerConfig {
-            gamma: 0.9,
-            alpha: Schedule::constant(0.02),
-            beta: Schedule::constant(0.01),
-            sigma_n: Schedule::constant(0.5),
+            gamma: 0.8,
+            alpha: Schedule::Exponential {
+                start: 0.02,
+                decay: 0.997,
+                min: 0.0,
+            },
+            beta: Schedule::Exponential {
+                start: 0.005,
+                decay: 0.997,
+                min: 0.0,
+            },
+            sigma_n: Schedule::Exponential {
+                start: 1.5,
+                decay: 0.998,
+                min: 1.0,
+            },
             action_clip: None,
             trace_lambda: 0.0,
             actor_rule: ActorRule::Gradient,

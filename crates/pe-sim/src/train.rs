@@ -70,7 +70,7 @@ impl Default for FisInit {
         FisInit {
             n_mfs: 3,
             delta_range: [-std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2],
-            delta_dot_range: [-1.0, 1.0],
+            delta_dot_range: [-6.0, 6.0],
             actor_consequent: 0.0,
             critic_consequent: 0.0,
         }

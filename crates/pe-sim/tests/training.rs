@@ -1,0 +1,118 @@
+//! Training: determinism, that the learners learn game 1, game 3's two learners, config errors.
+
+use fuzzy_core::Algorithm;
+use pe_sim::paper::PaperGame;
+use pe_sim::strategy::Strategy;
+use pe_sim::train::{evaluate, train_trial, Policy, RunConfig, TrainSpec};
+
+fn spec(algorithm: Algorithm, game: PaperGame, episodes: usize) -> TrainSpec {
+    TrainSpec {
+        algorithm,
+        game,
+        episodes,
+        steps: game.episode_steps(),
+        config: RunConfig::default(),
+    }
+}
+
+#[test]
+fn same_seed_same_trial_is_bit_identical_and_other_trials_differ() {
+    let s = spec(Algorithm::Rgfacl, PaperGame::Two, 3);
+    let a = train_trial(&s, 7, 0, &|| {}).unwrap();
+    let b = train_trial(&s, 7, 0, &|| {}).unwrap();
+    let c = train_trial(&s, 7, 1, &|| {}).unwrap();
+    let bits = |r: &pe_sim::train::TrialResult| {
+        let mut v: Vec<u64> = r
+            .pursuer
+            .actor
+            .params()
+            .iter()
+            .map(|x| x.to_bits())
+            .collect();
+        v.extend(r.pursuer.critic.approx.params().iter().map(|x| x.to_bits()));
+        v
+    };
+    assert_eq!(bits(&a), bits(&b));
+    assert_eq!(format!("{:?}", a.curve), format!("{:?}", b.curve));
+    assert_ne!(bits(&a), bits(&c));
+}
+
+#[test]
+fn every_learner_learns_to_capture_the_simple_evader() {
+    // Validation starts of our own (not Table 2's).
+    let starts = [(8.0, -6.0), (-6.0, 7.0), (3.0, 10.0)];
+    for algorithm in Algorithm::ALL {
+        let s = spec(algorithm, PaperGame::One, 60);
+        let r = train_trial(&s, 3, 0, &|| {}).unwrap();
+        let (p, e) = r.policies(PaperGame::One);
+        for &start in &starts {
+            let learned = evaluate(&s.config.game, &p, &e, start, 600, false);
+            let classical = evaluate(
+                &s.config.game,
+                &Policy::Strategy(Strategy::Classical),
+                &e,
+                start,
+                600,
+                false,
+            );
+            let (tl, tc) = (learned.capture_time, classical.capture_time.unwrap());
+            assert!(
+                tl.is_some_and(|t| t <= tc + 1.0),
+                "{algorithm} from {start:?}: learned {tl:?} vs classical {tc}"
+            );
+        }
+        // An untrained pursuer (zero consequents) drives straight and does not capture.
+        let zero = spec(algorithm, PaperGame::One, 0);
+        let z = train_trial(&zero, 3, 0, &|| {}).unwrap();
+        let (p0, _) = z.policies(PaperGame::One);
+        assert!(!evaluate(&s.config.game, &p0, &e, (-6.0, 7.0), 600, false).captured);
+    }
+}
+
+#[test]
+fn facl_keeps_premises_fixed_and_game_three_trains_both_sides() {
+    let s = spec(Algorithm::Facl, PaperGame::Three, 2);
+    let r = train_trial(&s, 1, 0, &|| {}).unwrap();
+    let init = s.config.fis.build(0.0).unwrap();
+    assert_eq!(r.pursuer.actor.means(), init.means());
+    assert_eq!(r.pursuer.actor.sigmas(), init.sigmas());
+    let ev = r.evader.as_ref().expect("game 3 has an evader learner");
+    assert_ne!(
+        ev.actor.consequents(),
+        init.consequents(),
+        "the evader learned"
+    );
+    let s = spec(Algorithm::Rgfacl, PaperGame::Two, 2);
+    let r = train_trial(&s, 1, 0, &|| {}).unwrap();
+    assert!(r.evader.is_none());
+    assert_ne!(
+        r.pursuer.actor.means(),
+        init.means(),
+        "RGFACL tunes the premises"
+    );
+}
+
+#[test]
+fn run_config_rejects_unknown_keys_and_bad_values() {
+    let e = RunConfig::from_toml_str("[learner]\ngamma = 0.9\nbogus = 1\n").unwrap_err();
+    assert!(e.to_string().contains("bogus"), "{e}");
+    let c = RunConfig::from_toml_str("[learner]\ngamma = 1.5\n").unwrap();
+    let e = c.validate().unwrap_err().to_string();
+    assert!(e.contains("gamma = 1.5"), "{e}");
+    let c = RunConfig::from_toml_str("[learner]\nsigma_n = { kind = \"constant\", value = 0.0 }\n")
+        .unwrap();
+    assert!(c.validate().unwrap_err().to_string().contains("sigma_n"));
+    let c = RunConfig::from_toml_str("[starts]\nmin_distance = 9.0\nmax_distance = 3.0\n").unwrap();
+    assert!(c
+        .validate()
+        .unwrap_err()
+        .to_string()
+        .contains("max_distance"));
+    let c = RunConfig::from_toml_str("[fis]\ndelta_range = [1.0, -1.0]\n").unwrap();
+    assert!(c.validate().is_err());
+    let c = RunConfig::from_toml_str("[game]\ndt = -0.05\n").unwrap();
+    assert!(c.validate().unwrap_err().to_string().contains("dt"));
+    // The resolved configuration round-trips through TOML.
+    let d = RunConfig::default();
+    assert_eq!(RunConfig::from_toml_str(&d.to_toml_string()).unwrap(), d);
+}
