@@ -168,8 +168,8 @@ class PaperGame:
 
 def play_game(
     config: GameConfig | None,
-    pursuer: _StrategyName | str,
-    evader: _StrategyName | str,
+    pursuer: _StrategyName | str | Fis,
+    evader: _StrategyName | str | Fis,
     evader_start: tuple[float, float],
     max_steps: int,
     record_path: bool = True,

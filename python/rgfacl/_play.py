@@ -35,8 +35,8 @@ def game_config(config: ConfigLike = None) -> _core.GameConfig:
 
 def play(
     game: int = 1,
-    pursuer: str = "classical",
-    evader: str | None = None,
+    pursuer: str | _core.Fis = "classical",
+    evader: str | _core.Fis | None = None,
     evader_start: tuple[float, float] | None = (-5.0, 9.0),
     steps: int | None = None,
     config: ConfigLike = None,
@@ -48,10 +48,11 @@ def play(
     game:
         The paper's game, 1, 2 or 3; it sets the defaults of ``evader`` and ``steps``.
     pursuer:
-        ``"classical"`` (Eqs. 28-29).
+        ``"classical"`` (Eqs. 28-29), or a learned actor :class:`Fis` steering
+        ``u = Z(delta, delta_dot)`` (noise-free).
     evader:
-        ``"classical"``, ``"simple"`` (Eq. 30) or ``"intelligent"`` (Eqs. 30-32); default: simple
-        in game 1, intelligent in game 2, classical in game 3.
+        ``"classical"``, ``"simple"`` (Eq. 30), ``"intelligent"`` (Eqs. 30-32) or a :class:`Fis`;
+        default: simple in game 1, intelligent in game 2, classical in game 3.
     evader_start:
         The evader's start ``(x, y)`` in m (default: Table 2's first start); ``None`` takes the
         config's evader start.
@@ -82,8 +83,8 @@ def play(
     result = _core.play_game(cfg, pursuer, evader, (x, y), max_steps, True)
     report: dict[str, Any] = {
         "game": paper.number,
-        "pursuer": pursuer,
-        "evader": evader,
+        "pursuer": pursuer if isinstance(pursuer, str) else "fis",
+        "evader": evader if isinstance(evader, str) else "fis",
         "evader_start": (x, y),
         "dt": cfg.dt,
         "max_steps": max_steps,

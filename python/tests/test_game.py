@@ -169,3 +169,21 @@ def test_no_panic_exception_for_extreme_inputs() -> None:
     assert math.isfinite(game.pursuer[0])
     r = rgfacl.play(1, evader_start=(0.0, 0.0), steps=1)  # starts captured
     assert r["captured"] and r["steps"] == 0 and r["capture_time"] == 0.0
+
+
+def test_play_with_a_fis_actor_matches_a_hand_rolled_loop() -> None:
+    # A linear-ish actor u = Z(delta, delta_dot) with consequents that steer toward the evader.
+    actor = rgfacl.Fis.grid([(-np.pi / 2, np.pi / 2), (-1.0, 1.0)], 3)
+    actor.consequents = np.repeat([-0.5, 0.0, 0.5], 3)
+    r = rgfacl.play(2, pursuer=actor, evader_start=(6.0, 9.0), steps=800)
+    assert r["pursuer"] == "fis" and r["evader"] == "intelligent"
+    game = rgfacl.Game(None, (6.0, 9.0))
+    evader = rgfacl.Strategy("intelligent")
+    for _ in range(r["steps"]):
+        u_p = actor.evaluate(game.observe("pursuer"))
+        game.step(u_p, evader.steer(game, "evader"))
+    assert game.pursuer == (r["path"]["x_p"][-1], r["path"]["y_p"][-1], r["path"]["theta_p"][-1])
+    both = rgfacl.play(3, pursuer=actor, evader=actor, evader_start=(-10.0, -10.0), steps=50)
+    assert both["evader"] == "fis" and both["steps"] == 50
+    with pytest.raises(TypeError, match="pursuer must be a strategy name"):
+        rgfacl.play(1, pursuer=3.0)  # type: ignore[arg-type]

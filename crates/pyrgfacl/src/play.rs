@@ -1,14 +1,38 @@
-//! `rgfacl._core.play_game`, the binding of [`pe_sim::play::play_game`]: one noise-free game
-//! between two fixed strategies, with its recorded path as numpy arrays.
+//! `rgfacl._core.play_game`, the binding of [`pe_sim::play::play_game`] (two fixed strategies)
+//! and, when a side is driven by a learned actor `Fis`, of [`pe_sim::train::evaluate`]: one
+//! noise-free game, with its recorded path as numpy arrays.
 
+use pe_sim::game::Side;
 use pe_sim::play::{play_game as rplay_game, PlayResult};
+use pe_sim::train::{evaluate, Policy};
+use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::config::GameConfig;
 use crate::convert::array_out;
-use crate::error::{arg, Result};
+use crate::error::{arg, Error, Result};
+use crate::fis::Fis;
+use crate::game::check_start;
 use crate::strategy::parse_strategy;
+
+/// A strategy name or a `Fis` (a learned actor, steering `u = Z(delta, delta_dot)`).
+fn policy(who: &str, side: Side, obj: &Bound<'_, PyAny>) -> Result<Policy> {
+    if let Ok(fis) = obj.cast::<Fis>() {
+        return Ok(Policy::Learned(fis.borrow().inner.clone()));
+    }
+    match obj.extract::<String>() {
+        Ok(name) => {
+            let s = parse_strategy(&name)?;
+            s.check_side(side)?;
+            Ok(Policy::Strategy(s))
+        }
+        Err(_) => Err(Error::Py(PyTypeError::new_err(format!(
+            "{who} must be a strategy name (str) or a Fis, got {}",
+            obj.get_type().name()?
+        )))),
+    }
+}
 
 /// Reads one column of a path row.
 type Column = fn(&pe_sim::PathRow) -> f64;
@@ -43,21 +67,22 @@ pub fn result_dict<'py>(py: Python<'py>, r: &PlayResult) -> Result<Bound<'py, Py
 }
 
 /// Play one game from `evader_start` for at most `max_steps` steps or until capture, the GIL
-/// released while it runs. Checks the config, the start and that each strategy can steer its
-/// side.
+/// released while it runs. `pursuer` and `evader` are strategy names or `Fis` actors. Checks the
+/// config, the start and that each strategy can steer its side.
 #[pyfunction]
 #[pyo3(signature = (config, pursuer, evader, evader_start, max_steps, record_path = true))]
 pub fn play_game<'py>(
     py: Python<'py>,
     config: Option<&GameConfig>,
-    pursuer: &str,
-    evader: &str,
+    pursuer: &Bound<'py, PyAny>,
+    evader: &Bound<'py, PyAny>,
     evader_start: (f64, f64),
     max_steps: i64,
     record_path: bool,
 ) -> Result<Bound<'py, PyDict>> {
     let cfg = config.map(|c| c.inner.clone()).unwrap_or_default();
-    let (p, e) = (parse_strategy(pursuer)?, parse_strategy(evader)?);
+    let p = policy("pursuer", Side::Pursuer, pursuer)?;
+    let e = policy("evader", Side::Evader, evader)?;
     let steps = usize::try_from(max_steps)
         .ok()
         .filter(|&s| s >= 1)
@@ -66,6 +91,15 @@ pub fn play_game<'py>(
                 "steps must be a whole number >= 1, got {max_steps}"
             ))
         })?;
-    let result = py.detach(|| rplay_game(&cfg, p, e, evader_start, steps, record_path))?;
+    let result = match (&p, &e) {
+        (Policy::Strategy(p), Policy::Strategy(e)) => {
+            py.detach(|| rplay_game(&cfg, *p, *e, evader_start, steps, record_path))?
+        }
+        _ => {
+            cfg.validate()?;
+            let start = check_start(evader_start)?;
+            py.detach(|| evaluate(&cfg, &p, &e, start, steps, record_path))
+        }
+    };
     result_dict(py, &result)
 }

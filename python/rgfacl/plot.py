@@ -1,0 +1,194 @@
+"""Figures: the paper's path plots (Figs. 4-9), learning curves across trials, and the membership
+functions of a :class:`rgfacl.Fis` before and after training.
+
+matplotlib is optional (``pip install .[plot]``); it is imported when a function here is called.
+Every function returns the matplotlib ``Figure`` (drawn into ``ax`` when one is given).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING, Any, Union
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from rgfacl._core import Fis
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+
+PURSUER_COLOUR = "tab:red"
+EVADER_COLOUR = "tab:blue"
+
+#: A played game: a result of :func:`rgfacl.play` (with its ``path``) or the path dict itself.
+PathLike = Mapping[str, Any]
+Paths = Union[PathLike, Sequence[PathLike], None]
+
+
+def _pyplot() -> Any:
+    try:
+        import matplotlib.pyplot as plt
+    except ImportError as e:
+        raise ImportError(
+            "rgfacl.plot needs matplotlib, which is not installed: "
+            "pip install 'rgfacl[plot]' (or pip install matplotlib)"
+        ) from e
+    return plt
+
+
+def _axes(ax: Axes | None, **subplots: Any) -> tuple[Figure, Axes]:
+    plt = _pyplot()
+    if ax is None:
+        fig, ax = plt.subplots(**subplots)
+        return fig, ax
+    return ax.figure, ax
+
+
+def _path_of(game: PathLike) -> Mapping[str, NDArray[np.float64]]:
+    path = game.get("path", game)
+    missing = {"x_p", "y_p", "x_e", "y_e"} - set(path)
+    if missing:
+        raise ValueError(
+            "a path needs the arrays x_p, y_p, x_e, y_e (a result of rgfacl.play or its 'path'); "
+            f"missing {sorted(missing)}"
+        )
+    return path
+
+
+def _as_list(games: Paths) -> list[PathLike]:
+    if games is None:
+        return []
+    if isinstance(games, Mapping):
+        return [games]
+    return list(games)
+
+
+def paths(
+    learned: Paths = None,
+    classical: Paths = None,
+    ax: Axes | None = None,
+    title: str | None = None,
+    stars: int = 12,
+) -> Figure:
+    """The paths of the pursuer (red) and the evader (blue) in the style of the paper's Figs. 4-9:
+    ``learned`` games as solid lines with star markers (``stars`` per path), ``classical`` games
+    dotted. Each argument is a result of :func:`rgfacl.play` (or its ``path`` dict) or a list of
+    them. Starts are marked with circles, the end of each path with a cross."""
+    fig, ax = _axes(ax, figsize=(6, 6))
+    learned_l, classical_l = _as_list(learned), _as_list(classical)
+    if not learned_l and not classical_l:
+        raise ValueError("nothing to draw: give learned and/or classical paths")
+    for games, style in ((classical_l, "classical"), (learned_l, "learned")):
+        for i, game in enumerate(games):
+            path = _path_of(game)
+            for who, colour in (("p", PURSUER_COLOUR), ("e", EVADER_COLOUR)):
+                x = np.asarray(path[f"x_{who}"], dtype=np.float64)
+                y = np.asarray(path[f"y_{who}"], dtype=np.float64)
+                name = "pursuer" if who == "p" else "evader"
+                label = f"{name} ({style})" if i == 0 else None
+                if style == "learned":
+                    every = max(len(x) // max(stars, 1), 1)
+                    ax.plot(x, y, "-", color=colour, marker="*", markevery=every, markersize=8, lw=1.2, label=label)
+                else:
+                    ax.plot(x, y, ":", color=colour, lw=1.6, label=label)
+                ax.plot(x[:1], y[:1], "o", color=colour, markersize=5)
+                ax.plot(x[-1:], y[-1:], "x", color=colour, markersize=7)
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize="small")
+    if title:
+        ax.set_title(title)
+    return fig
+
+
+def learning_curves(
+    curves: ArrayLike | Mapping[str, ArrayLike],
+    ax: Axes | None = None,
+    xlabel: str = "episode",
+    ylabel: str = "capture time (s)",
+    title: str | None = None,
+) -> Figure:
+    """Learning curves across trials: for an array of shape ``(trials, episodes)`` (or a mapping
+    name -> such array, one curve each) the median over trials as a line and the interquartile
+    range (25th-75th percentile) as a band. NaN entries (say, episodes without capture) are left
+    out of the statistics; an episode that is NaN in every trial leaves a gap."""
+    fig, ax = _axes(ax, figsize=(7, 4))
+    items = curves.items() if isinstance(curves, Mapping) else [(None, curves)]
+    for name, values in items:
+        a = np.asarray(values, dtype=np.float64)
+        if a.ndim == 1:
+            a = a[None, :]
+        if a.ndim != 2 or a.shape[1] == 0:
+            raise ValueError(f"curves must have shape (trials, episodes), got {a.shape}")
+        episodes = np.arange(1, a.shape[1] + 1)
+        any_finite = np.isfinite(a).any(axis=0)
+        safe = np.where(any_finite[None, :], a, 0.0)
+        with np.errstate(all="ignore"):
+            q25, med, q75 = np.nanpercentile(safe, [25, 50, 75], axis=0)
+        med, q25, q75 = (np.where(any_finite, q, np.nan) for q in (med, q25, q75))
+        (line,) = ax.plot(episodes, med, lw=1.5, label=None if name is None else f"{name} (median)")
+        ax.fill_between(episodes, q25, q75, color=line.get_color(), alpha=0.25, lw=0,
+                        label=None if name is None else f"{name} (interquartile)")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.grid(True, alpha=0.3)
+    if isinstance(curves, Mapping):
+        ax.legend(loc="best", fontsize="small")
+    if title:
+        ax.set_title(title)
+    return fig
+
+
+def membership_functions(
+    before: Fis,
+    after: Fis | None = None,
+    input_names: Sequence[str] | None = None,
+    ranges: Sequence[tuple[float, float]] | None = None,
+    points: int = 400,
+) -> Figure:
+    """The Gaussian MFs ``mu(x) = exp(-((x - m) / sigma)^2)`` (Eq. 12) of each input of ``before``
+    and, beside them, of ``after`` (the same FIS after training): one row per input, one column
+    per FIS. ``ranges`` fixes the x range of each input (default: every mean +- 3 sigma of both
+    FIS); ``input_names`` labels the rows (default: delta (rad), delta-dot (rad/s) for two inputs)."""
+    plt = _pyplot()
+    systems = [("before", before)] + ([("after", after)] if after is not None else [])
+    n, h = before.n_inputs, before.n_mfs
+    if after is not None and (after.n_inputs, after.n_mfs) != (n, h):
+        raise ValueError(
+            f"before and after must have the same shape, got ({n}, {h}) and "
+            f"({after.n_inputs}, {after.n_mfs})"
+        )
+    if input_names is None:
+        input_names = [r"$\delta$ (rad)", r"$\dot\delta$ (rad/s)"] if n == 2 else [f"s{i + 1}" for i in range(n)]
+    if len(input_names) != n:
+        raise ValueError(f"input_names has {len(input_names)} names, the FIS has {n} inputs")
+    if ranges is not None and len(ranges) != n:
+        raise ValueError(f"ranges has {len(ranges)} entries, the FIS has {n} inputs")
+    fig, axes = plt.subplots(n, len(systems), figsize=(4.5 * len(systems), 2.6 * n), squeeze=False,
+                             sharex="row")
+    for i in range(n):
+        if ranges is not None:
+            lo, hi = (float(v) for v in ranges[i])
+        else:
+            m = np.concatenate([f.means[i] for _, f in systems])
+            s = np.concatenate([f.sigmas[i] for _, f in systems])
+            lo, hi = float((m - 3 * s).min()), float((m + 3 * s).max())
+        x = np.linspace(lo, hi, points)
+        for c, (label, fis) in enumerate(systems):
+            ax = axes[i, c]
+            for a, (m_a, s_a) in enumerate(zip(fis.means[i], fis.sigmas[i])):
+                ax.plot(x, np.exp(-(((x - m_a) / s_a) ** 2)), lw=1.5, label=f"mf{a}")
+            ax.set_ylim(-0.02, 1.05)
+            ax.set_xlabel(input_names[i])
+            ax.grid(True, alpha=0.3)
+            if i == 0:
+                ax.set_title(label)
+            if c == 0:
+                ax.set_ylabel(r"$\mu$")
+    axes[0, -1].legend(loc="upper right", fontsize="small")
+    fig.tight_layout()
+    return fig
