@@ -6,7 +6,7 @@
 # 2. maturin builds the extension module from source into a wheel (release profile), which is
 #    installed into .venv;
 # 3. pytest runs python/tests (the notebook in examples/ included), then mypy's stubtest checks
-#    python/rgfacl/_core.pyi against the built module;
+#    python/rgfacl/_core.pyi against the built module and mypy checks python/rgfacl;
 # 4. the fuzzylite cross-check: .venv-fll gets pyfuzzylite with numpy<2 and the same wheel, and
 #    runs python/tests/test_fll.py. RGFACL_FLL_CHECK=0 skips it, =1 makes a failure to install
 #    pyfuzzylite an error (by default such a failure is reported and the check skipped).
@@ -42,8 +42,9 @@ WHEEL=$(ls "$WHEELS"/rgfacl-*.whl)
 step "pytest"
 "$VENV/bin/python" -m pytest python/tests -q -p no:cacheprovider
 
-step "stubtest (python/rgfacl/_core.pyi against the built module)"
+step "stubtest (python/rgfacl/_core.pyi against the built module) and mypy (python/rgfacl)"
 "$VENV/bin/python" -m mypy.stubtest rgfacl._core
+"$VENV/bin/python" -m mypy --config-file pyproject.toml
 
 case "${RGFACL_FLL_CHECK:-auto}" in
   0) step "fuzzylite cross-check skipped (RGFACL_FLL_CHECK=0)" ;;

@@ -8,7 +8,7 @@ Every function returns the matplotlib ``Figure`` (drawn into ``ax`` when one is 
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from typing import TYPE_CHECKING, Any, Union
+from typing import TYPE_CHECKING, Any, Union, cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -43,7 +43,7 @@ def _axes(ax: Axes | None, **subplots: Any) -> tuple[Figure, Axes]:
     if ax is None:
         fig, ax = plt.subplots(**subplots)
         return fig, ax
-    return ax.figure, ax
+    return cast("Figure", ax.figure), ax
 
 
 def _path_of(game: PathLike) -> Mapping[str, NDArray[np.float64]]:
@@ -125,7 +125,7 @@ def learning_curves(
         if a.ndim != 2 or a.shape[1] == 0:
             raise ValueError(f"curves must have shape (trials, episodes), got {a.shape}")
         episodes = np.arange(1, a.shape[1] + 1)
-        any_finite = np.isfinite(a).any(axis=0)
+        any_finite = np.asarray(np.isfinite(a).any(axis=0))
         safe = np.where(any_finite[None, :], a, 0.0)
         with np.errstate(all="ignore"):
             q25, med, q75 = np.nanpercentile(safe, [25, 50, 75], axis=0)

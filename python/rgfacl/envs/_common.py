@@ -11,6 +11,7 @@ from numpy.typing import NDArray
 from rgfacl import _core
 
 RENDER_FPS = 20  # one frame per sample at the paper's T = 0.05 s
+RENDER_MODES = ("rgb_array",)
 
 
 def observation_bounds(cfg: _core.GameConfig) -> tuple[NDArray[np.float64], NDArray[np.float64]]:

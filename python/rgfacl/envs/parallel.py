@@ -64,7 +64,7 @@ class PursuitEvasionParallelEnv(ParallelEnv[str, NDArray[np.float64], NDArray[np
 
     metadata = {
         "name": "rgfacl_pursuit_evasion_v0",
-        "render_modes": ["rgb_array"],
+        "render_modes": list(_common.RENDER_MODES),
         "render_fps": _common.RENDER_FPS,
         "is_parallelizable": True,
     }
@@ -86,7 +86,7 @@ class PursuitEvasionParallelEnv(ParallelEnv[str, NDArray[np.float64], NDArray[np
         self.start_range, self.min_start_distance = _common.check_start_options(
             start_range, min_start_distance
         )
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+        if render_mode is not None and render_mode not in _common.RENDER_MODES:
             raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
         self.render_mode = render_mode
         self.possible_agents = list(AGENTS)

@@ -86,7 +86,7 @@ class PursuitEvasionEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
     * v0: first version.
     """
 
-    metadata = {"render_modes": ["rgb_array"], "render_fps": _common.RENDER_FPS}
+    metadata = {"render_modes": list(_common.RENDER_MODES), "render_fps": _common.RENDER_FPS}
 
     def __init__(
         self,
@@ -111,7 +111,7 @@ class PursuitEvasionEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
         self.start_range, self.min_start_distance = _common.check_start_options(
             start_range, min_start_distance
         )
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+        if render_mode is not None and render_mode not in _common.RENDER_MODES:
             raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
         self.render_mode = render_mode
 
@@ -154,7 +154,7 @@ class PursuitEvasionEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
         info = {"distance": distance, "time": self.game.time, "evader_action": u_e}
         return self.game.observe("pursuer"), reward, captured, truncated, info
 
-    def render(self) -> NDArray[np.uint8] | None:  # type: ignore[override]
+    def render(self) -> NDArray[np.uint8] | None:
         if self.render_mode is None:
             gym.logger.warn(
                 "render() called without a render_mode; "
