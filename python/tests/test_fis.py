@@ -255,3 +255,58 @@ def test_fll_text_is_exact_and_complete() -> None:
     assert "  conjunction: AlgebraicProduct" in lines
     assert "  defuzzifier: WeightedAverage TakagiSugeno" in lines
     assert rgfacl.Fis.grid([(-1.0, 1.0)], 2).to_fll().splitlines()[1] == "InputVariable: s1"
+
+
+GARBAGE = [None, "x", [], [[]], np.zeros((2, 2, 2)), float("nan"), -1, 10**30, 1e308, object(), {"a": 1}]
+
+
+def test_garbage_arguments_raise_python_errors_never_panic_exception() -> None:
+    """Every entry point, every argument slot, many wrong values: only ordinary exceptions
+    (ValueError, TypeError; OverflowError for a huge int where a float is wanted), each with a
+    message. A PanicException derives from BaseException and would fail this test."""
+    fis = rgfacl.Fis(**GOOD)
+    game = rgfacl.Game()
+    calls = {
+        "Fis.means": lambda g: rgfacl.Fis(g, GOOD["sigmas"], GOOD["consequents"]),
+        "Fis.sigmas": lambda g: rgfacl.Fis(GOOD["means"], g, GOOD["consequents"]),
+        "Fis.consequents": lambda g: rgfacl.Fis(GOOD["means"], GOOD["sigmas"], g),
+        "Fis.grid.ranges": lambda g: rgfacl.Fis.grid(g, 3),
+        "Fis.grid.n_mfs": lambda g: rgfacl.Fis.grid([(0.0, 1.0)], g),
+        "evaluate": lambda g: fis.evaluate(g),
+        "gradient": lambda g: fis.gradient(g),
+        "normalized_firing": lambda g: fis.normalized_firing(g),
+        "set_params": lambda g: fis.set_params(g),
+        "apply_step": lambda g: fis.apply_step(1.0, g),
+        "from_json": lambda g: rgfacl.Fis.from_json(g),
+        "to_fll": lambda g: fis.to_fll(input_names=g),
+        "Game.config": lambda g: rgfacl.Game(g),
+        "Game.start": lambda g: rgfacl.Game(None, g),
+        "Game.step": lambda g: game.step(g, 0.0),
+        "Game.observe": lambda g: game.observe(g),
+        "Game.reset": lambda g: game.reset(g),
+        "Strategy": lambda g: rgfacl.Strategy(g),
+        "PaperGame": lambda g: rgfacl.PaperGame(g),
+        "play.game": lambda g: rgfacl.play(g),
+        "play.steps": lambda g: rgfacl.play(1, steps=g),
+        "play.config": lambda g: rgfacl.play(1, config=g),
+        "play.start": lambda g: rgfacl.play(1, evader_start=g),
+        "play.evader": lambda g: rgfacl.play(1, evader=g),
+    }
+    for name, call in calls.items():
+        for g in GARBAGE:
+            try:
+                call(g)
+            except (ValueError, TypeError, OverflowError) as e:
+                assert str(e), (name, g)
+            except BaseException as e:  # a PanicException lands here
+                raise AssertionError(f"{name}({g!r}) raised {type(e).__name__}: {e}") from e
+    assert fis == rgfacl.Fis(**GOOD)
+
+
+def test_huge_integers_are_value_errors() -> None:
+    with pytest.raises(ValueError, match="n_mfs = 1000000000000000000000000000000 is out of range"):
+        rgfacl.Fis.grid([(0.0, 1.0)], 10**30)
+    with pytest.raises(ValueError, match="game = .* is out of range"):
+        rgfacl.PaperGame(10**30)
+    with pytest.raises(ValueError, match="steps = .* is out of range"):
+        rgfacl.play(1, steps=10**30)

@@ -7,6 +7,7 @@
 
 use numpy::ndarray::{ArrayD, IxDyn};
 use numpy::{AllowTypeChange, IntoPyArray, PyArrayDyn, PyArrayLikeDyn, PyUntypedArrayMethods};
+use pyo3::exceptions::PyOverflowError;
 use pyo3::prelude::*;
 
 use crate::error::{arg, Result};
@@ -64,4 +65,17 @@ pub fn array_out<'py>(
                 shape_str(shape)
             ))
         })
+}
+
+/// A whole-number argument as `i64`. An integer too large for `i64` is a `ValueError` naming the
+/// argument (not the `OverflowError` of the default conversion); a non-integer stays a
+/// `TypeError`.
+pub fn whole(obj: &Bound<'_, PyAny>, name: &str) -> Result<i64> {
+    match obj.extract::<i64>() {
+        Ok(v) => Ok(v),
+        Err(e) if e.is_instance_of::<PyOverflowError>(obj.py()) => {
+            Err(arg(format!("{name} = {obj} is out of range")))
+        }
+        Err(e) => Err(e.into()),
+    }
 }

@@ -10,7 +10,7 @@ use numpy::PyArrayDyn;
 use pyo3::prelude::*;
 use pyo3::types::{PyFloat, PyTuple, PyType};
 
-use crate::convert::{array_out, shape_str, take, take_ndim, ArrayIn};
+use crate::convert::{array_out, shape_str, take, take_ndim, whole, ArrayIn};
 use crate::error::{arg, json, Error, Result};
 
 /// Zero-order Takagi-Sugeno fuzzy inference system with Gaussian MFs, product inference and the
@@ -92,7 +92,8 @@ impl Fis {
     /// `(lo, hi)` range (end points included), neighbours crossing at 1/2.
     #[staticmethod]
     #[pyo3(signature = (ranges, n_mfs, consequent = 0.0))]
-    fn grid(ranges: ArrayIn<'_>, n_mfs: i64, consequent: f64) -> Result<Self> {
+    fn grid(ranges: ArrayIn<'_>, n_mfs: &Bound<'_, PyAny>, consequent: f64) -> Result<Self> {
+        let n_mfs = whole(n_mfs, "n_mfs")?;
         let (shape, r) = take_ndim(&ranges, 2, "ranges must have shape (n, 2)")?;
         if shape[1] != 2 {
             return Err(arg(format!(

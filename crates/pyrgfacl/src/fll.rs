@@ -146,3 +146,60 @@ pub fn to_fll(fis: &Fis, engine: &str, inputs: &[String], output: &str) -> Resul
     debug_assert_eq!(n, inputs.len());
     Ok(s)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn names(v: &[&str]) -> Vec<String> {
+        v.iter().map(|s| s.to_string()).collect()
+    }
+
+    #[test]
+    fn numbers_round_trip_exactly() {
+        let fis = Fis::new(
+            1,
+            2,
+            vec![-0.1, 1e-300],
+            vec![0.3, 7.0],
+            vec![1.0 / 3.0, -2e17],
+        )
+        .unwrap();
+        let text = to_fll(&fis, "e", &names(&["a"]), "z").unwrap();
+        let field = |line: &str, k: usize| -> f64 {
+            line.split_whitespace().nth(k).unwrap().parse().unwrap()
+        };
+        let gauss: Vec<&str> = text.lines().filter(|l| l.contains(" Gaussian ")).collect();
+        assert_eq!(field(gauss[1], 3), 1e-300);
+        assert_eq!(field(gauss[0], 4), 0.3 / std::f64::consts::SQRT_2);
+        let consts: Vec<f64> = text
+            .lines()
+            .filter(|l| l.contains(" Constant "))
+            .map(|l| field(l, 3))
+            .collect();
+        assert_eq!(consts, vec![1.0 / 3.0, -2e17]);
+    }
+
+    #[test]
+    fn rules_follow_the_fis_order() {
+        let fis = Fis::grid(&[(-1.0, 1.0), (-1.0, 1.0)], 3, 0.0).unwrap();
+        let text = to_fll(&fis, "e", &names(&["d", "dd"]), "u").unwrap();
+        let rules: Vec<&str> = text.lines().filter(|l| l.contains("rule:")).collect();
+        assert_eq!(rules.len(), 9);
+        assert_eq!(
+            rules[7].trim(),
+            "rule: if d is mf2 and dd is mf1 then u is k7"
+        );
+    }
+
+    #[test]
+    fn bad_names_are_rejected() {
+        let fis = Fis::grid(&[(-1.0, 1.0)], 2, 0.0).unwrap();
+        for bad in ["", "1a", "a b", "very", "x-y"] {
+            assert!(to_fll(&fis, "e", &names(&[bad]), "z").is_err(), "{bad:?}");
+        }
+        assert!(to_fll(&fis, "e", &names(&["z"]), "z").is_err());
+        assert!(to_fll(&fis, "two\nlines", &names(&["a"]), "z").is_err());
+        assert!(to_fll(&fis, "e", &names(&["_ok9"]), "out").is_ok());
+    }
+}

@@ -4,6 +4,7 @@
 use pe_sim::paper::PaperGame as RPaperGame;
 use pyo3::prelude::*;
 
+use crate::convert::whole;
 use crate::error::{arg, Result};
 
 /// One of the paper's three games: 1 (simple evader, 600 steps), 2 (intelligent evader, 3000
@@ -17,7 +18,8 @@ pub struct PaperGame {
 #[pymethods]
 impl PaperGame {
     #[new]
-    fn py_new(number: i64) -> Result<Self> {
+    fn py_new(number: &Bound<'_, PyAny>) -> Result<Self> {
+        let number = whole(number, "game")?;
         u8::try_from(number)
             .ok()
             .and_then(RPaperGame::from_number)

@@ -10,7 +10,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::config::GameConfig;
-use crate::convert::array_out;
+use crate::convert::{array_out, whole};
 use crate::error::{arg, Error, Result};
 use crate::fis::Fis;
 use crate::game::check_start;
@@ -77,12 +77,13 @@ pub fn play_game<'py>(
     pursuer: &Bound<'py, PyAny>,
     evader: &Bound<'py, PyAny>,
     evader_start: (f64, f64),
-    max_steps: i64,
+    max_steps: &Bound<'py, PyAny>,
     record_path: bool,
 ) -> Result<Bound<'py, PyDict>> {
     let cfg = config.map(|c| c.inner.clone()).unwrap_or_default();
     let p = policy("pursuer", Side::Pursuer, pursuer)?;
     let e = policy("evader", Side::Evader, evader)?;
+    let max_steps = whole(max_steps, "steps")?;
     let steps = usize::try_from(max_steps)
         .ok()
         .filter(|&s| s >= 1)
