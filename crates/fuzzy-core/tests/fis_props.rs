@@ -41,11 +41,11 @@ proptest! {
     }
 
     #[test]
-    fn eval_grad_value_equals_eval((mut fis, x) in fis_and_input()) {
+    fn eval_grad_value_equals_eval_bit_for_bit((mut fis, x) in fis_and_input()) {
         let mut g = vec![0.0; fis.n_params()];
         let z1 = fis.eval_grad(&x, &mut g).unwrap();
         let z2 = fis.eval(&x).unwrap();
-        prop_assert!((z1 - z2).abs() <= 1e-14 * (1.0 + z2.abs()));
+        prop_assert_eq!(z1.to_bits(), z2.to_bits(), "eval and eval_grad agree to the bit");
     }
 
     #[test]
