@@ -35,6 +35,16 @@
 //!           PathRow { t, x_p, y_p, theta_p, x_e, y_e, theta_e, d }  // the CSV columns
 //! paper     PaperGame { One, Two, Three }, TABLE2_STARTS, TABLE3_STARTS, GAME3_START, ...
 //! output    write_csv_atomic, write_json_atomic, write_atomic        // temp file + rename
+//! experiment TABLES: [TableSpec; 3], FIGURES: [FigureSpec; 6]        // the paper's numbers as data
+//!           Experiment { Table, Figure }: all(), name(), total_episodes(&RunOptions), run(..)
+//!           RunOptions { seed, trials, episodes, steps, config }     // overrides are Option
+//!           TrainRequest::new(Algorithm, PaperGame) { episodes, steps, trials, seed, eval_starts, config }
+//!           run_train(&TrainRequest, out: Option<&Path>, progress: &(dyn Fn() + Sync)) -> Result<TableRun, ExperimentError>
+//!           run_table(&TableSpec, &RunOptions, out, progress) -> Result<TableRun, ExperimentError>
+//!           run_figure(&FigureSpec, &RunOptions, out, progress) -> Result<FigureRun, ExperimentError>
+//!           run_all(&RunOptions, out, progress) -> Result<AllResult, ExperimentError>  // + REPORT.md
+//!           TableResult { table, game, episodes, steps, trials, seed, rows: Vec<EvalRow> }, render_text()
+//!           load_run_config(&Path), parse_run_config(&str, origin), Checkpoint::load(&Path)
 //! ```
 //!
 //! # Driving the game from a training loop
@@ -69,6 +79,7 @@
 
 pub mod config;
 pub mod dynamics;
+pub mod experiment;
 pub mod game;
 pub mod output;
 pub mod paper;
