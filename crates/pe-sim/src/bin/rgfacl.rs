@@ -1,17 +1,28 @@
 //! `rgfacl`: the command line of the reproduction. Thin by design: parse, call `pe_sim`, print.
 //!
+//! `play` plays one game between fixed strategies; `train` trains one learner
+//! ([`pe_sim::experiment::run_train`]); `reproduce` runs the paper's tables and figures
+//! ([`pe_sim::experiment::Experiment`], [`pe_sim::experiment::run_all`]). Long runs show a
+//! progress bar on stderr unless `--quiet` or stderr is not a terminal.
+//!
 //! Every error, clap's included, is printed as one `error: ...` line on stderr with exit code 2.
 //! Add a subcommand by adding a variant to [`Command`], its `Args` struct and one `run_*` function.
 
-use std::io::Write;
-use std::path::PathBuf;
+use std::io::{IsTerminal, Write};
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{Context, Result};
 use clap::{Args, Parser, Subcommand};
+use fuzzy_core::Algorithm;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::Serialize;
 
 use pe_sim::config::GameConfig;
+use pe_sim::experiment::{
+    load_run_config, run_all, run_train, train_run_name, Experiment, FigureSpec, RunOptions,
+    TableSpec, TrainRequest,
+};
 use pe_sim::output::write_csv_atomic;
 use pe_sim::paper::PaperGame;
 use pe_sim::play::{parse_point, play_game, PlayResult};
@@ -37,6 +48,119 @@ struct Cli {
 enum Command {
     /// Play one noise-free game between two fixed strategies and print the outcome.
     Play(PlayArgs),
+    /// Train one learner for N independent trials and evaluate each trained pursuer
+    /// (noise-free) from the evaluation starts.
+    Train(TrainArgs),
+    /// Run one of the paper's Tables 2-4 or Figures 4-9, or all of them, and print ours beside
+    /// the paper's numbers.
+    Reproduce(ReproduceArgs),
+}
+
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+struct TrainArgs {
+    /// The learner: the proposed RGFACL, or the baselines QLFIS and FACL.
+    #[arg(long, value_name = "ALGO", value_parser = algo_parser())]
+    algo: Algorithm,
+
+    /// The paper's game: 1 = simple evader, 2 = intelligent evader, 3 = both robots learn
+    /// (evaluated learned pursuer vs learned evader).
+    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=3))]
+    game: u8,
+
+    /// Training episodes per trial.
+    #[arg(long, value_name = "N", default_value_t = 200, value_parser = parse_count)]
+    episodes: usize,
+
+    /// Steps per episode, also the evaluation game's limit [default: the game's episode
+    /// length, 600 or 3000].
+    #[arg(long, value_name = "N", value_parser = parse_count)]
+    steps: Option<usize>,
+
+    /// Independent trials, trained in parallel.
+    #[arg(long, value_name = "N", default_value_t = 20, value_parser = parse_count)]
+    trials: usize,
+
+    /// Run seed; trial k is seeded from (seed, k).
+    #[arg(long, value_name = "S", default_value_t = 1)]
+    seed: u64,
+
+    /// A TOML run configuration: sections game, learner, evader_learner, fis, starts (unknown
+    /// keys are errors).
+    #[arg(long, value_name = "FILE.toml")]
+    config: Option<PathBuf>,
+
+    /// An evaluation start of the evader, e.g. `--eval-start=-5,9`; repeat for more
+    /// [default: the game's paper starts].
+    #[arg(long = "eval-start", value_name = "X,Y", value_parser = parse_point,
+          allow_hyphen_values = true, action = clap::ArgAction::Append)]
+    eval_start: Vec<(f64, f64)>,
+
+    /// Output folder; by default `runs/game<G>__<algo>__seed<S>`.
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+
+    /// Print one JSON object instead of a table.
+    #[arg(long)]
+    json: bool,
+
+    /// No progress bar and no notes on stderr.
+    #[arg(long)]
+    quiet: bool,
+}
+
+#[derive(Debug, Args)]
+#[command(
+    allow_negative_numbers = true,
+    group(clap::ArgGroup::new("what").required(true).args(["table", "figure", "all"]))
+)]
+struct ReproduceArgs {
+    /// One of the paper's tables: 2 (game 1, 200 episodes x 600 steps), 3 (game 2, 200 x 3000)
+    /// or 4 (game 2, 1000 x 3000).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u8).range(2..=4))]
+    table: Option<u8>,
+
+    /// One of the paper's figures: 4-6 (game 3, 200 episodes) or 7-9 (500 episodes), learners
+    /// FACL, QLFIS, RGFACL.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u8).range(4..=9))]
+    figure: Option<u8>,
+
+    /// Tables 2-4 and Figures 4-9, into DIR/table2 ... DIR/figure9, and DIR/REPORT.md.
+    #[arg(long)]
+    all: bool,
+
+    /// Trials per learner [default: the paper's, 20 for tables and 1 for figures].
+    #[arg(long, value_name = "N", value_parser = parse_count)]
+    trials: Option<usize>,
+
+    /// Run seed; trial k is seeded from (seed, k).
+    #[arg(long, value_name = "S", default_value_t = 1)]
+    seed: u64,
+
+    /// A TOML run configuration: sections game, learner, evader_learner, fis, starts (unknown
+    /// keys are errors).
+    #[arg(long, value_name = "FILE.toml")]
+    config: Option<PathBuf>,
+
+    /// Output folder; by default `runs/table<N>`, `runs/figure<N>`, or `runs/paper` for --all.
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+
+    /// Print one JSON object instead of the table.
+    #[arg(long)]
+    json: bool,
+
+    /// No progress bar and no notes on stderr.
+    #[arg(long)]
+    quiet: bool,
+
+    /// Episodes instead of the paper's (quick checks and tests only).
+    #[arg(long, value_name = "N", value_parser = parse_count, hide = true)]
+    episodes: Option<usize>,
+
+    /// Steps instead of the paper's (quick checks and tests only).
+    #[arg(long, value_name = "N", value_parser = parse_count, hide = true)]
+    steps: Option<usize>,
 }
 
 #[derive(Debug, Args)]
@@ -148,10 +272,131 @@ fn run_play(args: PlayArgs) -> Result<()> {
 
 /// A step count: a whole number >= 1.
 fn parse_steps(s: &str) -> Result<usize, String> {
+    parse_count(s)
+}
+
+/// A count (steps, episodes, trials): a whole number >= 1.
+fn parse_count(s: &str) -> Result<usize, String> {
     match s.trim().parse::<usize>() {
         Ok(n) if n >= 1 => Ok(n),
         _ => Err(format!("expected a whole number >= 1, found `{s}`")),
     }
+}
+
+/// A learner name, listed as possible values in `--help` and in errors.
+fn algo_parser() -> impl clap::builder::TypedValueParser<Value = Algorithm> {
+    use clap::builder::TypedValueParser;
+    clap::builder::PossibleValuesParser::new(Algorithm::ALL.map(Algorithm::name))
+        .try_map(|s| s.parse::<Algorithm>())
+}
+
+/// A progress bar over `total` episodes on stderr; hidden with `--quiet` or when stderr is not
+/// a terminal.
+fn progress_bar(total: u64, quiet: bool) -> ProgressBar {
+    if quiet || !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr());
+    let style = ProgressStyle::with_template(
+        "{elapsed_precise} [{wide_bar}] {pos}/{len} episodes, eta {eta}",
+    )
+    .unwrap_or_else(|_| ProgressStyle::default_bar())
+    .progress_chars("=> ");
+    bar.set_style(style);
+    bar
+}
+
+/// Prints `text` (a table or one JSON value) to stdout.
+fn print_out(json: bool, value: &impl Serialize, text: impl FnOnce() -> String) -> Result<()> {
+    let mut out = std::io::stdout().lock();
+    if json {
+        serde_json::to_writer(&mut out, value)?;
+        writeln!(out)?;
+    } else {
+        write!(out, "{}", text())?;
+    }
+    out.flush()?;
+    Ok(())
+}
+
+fn note(quiet: bool, dir: &Path) {
+    if !quiet {
+        eprintln!("wrote {}", dir.display());
+    }
+}
+
+fn run_config(path: Option<&Path>) -> Result<pe_sim::train::RunConfig> {
+    Ok(match path {
+        Some(p) => load_run_config(p)?,
+        None => pe_sim::train::RunConfig::default(),
+    })
+}
+
+fn run_train_cmd(args: TrainArgs) -> Result<()> {
+    let game = PaperGame::from_number(args.game).context("--game must be 1, 2 or 3")?;
+    let mut req = TrainRequest::new(args.algo, game);
+    req.episodes = args.episodes;
+    req.steps = args.steps.unwrap_or(game.episode_steps());
+    req.trials = args.trials;
+    req.seed = args.seed;
+    if !args.eval_start.is_empty() {
+        req.eval_starts = args.eval_start;
+    }
+    req.config = run_config(args.config.as_deref())?;
+    req.validate()?;
+    let dir = args
+        .out
+        .unwrap_or_else(|| Path::new("runs").join(train_run_name(game, args.algo, args.seed)));
+    let bar = progress_bar(req.total_episodes(), args.quiet);
+    let run = run_train(&req, Some(&dir), &|| bar.inc(1));
+    bar.finish_and_clear();
+    let run = run?;
+    note(args.quiet, &dir);
+    print_out(args.json, &run.result, || run.result.render_text())
+}
+
+fn run_reproduce(args: ReproduceArgs) -> Result<()> {
+    let opts = RunOptions {
+        seed: args.seed,
+        trials: args.trials,
+        episodes: args.episodes,
+        steps: args.steps,
+        config: run_config(args.config.as_deref())?,
+    };
+    opts.validate()?;
+    if args.all {
+        let dir = args.out.unwrap_or_else(|| PathBuf::from("runs/paper"));
+        let total = Experiment::all()
+            .iter()
+            .map(|e| e.total_episodes(&opts))
+            .sum();
+        let bar = progress_bar(total, args.quiet);
+        let all = run_all(&opts, Some(&dir), &|| bar.inc(1));
+        bar.finish_and_clear();
+        let all = all?;
+        note(args.quiet, &dir);
+        return print_out(args.json, &all, || {
+            all.experiments
+                .iter()
+                .map(|e| e.render_text())
+                .collect::<Vec<_>>()
+                .join("\n")
+        });
+    }
+    let experiment = match (args.table, args.figure) {
+        (Some(n), _) => Experiment::Table(TableSpec::get(n)?),
+        (_, Some(n)) => Experiment::Figure(FigureSpec::get(n)?),
+        _ => anyhow::bail!("one of --table, --figure or --all is required"),
+    };
+    let dir = args
+        .out
+        .unwrap_or_else(|| Path::new("runs").join(experiment.name()));
+    let bar = progress_bar(experiment.total_episodes(&opts), args.quiet);
+    let result = experiment.run(&opts, Some(&dir), &|| bar.inc(1));
+    bar.finish_and_clear();
+    let result = result?;
+    note(args.quiet, &dir);
+    print_out(args.json, &result, || result.render_text())
 }
 
 /// Joins a multi-line message into one line.
@@ -192,6 +437,8 @@ fn main() -> ExitCode {
     };
     let result = match cli.command {
         Command::Play(args) => run_play(args),
+        Command::Train(args) => run_train_cmd(args),
+        Command::Reproduce(args) => run_reproduce(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
