@@ -385,8 +385,14 @@ impl Fis {
     pub fn eval(&mut self, x: &[f64]) -> Result<f64, FisError> {
         let s = self.dispatch_fire(x)?;
         let k = &self.params[2 * self.h_total()..];
-        let num: f64 = self.scratch.w.iter().zip(k).map(|(w, k)| w * k).sum();
-        Ok(num / s)
+        // The same expression, in the same order, as in `eval_grad_impl`, so that `eval` and
+        // `eval_grad` agree to the bit.
+        let inv_s = 1.0 / s;
+        let mut z = 0.0;
+        for (w, k) in self.scratch.w.iter().zip(k) {
+            z += w * inv_s * k;
+        }
+        Ok(z)
     }
 
     /// The normalised firing strengths $\Phi_l(\mathbf s)$ of Eq. 15, written into `out`

@@ -18,8 +18,9 @@ pub enum Schedule {
         /// the value
         value: f64,
     },
-    /// $\max(\text{min}, \text{start}\cdot\text{decay}^e)$: the research group's per-episode
-    /// multiplicative decay.
+    /// $\max(\text{min}, \text{start}\cdot\text{decay}^{\max(0, e - \text{hold})})$: the
+    /// research group's per-episode multiplicative decay, optionally after `hold` episodes at
+    /// `start`.
     Exponential {
         /// value at episode 0
         start: f64,
@@ -28,16 +29,22 @@ pub enum Schedule {
         /// lower bound
         #[serde(default)]
         min: f64,
+        /// episodes kept at `start` before the decay begins
+        #[serde(default)]
+        hold: usize,
     },
-    /// From `start` at episode 0 to `end` at episode `episodes`, linearly, then `end` (the QLFIS
-    /// papers' linear decay with the episode index).
+    /// `start` for the first `hold` episodes, then linearly to `end` over `episodes` episodes,
+    /// then `end` (the QLFIS papers' linear decay with the episode index).
     Linear {
         /// value at episode 0
         start: f64,
-        /// value from episode `episodes` on
+        /// value from episode `hold + episodes` on
         end: f64,
         /// length of the ramp
         episodes: usize,
+        /// episodes kept at `start` before the ramp begins
+        #[serde(default)]
+        hold: usize,
     },
 }
 
@@ -51,16 +58,27 @@ impl Schedule {
     pub fn at(&self, e: usize) -> f64 {
         match *self {
             Schedule::Constant { value } => value,
-            Schedule::Exponential { start, decay, min } => (start * decay.powi(e as i32)).max(min),
+            Schedule::Exponential {
+                start,
+                decay,
+                min,
+                hold,
+            } => {
+                let k = e.saturating_sub(hold).min(i32::MAX as usize) as i32;
+                (start * decay.powi(k)).max(min)
+            }
             Schedule::Linear {
                 start,
                 end,
                 episodes,
+                hold,
             } => {
-                if episodes == 0 || e >= episodes {
+                if e < hold {
+                    start
+                } else if episodes == 0 || e - hold >= episodes {
                     end
                 } else {
-                    start + (end - start) * (e as f64 / episodes as f64)
+                    start + (end - start) * ((e - hold) as f64 / episodes as f64)
                 }
             }
         }
@@ -117,6 +135,7 @@ mod tests {
             start: 0.1,
             decay: 0.5,
             min: 0.02,
+            hold: 0,
         };
         assert_eq!(e.at(0), 0.1);
         assert_eq!(e.at(1), 0.05);
@@ -125,10 +144,25 @@ mod tests {
             start: 1.0,
             end: 0.0,
             episodes: 4,
+            hold: 0,
         };
         assert_eq!(l.at(0), 1.0);
         assert_eq!(l.at(1), 0.75);
         assert_eq!(l.at(9), 0.0);
+        let h = Schedule::Linear {
+            start: 1.0,
+            end: 0.0,
+            episodes: 4,
+            hold: 2,
+        };
+        assert_eq!((h.at(1), h.at(2), h.at(3), h.at(6)), (1.0, 1.0, 0.75, 0.0));
+        let x = Schedule::Exponential {
+            start: 1.0,
+            decay: 0.5,
+            min: 0.0,
+            hold: 3,
+        };
+        assert_eq!((x.at(3), x.at(4), x.at(5)), (1.0, 0.5, 0.25));
     }
 
     #[test]
@@ -139,7 +173,8 @@ mod tests {
         assert!(Schedule::Exponential {
             start: 0.1,
             decay: 1.5,
-            min: 0.0
+            min: 0.0,
+            hold: 0,
         }
         .check("beta", false)
         .is_err());

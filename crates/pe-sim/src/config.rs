@@ -207,6 +207,10 @@ pub struct GameConfig {
     pub capture_radius: f64,
     /// The learner's reward (default: the closing distance).
     pub reward: RewardKind,
+    /// Added to the pursuer's reward on the step that captures (negated for the evader).
+    /// 0 (the default) leaves the reward as in PARAMETERS.md; a positive value makes capture
+    /// itself worth something, which the closing-distance reward alone does not.
+    pub capture_reward: f64,
     /// Optional override of the intelligent evader's switching distance $\bar d$ (m). When absent
     /// (the default), $\bar d = L_p / \tan(u_{p\max})$ (Eq. 32), derived from the pursuer.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -221,6 +225,7 @@ impl Default for GameConfig {
             dt: 0.05,
             capture_radius: 0.1,
             reward: RewardKind::ClosingDistance,
+            capture_reward: 0.0,
             d_bar: None,
         }
     }
@@ -250,6 +255,12 @@ impl GameConfig {
         ])?;
         if let Some(d) = self.d_bar {
             positive("d_bar", d)?;
+        }
+        if !self.capture_reward.is_finite() {
+            return Err(ConfigError::NotFinite {
+                field: "capture_reward",
+                value: self.capture_reward,
+            });
         }
         Ok(())
     }

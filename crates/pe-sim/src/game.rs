@@ -228,7 +228,7 @@ impl Game {
             wrap_angle(self.delta[1] - old_delta[1]) / dt,
         ];
         let captured = self.is_captured();
-        let reward_pursuer = match self.cfg.reward {
+        let mut reward_pursuer = match self.cfg.reward {
             RewardKind::ClosingDistance => (before - self.distance) * self.reward_scale,
             RewardKind::Sparse => {
                 if captured {
@@ -238,6 +238,9 @@ impl Game {
                 }
             }
         };
+        if captured {
+            reward_pursuer += self.cfg.capture_reward;
+        }
         StepOutcome {
             captured,
             distance: self.distance,

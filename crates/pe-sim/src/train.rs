@@ -63,6 +63,9 @@ pub struct FisInit {
     pub actor_consequent: f64,
     /// Initial critic consequents (PARAMETERS.md: zero).
     pub critic_consequent: f64,
+    /// Lower bound kept on every MF width while learning (rad for $\delta$, rad/s for
+    /// $\dot\delta$); [`fuzzy_core::fis::DEFAULT_SIGMA_FLOOR`] by default.
+    pub sigma_floor: f64,
 }
 
 impl Default for FisInit {
@@ -73,6 +76,7 @@ impl Default for FisInit {
             delta_dot_range: [-6.0, 6.0],
             actor_consequent: 0.0,
             critic_consequent: 0.0,
+            sigma_floor: fuzzy_core::fis::DEFAULT_SIGMA_FLOOR,
         }
     }
 }
@@ -80,14 +84,16 @@ impl Default for FisInit {
 impl FisInit {
     /// A fresh FIS with all consequents `k0`.
     pub fn build(&self, k0: f64) -> Result<Fis, TrainError> {
-        Ok(Fis::grid(
+        let mut fis = Fis::grid(
             &[
                 (self.delta_range[0], self.delta_range[1]),
                 (self.delta_dot_range[0], self.delta_dot_range[1]),
             ],
             self.n_mfs,
             k0,
-        )?)
+        )?;
+        fis.set_sigma_floor(self.sigma_floor)?;
+        Ok(fis)
     }
 }
 
