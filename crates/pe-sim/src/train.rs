@@ -64,7 +64,8 @@ pub struct FisInit {
     /// Initial critic consequents (PARAMETERS.md: zero).
     pub critic_consequent: f64,
     /// Lower bound kept on every MF width while learning (rad for $\delta$, rad/s for
-    /// $\dot\delta$); [`fuzzy_core::fis::DEFAULT_SIGMA_FLOOR`] by default.
+    /// $\dot\delta$). 0.2 by default: with the library's floor of 1e-3, residual-gradient
+    /// training drove some widths to the floor (spike MFs); see `docs/hyperparameters.md`.
     pub sigma_floor: f64,
 }
 
@@ -76,7 +77,7 @@ impl Default for FisInit {
             delta_dot_range: [-6.0, 6.0],
             actor_consequent: 0.0,
             critic_consequent: 0.0,
-            sigma_floor: fuzzy_core::fis::DEFAULT_SIGMA_FLOOR,
+            sigma_floor: 0.2,
         }
     }
 }
