@@ -1619,9 +1619,10 @@ impl TableResult {
             },
         };
         format!(
-            "{what}: game {} ({game}), {} episodes x {} steps, {} trial{}, seed {}",
+            "{what}: game {} ({game}), {} episode{} x {} steps, {} trial{}, seed {}",
             self.game,
             self.episodes,
+            if self.episodes == 1 { "" } else { "s" },
             self.steps,
             self.trials,
             if self.trials == 1 { "" } else { "s" },
@@ -1836,7 +1837,7 @@ pub fn report_markdown(all: &AllResult, opts: &RunOptions) -> String {
          Produced by `rgfacl reproduce --all`: seed {}, trials per table {} (paper: 20), trials \
          per figure {} (paper: 1), {} threads, total wall time {:.1} s. The full configuration of \
          each experiment (learner hyperparameters included) is the `config.toml` in its folder; \
-         its first line says how to rerun it.\n\n\
+         its header says how to rerun it. The configuration used is at the end of this report.\n\n\
          Table cells, ours: mean capture time (s) over the trials whose trained pursuer captured \
          the evader in the noise-free evaluation game, ± the population standard deviation, and \
          the capture rate (captures/trials). *Paper* rows: the numbers the paper reports (Table 2 \
@@ -1868,6 +1869,12 @@ pub fn report_markdown(all: &AllResult, opts: &RunOptions) -> String {
             }
         }
     }
+    let _ = writeln!(
+        s,
+        "## Configuration\n\nThe resolved run configuration (`--config` reads it back; the paper \
+         leaves the learner settings out, see PARAMETERS.md):\n\n```toml\n{}\n```",
+        opts.config.to_toml_string().trim_end()
+    );
     s
 }
 
