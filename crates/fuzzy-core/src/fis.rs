@@ -440,15 +440,22 @@ impl Fis {
             Tuned::All => 0,
             Tuned::Consequents => 2 * ht,
         };
-        if let Some(index) =
-            (start..self.params.len()).find(|&p| !(self.params[p] + scale * grad[p]).is_finite())
-        {
+        let (params, grad) = (&mut self.params[start..], &grad[start..]);
+        // A branch-free check first (it vectorises); the index is looked for only on failure.
+        let all_finite = params
+            .iter()
+            .zip(grad)
+            .fold(true, |ok, (p, g)| ok & (p + scale * g).is_finite());
+        if !all_finite {
+            let i = (0..params.len())
+                .find(|&i| !(params[i] + scale * grad[i]).is_finite())
+                .unwrap_or(0);
             return Err(FisError::NonFiniteStep {
-                index,
-                value: grad[index],
+                index: start + i,
+                value: grad[i],
             });
         }
-        for (p, g) in self.params[start..].iter_mut().zip(&grad[start..]) {
+        for (p, g) in params.iter_mut().zip(grad) {
             *p += scale * g;
         }
         if start < 2 * ht {
