@@ -116,3 +116,34 @@ fn run_config_rejects_unknown_keys_and_bad_values() {
     let d = RunConfig::default();
     assert_eq!(RunConfig::from_toml_str(&d.to_toml_string()).unwrap(), d);
 }
+
+/// Issue 4: the trained pursuers also capture the intelligent evader from starts outside the
+/// paper's tables (and the classical pursuer captures from none of them).
+#[test]
+fn rgfacl_pursuers_capture_the_intelligent_evader_from_starts_outside_the_tables() {
+    let starts = [
+        (10.0, 0.0),
+        (0.0, -12.0),
+        (-11.0, 2.0),
+        (7.0, 7.0),
+        (-4.0, 9.0),
+        (5.0, -8.0),
+    ];
+    let s = spec(Algorithm::Rgfacl, PaperGame::Two, 200);
+    let mut caught = 0;
+    let mut total = 0;
+    for trial in 0..3 {
+        let r = train_trial(&s, 2024, trial, &|| {}).unwrap();
+        let (p, e) = r.policies(PaperGame::Two);
+        for &start in &starts {
+            total += 1;
+            caught += evaluate(&s.config.game, &p, &e, start, 3000, false).captured as usize;
+            let classical = Policy::Strategy(Strategy::Classical);
+            assert!(!evaluate(&s.config.game, &classical, &e, start, 3000, false).captured);
+        }
+    }
+    assert!(
+        caught * 10 >= total * 9,
+        "captured from {caught} of {total} (trial, start) pairs"
+    );
+}
