@@ -12,21 +12,33 @@ from rgfacl import _core
 ConfigLike = Union[_core.GameConfig, Mapping[str, Any], str, "os.PathLike[str]", None]
 
 
+def _toml_path(config: object) -> str | None:
+    """The file a config argument names: an ``os.PathLike``, or a one-line ``str`` ending in
+    ``.toml`` (no TOML text looks like that); ``None`` for anything else."""
+    if isinstance(config, os.PathLike):
+        return os.fspath(config)
+    if isinstance(config, str) and "\n" not in config and config.strip().endswith(".toml"):
+        return config.strip()
+    return None
+
+
 def game_config(config: ConfigLike = None) -> _core.GameConfig:
     """A validated :class:`GameConfig` from ``None`` (the paper's game), a ``GameConfig``, a
     mapping with the fields of the TOML form (``{"dt": 0.05, "pursuer": {"speed": 2.0}}``; a
     partial robot table keeps that robot's paper defaults), TOML text (``str``) or the path of a
-    TOML file (``os.PathLike``). Unknown keys and invalid values raise ``ValueError``."""
+    TOML file (an ``os.PathLike``, or a one-line ``str`` ending in ``.toml``). Unknown keys and
+    invalid values raise ``ValueError``."""
     if config is None:
         return _core.GameConfig()
     if isinstance(config, _core.GameConfig):
         return config
     if isinstance(config, Mapping):
         return _core.GameConfig.from_json(json.dumps(dict(config)))
+    path = _toml_path(config)
+    if path is not None:
+        return _core.GameConfig.from_toml_file(path)
     if isinstance(config, str):
         return _core.GameConfig.from_toml(config)
-    if isinstance(config, os.PathLike):
-        return _core.GameConfig.from_toml_file(os.fspath(config))
     raise TypeError(
         "config must be None, a GameConfig, a mapping, TOML text (str) or a path (os.PathLike), "
         f"got {type(config).__name__}"
