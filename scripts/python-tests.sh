@@ -5,9 +5,11 @@
 #    python/requirements-test.txt;
 # 2. maturin builds the extension module from source into a wheel (release profile), which is
 #    installed into .venv;
-# 3. pytest runs python/tests (the notebook in examples/ included), then mypy's stubtest checks
+# 3. cargo builds the release `rgfacl` binary, which python/tests/test_train.py runs to check
+#    that rgfacl.train and rgfacl.reproduce give its JSON and files (RGFACL_BIN overrides it);
+# 4. pytest runs python/tests (the notebook in examples/ included), then mypy's stubtest checks
 #    python/rgfacl/_core.pyi against the built module and mypy checks python/rgfacl;
-# 4. the fuzzylite cross-check: .venv-fll gets pyfuzzylite with numpy<2 and the same wheel, and
+# 5. the fuzzylite cross-check: .venv-fll gets pyfuzzylite with numpy<2 and the same wheel, and
 #    runs python/tests/test_fll.py. RGFACL_FLL_CHECK=0 skips it, =1 makes a failure to install
 #    pyfuzzylite an error (by default such a failure is reported and the check skipped).
 set -euo pipefail
@@ -38,6 +40,9 @@ WHEEL=$(ls "$WHEELS"/rgfacl-*.whl)
 "$VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" --force-reinstall --no-deps "$WHEEL"
 # The wheel's own dependencies (numpy, gymnasium) are test dependencies already.
 "$VENV/bin/python" -m pip check >/dev/null || "$VENV/bin/python" -m pip check
+
+step "building the rgfacl binary (cargo, release) for the comparisons in test_train.py"
+cargo build --release --quiet -p pe-sim --bin rgfacl
 
 step "pytest"
 "$VENV/bin/python" -m pytest python/tests -q -p no:cacheprovider

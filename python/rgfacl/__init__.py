@@ -10,6 +10,11 @@ environments and plots.
 - :class:`GameConfig`, :class:`Game`, :class:`Strategy`, :class:`PaperGame` -- the game
   (Eqs. 27-33), its fixed strategies and the paper's three games.
 - :func:`play` -- one noise-free game, like ``rgfacl play`` on the command line.
+- :func:`train`, :func:`reproduce` -- training and the paper's Tables 2-4 and Figures 4-9, like
+  ``rgfacl train`` and ``rgfacl reproduce``: the binary's JSON as a dict, plus learning curves as
+  numpy arrays, the trained controllers as :class:`Fis`, and the paths of a figure;
+  :func:`load_checkpoint` reads a trained trial back from a run folder; :class:`RunConfig` is
+  ``--config``.
 - ``rgfacl/PursuitEvasion-v0`` -- the Gymnasium environment (registered on import),
   :class:`rgfacl.envs.PursuitEvasionEnv`; :class:`rgfacl.envs.PursuitEvasionParallelEnv` is the
   PettingZoo version of game 3 (needs ``pettingzoo``).
@@ -19,8 +24,9 @@ environments and plots.
 
 from __future__ import annotations
 
-from rgfacl._core import Fis, Game, GameConfig, PaperGame, Strategy, __version__
+from rgfacl._core import Fis, Game, GameConfig, PaperGame, RunConfig, Strategy, __version__
 from rgfacl._play import game_config, play
+from rgfacl._train import load_checkpoint, reproduce, run_config, train
 
 __all__ = [
     "ENV_ID",
@@ -28,10 +34,15 @@ __all__ = [
     "Game",
     "GameConfig",
     "PaperGame",
+    "RunConfig",
     "Strategy",
     "__version__",
     "game_config",
+    "load_checkpoint",
     "play",
+    "reproduce",
+    "run_config",
+    "train",
 ]
 
 ENV_ID = "rgfacl/PursuitEvasion-v0"

@@ -6,7 +6,19 @@ from typing import Any, Literal, Sequence, final
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-__all__ = ["Fis", "Game", "GameConfig", "PaperGame", "Strategy", "__version__", "play_game"]
+__all__ = [
+    "Fis",
+    "Game",
+    "GameConfig",
+    "PaperGame",
+    "RunConfig",
+    "Strategy",
+    "__version__",
+    "load_checkpoint",
+    "play_game",
+    "reproduce",
+    "train",
+]
 
 __version__: str
 
@@ -174,3 +186,56 @@ def play_game(
     max_steps: int,
     record_path: bool = True,
 ) -> dict[str, Any]: ...
+
+@final
+class RunConfig:
+    """A run configuration (``--config``): sections game, learner, evader_learner, fis, starts.
+    ``RunConfig()`` is the default. Always validated."""
+
+    def __new__(cls) -> RunConfig: ...
+    @staticmethod
+    def from_toml(text: str) -> RunConfig: ...
+    @staticmethod
+    def from_toml_file(path: str | PathLike[str]) -> RunConfig: ...
+    @classmethod
+    def from_json(cls, text: str) -> RunConfig: ...
+    def to_toml(self) -> str: ...
+    def to_json(self) -> str: ...
+    @property
+    def game(self) -> GameConfig: ...
+    def __reduce__(self) -> tuple[Any, tuple[str]]: ...
+    def __eq__(self, other: object, /) -> bool: ...
+    def __ne__(self, other: object, /) -> bool: ...
+    __hash__: None  # type: ignore[assignment]
+
+_Algo = Literal["rgfacl", "qlfis", "facl"]
+
+def train(
+    algo: _Algo | str = "rgfacl",
+    game: int | None = None,
+    episodes: int | None = None,
+    steps: int | None = None,
+    trials: int | None = None,
+    seed: int | None = None,
+    config: RunConfig | None = None,
+    eval_starts: Sequence[tuple[float, float]] | None = None,
+    out: str | PathLike[str] | None = None,
+    progress: bool = False,
+) -> dict[str, Any]:
+    """``rgfacl train``; ``None`` takes the binary's default (game 2 here, 200 episodes, the
+    game's episode length, 20 trials, seed 1, the game's paper starts, no output folder)."""
+
+def reproduce(
+    table: int | None = None,
+    figure: int | None = None,
+    trials: int | None = None,
+    seed: int | None = None,
+    config: RunConfig | None = None,
+    out: str | PathLike[str] | None = None,
+    progress: bool = False,
+    episodes: int | None = None,
+    steps: int | None = None,
+) -> dict[str, Any]:
+    """``rgfacl reproduce --table N`` or ``--figure N``."""
+
+def load_checkpoint(path: str | PathLike[str]) -> dict[str, Any]: ...

@@ -6,7 +6,9 @@
 //! out of a `Vec` with no copy), so no two calls ever share memory.
 
 use numpy::ndarray::{ArrayD, IxDyn};
-use numpy::{AllowTypeChange, IntoPyArray, PyArrayDyn, PyArrayLikeDyn, PyUntypedArrayMethods};
+use numpy::{
+    AllowTypeChange, Element, IntoPyArray, PyArrayDyn, PyArrayLikeDyn, PyUntypedArrayMethods,
+};
 use pyo3::exceptions::PyOverflowError;
 use pyo3::prelude::*;
 
@@ -50,12 +52,12 @@ pub fn take_ndim(a: &ArrayIn<'_>, ndim: usize, what: &str) -> Result<(Vec<usize>
 }
 
 /// A fresh numpy array of the given shape owning `data` (which must hold exactly the product of
-/// `shape` values).
-pub fn array_out<'py>(
+/// `shape` values): `float64`, `int64` or `bool` by the element type.
+pub fn array_out<'py, T: Element>(
     py: Python<'py>,
     shape: &[usize],
-    data: Vec<f64>,
-) -> Result<Bound<'py, PyArrayDyn<f64>>> {
+    data: Vec<T>,
+) -> Result<Bound<'py, PyArrayDyn<T>>> {
     let n = data.len();
     ArrayD::from_shape_vec(IxDyn(shape), data)
         .map(|a| a.into_pyarray(py))
@@ -76,6 +78,24 @@ pub fn whole(obj: &Bound<'_, PyAny>, name: &str) -> Result<i64> {
         Err(e) if e.is_instance_of::<PyOverflowError>(obj.py()) => {
             Err(arg(format!("{name} = {obj} is out of range")))
         }
+        Err(e) => Err(e.into()),
+    }
+}
+
+/// A count argument (trials, episodes, steps) as `usize`. Zero passes (the library says why it is
+/// not allowed); a negative or huge integer is a `ValueError` naming the argument.
+pub fn count(obj: &Bound<'_, PyAny>, name: &str) -> Result<usize> {
+    let v = whole(obj, name)?;
+    usize::try_from(v).map_err(|_| arg(format!("{name} must be a whole number >= 1, got {v}")))
+}
+
+/// A seed argument: a whole number in `0 ..= 2**64 - 1`, as on the command line.
+pub fn seed(obj: &Bound<'_, PyAny>) -> Result<u64> {
+    match obj.extract::<u64>() {
+        Ok(v) => Ok(v),
+        Err(e) if e.is_instance_of::<PyOverflowError>(obj.py()) => Err(arg(format!(
+            "seed must be a whole number in 0 ..= 2**64 - 1, got {obj}"
+        ))),
         Err(e) => Err(e.into()),
     }
 }

@@ -4,7 +4,9 @@
 //!
 //! Library errors (bad parameters, bad inputs, bad configurations) and argument errors found by
 //! the bindings themselves (wrong shapes, unknown names) become `ValueError` with the library's
-//! message. Errors that are already Python exceptions (a `TypeError` from argument extraction,
+//! message. So do the errors of an experiment run, file errors included (an unreadable config or
+//! checkpoint, an unwritable output folder): the path is an argument, as `--out` is for the
+//! binary. Errors that are already Python exceptions (a `TypeError` from argument extraction,
 //! say) pass through unchanged. Nothing here panics, so no `PanicException` reaches Python for
 //! bad input.
 
@@ -22,6 +24,11 @@ pub enum Error {
     Play(pe_sim::PlayError),
     /// A strategy used for a robot it cannot steer.
     Strategy(pe_sim::strategy::StrategyError),
+    /// A pe-sim run configuration that is invalid (a learner, FIS or start setting).
+    Train(pe_sim::train::TrainError),
+    /// A pe-sim experiment that cannot be set up, run or written (bad run settings, unknown
+    /// table or figure, bad TOML, an unreadable checkpoint, an unwritable output folder).
+    Experiment(pe_sim::experiment::ExperimentError),
     /// A bad argument caught by the bindings (shape, name, range), with its message.
     Arg(String),
     /// Already a Python exception; passed through as is.
@@ -60,6 +67,18 @@ impl From<pe_sim::strategy::StrategyError> for Error {
     }
 }
 
+impl From<pe_sim::train::TrainError> for Error {
+    fn from(e: pe_sim::train::TrainError) -> Self {
+        Error::Train(e)
+    }
+}
+
+impl From<pe_sim::experiment::ExperimentError> for Error {
+    fn from(e: pe_sim::experiment::ExperimentError) -> Self {
+        Error::Experiment(e)
+    }
+}
+
 impl From<PyErr> for Error {
     fn from(e: PyErr) -> Self {
         Error::Py(e)
@@ -78,6 +97,8 @@ impl From<Error> for PyErr {
             Error::Config(e) => PyValueError::new_err(e.to_string()),
             Error::Play(e) => PyValueError::new_err(e.to_string()),
             Error::Strategy(e) => PyValueError::new_err(e.to_string()),
+            Error::Train(e) => PyValueError::new_err(e.to_string()),
+            Error::Experiment(e) => PyValueError::new_err(e.to_string()),
             Error::Arg(msg) => PyValueError::new_err(msg),
             Error::Py(e) => e,
         }

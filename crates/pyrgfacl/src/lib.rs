@@ -10,6 +10,10 @@
 //! | `_core.Strategy` | [`pe_sim::strategy::Strategy`] |
 //! | `_core.PaperGame` | [`pe_sim::paper::PaperGame`] |
 //! | `_core.play_game` | [`pe_sim::play::play_game`] |
+//! | `_core.RunConfig` | [`pe_sim::train::RunConfig`] |
+//! | `_core.train` | [`pe_sim::experiment::run_train`] |
+//! | `_core.reproduce` | [`pe_sim::experiment::run_table`], [`pe_sim::experiment::run_figure`] |
+//! | `_core.load_checkpoint` | [`pe_sim::experiment::Checkpoint::load`] |
 //!
 //! Errors are mapped to Python exceptions in one place, [`error`].
 //!
@@ -21,12 +25,14 @@ use pyo3::prelude::*;
 pub mod config;
 pub mod convert;
 pub mod error;
+pub mod experiment;
 pub mod fis;
 pub mod fll;
 pub mod game;
 pub mod paper;
 pub mod play;
 pub mod strategy;
+pub mod train;
 
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -36,6 +42,10 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<game::Game>()?;
     m.add_class::<strategy::Strategy>()?;
     m.add_class::<paper::PaperGame>()?;
+    m.add_class::<train::RunConfig>()?;
     m.add_function(wrap_pyfunction!(play::play_game, m)?)?;
+    m.add_function(wrap_pyfunction!(experiment::train, m)?)?;
+    m.add_function(wrap_pyfunction!(experiment::reproduce, m)?)?;
+    m.add_function(wrap_pyfunction!(experiment::load_checkpoint, m)?)?;
     Ok(())
 }

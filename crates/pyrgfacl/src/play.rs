@@ -3,7 +3,7 @@
 //! noise-free game, with its recorded path as numpy arrays.
 
 use pe_sim::game::Side;
-use pe_sim::play::{play_game as rplay_game, PlayResult};
+use pe_sim::play::{play_game as rplay_game, PathRow, PlayResult};
 use pe_sim::train::{evaluate, Policy};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
@@ -35,20 +35,12 @@ fn policy(who: &str, side: Side, obj: &Bound<'_, PyAny>) -> Result<Policy> {
 }
 
 /// Reads one column of a path row.
-type Column = fn(&pe_sim::PathRow) -> f64;
+type Column = fn(&PathRow) -> f64;
 
-/// The result as a dict: `captured`, `capture_time` (None without capture), `steps`,
-/// `min_distance`, `final_distance`, and `path`, a dict of arrays `t, x_p, y_p, theta_p, x_e,
-/// y_e, theta_e, d` (the start and every step; empty arrays when not recorded).
-pub fn result_dict<'py>(py: Python<'py>, r: &PlayResult) -> Result<Bound<'py, PyDict>> {
+/// A recorded path as a dict of float64 arrays `t, x_p, y_p, theta_p, x_e, y_e, theta_e, d`,
+/// one entry per row (the CSV columns of `rgfacl play --path`).
+pub fn path_dict<'py>(py: Python<'py>, path: &[PathRow]) -> Result<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
-    d.set_item("captured", r.captured)?;
-    d.set_item("capture_time", r.capture_time)?;
-    d.set_item("steps", r.steps)?;
-    d.set_item("min_distance", r.min_distance)?;
-    d.set_item("final_distance", r.final_distance)?;
-    let path = PyDict::new(py);
-    let n = r.path.len();
     let columns: [(&str, Column); 8] = [
         ("t", |p| p.t),
         ("x_p", |p| p.x_p),
@@ -60,9 +52,25 @@ pub fn result_dict<'py>(py: Python<'py>, r: &PlayResult) -> Result<Bound<'py, Py
         ("d", |p| p.d),
     ];
     for (name, get) in columns {
-        path.set_item(name, array_out(py, &[n], r.path.iter().map(get).collect())?)?;
+        d.set_item(
+            name,
+            array_out(py, &[path.len()], path.iter().map(get).collect())?,
+        )?;
     }
-    d.set_item("path", path)?;
+    Ok(d)
+}
+
+/// The result as a dict: `captured`, `capture_time` (None without capture), `steps`,
+/// `min_distance`, `final_distance`, and `path` ([`path_dict`]: the start and every step; empty
+/// arrays when not recorded).
+pub fn result_dict<'py>(py: Python<'py>, r: &PlayResult) -> Result<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("captured", r.captured)?;
+    d.set_item("capture_time", r.capture_time)?;
+    d.set_item("steps", r.steps)?;
+    d.set_item("min_distance", r.min_distance)?;
+    d.set_item("final_distance", r.final_distance)?;
+    d.set_item("path", path_dict(py, &r.path)?)?;
     Ok(d)
 }
 
