@@ -25,4 +25,5 @@ def test_notebook_executes(name: str, monkeypatch: pytest.MonkeyPatch) -> None:
     assert not errors
     text = "".join(o.get("text", "") for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", []))
     assert "no capture" in text and "T = 0.05 s" in text
+    assert "Train RGFACL: game 2" in text and "trained pursuer (trial" in text
     assert os.environ["MPLBACKEND"] == "Agg"
