@@ -87,6 +87,19 @@ pub enum RewardKind {
     Sparse,
 }
 
+/// When the capture test $d < d_c$ (Eq. 33) is applied within a sample. The paper does not say.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CaptureTest {
+    /// After both robots have moved (they move simultaneously). Reproduces Table 2's classical
+    /// row to the sample at three of its four starts.
+    #[default]
+    AfterStep,
+    /// Also after the pursuer's move and before the evader's, as if within a sample the pursuer
+    /// moved first (both steering commands still come from the state at $t$).
+    Sequential,
+}
+
 /// One car-like robot: its parameters (Eq. 27) and its starting pose.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -207,6 +220,8 @@ pub struct GameConfig {
     pub capture_radius: f64,
     /// The learner's reward (default: the closing distance).
     pub reward: RewardKind,
+    /// When the capture test is applied within a sample (default: after both robots moved).
+    pub capture_test: CaptureTest,
     /// Added to the pursuer's reward on the step that captures (negated for the evader).
     /// 0 (the default) leaves the reward as in PARAMETERS.md; a positive value makes capture
     /// itself worth something, which the closing-distance reward alone does not.
@@ -225,6 +240,7 @@ impl Default for GameConfig {
             dt: 0.05,
             capture_radius: 0.1,
             reward: RewardKind::ClosingDistance,
+            capture_test: CaptureTest::AfterStep,
             capture_reward: 0.0,
             d_bar: None,
         }
@@ -427,6 +443,18 @@ mod tests {
             let msg = GameConfig::from_toml_str(toml).unwrap_err().to_string();
             assert!(msg.contains(field), "{toml:?} gave {msg}");
         }
+    }
+
+    #[test]
+    fn capture_test_is_read_from_toml() {
+        let c = GameConfig::from_toml_str("capture_test = \"sequential\"").unwrap();
+        assert_eq!(c.capture_test, CaptureTest::Sequential);
+        assert_eq!(GameConfig::default().capture_test, CaptureTest::AfterStep);
+        let e = GameConfig::from_toml_str("capture_test = \"early\"").unwrap_err();
+        assert!(
+            e.to_string().contains("early") || e.to_string().contains("variant"),
+            "{e}"
+        );
     }
 
     #[test]

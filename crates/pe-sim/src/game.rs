@@ -53,7 +53,10 @@
 //! $$ d = \sqrt{(x_e - x_p)^2 + (y_e - y_p)^2} < d_c \tag{33} $$
 //!
 //! The capture time is (steps taken) $\times T$. Truncation at the episode length (600 steps in
-//! game 1, 3000 in games 2 and 3) is the caller's.
+//! game 1, 3000 in games 2 and 3) is the caller's. The paper does not say when within a sample
+//! the test is applied: by default ([`CaptureTest::AfterStep`]) after both robots have moved;
+//! with [`CaptureTest::Sequential`] also after the pursuer's move and before the evader's,
+//! as if the pursuer moved first.
 //!
 //! ## Starting state
 //!
@@ -73,7 +76,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::config::{GameConfig, RewardKind, RobotConfig};
+use crate::config::{CaptureTest, GameConfig, RewardKind, RobotConfig};
 use crate::dynamics::{step_car, wrap_angle, CarState};
 
 /// Which robot.
@@ -161,6 +164,7 @@ pub struct Game {
     los: f64,
     delta: [f64; 2],
     delta_dot: [f64; 2],
+    captured: bool,
 }
 
 impl Game {
@@ -187,6 +191,7 @@ impl Game {
             los: 0.0,
             delta: [0.0; 2],
             delta_dot: [0.0; 2],
+            captured: false,
         };
         g.reset_states(pursuer, evader);
         g
@@ -210,6 +215,7 @@ impl Game {
         self.steps = 0;
         self.update_geometry();
         self.delta_dot = [0.0; 2];
+        self.captured = self.distance < self.cfg.capture_radius;
     }
 
     /// Advances both cars by one sample with steering `u_p` and `u_e` (each clamped to its robot's
@@ -219,6 +225,13 @@ impl Game {
         let before = self.distance;
         let dt = self.cfg.dt;
         self.pursuer = step_car(&self.pursuer, u_p, &self.cfg.pursuer, dt);
+        let captured_midway = self.cfg.capture_test == CaptureTest::Sequential && {
+            let (dx, dy) = (
+                self.evader.x - self.pursuer.x,
+                self.evader.y - self.pursuer.y,
+            );
+            (dx * dx + dy * dy).sqrt() < self.cfg.capture_radius
+        };
         self.evader = step_car(&self.evader, u_e, &self.cfg.evader, dt);
         self.steps += 1;
         let old_delta = self.delta;
@@ -227,7 +240,8 @@ impl Game {
             wrap_angle(self.delta[0] - old_delta[0]) / dt,
             wrap_angle(self.delta[1] - old_delta[1]) / dt,
         ];
-        let captured = self.is_captured();
+        self.captured = captured_midway || self.distance < self.cfg.capture_radius;
+        let captured = self.captured;
         let mut reward_pursuer = match self.cfg.reward {
             RewardKind::ClosingDistance => (before - self.distance) * self.reward_scale,
             RewardKind::Sparse => {
@@ -284,10 +298,11 @@ impl Game {
         self.distance
     }
 
-    /// $d < d_c$ now.
+    /// Whether the evader has been captured: $d < d_c$ now or, under
+    /// [`CaptureTest::Sequential`], at the last step's midway test.
     #[inline]
     pub fn is_captured(&self) -> bool {
-        self.distance < self.cfg.capture_radius
+        self.captured
     }
 
     /// Steps taken since the start or the last reset.
@@ -462,5 +477,28 @@ mod tests {
         assert_eq!(g.observe(Side::Pursuer), fresh.observe(Side::Pursuer));
         assert_eq!(g.observe(Side::Evader), fresh.observe(Side::Evader));
         assert_eq!(g.steps(), 0);
+    }
+
+    #[test]
+    fn sequential_capture_test_catches_a_pass_between_the_two_moves() {
+        // The pursuer steps 0.1 m onto 0.06 m behind where the evader was; the evader then
+        // steps 0.05 m away, ending 0.11 m ahead: a capture only for the sequential test.
+        let mut cfg = GameConfig::default();
+        let p = CarState::new(0.0, 0.0, 0.0);
+        let e = CarState::new(0.16, 0.0, 0.0);
+        let mut g = Game::from_states(&cfg, p, e);
+        let out = g.step(0.0, 0.0);
+        assert!(!out.captured && !g.is_captured());
+        assert!(out.distance > cfg.capture_radius);
+        cfg.capture_test = CaptureTest::Sequential;
+        let mut g = Game::from_states(&cfg, p, e);
+        let out = g.step(0.0, 0.0);
+        assert!(out.captured && g.is_captured());
+        assert!(
+            out.distance > cfg.capture_radius,
+            "captured midway, not at the end"
+        );
+        g.reset_states(p, e);
+        assert!(!g.is_captured(), "a reset clears the capture");
     }
 }

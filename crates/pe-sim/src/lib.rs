@@ -87,7 +87,7 @@ pub mod play;
 pub mod strategy;
 pub mod train;
 
-pub use config::{ConfigError, GameConfig, RewardKind, RobotConfig};
+pub use config::{CaptureTest, ConfigError, GameConfig, RewardKind, RobotConfig};
 pub use dynamics::{step_car, wrap_angle, CarState};
 pub use game::{Game, Side, StepOutcome};
 pub use play::{play_controllers, play_game, PathRow, PlayError, PlayResult};
