@@ -364,19 +364,6 @@ pub fn train_trial(
     })
 }
 
-/// A learned actor as a game controller: steering $u = Z(\delta, \dot\delta)$, noise-free.
-#[derive(Debug, Clone)]
-pub struct FisController(pub Fis);
-
-impl Controller for FisController {
-    #[inline]
-    fn steer(&mut self, obs: [f64; 2], _game: &Game, _side: Side) -> f64 {
-        // Observations are always finite and bounded (|delta| <= pi, |delta_dot| <= 2 pi / T),
-        // so evaluation cannot fail; 0 (straight ahead) is the fallback all the same.
-        self.0.eval(&obs).unwrap_or(0.0)
-    }
-}
-
 /// Who drives a side in an evaluation game.
 #[derive(Debug, Clone)]
 pub enum Policy {
@@ -391,6 +378,8 @@ impl Controller for Policy {
     fn steer(&mut self, obs: [f64; 2], game: &Game, side: Side) -> f64 {
         match self {
             Policy::Strategy(s) => Strategy::steer(*s, game, side),
+            // Observations are always finite and bounded (|delta| <= pi, |delta_dot| <= 2 pi / T),
+            // so evaluation cannot fail; 0 (straight ahead) is the fallback all the same.
             Policy::Learned(f) => f.eval(&obs).unwrap_or(0.0),
         }
     }

@@ -3,14 +3,9 @@
 
 use std::fs;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
-fn rgfacl(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_rgfacl"))
-        .args(args)
-        .output()
-        .expect("the rgfacl binary runs")
-}
+mod common;
+use common::{assert_bad_input, rgfacl};
 
 /// A fresh scratch directory under cargo's per-target temporary directory.
 fn scratch(name: &str) -> PathBuf {
@@ -24,25 +19,6 @@ fn write_config(name: &str, text: &str) -> PathBuf {
     let path = scratch(&format!("cfg-{name}")).join("game.toml");
     fs::write(&path, text).unwrap();
     path
-}
-
-#[track_caller]
-fn assert_bad_input(args: &[&str]) -> String {
-    let out = rgfacl(args);
-    let stderr = String::from_utf8(out.stderr).unwrap();
-    assert_eq!(out.status.code(), Some(2), "{args:?}: stderr {stderr:?}");
-    assert!(
-        out.stdout.is_empty(),
-        "{args:?}: stdout {:?}",
-        String::from_utf8_lossy(&out.stdout)
-    );
-    assert!(stderr.starts_with("error: "), "{args:?}: {stderr:?}");
-    assert!(
-        stderr.ends_with('\n') && stderr.lines().count() == 1,
-        "{args:?}: {stderr:?}"
-    );
-    assert!(!stderr.contains("panicked"), "{args:?}: {stderr:?}");
-    stderr
 }
 
 fn json(args: &[&str]) -> serde_json::Value {

@@ -4,24 +4,13 @@
 
 use std::fs;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
+
+mod common;
+use common::{assert_bad_input, rgfacl, rgfacl_env};
 
 use pe_sim::experiment::Checkpoint;
 use pe_sim::train::evaluate;
-
-fn rgfacl_env(args: &[&str], threads: Option<&str>) -> Output {
-    let mut cmd = Command::new(env!("CARGO_BIN_EXE_rgfacl"));
-    cmd.args(args);
-    match threads {
-        Some(n) => cmd.env("RAYON_NUM_THREADS", n),
-        None => cmd.env_remove("RAYON_NUM_THREADS"),
-    };
-    cmd.output().expect("the rgfacl binary runs")
-}
-
-fn rgfacl(args: &[&str]) -> Output {
-    rgfacl_env(args, None)
-}
 
 /// A fresh, empty scratch directory under cargo's per-target temporary directory.
 fn scratch(name: &str) -> PathBuf {
@@ -391,25 +380,6 @@ fn reproduce_all_writes_every_experiment_and_the_report() {
     );
     assert!(report.contains("| *paper* | *13.05 100%* |"), "{report}");
     assert!(report.contains("## Figure 6"), "{report}");
-}
-
-#[track_caller]
-fn assert_bad_input(args: &[&str]) -> String {
-    let out = rgfacl(args);
-    let stderr = String::from_utf8(out.stderr).unwrap();
-    assert_eq!(out.status.code(), Some(2), "{args:?}: stderr {stderr:?}");
-    assert!(
-        out.stdout.is_empty(),
-        "{args:?}: stdout {:?}",
-        String::from_utf8_lossy(&out.stdout)
-    );
-    assert!(stderr.starts_with("error: "), "{args:?}: {stderr:?}");
-    assert!(
-        stderr.ends_with('\n') && stderr.lines().count() == 1,
-        "{args:?}: {stderr:?}"
-    );
-    assert!(!stderr.contains("panicked"), "{args:?}: {stderr:?}");
-    stderr
 }
 
 /// Bad input: one line, exit 2, and the output folder is never created.
