@@ -15,7 +15,7 @@ __all__ = [
     "Strategy",
     "__version__",
     "load_checkpoint",
-    "play_game",
+    "play",
     "reproduce",
     "train",
 ]
@@ -178,14 +178,16 @@ class PaperGame:
     def __ne__(self, other: object, /) -> bool: ...
     __hash__: None  # type: ignore[assignment]
 
-def play_game(
-    config: GameConfig | None,
-    pursuer: _StrategyName | str | Fis,
-    evader: _StrategyName | str | Fis,
-    evader_start: tuple[float, float],
-    max_steps: int,
+def play(
+    game: int | None = None,
+    pursuer: _StrategyName | str | Fis | None = None,
+    evader: _StrategyName | str | Fis | None = None,
+    evader_start: tuple[float, float] | None = None,
+    steps: int | None = None,
+    config: RunConfig | GameConfig | None = None,
     record_path: bool = True,
-) -> dict[str, Any]: ...
+) -> dict[str, Any]:
+    """``rgfacl play``; ``None`` takes the library's default."""
 
 @final
 class RunConfig:
@@ -211,7 +213,7 @@ class RunConfig:
 _Algo = Literal["rgfacl", "qlfis", "facl"]
 
 def train(
-    algo: _Algo | str = "rgfacl",
+    algo: _Algo | str | None = None,
     game: int | None = None,
     episodes: int | None = None,
     steps: int | None = None,
@@ -222,12 +224,13 @@ def train(
     out: str | PathLike[str] | None = None,
     progress: bool = False,
 ) -> dict[str, Any]:
-    """``rgfacl train``; ``None`` takes the binary's default (game 2 here, 200 episodes, the
-    game's episode length, 20 trials, seed 1, the game's paper starts, no output folder)."""
+    """``rgfacl train``; ``None`` takes the library's default (rgfacl, game 2, 200 episodes,
+    the game's episode length, 20 trials, seed 1, the game's paper starts, no output folder)."""
 
 def reproduce(
     table: int | None = None,
     figure: int | None = None,
+    all: bool = False,
     trials: int | None = None,
     seed: int | None = None,
     config: RunConfig | None = None,
@@ -236,6 +239,6 @@ def reproduce(
     episodes: int | None = None,
     steps: int | None = None,
 ) -> dict[str, Any]:
-    """``rgfacl reproduce --table N`` or ``--figure N``."""
+    """``rgfacl reproduce --table N``, ``--figure N`` or ``--all``."""
 
 def load_checkpoint(path: str | PathLike[str]) -> dict[str, Any]: ...

@@ -1,4 +1,5 @@
-"""``rgfacl.play``: one noise-free game, the Python twin of ``rgfacl play``."""
+"""``rgfacl.play``: one noise-free game, the Python twin of ``rgfacl play``; and
+``rgfacl.game_config``, a :class:`GameConfig` from any of its forms."""
 
 from __future__ import annotations
 
@@ -10,6 +11,9 @@ from typing import Any, Union
 from rgfacl import _core
 
 ConfigLike = Union[_core.GameConfig, Mapping[str, Any], str, "os.PathLike[str]", None]
+PlayConfigLike = Union[
+    _core.RunConfig, _core.GameConfig, Mapping[str, Any], str, "os.PathLike[str]", None
+]
 
 
 def _toml_path(config: object) -> str | None:
@@ -46,60 +50,57 @@ def game_config(config: ConfigLike = None) -> _core.GameConfig:
 
 
 def play(
-    game: int = 1,
-    pursuer: str | _core.Fis = "classical",
+    game: int | None = None,
+    pursuer: str | _core.Fis | None = None,
     evader: str | _core.Fis | None = None,
-    evader_start: tuple[float, float] | None = (-5.0, 9.0),
+    evader_start: tuple[float, float] | None = None,
     steps: int | None = None,
-    config: ConfigLike = None,
+    config: PlayConfigLike = None,
 ) -> dict[str, Any]:
-    """Play one noise-free game between two fixed strategies, as ``rgfacl play`` does.
+    """Play one noise-free game, as ``rgfacl play`` does. Every argument left ``None`` takes the
+    library's default, the same as the command line's.
 
     Parameters
     ----------
     game:
-        The paper's game, 1, 2 or 3; it sets the defaults of ``evader`` and ``steps``.
+        The paper's game, 1, 2 or 3 (default 1); it sets the defaults of ``evader`` and ``steps``.
     pursuer:
-        ``"classical"`` (Eqs. 28-29), or a learned actor :class:`Fis` steering
+        ``"classical"`` (Eqs. 28-29; the default), or a learned actor :class:`Fis` steering
         ``u = Z(delta, delta_dot)`` (noise-free).
     evader:
         ``"classical"``, ``"simple"`` (Eq. 30), ``"intelligent"`` (Eqs. 30-32) or a :class:`Fis`;
         default: simple in game 1, intelligent in game 2, classical in game 3.
     evader_start:
-        The evader's start ``(x, y)`` in m (default: Table 2's first start); ``None`` takes the
-        config's evader start.
+        The evader's start ``(x, y)`` in m; default: the configuration's evader start
+        (``game.evader.x``, ``game.evader.y``: (-10, -10) unless changed).
     steps:
         Most steps to play (default: the game's episode length, 600 or 3000).
     config:
-        The game constants, anything :func:`game_config` accepts.
+        The run configuration whose ``[game]`` section is played: anything
+        :func:`rgfacl.run_config` accepts (the layout of every run folder's ``config.toml``),
+        or a :class:`GameConfig`.
 
     Returns
     -------
     dict
-        ``game, pursuer, evader, evader_start, dt, max_steps`` (what was played) and
-        ``captured`` (bool), ``capture_time`` (s, ``None`` without capture), ``steps``,
-        ``min_distance`` and ``final_distance`` (m), and ``path``: a dict of float64 arrays
-        ``t, x_p, y_p, theta_p, x_e, y_e, theta_e, d``, the start and every step.
+        ``rgfacl play --json``'s keys: ``game, pursuer, evader, evader_start, dt, max_steps``
+        (what was played; a learned side is named ``"fis"``), ``captured``, ``capture_time``
+        (s, ``None`` without capture), ``steps``, ``min_distance`` and ``final_distance`` (m);
+        then ``path``: a dict of float64 arrays ``t, x_p, y_p, theta_p, x_e, y_e, theta_e, d``,
+        the start and every step.
 
     The game runs in Rust with the GIL released.
     """
-    paper = _core.PaperGame(game)
-    cfg = game_config(config)
-    evader = paper.evader_strategy if evader is None else evader
-    start = cfg.evader_start if evader_start is None else evader_start
-    try:
-        x, y = (float(v) for v in start)
-    except (TypeError, ValueError):
-        raise ValueError(f"evader_start must be two numbers (x, y), got {start!r}") from None
-    max_steps = paper.episode_steps if steps is None else steps
-    result = _core.play_game(cfg, pursuer, evader, (x, y), max_steps, True)
-    report: dict[str, Any] = {
-        "game": paper.number,
-        "pursuer": pursuer if isinstance(pursuer, str) else "fis",
-        "evader": evader if isinstance(evader, str) else "fis",
-        "evader_start": (x, y),
-        "dt": cfg.dt,
-        "max_steps": max_steps,
-    }
-    report.update(result)
-    return report
+    from rgfacl._train import run_config
+
+    cfg = config if isinstance(config, _core.GameConfig) else run_config(config)
+    start = None
+    if evader_start is not None:
+        try:
+            x, y = (float(v) for v in evader_start)
+        except (TypeError, ValueError):
+            raise ValueError(
+                f"evader_start must be two numbers (x, y), got {evader_start!r}"
+            ) from None
+        start = (x, y)
+    return _core.play(game, pursuer, evader, start, steps, cfg, True)

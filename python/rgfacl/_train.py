@@ -56,31 +56,33 @@ def _path(out: PathArg) -> str | None:
 
 
 def train(
-    algo: str = "rgfacl",
-    game: int = 2,
-    episodes: int = 200,
+    algo: str | None = None,
+    game: int | None = None,
+    episodes: int | None = None,
     steps: int | None = None,
-    trials: int = 20,
-    seed: int = 1,
+    trials: int | None = None,
+    seed: int | None = None,
     config: RunConfigLike = None,
     eval_starts: Iterable[tuple[float, float]] | None = None,
     out: PathArg = None,
     progress: bool = False,
 ) -> dict[str, Any]:
     """Train one learner for ``trials`` independent trials and evaluate each trained pursuer
-    (noise-free) from the evaluation starts, as ``rgfacl train`` does.
+    (noise-free) from the evaluation starts, as ``rgfacl train`` does. Every argument left
+    ``None`` takes the library's default, the same as the command line's.
 
     Parameters
     ----------
     algo:
-        ``"rgfacl"`` (the proposed algorithm), ``"qlfis"`` or ``"facl"``.
+        ``"rgfacl"`` (the proposed algorithm; the default), ``"qlfis"`` or ``"facl"``.
     game:
-        The paper's game: 1 (simple evader), 2 (intelligent evader), 3 (both robots learn;
-        evaluated learned pursuer vs learned evader).
+        The paper's game: 1 (simple evader), 2 (intelligent evader; the default), 3 (both robots
+        learn; evaluated learned pursuer vs learned evader).
     episodes, steps, trials, seed:
-        Training episodes per trial; steps per episode and in the evaluation games (default: the
-        game's episode length, 600 or 3000); trials (trained in parallel); the run seed (trial
-        ``k`` is seeded from ``(seed, k)``, so results do not depend on the thread count).
+        Training episodes per trial (default 200); steps per episode and in the evaluation games
+        (default: the game's episode length, 600 or 3000); trials, trained in parallel (default
+        20); the run seed (default 1; trial ``k`` is seeded from ``(seed, k)``, so results do
+        not depend on the thread count).
     config:
         The run configuration, anything :func:`run_config` accepts (``--config``).
     eval_starts:
@@ -125,8 +127,9 @@ def train(
 def reproduce(
     table: int | None = None,
     figure: int | None = None,
+    all: bool = False,
     trials: int | None = None,
-    seed: int = 1,
+    seed: int | None = None,
     config: RunConfigLike = None,
     out: PathArg = None,
     progress: bool = False,
@@ -134,19 +137,21 @@ def reproduce(
     _episodes: int | None = None,
     _steps: int | None = None,
 ) -> dict[str, Any]:
-    """Run one of the paper's Tables 2-4 or Figures 4-9, as ``rgfacl reproduce --table N`` or
-    ``--figure N`` does.
+    """Run one of the paper's Tables 2-4 or Figures 4-9, or all of them, as ``rgfacl reproduce
+    --table N``, ``--figure N`` or ``--all`` does.
 
     Parameters
     ----------
-    table, figure:
+    table, figure, all:
         Exactly one: table 2 (game 1, 200 episodes x 600 steps), 3 (game 2, 200 x 3000), 4 (game
         2, 1000 x 3000); figure 4-6 (game 3, 200 episodes) or 7-9 (500 episodes), learners FACL,
-        QLFIS, RGFACL.
+        QLFIS, RGFACL; or ``all=True`` (with ``out``, the folder of ``reproduce --all``, with
+        ``REPORT.md``; the dict is ``--all --json``'s, ``seed`` and ``experiments``, plus
+        ``text``).
     trials:
         Trials per learner (default: the paper's, 20 for tables and 1 for figures).
     seed, config, out, progress:
-        As for :func:`train`; without ``out`` nothing is written (the binary's default is
+        As for :func:`train` (seed default 1); without ``out`` nothing is written (the binary's default is
         ``runs/table<N>`` or ``runs/figure<N>``).
     _episodes, _steps:
         Replace the paper's episodes and steps, like the binary's hidden ``--episodes`` and
@@ -166,6 +171,7 @@ def reproduce(
     return _core.reproduce(
         table,
         figure,
+        all,
         trials,
         seed,
         None if config is None else run_config(config),

@@ -118,7 +118,7 @@ def test_render_rgb_array() -> None:
 @pytest.mark.parametrize(
     "kwargs,message",
     [
-        (dict(game=5), "game must be 1, 2 or 3"),
+        (dict(game=5), "the paper has no game 5"),
         (dict(evader="sneaky"), 'unknown strategy "sneaky"'),
         (dict(max_steps=0), "max_steps must be a whole number >= 1"),
         (dict(max_steps=2.5), "max_steps must be a whole number >= 1"),

@@ -36,9 +36,11 @@ def test_classical_pursuer_never_captures_the_intelligent_evader_table_3() -> No
 
 def test_play_defaults_follow_the_binary() -> None:
     r = rgfacl.play()
-    assert (r["game"], r["pursuer"], r["evader"], r["evader_start"]) == (1, "classical", "simple", (-5.0, 9.0))
+    assert (r["game"], r["pursuer"], r["evader"], r["evader_start"]) == (1, "classical", "simple", [-10.0, -10.0])
     r3 = rgfacl.play(3, evader_start=None, steps=10)
-    assert r3["evader"] == "classical" and r3["evader_start"] == (-10.0, -10.0) and r3["steps"] == 10
+    assert r3["evader"] == "classical" and r3["evader_start"] == [-10.0, -10.0] and r3["steps"] == 10
+    moved = rgfacl.play(1, steps=5, config={"game": {"evader": {"x": 3.0, "y": -4.0}}})
+    assert moved["evader_start"] == [3.0, -4.0]
     assert rgfacl.PaperGame(3).evaluation_starts == [(-10.0, -10.0)]
     assert [rgfacl.PaperGame(g).episode_steps for g in (1, 2, 3)] == [600, 3000, 3000]
 
@@ -114,24 +116,30 @@ def test_config_from_dict_toml_file_and_pickle(tmp_path) -> None:
     assert pickle.loads(pickle.dumps(cfg)) == cfg
     assert rgfacl.GameConfig.from_json(cfg.to_json()) == cfg
     assert rgfacl.game_config(None) == default and rgfacl.game_config(default) is default
-    r = rgfacl.play(1, evader_start=(7.0, 4.0), config={"dt": 0.025})
+    r = rgfacl.play(1, evader_start=(7.0, 4.0), config={"game": {"dt": 0.025}})
     assert r["dt"] == 0.025 and r["captured"]
+    # A GameConfig is accepted as it is, and equals the same [game] section of a run config.
+    g = rgfacl.play(1, evader_start=(7.0, 4.0), config=rgfacl.game_config({"dt": 0.025}))
+    del g["path"], r["path"]
+    assert g == r
 
 
 @pytest.mark.parametrize(
     "call,message",
     [
-        (lambda: rgfacl.play(4), "game must be 1, 2 or 3, got 4"),
-        (lambda: rgfacl.play(0), "game must be 1, 2 or 3"),
+        (lambda: rgfacl.play(4), "the paper has no game 4"),
+        (lambda: rgfacl.play(0), "the paper has no game 0"),
         (lambda: rgfacl.play(1, pursuer="simple"), "strategy `simple` cannot steer the pursuer"),
         (lambda: rgfacl.play(1, evader="clever"), 'unknown strategy "clever"'),
-        (lambda: rgfacl.play(1, steps=0), "steps must be a whole number >= 1, got 0"),
+        (lambda: rgfacl.play(1, steps=0), "steps must be a whole number >= 1, found 0"),
         (lambda: rgfacl.play(1, steps=-5), "steps must be a whole number >= 1"),
-        (lambda: rgfacl.play(1, evader_start=(float("nan"), 1.0)), "the evader start must be two finite numbers"),
+        (lambda: rgfacl.play(1, evader_start=(float("nan"), 1.0)), "evader_start must be two finite numbers"),
+        (lambda: rgfacl.play(1, evader_start=(1e308, 1.0)), "within +-10000 m"),
         (lambda: rgfacl.play(1, evader_start=(1.0, 2.0, 3.0)), "evader_start must be two numbers"),
-        (lambda: rgfacl.play(1, config={"dt": -1.0}), "`dt` must be a finite number > 0, found -1"),
-        (lambda: rgfacl.play(1, config={"pursuer": {"spede": 1.0}}), "unknown field `spede`"),
-        (lambda: rgfacl.play(1, config="dt = 'fast'"), "invalid config"),
+        (lambda: rgfacl.play(1, config={"game": {"dt": -1.0}}), "`dt` must be a finite number > 0, found -1"),
+        (lambda: rgfacl.play(1, config={"game": {"pursuer": {"spede": 1.0}}}), "unknown field `spede`"),
+        (lambda: rgfacl.play(1, config="[game]\ndt = 'fast'"), "invalid config"),
+        (lambda: rgfacl.play(1, config={"dt": 0.05}), "unknown field `dt`"),
         (lambda: rgfacl.game_config({"evader": {"max_steer": 2.0}}), "must be below pi/2"),
         (lambda: rgfacl.GameConfig.from_toml_file("/nonexistent/game.toml"), "cannot read config file"),
         (lambda: rgfacl.Game(None, (float("inf"), 0.0)), "the evader start must be two finite numbers"),
@@ -141,7 +149,7 @@ def test_config_from_dict_toml_file_and_pickle(tmp_path) -> None:
         (lambda: rgfacl.Game().reset((1.0, float("nan"))), "the evader start must be two finite numbers"),
         (lambda: rgfacl.Game().reset_states((0.0, 0.0, float("nan")), (1.0, 1.0, 0.0)), "pursuer pose must be three finite numbers"),
         (lambda: rgfacl.Strategy("fast"), 'unknown strategy "fast"'),
-        (lambda: rgfacl.PaperGame(-1), "game must be 1, 2 or 3, got -1"),
+        (lambda: rgfacl.PaperGame(-1), "the paper has no game -1"),
     ],
 )
 def test_bad_arguments_raise_value_error(call, message) -> None:
@@ -158,7 +166,7 @@ def test_wrong_types_raise_type_error() -> None:
     with pytest.raises(TypeError):
         rgfacl.Game().step("left", 0.0)  # type: ignore[arg-type]
     with pytest.raises(TypeError):
-        _core.play_game(None, "classical", "simple", (0.0, 1.0), 1.5)  # type: ignore[arg-type]
+        _core.play(1, "classical", "simple", (0.0, 1.0), 1.5)  # type: ignore[arg-type]
 
 
 def test_no_panic_exception_for_extreme_inputs() -> None:

@@ -70,6 +70,24 @@ def small_train(**kw: Any) -> dict[str, Any]:
 # --- against the binary ------------------------------------------------------------------------
 
 
+def test_the_defaults_are_the_binarys() -> None:
+    """`rgfacl play`, `train` and `reproduce` with only their required arguments, and the Python
+    functions with the same: the defaults exist once (the library's requests), so the JSON is
+    equal key for key and value for value."""
+    play = rgfacl.play()
+    del play["path"]
+    assert json.loads(json.dumps(play)) == run_binary("play")
+    train = rgfacl.train()
+    assert {k: v for k, v in train.items() if k not in EXTRA_KEYS} == run_binary("train", "--out", str(ROOT / "target" / "defaults-train"))
+    table = rgfacl.reproduce(table=2)
+    assert {k: v for k, v in table.items() if k not in EXTRA_KEYS} == run_binary(
+        "reproduce", "--table", "2", "--out", str(ROOT / "target" / "defaults-table2"))
+    assert (play["game"], play["evader"], play["evader_start"]) == (1, "simple", [-10.0, -10.0])
+    assert (train["game"], train["episodes"], train["steps"], train["trials"], train["seed"]) == (
+        2, 200, 3000, 20, 1)
+
+
+
 def test_train_equals_the_binary_json_and_files(tmp_path: Path) -> None:
     config = tmp_path / "run.toml"
     config.write_text(CONFIG)
@@ -260,21 +278,22 @@ def test_run_config_forms_agree(tmp_path: Path) -> None:
 
 BAD_TRAIN = [
     (dict(algo="sarsa"), "unknown algorithm 'sarsa'"),
-    (dict(game=4), "game must be 1, 2 or 3"),
-    (dict(trials=0), "--trials must be a whole number >= 1, found 0"),
+    (dict(game=4), "the paper has no game 4"),
+    (dict(trials=0), "trials must be a whole number >= 1, found 0"),
     (dict(trials=-2), "trials must be a whole number >= 1, got -2"),
-    (dict(episodes=0), "--episodes must be"),
-    (dict(steps=0), "--steps must be"),
+    (dict(episodes=0), "episodes must be"),
+    (dict(steps=0), "steps must be"),
     (dict(trials=2**80), "out of range"),
     (dict(seed=-1), "seed must be"),
-    (dict(eval_starts=[(float("nan"), 0.0)]), "--eval-start must be two finite numbers"),
+    (dict(eval_starts=[(float("nan"), 0.0)]), "eval_starts must be two finite numbers"),
+    (dict(eval_starts=[(1e308, 0.0)]), "within +-10000 m"),
     (dict(eval_starts=[]), "at least one start"),
     (dict(eval_starts=[(1.0, 2.0, 3.0)]), "eval_starts must hold"),
     (dict(config="[learner]\ngama = 0.9\n"), "unknown field `gama`"),
     (dict(config="[learner]\ngamma = 1.5\n"), "gamma = 1.5"),
     (dict(config={"fis": {"n_mfs": 0}}), "fis"),
     (dict(config={"learner": {"gama": 0.9}}), "unknown field `gama`"),
-    (dict(config="no-such-file.toml"), "cannot read `no-such-file.toml`"),
+    (dict(config="no-such-file.toml"), "cannot read config file `no-such-file.toml`"),
 ]
 
 
@@ -288,12 +307,13 @@ def test_bad_train_arguments_are_value_errors(kwargs: dict[str, Any], message: s
 
 @pytest.mark.parametrize("kwargs,message", [
     (dict(), "exactly one of table"),
+    (dict(table=2, all=True), "exactly one of table"),
     (dict(table=2, figure=4), "exactly one of table"),
     (dict(table=1), "no table 1"),
     (dict(figure=10), "no figure 10"),
     (dict(figure=2**70), "out of range"),
-    (dict(table=3, trials=0), "--trials must be"),
-    (dict(table=3, _episodes=0), "--episodes must be"),
+    (dict(table=3, trials=0), "trials must be"),
+    (dict(table=3, _episodes=0), "episodes must be"),
     (dict(figure=4, config="[fis]\nn_mfs = -1\n"), "invalid config"),
 ])
 def test_bad_reproduce_arguments_are_value_errors(kwargs: dict[str, Any], message: str) -> None:
@@ -349,3 +369,22 @@ def test_garbage_arguments_raise_python_errors_never_panic_exception(
                 assert str(e), (name, g)
             except BaseException as e:  # a PanicException lands here
                 raise AssertionError(f"{name}({g!r}) raised {type(e).__name__}: {e}") from e
+
+
+def _folder_bytes(root: Path) -> dict[str, bytes]:
+    return {str(p.relative_to(root)): p.read_bytes() for p in sorted(root.rglob("*")) if p.is_file()}
+
+
+def test_a_table_folder_is_the_same_bytes_whatever_the_thread_count(tmp_path: Path) -> None:
+    """The whole folder of `rgfacl reproduce --table 2 --out DIR` (the paper's full table 2) with
+    1 and with 2 threads: every file byte-identical (no timings live in a table's folder)."""
+    folders = []
+    for threads in ("1", "2"):
+        out = tmp_path / f"threads{threads}"
+        done = subprocess.run([str(binary()), "reproduce", "--table", "2", "--out", str(out),
+                               "--quiet"], capture_output=True, text=True, timeout=300,
+                              env={**os.environ, "RAYON_NUM_THREADS": threads})
+        assert done.returncode == 0, done.stderr
+        folders.append(_folder_bytes(out))
+    assert len(folders[0]) == 4 + 60  # config, curves, trials, result; 60 controllers
+    assert folders[0] == folders[1]

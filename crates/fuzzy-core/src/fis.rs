@@ -73,6 +73,20 @@ pub enum Tuned {
     Consequents,
 }
 
+impl std::str::FromStr for Tuned {
+    type Err = String;
+    /// `"all"` or `"consequents"`, the serde names.
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "all" => Ok(Tuned::All),
+            "consequents" => Ok(Tuned::Consequents),
+            other => Err(format!(
+                "tuned must be \"all\" or \"consequents\", got {other:?}"
+            )),
+        }
+    }
+}
+
 /// A zero-order TSK fuzzy inference system with Gaussian MFs, product inference and the
 /// centre-average defuzzifier. See the module documentation for the equations.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

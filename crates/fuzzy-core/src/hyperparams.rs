@@ -1,7 +1,7 @@
 //! Learner hyperparameters: a serde config with documented defaults, checked once into
 //! [`CheckedLearnerConfig`] so a learner never holds an unchecked value.
 //!
-//! The paper gives none of these values (see `shared/PARAMETERS.md`); every default below says
+//! The paper gives none of these values (see `docs/hyperparameters.md`); every default below says
 //! where it comes from. The defaults are those picked for the pursuit–evasion games by the
 //! sweeps recorded in `docs/hyperparameters.md`.
 

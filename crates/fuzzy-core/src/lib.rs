@@ -19,6 +19,7 @@
 pub mod approx;
 pub mod error;
 pub mod fis;
+pub mod fll;
 pub mod hyperparams;
 pub mod learner;
 pub mod schedule;

@@ -30,6 +30,8 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Deserializer, Serialize};
 
+use crate::toml_text::{describe_error, one_line};
+
 /// Ways a configuration can be wrong. Each message names the field and the value found.
 #[derive(Debug, thiserror::Error)]
 pub enum ConfigError {
@@ -65,6 +67,17 @@ pub enum ConfigError {
         /// The parser's message on one line (e.g. "unknown field `spede`, expected one of ...").
         message: String,
     },
+    /// A configuration could not be written as TOML (never expected for a valid one).
+    #[error("cannot write the configuration as TOML: {0}")]
+    TomlWrite(String),
+    /// The config file is larger than [`MAX_CONFIG_BYTES`] (no configuration is that long).
+    #[error("config file `{}` is larger than the limit of {limit} bytes", path.display())]
+    TooLarge {
+        /// The file asked for.
+        path: PathBuf,
+        /// The limit, [`MAX_CONFIG_BYTES`].
+        limit: u64,
+    },
     /// The config file could not be read.
     #[error("cannot read config file `{}`: {source}", path.display())]
     Io {
@@ -80,7 +93,7 @@ pub enum ConfigError {
 #[serde(rename_all = "snake_case")]
 pub enum RewardKind {
     /// $r_t = (D_t - D_{t+1}) / ((V_p + V_e) T)$ for the pursuer, its negative for the evader
-    /// (PARAMETERS.md; traced to the authors' group). Lies in $[-1, 1]$.
+    /// (traced to the authors' group; `docs/hyperparameters.md`). Lies in $[-1, 1]$.
     #[default]
     ClosingDistance,
     /// $r_t = 1$ for the pursuer on the step that captures, $0$ otherwise; negated for the evader.
@@ -223,7 +236,7 @@ pub struct GameConfig {
     /// When the capture test is applied within a sample (default: after both robots moved).
     pub capture_test: CaptureTest,
     /// Added to the pursuer's reward on the step that captures (negated for the evader).
-    /// 0 (the default) leaves the reward as in PARAMETERS.md; a positive value makes capture
+    /// 0 (the default) leaves the closing-distance reward as it is; a positive value makes capture
     /// itself worth something, which the closing-distance reward alone does not.
     pub capture_reward: f64,
     /// Optional override of the intelligent evader's switching distance $\bar d$ (m). When absent
@@ -294,44 +307,58 @@ impl GameConfig {
     /// Reads and parses a TOML file, then validates it; errors name the file and line.
     pub fn from_toml_file(path: impl AsRef<Path>) -> Result<Self, ConfigError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Io {
-            path: path.to_path_buf(),
-            source,
-        })?;
-        Self::parse(&text, Some(path))
+        Self::parse(&read_config_file(path)?, Some(path))
     }
 
     /// The configuration as TOML text (round-trips through [`GameConfig::from_toml_str`]).
-    pub fn to_toml_string(&self) -> String {
-        toml::to_string(self).expect("a GameConfig always serialises to TOML")
+    pub fn to_toml_string(&self) -> Result<String, ConfigError> {
+        to_toml(self)
     }
 
     fn parse(text: &str, path: Option<&Path>) -> Result<Self, ConfigError> {
         let cfg: GameConfig = toml::from_str(text).map_err(|e| {
-            let line_col = e.span().map(|span| {
-                let upto = &text[..span.start.min(text.len())];
-                let line = upto.matches('\n').count() + 1;
-                let col = upto.len() - upto.rfind('\n').map_or(0, |i| i + 1) + 1;
-                format!("{line}:{col}")
-            });
-            let location = match (path, line_col) {
-                (Some(p), Some(lc)) => Some(format!("{}:{lc}", p.display())),
-                (Some(p), None) => Some(p.display().to_string()),
-                (None, lc) => lc,
-            };
-            ConfigError::Toml {
-                location,
-                message: one_line(e.message()),
-            }
+            let (location, message) = describe_error(&e, text, path);
+            ConfigError::Toml { location, message }
         })?;
         cfg.validate()?;
         Ok(cfg)
     }
 }
 
-/// Collapses whitespace runs (including newlines) to single spaces.
-fn one_line(s: &str) -> String {
-    s.split_whitespace().collect::<Vec<_>>().join(" ")
+/// `value` as TOML text; an error rather than an empty string if it cannot be written.
+pub(crate) fn to_toml<T: Serialize>(value: &T) -> Result<String, ConfigError> {
+    toml::to_string(value).map_err(|e| ConfigError::TomlWrite(one_line(&e.to_string())))
+}
+
+/// The largest configuration file read (1 MiB): a config is a few hundred bytes, so anything
+/// larger is a wrong path (`/dev/zero`, a data file), refused before it is read into memory.
+pub const MAX_CONFIG_BYTES: u64 = 1 << 20;
+
+/// The text of a configuration file, at most [`MAX_CONFIG_BYTES`] long (read through a bounded
+/// reader, so a device or a growing file cannot exhaust memory).
+pub fn read_config_file(path: &Path) -> Result<String, ConfigError> {
+    use std::io::Read as _;
+    let io = |source| ConfigError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let file = std::fs::File::open(path).map_err(io)?;
+    let mut bytes = Vec::new();
+    file.take(MAX_CONFIG_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > MAX_CONFIG_BYTES {
+        return Err(ConfigError::TooLarge {
+            path: path.to_path_buf(),
+            limit: MAX_CONFIG_BYTES,
+        });
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        io(std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            format!("not UTF-8 text ({e})"),
+        ))
+    })
 }
 
 fn positive(field: &'static str, value: f64) -> Result<(), ConfigError> {
@@ -395,7 +422,10 @@ mod tests {
             d_bar: Some(0.4),
             ..GameConfig::default()
         };
-        assert_eq!(GameConfig::from_toml_str(&c.to_toml_string()).unwrap(), c);
+        assert_eq!(
+            GameConfig::from_toml_str(&c.to_toml_string().unwrap()).unwrap(),
+            c
+        );
     }
 
     #[test]

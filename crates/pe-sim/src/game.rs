@@ -39,7 +39,7 @@
 //! ## Reward
 //!
 //! With $D_t$ the distance before the step and $D_{t+1}$ after it, the default
-//! ([`RewardKind::ClosingDistance`], from PARAMETERS.md) is the closing distance normalised by its
+//! ([`RewardKind::ClosingDistance`], traced to the authors' group; `docs/hyperparameters.md`) is the closing distance normalised by its
 //! largest possible value,
 //!
 //! $$ r_{p,t} = \frac{D_t - D_{t+1}}{(V_p + V_e)\,T} \in [-1, 1], \qquad r_{e,t} = -r_{p,t}. $$
@@ -87,6 +87,20 @@ pub enum Side {
     Pursuer,
     /// The evader $e$.
     Evader,
+}
+
+impl std::str::FromStr for Side {
+    type Err = String;
+    /// `"pursuer"` or `"evader"`.
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "pursuer" => Ok(Side::Pursuer),
+            "evader" => Ok(Side::Evader),
+            other => Err(format!(
+                "side must be \"pursuer\" or \"evader\", got {other:?}"
+            )),
+        }
+    }
 }
 
 impl Side {

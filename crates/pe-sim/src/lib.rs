@@ -84,7 +84,9 @@ pub mod game;
 pub mod output;
 pub mod paper;
 pub mod play;
+pub mod run_config;
 pub mod strategy;
+pub mod toml_text;
 pub mod train;
 
 pub use config::{CaptureTest, ConfigError, GameConfig, RewardKind, RobotConfig};

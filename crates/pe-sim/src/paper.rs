@@ -23,8 +23,14 @@ pub const TABLE3_STARTS: [(f64, f64); 4] = [(-9.0, 7.0), (-7.0, -10.0), (6.0, 9.
 /// Evader start of the game-3 path figures (Figs. 4-9).
 pub const GAME3_START: (f64, f64) = (-10.0, -10.0);
 
-/// One of the paper's three games.
+/// A game number the paper does not have.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("the paper has no game {0}: expected 1 (simple evader), 2 (intelligent evader) or 3 (both learn)")]
+pub struct UnknownGame(pub String);
+
+/// One of the paper's three games. Serialised as its number (`"game": 2`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(try_from = "i64", into = "u8")]
 pub enum PaperGame {
     /// Game 1: the evader follows Eq. (30).
     One,
@@ -38,13 +44,13 @@ impl PaperGame {
     /// All three games.
     pub const ALL: [PaperGame; 3] = [PaperGame::One, PaperGame::Two, PaperGame::Three];
 
-    /// Game number 1, 2 or 3.
-    pub fn from_number(n: u8) -> Option<Self> {
+    /// Game number 1, 2 or 3; any other number is an error naming it.
+    pub fn from_number(n: i64) -> Result<Self, UnknownGame> {
         match n {
-            1 => Some(PaperGame::One),
-            2 => Some(PaperGame::Two),
-            3 => Some(PaperGame::Three),
-            _ => None,
+            1 => Ok(PaperGame::One),
+            2 => Ok(PaperGame::Two),
+            3 => Ok(PaperGame::Three),
+            _ => Err(UnknownGame(n.to_string())),
         }
     }
 
@@ -89,6 +95,36 @@ impl PaperGame {
     }
 }
 
+impl TryFrom<i64> for PaperGame {
+    type Error = UnknownGame;
+    fn try_from(n: i64) -> Result<Self, UnknownGame> {
+        PaperGame::from_number(n)
+    }
+}
+
+impl From<PaperGame> for u8 {
+    fn from(g: PaperGame) -> u8 {
+        g.number()
+    }
+}
+
+impl std::str::FromStr for PaperGame {
+    type Err = UnknownGame;
+    /// `"1"`, `"2"` or `"3"`, as on the command line.
+    fn from_str(s: &str) -> Result<Self, UnknownGame> {
+        s.trim()
+            .parse::<i64>()
+            .map_err(|_| UnknownGame(format!("`{s}`")))
+            .and_then(PaperGame::from_number)
+    }
+}
+
+impl std::fmt::Display for PaperGame {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", self.number())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -96,10 +132,18 @@ mod tests {
     #[test]
     fn numbers_round_trip() {
         for g in PaperGame::ALL {
-            assert_eq!(PaperGame::from_number(g.number()), Some(g));
+            assert_eq!(PaperGame::from_number(g.number().into()), Ok(g));
+            assert_eq!(g.to_string().parse::<PaperGame>(), Ok(g));
+            let json = serde_json::to_string(&g).unwrap();
+            assert_eq!(json, g.number().to_string());
+            assert_eq!(serde_json::from_str::<PaperGame>(&json).unwrap(), g);
         }
-        assert_eq!(PaperGame::from_number(0), None);
-        assert_eq!(PaperGame::from_number(4), None);
+        for bad in [0, 4, -1, 300] {
+            let e = PaperGame::from_number(bad).unwrap_err().to_string();
+            assert!(e.contains(&format!("no game {bad}")), "{e}");
+        }
+        assert!("x".parse::<PaperGame>().is_err());
+        assert!(serde_json::from_str::<PaperGame>("7").is_err());
     }
 
     #[test]

@@ -54,19 +54,16 @@ pub struct StrategyError {
 }
 
 /// The fixed strategies of Section 4. Plain `Copy` data; steering never allocates.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum Strategy {
     /// Eqs. (28)-(29) for either robot: steer toward $\delta_\kappa$, saturated.
     #[serde(rename = "classical")]
-    #[value(name = "classical")]
     Classical,
     /// Eq. (30), evader only: run along the line of sight away from the pursuer.
     #[serde(rename = "simple")]
-    #[value(name = "simple")]
     SimpleEvader,
     /// Eqs. (30)-(32), evader only: as `simple` while $d > \bar d$, else Eq. (31).
     #[serde(rename = "intelligent")]
-    #[value(name = "intelligent")]
     IntelligentEvader,
 }
 
@@ -76,7 +73,27 @@ impl std::fmt::Display for Strategy {
     }
 }
 
+impl std::str::FromStr for Strategy {
+    type Err = String;
+    /// The names of [`Strategy::name`]: `classical`, `simple`, `intelligent`.
+    fn from_str(s: &str) -> Result<Self, String> {
+        Strategy::ALL
+            .into_iter()
+            .find(|k| k.name() == s)
+            .ok_or_else(|| {
+                format!("unknown strategy {s:?}; expected one of: classical, simple, intelligent")
+            })
+    }
+}
+
 impl Strategy {
+    /// Every strategy, in the order of the paper's Section 4.
+    pub const ALL: [Strategy; 3] = [
+        Strategy::Classical,
+        Strategy::SimpleEvader,
+        Strategy::IntelligentEvader,
+    ];
+
     /// The name used on the command line and in JSON.
     pub fn name(self) -> &'static str {
         match self {

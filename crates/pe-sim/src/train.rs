@@ -15,13 +15,15 @@
 use fuzzy_core::{Action, ActorCritic, Algorithm, Fis, FisError, LearnerConfig, LearnerError};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use crate::config::{ConfigError, GameConfig};
 use crate::game::{Game, Side};
 use crate::paper::PaperGame;
 use crate::play::{play_controllers, PlayResult};
 use crate::strategy::{Controller, Strategy};
+
+pub use crate::run_config::{FisInit, RunConfig, StartConfig};
 
 /// Errors of training and evaluation.
 #[derive(Debug, thiserror::Error)]
@@ -47,152 +49,79 @@ pub enum TrainError {
     },
 }
 
-/// How the initial actor and critic FIS are laid out (the paper: 2 inputs, 3 Gaussian MFs each,
-/// 9 rules; it gives no initial values). Means spread evenly over each range, neighbours
-/// crossing at 1/2 ([`Fis::grid`]).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct FisInit {
-    /// MFs per input ($h$; the paper: 3).
-    pub n_mfs: usize,
-    /// Range of $\delta$ (rad) covered by the MFs.
-    pub delta_range: [f64; 2],
-    /// Range of $\dot\delta$ (rad/s) covered by the MFs.
-    pub delta_dot_range: [f64; 2],
-    /// Initial actor consequents (PARAMETERS.md: zero).
-    pub actor_consequent: f64,
-    /// Initial critic consequents (PARAMETERS.md: zero).
-    pub critic_consequent: f64,
-    /// Lower bound kept on every MF width while learning (rad for $\delta$, rad/s for
-    /// $\dot\delta$). 0.2 by default: with the library's floor of 1e-3, residual-gradient
-    /// training drove some widths to the floor (spike MFs); see `docs/hyperparameters.md`.
-    pub sigma_floor: f64,
-}
-
-impl Default for FisInit {
-    fn default() -> Self {
-        FisInit {
-            n_mfs: 3,
-            delta_range: [-std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2],
-            delta_dot_range: [-6.0, 6.0],
-            actor_consequent: 0.0,
-            critic_consequent: 0.0,
-            sigma_floor: 0.2,
-        }
-    }
-}
-
-impl FisInit {
-    /// A fresh FIS with all consequents `k0`.
-    pub fn build(&self, k0: f64) -> Result<Fis, TrainError> {
-        let mut fis = Fis::grid(
-            &[
-                (self.delta_range[0], self.delta_range[1]),
-                (self.delta_dot_range[0], self.delta_dot_range[1]),
-            ],
-            self.n_mfs,
-            k0,
-        )?;
-        fis.set_sigma_floor(self.sigma_floor)?;
-        Ok(fis)
-    }
-}
-
-/// Where the evader starts in training episodes (the paper: "a random position"; the distance
-/// is not given). Uniform angle around the pursuer's start and uniform distance in
-/// `[min_distance, max_distance]`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct StartConfig {
-    /// Nearest training start (m).
-    pub min_distance: f64,
-    /// Farthest training start (m).
-    pub max_distance: f64,
-}
-
-impl Default for StartConfig {
-    fn default() -> Self {
-        StartConfig {
-            min_distance: 5.0,
-            max_distance: 15.0,
-        }
-    }
-}
-
-/// Everything a training run is configured by, as one TOML file:
-/// `[game]`, `[learner]`, `[evader_learner]` (game 3; defaults to `[learner]`), `[fis]`,
-/// `[starts]`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
-#[serde(deny_unknown_fields, default)]
-pub struct RunConfig {
-    /// The game's constants (Section 6).
-    pub game: GameConfig,
-    /// The pursuer's learner settings.
-    pub learner: LearnerConfig,
-    /// The evader's learner settings in game 3 (default: the same as `learner`).
-    pub evader_learner: Option<LearnerConfig>,
-    /// Initial FIS layout.
-    pub fis: FisInit,
-    /// Training starts.
-    pub starts: StartConfig,
-}
-
-impl RunConfig {
-    /// Parse a TOML file's text; unknown keys are errors.
-    pub fn from_toml_str(text: &str) -> Result<Self, TrainError> {
-        toml::from_str(text).map_err(|e| TrainError::Setting {
-            field: "config",
-            value: e.message().to_string(),
-            expected:
-                "a valid run configuration (sections game, learner, evader_learner, fis, starts)",
-        })
-    }
-
-    /// The resolved configuration as TOML.
-    pub fn to_toml_string(&self) -> String {
-        toml::to_string(self).unwrap_or_default()
-    }
-
-    /// Check everything once.
-    pub fn validate(&self) -> Result<(), TrainError> {
-        self.game.validate()?;
-        self.learner.clone().check()?;
-        if let Some(l) = &self.evader_learner {
-            l.clone().check()?;
-        }
-        self.fis.build(0.0)?;
-        let s = &self.starts;
-        if !(s.min_distance.is_finite() && s.min_distance > self.game.capture_radius) {
-            return Err(TrainError::Setting {
-                field: "starts.min_distance",
-                value: s.min_distance.to_string(),
-                expected: "must be finite and larger than the capture radius",
-            });
-        }
-        if !(s.max_distance.is_finite() && s.max_distance >= s.min_distance) {
-            return Err(TrainError::Setting {
-                field: "starts.max_distance",
-                value: s.max_distance.to_string(),
-                expected: "must be finite and >= starts.min_distance",
-            });
-        }
-        Ok(())
-    }
-}
-
-/// What to train: algorithm, game, episodes and steps, under a configuration.
+/// What to train: algorithm, game, episodes and steps, under a configuration. Built checked
+/// ([`TrainSpec::new`]), so a trial never re-validates it.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct TrainSpec {
+    algorithm: Algorithm,
+    game: PaperGame,
+    episodes: usize,
+    steps: usize,
+    config: RunConfig,
+}
+
+impl TrainSpec {
+    /// A checked spec: `steps` at least 1, `config` valid. Zero `episodes` is allowed: the
+    /// untrained controllers, a baseline.
+    pub fn new(
+        algorithm: Algorithm,
+        game: PaperGame,
+        episodes: usize,
+        steps: usize,
+        config: RunConfig,
+    ) -> Result<Self, TrainError> {
+        if steps == 0 {
+            return Err(TrainError::Setting {
+                field: "steps",
+                value: "0".into(),
+                expected: "must be a whole number >= 1",
+            });
+        }
+        config.validate()?;
+        Ok(Self::checked(algorithm, game, episodes, steps, config))
+    }
+
+    /// A spec from values the caller has already checked (a resolved request).
+    pub(crate) fn checked(
+        algorithm: Algorithm,
+        game: PaperGame,
+        episodes: usize,
+        steps: usize,
+        config: RunConfig,
+    ) -> Self {
+        TrainSpec {
+            algorithm,
+            game,
+            episodes,
+            steps,
+            config,
+        }
+    }
+
     /// The learner.
-    pub algorithm: Algorithm,
+    pub fn algorithm(&self) -> Algorithm {
+        self.algorithm
+    }
+
     /// The game (1: simple evader, 2: intelligent evader, 3: both learn).
-    pub game: PaperGame,
+    pub fn game(&self) -> PaperGame {
+        self.game
+    }
+
     /// Episodes per trial.
-    pub episodes: usize,
-    /// Steps per episode.
-    pub steps: usize,
+    pub fn episodes(&self) -> usize {
+        self.episodes
+    }
+
+    /// Steps per episode, and the evaluation games' limit.
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+
     /// The configuration.
-    pub config: RunConfig,
+    pub fn config(&self) -> &RunConfig {
+        &self.config
+    }
 }
 
 /// One episode's record, for learning curves.
@@ -274,61 +203,96 @@ pub fn sample_start(rng: &mut ChaCha8Rng, cfg: &RunConfig) -> (f64, f64) {
     )
 }
 
-/// Train one trial. `on_episode` is called after every episode (for progress bars).
-pub fn train_trial(
-    spec: &TrainSpec,
-    seed: u64,
-    trial: usize,
-    on_episode: &(dyn Fn() + Sync),
-) -> Result<TrialResult, TrainError> {
-    spec.config.validate()?;
-    let t = trial as u64;
-    let mut starts = ChaCha8Rng::seed_from_u64(derive_seed(seed, t, STREAM_STARTS));
-    let mut pursuer = new_learner(
-        spec,
-        &spec.config.learner,
-        derive_seed(seed, t, STREAM_PURSUER_NOISE),
-    )?;
-    let mut evader = if spec.game == PaperGame::Three {
-        let l = spec
-            .config
-            .evader_learner
-            .as_ref()
-            .unwrap_or(&spec.config.learner);
-        Some(new_learner(
-            spec,
-            l,
-            derive_seed(seed, t, STREAM_EVADER_NOISE),
-        )?)
-    } else {
-        None
+/// The seed of the validation starts ([`validation_starts`]).
+pub const VALIDATION_SEED: u64 = 0xBAD_C0FFEE;
+
+/// `n` seeded random evader starts for choosing settings, never the paper's evaluation starts:
+/// uniform angle around the pursuer's start and uniform distance in 8-14 m (the band of the
+/// paper's evaluation starts, 8.6-13.0 m, rounded out), drawn from [`VALIDATION_SEED`]. Every
+/// sweep of the hyperparameter search scored configurations on these.
+pub fn validation_starts(cfg: &RunConfig, n: usize) -> Vec<(f64, f64)> {
+    let band = RunConfig {
+        starts: StartConfig {
+            min_distance: 8.0,
+            max_distance: 14.0,
+        },
+        ..cfg.clone()
     };
-    let evader_strategy = spec.game.evader_strategy();
-    let mut game = Game::new(&spec.config.game, (1.0, 0.0));
-    let mut curve = Vec::with_capacity(spec.episodes);
-    for episode in 0..spec.episodes {
-        pursuer.begin_episode(episode);
-        if let Some(e) = evader.as_mut() {
+    let mut rng = ChaCha8Rng::seed_from_u64(VALIDATION_SEED);
+    (0..n).map(|_| sample_start(&mut rng, &band)).collect()
+}
+
+/// The learners and generators of one trial, seeded from `(run seed, trial)`.
+struct Trial {
+    starts: ChaCha8Rng,
+    pursuer: ActorCritic<Fis>,
+    /// The evader's learner (game 3 only).
+    evader: Option<ActorCritic<Fis>>,
+    /// The evader's fixed strategy (games 1 and 2).
+    evader_strategy: Strategy,
+    game: Game,
+}
+
+impl Trial {
+    fn new(spec: &TrainSpec, seed: u64, trial: usize) -> Result<Self, TrainError> {
+        let t = trial as u64;
+        let pursuer = new_learner(
+            spec,
+            &spec.config.learner,
+            derive_seed(seed, t, STREAM_PURSUER_NOISE),
+        )?;
+        let evader = match spec.game {
+            PaperGame::Three => {
+                let l = spec
+                    .config
+                    .evader_learner
+                    .as_ref()
+                    .unwrap_or(&spec.config.learner);
+                Some(new_learner(
+                    spec,
+                    l,
+                    derive_seed(seed, t, STREAM_EVADER_NOISE),
+                )?)
+            }
+            PaperGame::One | PaperGame::Two => None,
+        };
+        Ok(Trial {
+            starts: ChaCha8Rng::seed_from_u64(derive_seed(seed, t, STREAM_STARTS)),
+            pursuer,
+            evader,
+            evader_strategy: spec.game.evader_strategy(),
+            game: Game::new(&spec.config.game, (1.0, 0.0)),
+        })
+    }
+
+    /// One training episode from a fresh random start: at most `steps` steps of act, step,
+    /// learn (Algorithm 1), stopping at capture.
+    fn episode(&mut self, spec: &TrainSpec, episode: usize) -> Result<EpisodeStats, TrainError> {
+        self.pursuer.begin_episode(episode);
+        if let Some(e) = self.evader.as_mut() {
             e.begin_episode(episode);
         }
-        game.reset(sample_start(&mut starts, &spec.config));
+        let game = &mut self.game;
+        game.reset(sample_start(&mut self.starts, &spec.config));
         let mut s_p = game.observe(Side::Pursuer);
         let mut s_e = game.observe(Side::Evader);
         let (mut ret, mut td_sum, mut captured, mut steps) = (0.0, 0.0, false, 0);
         for _ in 0..spec.steps {
-            let a_p = pursuer.act(&s_p)?;
-            let a_e: Option<Action> = match evader.as_mut() {
+            let a_p = self.pursuer.act(&s_p)?;
+            let a_e: Option<Action> = match self.evader.as_mut() {
                 Some(e) => Some(e.act(&s_e)?),
                 None => None,
             };
             let u_e = match a_e {
                 Some(a) => a.u_c,
-                None => evader_strategy.steer(&game, Side::Evader),
+                None => self.evader_strategy.steer(game, Side::Evader),
             };
             let out = game.step(a_p.u_c, u_e);
             let s_p_next = game.observe(Side::Pursuer);
-            let step = pursuer.learn(&s_p, a_p, out.reward_pursuer, &s_p_next, out.captured)?;
-            if let (Some(e), Some(a)) = (evader.as_mut(), a_e) {
+            let step =
+                self.pursuer
+                    .learn(&s_p, a_p, out.reward_pursuer, &s_p_next, out.captured)?;
+            if let (Some(e), Some(a)) = (self.evader.as_mut(), a_e) {
                 let s_e_next = game.observe(Side::Evader);
                 e.learn(&s_e, a, out.reward(Side::Evader), &s_e_next, out.captured)?;
                 s_e = s_e_next;
@@ -342,7 +306,7 @@ pub fn train_trial(
                 break;
             }
         }
-        curve.push(EpisodeStats {
+        Ok(EpisodeStats {
             episode,
             captured,
             capture_time: captured.then(|| game.time()),
@@ -353,13 +317,28 @@ pub fn train_trial(
             } else {
                 0.0
             },
-        });
+        })
+    }
+}
+
+/// Train one trial: fresh learners seeded from `(seed, trial)`, then `spec.episodes()`
+/// episodes. `on_episode` is called after every episode (for progress bars).
+pub fn train_trial(
+    spec: &TrainSpec,
+    seed: u64,
+    trial: usize,
+    on_episode: &(dyn Fn() + Sync),
+) -> Result<TrialResult, TrainError> {
+    let mut run = Trial::new(spec, seed, trial)?;
+    let mut curve = Vec::with_capacity(spec.episodes);
+    for episode in 0..spec.episodes {
+        curve.push(run.episode(spec, episode)?);
         on_episode();
     }
     Ok(TrialResult {
         trial,
-        pursuer,
-        evader,
+        pursuer: run.pursuer,
+        evader: run.evader,
         curve,
     })
 }

@@ -92,7 +92,7 @@ fn steps_and_config_are_honoured() {
         (Some(false), Some(10))
     );
     // A slower evader is caught sooner.
-    let cfg = write_config("slow", "[evader]\nspeed = 0.5\n");
+    let cfg = write_config("slow", "[game.evader]\nspeed = 0.5\n");
     let v = json(&[
         "play",
         "--evader-start=-5,9",
@@ -194,12 +194,20 @@ fn unknown_or_misplaced_strategy_is_exit_2() {
 #[test]
 fn non_positive_sampling_time_or_speed_is_exit_2() {
     for (name, text, field) in [
-        ("dt0", "dt = 0.0\n", "`dt`"),
-        ("dtneg", "dt = -0.05\n", "`dt`"),
-        ("vp", "[pursuer]\nspeed = 0\n", "`pursuer.speed`"),
-        ("ve", "[evader]\nspeed = -1.0\n", "`evader.speed`"),
-        ("steer", "[evader]\nmax_steer = 0.0\n", "`evader.max_steer`"),
-        ("radius", "capture_radius = -0.1\n", "`capture_radius`"),
+        ("dt0", "[game]\ndt = 0.0\n", "`dt`"),
+        ("dtneg", "[game]\ndt = -0.05\n", "`dt`"),
+        ("vp", "[game.pursuer]\nspeed = 0\n", "`pursuer.speed`"),
+        ("ve", "[game.evader]\nspeed = -1.0\n", "`evader.speed`"),
+        (
+            "steer",
+            "[game.evader]\nmax_steer = 0.0\n",
+            "`evader.max_steer`",
+        ),
+        (
+            "radius",
+            "[game]\ncapture_radius = -0.1\n",
+            "`capture_radius`",
+        ),
     ] {
         let cfg = write_config(name, text);
         let msg = assert_bad_input(&["play", "--config", cfg.to_str().unwrap()]);
@@ -209,13 +217,17 @@ fn non_positive_sampling_time_or_speed_is_exit_2() {
 
 #[test]
 fn unknown_toml_key_is_exit_2() {
-    let cfg = write_config("unknown", "dt = 0.05\ncapture = 0.1\n");
+    let cfg = write_config("unknown", "[game]\ndt = 0.05\ncapture = 0.1\n");
     let msg = assert_bad_input(&["play", "--config", cfg.to_str().unwrap()]);
     assert!(
-        msg.contains("unknown field `capture`") && msg.contains("game.toml:2:1"),
+        msg.contains("unknown field `capture`") && msg.contains("game.toml:3:1"),
         "{msg}"
     );
-    let cfg = write_config("unknown-robot", "[evader]\nvelocity = 1.0\n");
+    // The flat layout of the game section alone is not a run configuration.
+    let cfg = write_config("flat", "dt = 0.05\n");
+    let msg = assert_bad_input(&["play", "--config", cfg.to_str().unwrap()]);
+    assert!(msg.contains("unknown field `dt`"), "{msg}");
+    let cfg = write_config("unknown-robot", "[game.evader]\nvelocity = 1.0\n");
     let msg = assert_bad_input(&["play", "--config", cfg.to_str().unwrap()]);
     assert!(msg.contains("unknown field `velocity`"), "{msg}");
     let cfg = write_config("syntax", "dt = = 1\n");
@@ -226,7 +238,8 @@ fn unknown_toml_key_is_exit_2() {
 #[test]
 fn other_bad_arguments_are_exit_2() {
     assert_bad_input(&[]);
-    assert_bad_input(&["train"]);
+    assert_bad_input(&["train", "--bogus"]);
+    assert_bad_input(&["train", "--game", "4"]);
     assert_bad_input(&["play", "--game", "4"]);
     assert_bad_input(&["play", "--game", "x"]);
     assert_bad_input(&["play", "--steps", "0"]);

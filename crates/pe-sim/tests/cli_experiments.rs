@@ -262,7 +262,10 @@ fn out_writes_config_first_then_the_records_and_reruns_from_its_config() {
 
     // A checkpoint replays its trial's evaluation games exactly.
     let cp = Checkpoint::load(&dir.join("controllers/rgfacl_trial01.json")).unwrap();
-    assert_eq!((cp.trial, cp.seed, cp.game, cp.episodes), (1, 5, 1, 3));
+    assert_eq!(
+        (cp.trial, cp.seed, cp.game.number(), cp.episodes),
+        (1, 5, 1, 3)
+    );
     let (p, e) = cp.policies();
     let cfg = pe_sim::config::GameConfig::default();
     let r = evaluate(&cfg, &p, &e, (7.0, 4.0), 200, false);
@@ -412,8 +415,6 @@ fn bad_input_is_one_line_exit_2_and_writes_nothing() {
         (format!("{train} --algo rgfacl --game 4"), "--game"),
         (format!("{train} --algo rgfacl --game 0"), "--game"),
         (format!("{train} --algo rgfacl --game two"), "--game"),
-        (format!("{train} --game 1"), "--algo"),
-        (format!("{train} --algo facl"), "--game"),
         (format!("{tr} --trials 0"), "--trials"),
         (format!("{tr} --episodes 0"), "--episodes"),
         (format!("{tr} --steps 0"), "--steps"),

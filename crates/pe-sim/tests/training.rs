@@ -6,13 +6,14 @@ use pe_sim::strategy::Strategy;
 use pe_sim::train::{evaluate, train_trial, Policy, RunConfig, TrainSpec};
 
 fn spec(algorithm: Algorithm, game: PaperGame, episodes: usize) -> TrainSpec {
-    TrainSpec {
+    TrainSpec::new(
         algorithm,
         game,
         episodes,
-        steps: game.episode_steps(),
-        config: RunConfig::default(),
-    }
+        game.episode_steps(),
+        RunConfig::default(),
+    )
+    .unwrap()
 }
 
 #[test]
@@ -46,9 +47,9 @@ fn every_learner_learns_to_capture_the_simple_evader() {
         let r = train_trial(&s, 3, 0, &|| {}).unwrap();
         let (p, e) = r.policies(PaperGame::One);
         for &start in &starts {
-            let learned = evaluate(&s.config.game, &p, &e, start, 600, false);
+            let learned = evaluate(&s.config().game, &p, &e, start, 600, false);
             let classical = evaluate(
-                &s.config.game,
+                &s.config().game,
                 &Policy::Strategy(Strategy::Classical),
                 &e,
                 start,
@@ -65,7 +66,7 @@ fn every_learner_learns_to_capture_the_simple_evader() {
         let zero = spec(algorithm, PaperGame::One, 0);
         let z = train_trial(&zero, 3, 0, &|| {}).unwrap();
         let (p0, _) = z.policies(PaperGame::One);
-        assert!(!evaluate(&s.config.game, &p0, &e, (-6.0, 7.0), 600, false).captured);
+        assert!(!evaluate(&s.config().game, &p0, &e, (-6.0, 7.0), 600, false).captured);
     }
 }
 
@@ -73,7 +74,7 @@ fn every_learner_learns_to_capture_the_simple_evader() {
 fn facl_keeps_premises_fixed_and_game_three_trains_both_sides() {
     let s = spec(Algorithm::Facl, PaperGame::Three, 2);
     let r = train_trial(&s, 1, 0, &|| {}).unwrap();
-    let init = s.config.fis.build(0.0).unwrap();
+    let init = s.config().fis.build(0.0).unwrap();
     assert_eq!(r.pursuer.actor.means(), init.means());
     assert_eq!(r.pursuer.actor.sigmas(), init.sigmas());
     let ev = r.evader.as_ref().expect("game 3 has an evader learner");
@@ -94,27 +95,31 @@ fn facl_keeps_premises_fixed_and_game_three_trains_both_sides() {
 
 #[test]
 fn run_config_rejects_unknown_keys_and_bad_values() {
-    let e = RunConfig::from_toml_str("[learner]\ngamma = 0.9\nbogus = 1\n").unwrap_err();
-    assert!(e.to_string().contains("bogus"), "{e}");
-    let c = RunConfig::from_toml_str("[learner]\ngamma = 1.5\n").unwrap();
-    let e = c.validate().unwrap_err().to_string();
+    let err = |text: &str| {
+        RunConfig::from_toml_str(text, None)
+            .unwrap_err()
+            .to_string()
+    };
+    assert!(err("[learner]\ngamma = 0.9\nbogus = 1\n").contains("bogus"));
+    let e = err("[learner]\ngamma = 1.5\n");
     assert!(e.contains("gamma = 1.5"), "{e}");
-    let c = RunConfig::from_toml_str("[learner]\nsigma_n = { kind = \"constant\", value = 0.0 }\n")
-        .unwrap();
-    assert!(c.validate().unwrap_err().to_string().contains("sigma_n"));
-    let c = RunConfig::from_toml_str("[starts]\nmin_distance = 9.0\nmax_distance = 3.0\n").unwrap();
-    assert!(c
-        .validate()
-        .unwrap_err()
-        .to_string()
-        .contains("max_distance"));
-    let c = RunConfig::from_toml_str("[fis]\ndelta_range = [1.0, -1.0]\n").unwrap();
-    assert!(c.validate().is_err());
-    let c = RunConfig::from_toml_str("[game]\ndt = -0.05\n").unwrap();
-    assert!(c.validate().unwrap_err().to_string().contains("dt"));
+    assert!(err("[learner]\nsigma_n = { kind = \"constant\", value = 0.0 }\n").contains("sigma_n"));
+    assert!(err("[starts]\nmin_distance = 9.0\nmax_distance = 3.0\n").contains("max_distance"));
+    assert!(RunConfig::from_toml_str("[fis]\ndelta_range = [1.0, -1.0]\n", None).is_err());
+    assert!(err("[game]\ndt = -0.05\n").contains("dt"));
     // The resolved configuration round-trips through TOML.
     let d = RunConfig::default();
-    assert_eq!(RunConfig::from_toml_str(&d.to_toml_string()).unwrap(), d);
+    let text = d.to_toml_string().unwrap();
+    assert_eq!(RunConfig::from_toml_str(&text, None).unwrap(), d);
+}
+
+#[test]
+fn specs_are_checked_when_built() {
+    let bad = TrainSpec::new(Algorithm::Facl, PaperGame::One, 5, 0, RunConfig::default());
+    assert!(bad.unwrap_err().to_string().contains("steps"));
+    let mut cfg = RunConfig::default();
+    cfg.learner.gamma = 2.0;
+    assert!(TrainSpec::new(Algorithm::Facl, PaperGame::One, 5, 600, cfg).is_err());
 }
 
 /// Issue 4: the trained pursuers also capture the intelligent evader from starts outside the
@@ -137,9 +142,9 @@ fn rgfacl_pursuers_capture_the_intelligent_evader_from_starts_outside_the_tables
         let (p, e) = r.policies(PaperGame::Two);
         for &start in &starts {
             total += 1;
-            caught += evaluate(&s.config.game, &p, &e, start, 3000, false).captured as usize;
+            caught += evaluate(&s.config().game, &p, &e, start, 3000, false).captured as usize;
             let classical = Policy::Strategy(Strategy::Classical);
-            assert!(!evaluate(&s.config.game, &classical, &e, start, 3000, false).captured);
+            assert!(!evaluate(&s.config().game, &classical, &e, start, 3000, false).captured);
         }
     }
     assert!(

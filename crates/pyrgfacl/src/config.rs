@@ -52,8 +52,8 @@ impl GameConfig {
     }
 
     /// The configuration as TOML text.
-    fn to_toml(&self) -> String {
-        self.inner.to_toml_string()
+    fn to_toml(&self) -> Result<String> {
+        Ok(self.inner.to_toml_string()?)
     }
 
     /// The configuration as JSON text (floats exact).

@@ -1,7 +1,8 @@
 //! `rgfacl._core.train`, `reproduce` and `load_checkpoint`, the bindings of
-//! [`pe_sim::experiment::run_train`], [`run_table`] / [`run_figure`] and [`Checkpoint::load`]:
-//! the binary's `rgfacl train` and `rgfacl reproduce --table N | --figure N`, with the GIL
-//! released while they run.
+//! [`pe_sim::experiment::run_train`], [`pe_sim::experiment::run_reproduce`] and
+//! [`Checkpoint::load`]: the binary's `rgfacl train` and `rgfacl reproduce`, with the GIL
+//! released while they run. Arguments are parsed into the library's request types and nothing
+//! else; the defaults are the library's.
 //!
 //! A run comes back as one dict. Its first keys are the binary's `--json` output, made by
 //! serialising the same Rust result with `serde_json` and reading it with Python's `json`, so
@@ -23,73 +24,18 @@ use std::time::Duration;
 
 use fuzzy_core::Algorithm;
 use pe_sim::experiment::{
-    run_figure, run_table, run_train, Checkpoint, CurveRow, Experiment, FigureRun, FigureSpec,
-    Records, RunOptions, TableRun, TableSpec, TrainRequest,
+    curve_grids, run_reproduce, run_train, Checkpoint, CurveRow, ExperimentRun, FigureRun, Records,
+    Reproduce, ReproduceRequest, ReproduceRun, TableRun, TrainRequest,
 };
-use pe_sim::paper::PaperGame;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 use crate::convert::{array_out, count, seed as seed_arg, whole};
 use crate::error::{arg, Result};
 use crate::fis::Fis;
+use crate::paper::paper_game;
 use crate::play::path_dict;
 use crate::train::RunConfig;
-
-// ---------------------------------------------------------------------------------------------
-// Pure Rust: learning curves as (trials, episodes) grids
-// ---------------------------------------------------------------------------------------------
-
-/// One learner's learning curves, each a `trials x episodes` grid in row-major order (row =
-/// trial, column = episode).
-#[derive(Debug, Clone, PartialEq)]
-pub struct CurveGrid {
-    /// The learner.
-    pub algorithm: Algorithm,
-    /// Capture time (s), NaN without capture.
-    pub capture_time: Vec<f64>,
-    /// Undiscounted return of the pursuer.
-    pub return_pursuer: Vec<f64>,
-    /// Mean |TD error| of the pursuer's critic.
-    pub mean_abs_td: Vec<f64>,
-    /// Steps played.
-    pub steps: Vec<i64>,
-    /// Whether the pursuer captured.
-    pub captured: Vec<bool>,
-}
-
-/// The rows of `curves.csv` as one grid per learner, learners in order of first appearance.
-/// Cells no row fills (none, for a finished run) stay NaN / 0 / false.
-pub fn curve_grids(rows: &[CurveRow], trials: usize, episodes: usize) -> Vec<CurveGrid> {
-    let n = trials * episodes;
-    let mut grids: Vec<CurveGrid> = Vec::new();
-    for r in rows {
-        if r.trial >= trials || r.episode >= episodes {
-            continue;
-        }
-        let g = match grids.iter().position(|g| g.algorithm == r.algorithm) {
-            Some(i) => &mut grids[i],
-            None => {
-                grids.push(CurveGrid {
-                    algorithm: r.algorithm,
-                    capture_time: vec![f64::NAN; n],
-                    return_pursuer: vec![f64::NAN; n],
-                    mean_abs_td: vec![f64::NAN; n],
-                    steps: vec![0; n],
-                    captured: vec![false; n],
-                });
-                grids.last_mut().expect("just pushed")
-            }
-        };
-        let i = r.trial * episodes + r.episode;
-        g.capture_time[i] = r.capture_time.unwrap_or(f64::NAN);
-        g.return_pursuer[i] = r.return_pursuer;
-        g.mean_abs_td[i] = r.mean_abs_td;
-        g.steps[i] = i64::try_from(r.steps).unwrap_or(i64::MAX);
-        g.captured[i] = r.captured;
-    }
-    grids
-}
 
 // ---------------------------------------------------------------------------------------------
 // Running with the GIL released, with an optional progress line
@@ -170,7 +116,10 @@ fn json_value(py: Python<'_>, text: serde_json::Result<String>) -> Result<Bound<
     Ok(py.import("json")?.call_method1("loads", (text,))?)
 }
 
-fn json_dict(py: Python<'_>, text: serde_json::Result<String>) -> Result<Bound<'_, PyDict>> {
+pub(crate) fn json_dict(
+    py: Python<'_>,
+    text: serde_json::Result<String>,
+) -> Result<Bound<'_, PyDict>> {
     Ok(json_value(py, text)?
         .cast_into::<PyDict>()
         .map_err(PyErr::from)?)
@@ -182,7 +131,7 @@ fn json_dict(py: Python<'_>, text: serde_json::Result<String>) -> Result<Bound<'
 pub fn checkpoint_dict<'py>(py: Python<'py>, c: Checkpoint) -> Result<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("algorithm", c.algorithm.name())?;
-    d.set_item("game", c.game)?;
+    d.set_item("game", c.game.number())?;
     d.set_item("trial", c.trial)?;
     d.set_item("seed", c.seed)?;
     d.set_item("episodes", c.episodes)?;
@@ -278,27 +227,18 @@ fn figure_run_dict(py: Python<'_>, run: FigureRun) -> Result<Bound<'_, PyDict>> 
 // The functions
 // ---------------------------------------------------------------------------------------------
 
-fn number_u8(obj: &Bound<'_, PyAny>, name: &str, expected: &str) -> Result<u8> {
-    let v = whole(obj, name)?;
-    u8::try_from(v).map_err(|_| {
-        arg(format!(
-            "the paper has no {name} {v} in Section 6: expected {expected}"
-        ))
-    })
-}
-
 /// `rgfacl train`: train `algo` on `game` for `trials` independent trials (in parallel) and
-/// evaluate each trained pursuer, noise-free, from `eval_starts` (default: the game's paper
-/// starts). `steps` defaults to the game's episode length. With `out`, writes the run folder
-/// there as the binary does (`config.toml`, `controllers/`, `curves.csv`, `trials.csv`,
-/// `result.json`); without it nothing is written.
+/// evaluate each trained pursuer, noise-free, from `eval_starts`. Every argument left `None`
+/// takes the library's default ([`TrainRequest`]). With `out`, writes the run folder there as
+/// the binary does (`config.toml`, `controllers/`, `curves.csv`, `trials.csv`, `result.json`);
+/// without it nothing is written.
 #[pyfunction]
-#[pyo3(signature = (algo = "rgfacl", game = None, episodes = None, steps = None, trials = None,
+#[pyo3(signature = (algo = None, game = None, episodes = None, steps = None, trials = None,
                     seed = None, config = None, eval_starts = None, out = None, progress = false))]
 #[allow(clippy::too_many_arguments)]
 pub fn train<'py>(
     py: Python<'py>,
-    algo: &str,
+    algo: Option<&str>,
     game: Option<&Bound<'py, PyAny>>,
     episodes: Option<&Bound<'py, PyAny>>,
     steps: Option<&Bound<'py, PyAny>>,
@@ -309,57 +249,42 @@ pub fn train<'py>(
     out: Option<PathBuf>,
     progress: bool,
 ) -> Result<Bound<'py, PyDict>> {
-    let algorithm: Algorithm = algo.parse().map_err(arg)?;
-    let game = match game {
-        Some(g) => {
-            let n = whole(g, "game")?;
-            u8::try_from(n)
-                .ok()
-                .and_then(PaperGame::from_number)
-                .ok_or_else(|| arg(format!("game must be 1, 2 or 3, got {n}")))?
-        }
-        None => PaperGame::Two,
+    let req = TrainRequest {
+        algorithm: algo.map(str::parse::<Algorithm>).transpose().map_err(arg)?,
+        game: game.map(paper_game).transpose()?,
+        episodes: episodes.map(|e| count(e, "episodes")).transpose()?,
+        steps: steps.map(|s| count(s, "steps")).transpose()?,
+        trials: trials.map(|t| count(t, "trials")).transpose()?,
+        seed: seed.map(seed_arg).transpose()?,
+        eval_starts,
+        config: config.map(|c| c.inner.clone()).unwrap_or_default(),
     };
-    let mut req = TrainRequest::new(algorithm, game);
-    if let Some(e) = episodes {
-        req.episodes = count(e, "episodes")?;
-    }
-    if let Some(s) = steps {
-        req.steps = count(s, "steps")?;
-    }
-    if let Some(t) = trials {
-        req.trials = count(t, "trials")?;
-    }
-    if let Some(s) = seed {
-        req.seed = seed_arg(s)?;
-    }
-    if let Some(starts) = eval_starts {
-        req.eval_starts = starts;
-    }
-    if let Some(c) = config {
-        req.config = c.inner.clone();
-    }
-    req.validate()?;
-    let label = format!("rgfacl train --algo {algorithm} --game {}", game.number());
-    let run = detached(py, &label, req.total_episodes(), progress, |tick| {
-        run_train(&req, out.as_deref(), tick)
+    let plan = req.resolve()?;
+    let label = format!(
+        "rgfacl train --algo {} --game {}",
+        plan.spec.algorithm(),
+        plan.spec.game()
+    );
+    let run = detached(py, &label, plan.total_episodes(), progress, |tick| {
+        run_train(&plan, out.as_deref(), tick)
     })?;
     table_run_dict(py, run)
 }
 
-/// `rgfacl reproduce --table N` or `--figure N`: one of the paper's Tables 2-4 (the classical
-/// row and the three learners) or Figures 4-9 (game 3, learned and classical paths). `trials`
-/// defaults to the paper's (20 for tables, 1 for figures); `episodes` and `steps` replace the
-/// paper's (the binary's hidden flags, for quick checks). With `out`, writes the run folder
-/// there as the binary does; without it nothing is written.
+/// `rgfacl reproduce --table N | --figure N | --all`: one of the paper's Tables 2-4 (the
+/// classical row and the three learners), Figures 4-9 (game 3, learned and classical paths),
+/// or all of them. `trials` defaults to the paper's (20 for tables, 1 for figures);
+/// `episodes` and `steps` replace the paper's (the binary's hidden flags, for quick checks).
+/// With `out`, writes the run folder there as the binary does; without it nothing is written.
 #[pyfunction]
-#[pyo3(signature = (table = None, figure = None, trials = None, seed = None, config = None,
-                    out = None, progress = false, episodes = None, steps = None))]
+#[pyo3(signature = (table = None, figure = None, all = false, trials = None, seed = None,
+                    config = None, out = None, progress = false, episodes = None, steps = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn reproduce<'py>(
     py: Python<'py>,
     table: Option<&Bound<'py, PyAny>>,
     figure: Option<&Bound<'py, PyAny>>,
+    all: bool,
     trials: Option<&Bound<'py, PyAny>>,
     seed: Option<&Bound<'py, PyAny>>,
     config: Option<&RunConfig>,
@@ -368,41 +293,52 @@ pub fn reproduce<'py>(
     episodes: Option<&Bound<'py, PyAny>>,
     steps: Option<&Bound<'py, PyAny>>,
 ) -> Result<Bound<'py, PyDict>> {
-    let experiment = match (table, figure) {
-        (Some(t), None) => Experiment::Table(TableSpec::get(number_u8(t, "table", "2, 3 or 4")?)?),
-        (None, Some(f)) => Experiment::Figure(FigureSpec::get(number_u8(f, "figure", "4 to 9")?)?),
+    let number = |obj: &Bound<'py, PyAny>, name: &str, expected: &str| -> Result<u8> {
+        let v = whole(obj, name)?;
+        u8::try_from(v).map_err(|_| {
+            arg(format!(
+                "the paper has no {name} {v} in Section 6: expected {expected}"
+            ))
+        })
+    };
+    let what = match (table, figure, all) {
+        (Some(t), None, false) => Reproduce::Table(number(t, "table", "2, 3 or 4")?),
+        (None, Some(f), false) => Reproduce::Figure(number(f, "figure", "4 to 9")?),
+        (None, None, true) => Reproduce::All,
         _ => {
             return Err(arg(
-                "give exactly one of table (2, 3 or 4) or figure (4 to 9)",
+                "give exactly one of table (2, 3 or 4), figure (4 to 9) or all=True",
             ))
         }
     };
-    let opts = RunOptions {
-        seed: seed.map(seed_arg).transpose()?.unwrap_or(1),
+    let req = ReproduceRequest {
+        what,
+        seed: seed.map(seed_arg).transpose()?,
         trials: trials.map(|t| count(t, "trials")).transpose()?,
         episodes: episodes.map(|e| count(e, "episodes")).transpose()?,
         steps: steps.map(|s| count(s, "steps")).transpose()?,
         config: config.map(|c| c.inner.clone()).unwrap_or_default(),
     };
-    opts.validate()?;
-    let label = match experiment {
-        Experiment::Table(t) => format!("rgfacl reproduce --table {}", t.number),
-        Experiment::Figure(f) => format!("rgfacl reproduce --figure {}", f.number),
+    let plan = req.resolve()?;
+    let label = match what {
+        Reproduce::Table(n) => format!("rgfacl reproduce --table {n}"),
+        Reproduce::Figure(n) => format!("rgfacl reproduce --figure {n}"),
+        Reproduce::All => "rgfacl reproduce --all".to_string(),
     };
-    let total = experiment.total_episodes(&opts);
     let out = out.as_deref();
-    match experiment {
-        Experiment::Table(t) => {
-            let run = detached(py, &label, total, progress, |tick| {
-                run_table(t, &opts, out, tick)
-            })?;
-            table_run_dict(py, run)
-        }
-        Experiment::Figure(f) => {
-            let run = detached(py, &label, total, progress, |tick| {
-                run_figure(f, &opts, out, tick)
-            })?;
-            figure_run_dict(py, run)
+    let run = detached(py, &label, plan.total_episodes(), progress, |tick| {
+        run_reproduce(&plan, out, tick)
+    })?;
+    match run {
+        ReproduceRun::One(one) => match *one {
+            ExperimentRun::Table(t) => table_run_dict(py, t),
+            ExperimentRun::Figure(f) => figure_run_dict(py, f),
+        },
+        ReproduceRun::All(all) => {
+            let d = json_dict(py, serde_json::to_string(&all))?;
+            let text: Vec<String> = all.experiments.iter().map(|e| e.render_text()).collect();
+            d.set_item("text", text.join("\n"))?;
+            Ok(d)
         }
     }
 }
@@ -417,44 +353,6 @@ pub fn load_checkpoint(py: Python<'_>, path: PathBuf) -> Result<Bound<'_, PyDict
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn row(algorithm: Algorithm, trial: usize, episode: usize, t: Option<f64>) -> CurveRow {
-        CurveRow {
-            algorithm,
-            trial,
-            episode,
-            captured: t.is_some(),
-            capture_time: t,
-            steps: 7,
-            return_pursuer: 1.5,
-            mean_abs_td: 0.25,
-        }
-    }
-
-    #[test]
-    fn curve_grids_put_trial_k_episode_e_at_row_k_column_e() {
-        let rows = [
-            row(Algorithm::Qlfis, 1, 0, Some(3.0)),
-            row(Algorithm::Rgfacl, 0, 1, None),
-            row(Algorithm::Qlfis, 0, 2, Some(4.0)),
-            row(Algorithm::Qlfis, 5, 0, Some(9.0)), // out of range: ignored
-        ];
-        let g = curve_grids(&rows, 2, 3);
-        assert_eq!(g.len(), 2);
-        assert_eq!(
-            (g[0].algorithm, g[1].algorithm),
-            (Algorithm::Qlfis, Algorithm::Rgfacl)
-        );
-        let q = &g[0];
-        assert_eq!(q.capture_time[3], 3.0);
-        assert_eq!(q.capture_time[2], 4.0);
-        assert!(q.capture_time[0].is_nan() && q.capture_time[5].is_nan());
-        assert_eq!(q.captured, [false, false, true, true, false, false]);
-        assert_eq!(q.steps, [0, 0, 7, 7, 0, 0]);
-        assert!(g[1].capture_time[1].is_nan() && !g[1].captured[1]);
-        assert_eq!(g[1].return_pursuer[1], 1.5);
-        assert_eq!(g[1].mean_abs_td[1], 0.25);
-    }
 
     #[test]
     fn progress_line_counts_episodes() {

@@ -50,16 +50,6 @@ impl Fis {
             ))),
         }
     }
-
-    fn tuned(tuned: &str) -> Result<Tuned> {
-        match tuned {
-            "all" => Ok(Tuned::All),
-            "consequents" => Ok(Tuned::Consequents),
-            other => Err(arg(format!(
-                "tuned must be \"all\" or \"consequents\", got {other:?}"
-            ))),
-        }
-    }
 }
 
 /// Prefix a library error with the batch row it came from.
@@ -318,7 +308,7 @@ impl Fis {
     /// non-finite.
     #[pyo3(signature = (scale, grad, tuned = "all"))]
     fn apply_step(&mut self, scale: f64, grad: ArrayIn<'_>, tuned: &str) -> Result<()> {
-        let tuned = Fis::tuned(tuned)?;
+        let tuned: Tuned = tuned.parse().map_err(arg)?;
         let (_, g) = take_ndim(&grad, 1, "grad must have shape (n_params,)")?;
         Ok(self.inner.apply_step(scale, &g, tuned)?)
     }
@@ -338,7 +328,7 @@ impl Fis {
                 .map(|i| format!("s{i}"))
                 .collect()
         });
-        crate::fll::to_fll(&self.inner, name, &inputs, output_name).map_err(Error::Arg)
+        fuzzy_core::fll::to_fll(&self.inner, name, &inputs, output_name).map_err(Error::Arg)
     }
 
     /// The FIS as JSON (every float exact); `Fis.from_json` reads it back.

@@ -11,15 +11,9 @@ use pyo3::prelude::*;
 use crate::config::GameConfig;
 use crate::error::{arg, Error, Result};
 
-/// `"pursuer"` or `"evader"`.
+/// `"pursuer"` or `"evader"` ([`Side`]'s `FromStr`).
 pub fn parse_side(side: &str) -> Result<Side> {
-    match side {
-        "pursuer" => Ok(Side::Pursuer),
-        "evader" => Ok(Side::Evader),
-        other => Err(arg(format!(
-            "side must be \"pursuer\" or \"evader\", got {other:?}"
-        ))),
-    }
+    side.parse().map_err(arg)
 }
 
 /// A finite start, or the library's error for it.

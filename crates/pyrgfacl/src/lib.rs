@@ -9,10 +9,10 @@
 //! | `_core.Game` | [`pe_sim::game::Game`] |
 //! | `_core.Strategy` | [`pe_sim::strategy::Strategy`] |
 //! | `_core.PaperGame` | [`pe_sim::paper::PaperGame`] |
-//! | `_core.play_game` | [`pe_sim::play::play_game`] |
-//! | `_core.RunConfig` | [`pe_sim::train::RunConfig`] |
-//! | `_core.train` | [`pe_sim::experiment::run_train`] |
-//! | `_core.reproduce` | [`pe_sim::experiment::run_table`], [`pe_sim::experiment::run_figure`] |
+//! | `_core.play` | [`pe_sim::experiment::PlayRequest`], [`pe_sim::experiment::run_play`] |
+//! | `_core.RunConfig` | [`pe_sim::run_config::RunConfig`] |
+//! | `_core.train` | [`pe_sim::experiment::TrainRequest`], [`pe_sim::experiment::run_train`] |
+//! | `_core.reproduce` | [`pe_sim::experiment::ReproduceRequest`], [`pe_sim::experiment::run_reproduce`] |
 //! | `_core.load_checkpoint` | [`pe_sim::experiment::Checkpoint::load`] |
 //!
 //! Errors are mapped to Python exceptions in one place, [`error`].
@@ -27,7 +27,6 @@ pub mod convert;
 pub mod error;
 pub mod experiment;
 pub mod fis;
-pub mod fll;
 pub mod game;
 pub mod paper;
 pub mod play;
@@ -43,7 +42,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<strategy::Strategy>()?;
     m.add_class::<paper::PaperGame>()?;
     m.add_class::<train::RunConfig>()?;
-    m.add_function(wrap_pyfunction!(play::play_game, m)?)?;
+    m.add_function(wrap_pyfunction!(play::play, m)?)?;
     m.add_function(wrap_pyfunction!(experiment::train, m)?)?;
     m.add_function(wrap_pyfunction!(experiment::reproduce, m)?)?;
     m.add_function(wrap_pyfunction!(experiment::load_checkpoint, m)?)?;

@@ -9,6 +9,11 @@ use crate::error::{arg, Result};
 
 /// One of the paper's three games: 1 (simple evader, 600 steps), 2 (intelligent evader, 3000
 /// steps), 3 (both learn; classical baseline, 3000 steps).
+/// A game number argument (`game`) as the library's [`RPaperGame`].
+pub fn paper_game(number: &Bound<'_, PyAny>) -> Result<RPaperGame> {
+    RPaperGame::from_number(whole(number, "game")?).map_err(|e| arg(e.to_string()))
+}
+
 #[pyclass(module = "rgfacl._core", name = "PaperGame", eq, frozen)]
 #[derive(Clone, Copy, PartialEq)]
 pub struct PaperGame {
@@ -19,12 +24,9 @@ pub struct PaperGame {
 impl PaperGame {
     #[new]
     fn py_new(number: &Bound<'_, PyAny>) -> Result<Self> {
-        let number = whole(number, "game")?;
-        u8::try_from(number)
-            .ok()
-            .and_then(RPaperGame::from_number)
-            .map(|inner| PaperGame { inner })
-            .ok_or_else(|| arg(format!("game must be 1, 2 or 3, got {number}")))
+        Ok(PaperGame {
+            inner: paper_game(number)?,
+        })
     }
 
     /// The game's number, 1, 2 or 3.

@@ -1,32 +1,30 @@
-//! `rgfacl._core.play_game`, the binding of [`pe_sim::play::play_game`] (two fixed strategies)
-//! and, when a side is driven by a learned actor `Fis`, of [`pe_sim::train::evaluate`]: one
-//! noise-free game, with its recorded path as numpy arrays.
+//! `rgfacl._core.play`, the binding of [`pe_sim::experiment::PlayRequest`] and
+//! [`pe_sim::experiment::run_play`]: one noise-free game between strategies or learned actors,
+//! with its recorded path as numpy arrays.
 
-use pe_sim::game::Side;
-use pe_sim::play::{play_game as rplay_game, PathRow, PlayResult};
-use pe_sim::train::{evaluate, Policy};
+use pe_sim::experiment::{run_play, PlayRequest};
+use pe_sim::play::PathRow;
+use pe_sim::train::Policy;
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::config::GameConfig;
-use crate::convert::{array_out, whole};
-use crate::error::{arg, Error, Result};
+use crate::convert::{array_out, count};
+use crate::error::{Error, Result};
+use crate::experiment::json_dict;
 use crate::fis::Fis;
-use crate::game::check_start;
+use crate::paper::paper_game;
 use crate::strategy::parse_strategy;
+use crate::train::RunConfig;
 
 /// A strategy name or a `Fis` (a learned actor, steering `u = Z(delta, delta_dot)`).
-fn policy(who: &str, side: Side, obj: &Bound<'_, PyAny>) -> Result<Policy> {
+fn policy(who: &str, obj: &Bound<'_, PyAny>) -> Result<Policy> {
     if let Ok(fis) = obj.cast::<Fis>() {
         return Ok(Policy::Learned(fis.borrow().inner.clone()));
     }
     match obj.extract::<String>() {
-        Ok(name) => {
-            let s = parse_strategy(&name)?;
-            s.check_side(side)?;
-            Ok(Policy::Strategy(s))
-        }
+        Ok(name) => Ok(Policy::Strategy(parse_strategy(&name)?)),
         Err(_) => Err(Error::Py(PyTypeError::new_err(format!(
             "{who} must be a strategy name (str) or a Fis, got {}",
             obj.get_type().name()?
@@ -60,55 +58,49 @@ pub fn path_dict<'py>(py: Python<'py>, path: &[PathRow]) -> Result<Bound<'py, Py
     Ok(d)
 }
 
-/// The result as a dict: `captured`, `capture_time` (None without capture), `steps`,
-/// `min_distance`, `final_distance`, and `path` ([`path_dict`]: the start and every step; empty
-/// arrays when not recorded).
-pub fn result_dict<'py>(py: Python<'py>, r: &PlayResult) -> Result<Bound<'py, PyDict>> {
-    let d = PyDict::new(py);
-    d.set_item("captured", r.captured)?;
-    d.set_item("capture_time", r.capture_time)?;
-    d.set_item("steps", r.steps)?;
-    d.set_item("min_distance", r.min_distance)?;
-    d.set_item("final_distance", r.final_distance)?;
-    d.set_item("path", path_dict(py, &r.path)?)?;
-    Ok(d)
-}
-
-/// Play one game from `evader_start` for at most `max_steps` steps or until capture, the GIL
-/// released while it runs. `pursuer` and `evader` are strategy names or `Fis` actors. Checks the
-/// config, the start and that each strategy can steer its side.
+/// `rgfacl play`: one noise-free game, the GIL released while it runs. Every argument left
+/// `None` takes the library's default ([`PlayRequest`]). `pursuer` and `evader` are strategy
+/// names or `Fis` actors; `config` is a `RunConfig` (its `game` section is played) or a
+/// `GameConfig`. Returns `play --json`'s keys, then `path`.
 #[pyfunction]
-#[pyo3(signature = (config, pursuer, evader, evader_start, max_steps, record_path = true))]
-pub fn play_game<'py>(
+#[pyo3(signature = (game = None, pursuer = None, evader = None, evader_start = None, steps = None,
+                    config = None, record_path = true))]
+#[allow(clippy::too_many_arguments)]
+pub fn play<'py>(
     py: Python<'py>,
-    config: Option<&GameConfig>,
-    pursuer: &Bound<'py, PyAny>,
-    evader: &Bound<'py, PyAny>,
-    evader_start: (f64, f64),
-    max_steps: &Bound<'py, PyAny>,
+    game: Option<&Bound<'py, PyAny>>,
+    pursuer: Option<&Bound<'py, PyAny>>,
+    evader: Option<&Bound<'py, PyAny>>,
+    evader_start: Option<(f64, f64)>,
+    steps: Option<&Bound<'py, PyAny>>,
+    config: Option<&Bound<'py, PyAny>>,
     record_path: bool,
 ) -> Result<Bound<'py, PyDict>> {
-    let cfg = config.map(|c| c.inner.clone()).unwrap_or_default();
-    let p = policy("pursuer", Side::Pursuer, pursuer)?;
-    let e = policy("evader", Side::Evader, evader)?;
-    let max_steps = whole(max_steps, "steps")?;
-    let steps = usize::try_from(max_steps)
-        .ok()
-        .filter(|&s| s >= 1)
-        .ok_or_else(|| {
-            arg(format!(
-                "steps must be a whole number >= 1, got {max_steps}"
-            ))
-        })?;
-    let result = match (&p, &e) {
-        (Policy::Strategy(p), Policy::Strategy(e)) => {
-            py.detach(|| rplay_game(&cfg, *p, *e, evader_start, steps, record_path))?
+    let mut run_config = pe_sim::run_config::RunConfig::default();
+    if let Some(c) = config {
+        if let Ok(rc) = c.cast::<RunConfig>() {
+            run_config = rc.get().inner.clone();
+        } else if let Ok(gc) = c.cast::<GameConfig>() {
+            run_config.game = gc.get().inner.clone();
+        } else {
+            return Err(Error::Py(PyTypeError::new_err(format!(
+                "config must be a RunConfig or a GameConfig, got {}",
+                c.get_type().name()?
+            ))));
         }
-        _ => {
-            cfg.validate()?;
-            let start = check_start(evader_start)?;
-            py.detach(|| evaluate(&cfg, &p, &e, start, steps, record_path))
-        }
+    }
+    let req = PlayRequest {
+        game: game.map(paper_game).transpose()?,
+        pursuer: pursuer.map(|p| policy("pursuer", p)).transpose()?,
+        evader: evader.map(|e| policy("evader", e)).transpose()?,
+        evader_start,
+        steps: steps.map(|s| count(s, "steps")).transpose()?,
+        config: run_config,
+        record_path,
     };
-    result_dict(py, &result)
+    let plan = req.resolve()?;
+    let report = py.detach(|| run_play(&plan));
+    let d = json_dict(py, serde_json::to_string(&report))?;
+    d.set_item("path", path_dict(py, &report.result.path)?)?;
+    Ok(d)
 }

@@ -7,19 +7,9 @@ use pyo3::prelude::*;
 use crate::error::{arg, Result};
 use crate::game::{parse_side, Game};
 
-const ALL: [RStrategy; 3] = [
-    RStrategy::Classical,
-    RStrategy::SimpleEvader,
-    RStrategy::IntelligentEvader,
-];
-
-/// The strategy called `name` (`classical`, `simple` or `intelligent`).
+/// The strategy called `name` ([`RStrategy`]'s `FromStr`).
 pub fn parse_strategy(name: &str) -> Result<RStrategy> {
-    ALL.into_iter().find(|s| s.name() == name).ok_or_else(|| {
-        arg(format!(
-            "unknown strategy {name:?}; expected one of: classical, simple, intelligent"
-        ))
-    })
+    name.parse().map_err(arg)
 }
 
 /// A fixed steering strategy: `classical` (Eqs. 28-29, either robot), `simple` (Eq. 30, evader)

@@ -1,10 +1,9 @@
-//! `rgfacl._core.RunConfig`, the binding of [`pe_sim::train::RunConfig`]: everything a training
+//! `rgfacl._core.RunConfig`, the binding of [`pe_sim::run_config::RunConfig`]: everything a training
 //! run is configured by (sections `game`, `learner`, `evader_learner`, `fis`, `starts`), the
 //! value of the binary's `--config FILE.toml`, always validated.
 
 use std::path::PathBuf;
 
-use pe_sim::experiment::{load_run_config, parse_run_config};
 use pyo3::prelude::*;
 use pyo3::types::{PyTuple, PyType};
 
@@ -17,7 +16,7 @@ use crate::error::{json, Result};
 #[pyclass(module = "rgfacl._core", name = "RunConfig", eq, frozen)]
 #[derive(Clone, PartialEq)]
 pub struct RunConfig {
-    pub inner: pe_sim::train::RunConfig,
+    pub inner: pe_sim::run_config::RunConfig,
 }
 
 #[pymethods]
@@ -26,7 +25,7 @@ impl RunConfig {
     #[new]
     fn py_new() -> Self {
         RunConfig {
-            inner: pe_sim::train::RunConfig::default(),
+            inner: pe_sim::run_config::RunConfig::default(),
         }
     }
 
@@ -35,7 +34,7 @@ impl RunConfig {
     #[staticmethod]
     fn from_toml(text: &str) -> Result<Self> {
         Ok(RunConfig {
-            inner: parse_run_config(text, None)?,
+            inner: pe_sim::run_config::RunConfig::from_toml_str(text, None)?,
         })
     }
 
@@ -43,22 +42,22 @@ impl RunConfig {
     #[staticmethod]
     fn from_toml_file(path: PathBuf) -> Result<Self> {
         Ok(RunConfig {
-            inner: load_run_config(&path)?,
+            inner: pe_sim::run_config::RunConfig::from_toml_file(&path)?,
         })
     }
 
     /// Parse JSON with the fields of the TOML form (unknown keys rejected) and validate it.
     #[classmethod]
     fn from_json(_cls: &Bound<'_, PyType>, text: &str) -> Result<Self> {
-        let inner: pe_sim::train::RunConfig =
+        let inner: pe_sim::run_config::RunConfig =
             serde_json::from_str(text).map_err(|e| json("run config", e))?;
         inner.validate()?;
         Ok(RunConfig { inner })
     }
 
     /// The resolved configuration as TOML (what a run writes to its `config.toml`).
-    fn to_toml(&self) -> String {
-        self.inner.to_toml_string()
+    fn to_toml(&self) -> Result<String> {
+        Ok(self.inner.to_toml_string()?)
     }
 
     /// The configuration as JSON text (floats exact).

@@ -1,44 +1,38 @@
-//! `rgfacl`: the command line of the reproduction. Thin by design: parse, call `pe_sim`, print.
+//! `rgfacl`: the command line of the reproduction. Thin by design: each subcommand parses its
+//! flags into the library's request type ([`pe_sim::experiment::PlayRequest`],
+//! [`pe_sim::experiment::TrainRequest`], [`pe_sim::experiment::ReproduceRequest`]), which owns
+//! the defaults and every check, calls the runner and prints. A flag left out is `None`, so the
+//! library's default applies, the same one Python gets.
 //!
-//! `play` plays one game between fixed strategies; `train` trains one learner
-//! ([`pe_sim::experiment::run_train`]); `reproduce` runs the paper's tables and figures
-//! ([`pe_sim::experiment::Experiment`], [`pe_sim::experiment::run_all`]). Long runs show a
-//! progress bar on stderr unless `--quiet` or stderr is not a terminal.
-//!
-//! Every error, clap's included, is printed as one `error: ...` line on stderr with exit code 2.
-//! Add a subcommand by adding a variant to [`Command`], its `Args` struct and one `run_*` function.
+//! Long runs show a progress bar on stderr unless `--quiet` or stderr is not a terminal. Every
+//! error, clap's included, is printed as one `error: ...` line on stderr with exit code 2.
+//! Add a subcommand by adding a variant to [`Command`], its `Args` struct and one `run_*`
+//! function.
 
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use clap::{Args, Parser, Subcommand};
 use fuzzy_core::Algorithm;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::Serialize;
 
-use pe_sim::config::GameConfig;
 use pe_sim::experiment::{
-    load_run_config, run_all, run_train, train_run_name, Experiment, FigureSpec, RunOptions,
-    TableSpec, TrainRequest,
+    run_play, run_reproduce, run_train, PlayRequest, Reproduce, ReproduceRequest, ReproduceRun,
+    TrainRequest,
 };
 use pe_sim::output::write_csv_atomic;
 use pe_sim::paper::PaperGame;
-use pe_sim::play::{parse_point, play_game, PlayResult};
+use pe_sim::play::parse_point;
 use pe_sim::strategy::Strategy;
+use pe_sim::train::{Policy, RunConfig};
 
 /// Reproduction of Awheda & Schwartz (2017), "A residual gradient fuzzy reinforcement learning
 /// algorithm for differential games".
 #[derive(Debug, Parser)]
-#[command(
-    name = "rgfacl",
-    version,
-    about,
-    long_about = None,
-    subcommand_required = true,
-    arg_required_else_help = false
-)]
+#[command(name = "rgfacl", version, about, long_about = None, subcommand_required = true)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -56,39 +50,56 @@ enum Command {
     Reproduce(ReproduceArgs),
 }
 
+/// Flags every command shares.
+#[derive(Debug, Args)]
+struct Common {
+    /// A TOML run configuration: sections game, learner, evader_learner, fis, starts (unknown
+    /// keys are errors); every run folder's `config.toml` is one.
+    #[arg(long, value_name = "FILE.toml")]
+    config: Option<PathBuf>,
+
+    /// Print one JSON object instead of text.
+    #[arg(long)]
+    json: bool,
+}
+
+impl Common {
+    fn run_config(&self) -> Result<RunConfig> {
+        Ok(match &self.config {
+            Some(p) => RunConfig::from_toml_file(p)?,
+            None => RunConfig::default(),
+        })
+    }
+}
+
 #[derive(Debug, Args)]
 #[command(allow_negative_numbers = true)]
 struct TrainArgs {
-    /// The learner: the proposed RGFACL, or the baselines QLFIS and FACL.
+    /// The learner: the proposed RGFACL, or the baselines QLFIS and FACL [default: rgfacl].
     #[arg(long, value_name = "ALGO", value_parser = algo_parser())]
-    algo: Algorithm,
+    algo: Option<Algorithm>,
 
     /// The paper's game: 1 = simple evader, 2 = intelligent evader, 3 = both robots learn
-    /// (evaluated learned pursuer vs learned evader).
-    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=3))]
-    game: u8,
+    /// (evaluated learned pursuer vs learned evader) [default: 2].
+    #[arg(long, value_parser = game_parser())]
+    game: Option<PaperGame>,
 
-    /// Training episodes per trial.
-    #[arg(long, value_name = "N", default_value_t = 200, value_parser = parse_count)]
-    episodes: usize,
+    /// Training episodes per trial [default: 200].
+    #[arg(long, value_name = "N", value_parser = parse_count)]
+    episodes: Option<usize>,
 
     /// Steps per episode, also the evaluation game's limit [default: the game's episode
     /// length, 600 or 3000].
     #[arg(long, value_name = "N", value_parser = parse_count)]
     steps: Option<usize>,
 
-    /// Independent trials, trained in parallel.
-    #[arg(long, value_name = "N", default_value_t = 20, value_parser = parse_count)]
-    trials: usize,
+    /// Independent trials, trained in parallel [default: 20].
+    #[arg(long, value_name = "N", value_parser = parse_count)]
+    trials: Option<usize>,
 
-    /// Run seed; trial k is seeded from (seed, k).
-    #[arg(long, value_name = "S", default_value_t = 1)]
-    seed: u64,
-
-    /// A TOML run configuration: sections game, learner, evader_learner, fis, starts (unknown
-    /// keys are errors).
-    #[arg(long, value_name = "FILE.toml")]
-    config: Option<PathBuf>,
+    /// Run seed; trial k is seeded from (seed, k) [default: 1].
+    #[arg(long, value_name = "S")]
+    seed: Option<u64>,
 
     /// An evaluation start of the evader, e.g. `--eval-start=-5,9`; repeat for more
     /// [default: the game's paper starts].
@@ -96,13 +107,12 @@ struct TrainArgs {
           allow_hyphen_values = true, action = clap::ArgAction::Append)]
     eval_start: Vec<(f64, f64)>,
 
-    /// Output folder; by default `runs/game<G>__<algo>__seed<S>`.
+    /// Output folder [default: runs/game<G>__<algo>__seed<S>].
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
 
-    /// Print one JSON object instead of a table.
-    #[arg(long)]
-    json: bool,
+    #[command(flatten)]
+    common: Common,
 
     /// No progress bar and no notes on stderr.
     #[arg(long)]
@@ -133,22 +143,16 @@ struct ReproduceArgs {
     #[arg(long, value_name = "N", value_parser = parse_count)]
     trials: Option<usize>,
 
-    /// Run seed; trial k is seeded from (seed, k).
-    #[arg(long, value_name = "S", default_value_t = 1)]
-    seed: u64,
+    /// Run seed; trial k is seeded from (seed, k) [default: 1].
+    #[arg(long, value_name = "S")]
+    seed: Option<u64>,
 
-    /// A TOML run configuration: sections game, learner, evader_learner, fis, starts (unknown
-    /// keys are errors).
-    #[arg(long, value_name = "FILE.toml")]
-    config: Option<PathBuf>,
-
-    /// Output folder; by default `runs/table<N>`, `runs/figure<N>`, or `runs/paper` for --all.
+    /// Output folder [default: runs/table<N>, runs/figure<N>, or runs/paper for --all].
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
 
-    /// Print one JSON object instead of the table.
-    #[arg(long)]
-    json: bool,
+    #[command(flatten)]
+    common: Common,
 
     /// No progress bar and no notes on stderr.
     #[arg(long)]
@@ -166,113 +170,51 @@ struct ReproduceArgs {
 #[derive(Debug, Args)]
 struct PlayArgs {
     /// The paper's game: 1 = simple evader (600 steps), 2 = intelligent evader (3000 steps),
-    /// 3 = both classical (3000 steps).
-    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u8).range(1..=3))]
-    game: u8,
+    /// 3 = both classical (3000 steps) [default: 1].
+    #[arg(long, value_parser = game_parser())]
+    game: Option<PaperGame>,
 
-    /// The pursuer's strategy.
-    #[arg(long, value_enum, default_value_t = Strategy::Classical)]
-    pursuer: Strategy,
+    /// The pursuer's strategy [default: classical].
+    #[arg(long, value_parser = strategy_parser())]
+    pursuer: Option<Strategy>,
 
-    /// The evader's strategy [default: simple in game 1, intelligent in game 2, classical in game 3].
-    #[arg(long, value_enum)]
+    /// The evader's strategy [default: simple in game 1, intelligent in game 2, classical in
+    /// game 3].
+    #[arg(long, value_parser = strategy_parser())]
     evader: Option<Strategy>,
 
-    /// The evader's start, e.g. `--evader-start=-5,9` [default: the config's evader x, y].
+    /// The evader's start, e.g. `--evader-start=-5,9` [default: the config's game.evader x, y,
+    /// (-10, -10) unless changed].
     #[arg(long, value_name = "X,Y", value_parser = parse_point, allow_hyphen_values = true)]
     evader_start: Option<(f64, f64)>,
 
     /// Maximum number of steps [default: the game's episode length, 600 or 3000].
-    #[arg(long, value_name = "N", value_parser = parse_steps)]
+    #[arg(long, value_name = "N", value_parser = parse_count)]
     steps: Option<usize>,
 
-    /// A TOML file overriding the game constants (unknown keys are errors).
-    #[arg(long, value_name = "FILE.toml")]
-    config: Option<PathBuf>,
-
-    /// Print one JSON object instead of a sentence.
-    #[arg(long)]
-    json: bool,
+    #[command(flatten)]
+    common: Common,
 
     /// Write the trajectory (t, x_p, y_p, theta_p, x_e, y_e, theta_e, d) to this CSV file.
     #[arg(long, value_name = "FILE.csv")]
     path: Option<PathBuf>,
 }
 
-/// The JSON printed by `play --json`.
-#[derive(Serialize)]
-struct PlayReport<'a> {
-    game: u8,
-    pursuer: Strategy,
-    evader: Strategy,
-    evader_start: [f64; 2],
-    dt: f64,
-    max_steps: usize,
-    #[serde(flatten)]
-    result: &'a PlayResult,
-}
-
-fn run_play(args: PlayArgs) -> Result<()> {
-    let game = PaperGame::from_number(args.game).context("--game must be 1, 2 or 3")?;
-    let cfg = match &args.config {
-        Some(path) => GameConfig::from_toml_file(path)?,
-        None => GameConfig::default(),
+fn run_play_cmd(args: PlayArgs) -> Result<()> {
+    let req = PlayRequest {
+        game: args.game,
+        pursuer: args.pursuer.map(Policy::Strategy),
+        evader: args.evader.map(Policy::Strategy),
+        evader_start: args.evader_start,
+        steps: args.steps,
+        config: args.common.run_config()?,
+        record_path: args.path.is_some(),
     };
-    let evader = args.evader.unwrap_or(game.evader_strategy());
-    let start = args.evader_start.unwrap_or((cfg.evader.x, cfg.evader.y));
-    let max_steps = args.steps.unwrap_or(game.episode_steps());
-    let result = play_game(
-        &cfg,
-        args.pursuer,
-        evader,
-        start,
-        max_steps,
-        args.path.is_some(),
-    )?;
+    let report = run_play(&req.resolve()?);
     if let Some(path) = &args.path {
-        write_csv_atomic(path, &result.path)?;
+        write_csv_atomic(path, &report.result.path)?;
     }
-    let mut out = std::io::stdout().lock();
-    if args.json {
-        let report = PlayReport {
-            game: args.game,
-            pursuer: args.pursuer,
-            evader,
-            evader_start: [start.0, start.1],
-            dt: cfg.dt,
-            max_steps,
-            result: &result,
-        };
-        serde_json::to_writer(&mut out, &report)?;
-        writeln!(out)?;
-    } else {
-        let who = format!(
-            "game {}: {} pursuer vs {} evader from ({}, {})",
-            args.game, args.pursuer, evader, start.0, start.1
-        );
-        match result.capture_time {
-            Some(t) => writeln!(
-                out,
-                "{who}: captured at t = {t:.2} s ({} steps); min distance {:.4} m",
-                result.steps, result.min_distance
-            )?,
-            None => writeln!(
-                out,
-                "{who}: no capture in {} steps ({:.2} s); min distance {:.4} m, final distance {:.4} m",
-                result.steps,
-                result.steps as f64 * cfg.dt,
-                result.min_distance,
-                result.final_distance
-            )?,
-        }
-    }
-    out.flush()?;
-    Ok(())
-}
-
-/// A step count: a whole number >= 1.
-fn parse_steps(s: &str) -> Result<usize, String> {
-    parse_count(s)
+    print_out(args.common.json, &report, || report.render_text())
 }
 
 /// A count (steps, episodes, trials): a whole number >= 1.
@@ -288,6 +230,19 @@ fn algo_parser() -> impl clap::builder::TypedValueParser<Value = Algorithm> {
     use clap::builder::TypedValueParser;
     clap::builder::PossibleValuesParser::new(Algorithm::ALL.map(Algorithm::name))
         .try_map(|s| s.parse::<Algorithm>())
+}
+
+/// A strategy name, listed as possible values in `--help` and in errors.
+fn strategy_parser() -> impl clap::builder::TypedValueParser<Value = Strategy> {
+    use clap::builder::TypedValueParser;
+    clap::builder::PossibleValuesParser::new(Strategy::ALL.map(Strategy::name))
+        .try_map(|s| s.parse::<Strategy>())
+}
+
+/// A game number, listed as possible values in `--help` and in errors.
+fn game_parser() -> impl clap::builder::TypedValueParser<Value = PaperGame> {
+    use clap::builder::TypedValueParser;
+    clap::builder::PossibleValuesParser::new(["1", "2", "3"]).try_map(|s| s.parse::<PaperGame>())
 }
 
 /// A progress bar over `total` episodes on stderr; hidden with `--quiet` or when stderr is not
@@ -325,83 +280,61 @@ fn note(quiet: bool, dir: &Path) {
     }
 }
 
-fn run_config(path: Option<&Path>) -> Result<pe_sim::train::RunConfig> {
-    Ok(match path {
-        Some(p) => load_run_config(p)?,
-        None => pe_sim::train::RunConfig::default(),
-    })
-}
-
 fn run_train_cmd(args: TrainArgs) -> Result<()> {
-    let game = PaperGame::from_number(args.game).context("--game must be 1, 2 or 3")?;
-    let mut req = TrainRequest::new(args.algo, game);
-    req.episodes = args.episodes;
-    req.steps = args.steps.unwrap_or(game.episode_steps());
-    req.trials = args.trials;
-    req.seed = args.seed;
-    if !args.eval_start.is_empty() {
-        req.eval_starts = args.eval_start;
-    }
-    req.config = run_config(args.config.as_deref())?;
-    req.validate()?;
-    let dir = args
-        .out
-        .unwrap_or_else(|| Path::new("runs").join(train_run_name(game, args.algo, args.seed)));
-    let bar = progress_bar(req.total_episodes(), args.quiet);
-    let run = run_train(&req, Some(&dir), &|| bar.inc(1));
+    let req = TrainRequest {
+        algorithm: args.algo,
+        game: args.game,
+        episodes: args.episodes,
+        steps: args.steps,
+        trials: args.trials,
+        seed: args.seed,
+        eval_starts: (!args.eval_start.is_empty()).then_some(args.eval_start),
+        config: args.common.run_config()?,
+    };
+    let plan = req.resolve()?;
+    let dir = args.out.unwrap_or_else(|| plan.default_out());
+    let bar = progress_bar(plan.total_episodes(), args.quiet);
+    let run = run_train(&plan, Some(&dir), &|| bar.inc(1));
     bar.finish_and_clear();
     let run = run?;
     note(args.quiet, &dir);
-    print_out(args.json, &run.result, || run.result.render_text())
+    print_out(args.common.json, &run.result, || run.result.render_text())
 }
 
-fn run_reproduce(args: ReproduceArgs) -> Result<()> {
-    let opts = RunOptions {
+fn run_reproduce_cmd(args: ReproduceArgs) -> Result<()> {
+    let what = match (args.table, args.figure, args.all) {
+        (Some(n), _, _) => Reproduce::Table(n),
+        (_, Some(n), _) => Reproduce::Figure(n),
+        _ => Reproduce::All,
+    };
+    let req = ReproduceRequest {
+        what,
         seed: args.seed,
         trials: args.trials,
         episodes: args.episodes,
         steps: args.steps,
-        config: run_config(args.config.as_deref())?,
+        config: args.common.run_config()?,
     };
-    opts.validate()?;
-    if args.all {
-        let dir = args.out.unwrap_or_else(|| PathBuf::from("runs/paper"));
-        let total = Experiment::all()
-            .iter()
-            .map(|e| e.total_episodes(&opts))
-            .sum();
-        let bar = progress_bar(total, args.quiet);
-        let all = run_all(&opts, Some(&dir), &|| bar.inc(1));
-        bar.finish_and_clear();
-        let all = all?;
-        note(args.quiet, &dir);
-        return print_out(args.json, &all, || {
+    let plan = req.resolve()?;
+    let dir = args.out.unwrap_or_else(|| plan.default_out());
+    let bar = progress_bar(plan.total_episodes(), args.quiet);
+    let run = run_reproduce(&plan, Some(&dir), &|| bar.inc(1));
+    bar.finish_and_clear();
+    let run = run?;
+    note(args.quiet, &dir);
+    match run {
+        ReproduceRun::All(all) => print_out(args.common.json, &all, || {
             all.experiments
                 .iter()
                 .map(|e| e.render_text())
                 .collect::<Vec<_>>()
                 .join("\n")
-        });
+        }),
+        ReproduceRun::One(one) => {
+            let result = one.result();
+            print_out(args.common.json, &result, || result.render_text())
+        }
     }
-    let experiment = match (args.table, args.figure) {
-        (Some(n), _) => Experiment::Table(TableSpec::get(n)?),
-        (_, Some(n)) => Experiment::Figure(FigureSpec::get(n)?),
-        _ => anyhow::bail!("one of --table, --figure or --all is required"),
-    };
-    let dir = args
-        .out
-        .unwrap_or_else(|| Path::new("runs").join(experiment.name()));
-    let bar = progress_bar(experiment.total_episodes(&opts), args.quiet);
-    let result = experiment.run(&opts, Some(&dir), &|| bar.inc(1));
-    bar.finish_and_clear();
-    let result = result?;
-    note(args.quiet, &dir);
-    print_out(args.json, &result, || result.render_text())
-}
-
-/// Joins a multi-line message into one line.
-fn one_line(s: &str) -> String {
-    s.split_whitespace().collect::<Vec<_>>().join(" ")
 }
 
 /// clap's message on one line, without its usage and help hints.
@@ -414,7 +347,7 @@ fn clap_one_line(e: &clap::Error) -> String {
             !l.is_empty() && !l.starts_with("Usage:") && !l.starts_with("For more information")
         })
         .collect();
-    let msg = one_line(&kept.join(" "));
+    let msg = pe_sim::toml_text::one_line(&kept.join(" "));
     if msg.starts_with("error:") {
         msg
     } else {
@@ -436,16 +369,16 @@ fn main() -> ExitCode {
         }
     };
     let result = match cli.command {
-        Command::Play(args) => run_play(args),
+        Command::Play(args) => run_play_cmd(args),
         Command::Train(args) => run_train_cmd(args),
-        Command::Reproduce(args) => run_reproduce(args),
+        Command::Reproduce(args) => run_reproduce_cmd(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             // Library errors already include their cause in their message: print the top level
             // only (anyhow's `{:#}` would repeat the cause).
-            eprintln!("error: {}", one_line(&e.to_string()));
+            eprintln!("error: {}", pe_sim::toml_text::one_line(&e.to_string()));
             ExitCode::from(2)
         }
     }

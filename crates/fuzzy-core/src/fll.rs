@@ -1,4 +1,4 @@
-//! A [`fuzzy_core::Fis`] written in fuzzylite's FLL language, so that an independent
+//! A [`crate::Fis`] written in fuzzylite's FLL language, so that an independent
 //! implementation (pyfuzzylite, or the fuzzylite C++/Java libraries and their Qt front end) can
 //! load and evaluate it.
 //!
@@ -15,11 +15,11 @@
 //! back exactly the same `f64` (the widths are the exact `f64` quotient $\sigma/\sqrt 2$). Input
 //! ranges are only informative (`lock-range: false`): fuzzylite does not clip the inputs.
 //!
-//! This is a file format of the FIS, not binding glue; it would sit well in fuzzy-core.
+//! Used by `Fis.to_fll` in Python; from Rust, [`to_fll`].
 
 use std::fmt::Write as _;
 
-use fuzzy_core::Fis;
+use crate::Fis;
 
 /// Words of FLL's rule grammar (and its hedges) that cannot name a variable.
 const RESERVED: &[&str] = &[

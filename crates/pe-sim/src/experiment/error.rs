@@ -1,0 +1,77 @@
+//! Why an experiment could not be set up, run or written: one enum for every runner.
+
+use std::path::PathBuf;
+
+use fuzzy_core::Algorithm;
+
+use crate::output::OutputError;
+use crate::paper::UnknownGame;
+use crate::play::PlayError;
+use crate::train::TrainError;
+
+/// Why an experiment could not be set up, run or written.
+#[derive(Debug, thiserror::Error)]
+pub enum ExperimentError {
+    /// The run configuration is invalid.
+    #[error(transparent)]
+    Train(#[from] TrainError),
+    /// A trial failed (e.g. its learner diverged).
+    #[error("{algorithm} trial {trial}: {source}")]
+    Trial {
+        /// The learner.
+        algorithm: Algorithm,
+        /// The trial index.
+        trial: usize,
+        /// What went wrong.
+        source: TrainError,
+    },
+    /// A run setting is out of range.
+    #[error("{what} must be {expected}, found {found}")]
+    Invalid {
+        /// The setting's name (the same on the command line and in Python).
+        what: &'static str,
+        /// What was expected.
+        expected: &'static str,
+        /// What was found.
+        found: String,
+    },
+    /// The paper has no such table.
+    #[error("the paper has no table {0} in Section 6: expected 2, 3 or 4")]
+    UnknownTable(u8),
+    /// The paper has no such figure.
+    #[error("the paper has no figure {0} in Section 6: expected 4 to 9")]
+    UnknownFigure(u8),
+    /// A game that cannot be set up (a bad start, a strategy for the wrong robot).
+    #[error(transparent)]
+    Play(#[from] PlayError),
+    /// A game number the paper does not have.
+    #[error(transparent)]
+    Game(#[from] UnknownGame),
+    /// A file could not be read.
+    #[error("cannot read `{}`: {source}", path.display())]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// The underlying error.
+        source: std::io::Error,
+    },
+    /// A checkpoint file is not a valid checkpoint.
+    #[error("invalid checkpoint `{}`: {message}", path.display())]
+    Checkpoint {
+        /// The file.
+        path: PathBuf,
+        /// The parser's message.
+        message: String,
+    },
+    /// The output directory could not be created.
+    #[error("cannot create output directory `{}`: {source}", path.display())]
+    CreateDir {
+        /// The directory.
+        path: PathBuf,
+        /// The underlying error.
+        source: std::io::Error,
+    },
+    /// An output file could not be written.
+    #[error(transparent)]
+    Output(#[from] OutputError),
+}

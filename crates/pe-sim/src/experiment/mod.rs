@@ -1,0 +1,59 @@
+//! The paper's experiments as data, and running them: Tables 2-4 and Figures 4-9 of Section 6,
+//! and the `play`, `train` and `reproduce` commands.
+//!
+//! One concept per module:
+//!
+//! | module | what |
+//! | --- | --- |
+//! | [`catalogue`] | the paper's tables and figures as values ([`TABLES`], [`FIGURES`], [`Experiment`]) with the numbers it reports |
+//! | [`request`] | one request type per command with its defaults ([`PlayRequest`], [`TrainRequest`], [`ReproduceRequest`]), resolved and checked once into a plan |
+//! | [`runner`] | the runners: plans in, results out ([`run_play`], [`run_train`], [`run_table`], [`run_figure`], [`run_all`], [`run_reproduce`]) |
+//! | [`results`] | what `--json` prints ([`TableResult`], [`FigureResult`], [`AllResult`]) and how a cell is aggregated |
+//! | [`records`] | per-trial records: evaluation games, learning curves, checkpoints |
+//! | [`folder`] | the run folder and its files |
+//! | [`report`] | text and markdown rendering, `REPORT.md` |
+//! | [`error`] | [`ExperimentError`] |
+//!
+//! **Cells.** A table cell is the mean capture time (s) over the trials whose trained pursuer
+//! captured (noise-free evaluation game, at most `steps` steps), its population standard
+//! deviation, and the capture rate: captures / trials. The classical row is one deterministic
+//! game per start.
+//!
+//! **Determinism.** Trial `k` of every learner is trained by [`crate::train::train_trial`] with
+//! `(seed, k)`, so the learners of one table see the same training starts (common random
+//! numbers), trial `k` of `rgfacl train` equals trial `k` of the same learner in `rgfacl
+//! reproduce` (same seed, episodes and steps), and nothing depends on the thread count: trials
+//! run in parallel (rayon) but are collected and aggregated in trial order.
+
+pub mod catalogue;
+pub mod error;
+pub mod folder;
+pub mod records;
+pub mod report;
+pub mod request;
+pub mod results;
+pub mod runner;
+
+pub use catalogue::{
+    Experiment, FigureSpec, Method, PaperCell, PaperRow, TableSpec, FIGURES, TABLES,
+};
+pub use error::ExperimentError;
+pub use folder::Timings;
+pub use records::{
+    curve_grids, ActorCriticFis, Checkpoint, CurveGrid, CurveRow, Records, TrialRow,
+};
+pub use report::{format_cell, report_markdown};
+pub use request::{
+    run_play, PlayPlan, PlayReport, PlayRequest, Reproduce, ReproducePlan, ReproduceRequest,
+    RunOptions, TrainPlan, TrainRequest,
+};
+pub use results::{
+    AllResult, EvalRow, ExperimentResult, FigureResult, FigureRun, PathSummary, TableResult,
+    TableRun,
+};
+pub use runner::{
+    run_all, run_figure, run_reproduce, run_table, run_train, ExperimentRun, ReproduceRun,
+};
+
+#[cfg(test)]
+mod tests;

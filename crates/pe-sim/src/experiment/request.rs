@@ -1,0 +1,494 @@
+//! One request type per command, owning that command's defaults: [`PlayRequest`] (`rgfacl
+//! play`, `rgfacl.play`), [`TrainRequest`] (`rgfacl train`, `rgfacl.train`) and
+//! [`ReproduceRequest`] (`rgfacl reproduce`, `rgfacl.reproduce`).
+//!
+//! A request holds what the caller said, `None` for "the default"; `resolve` fills the
+//! defaults, checks every value once and returns a plan ([`PlayPlan`], [`TrainPlan`],
+//! [`ReproducePlan`]) that only `resolve` can make, so a runner never sees an unchecked value
+//! and never checks one again. The command line and the Python bindings parse their arguments
+//! into a request and do nothing else, so both have the same defaults by construction.
+//!
+//! | command | default |
+//! | --- | --- |
+//! | play | game 1; classical pursuer; the game's evader strategy; evader start = the config's `game.evader` (x, y), (-10, -10) by default; the game's episode length |
+//! | train | RGFACL; game 2; 200 episodes; the game's episode length; 20 trials; seed 1; the game's paper starts |
+//! | reproduce | the paper's episodes, steps and trials for each table and figure; seed 1 |
+//!
+//! Every command takes the same run configuration ([`RunConfig`], one TOML layout with
+//! sections `game`, `learner`, `evader_learner`, `fis`, `starts`); `play` uses its `game`.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use fuzzy_core::Algorithm;
+use serde::Serialize;
+
+use super::catalogue::{Experiment, FigureSpec, TableSpec};
+use super::error::ExperimentError;
+use crate::config::GameConfig;
+use crate::game::Side;
+use crate::paper::PaperGame;
+use crate::play::PlayError;
+use crate::train::{Policy, RunConfig, TrainSpec};
+
+/// The run seed when none is given.
+pub const DEFAULT_SEED: u64 = 1;
+/// `train`'s learner when none is given.
+pub const DEFAULT_ALGORITHM: Algorithm = Algorithm::Rgfacl;
+/// `train`'s game when none is given.
+pub const DEFAULT_TRAIN_GAME: PaperGame = PaperGame::Two;
+/// `play`'s game when none is given.
+pub const DEFAULT_PLAY_GAME: PaperGame = PaperGame::One;
+/// `train`'s episodes per trial when none is given.
+pub const DEFAULT_EPISODES: usize = 200;
+/// `train`'s trials when none is given (the paper's 20).
+pub const DEFAULT_TRIALS: usize = 20;
+
+/// The largest coordinate accepted for an evader start (m): the paper's starts are within 15 m;
+/// 10 km keeps every distance and time finite with room for any real experiment.
+pub const MAX_START_COORD: f64 = 1e4;
+
+/// Only `resolve` makes a plan.
+#[derive(Debug, Clone, PartialEq)]
+struct Sealed;
+
+fn at_least_one(what: &'static str, v: usize) -> Result<usize, ExperimentError> {
+    if v == 0 {
+        return Err(ExperimentError::Invalid {
+            what,
+            expected: "a whole number >= 1",
+            found: "0".into(),
+        });
+    }
+    Ok(v)
+}
+
+/// An evader start: two finite numbers within [`MAX_START_COORD`].
+pub fn check_start(what: &'static str, (x, y): (f64, f64)) -> Result<(f64, f64), ExperimentError> {
+    if x.is_finite() && y.is_finite() && x.abs() <= MAX_START_COORD && y.abs() <= MAX_START_COORD {
+        Ok((x, y))
+    } else {
+        Err(ExperimentError::Invalid {
+            what,
+            expected: "two finite numbers within +-10000 m",
+            found: format!("({x}, {y})"),
+        })
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// play
+// ---------------------------------------------------------------------------------------------
+
+/// What `play` plays: one noise-free game between two policies (fixed strategies or learned
+/// actors). `None` fields take the defaults of the module table.
+#[derive(Debug, Clone, Default)]
+pub struct PlayRequest {
+    /// The paper's game: sets the default evader strategy and step limit.
+    pub game: Option<PaperGame>,
+    /// Who steers the pursuer.
+    pub pursuer: Option<Policy>,
+    /// Who steers the evader.
+    pub evader: Option<Policy>,
+    /// The evader's start (m).
+    pub evader_start: Option<(f64, f64)>,
+    /// Most steps to play.
+    pub steps: Option<usize>,
+    /// The run configuration; its `game` section is the game played.
+    pub config: RunConfig,
+    /// Record the trajectory.
+    pub record_path: bool,
+}
+
+/// A checked [`PlayRequest`].
+#[derive(Debug, Clone)]
+pub struct PlayPlan {
+    /// The game.
+    pub game: PaperGame,
+    /// The pursuer's policy.
+    pub pursuer: Policy,
+    /// The evader's policy.
+    pub evader: Policy,
+    /// The evader's start (m).
+    pub evader_start: (f64, f64),
+    /// Most steps.
+    pub steps: usize,
+    /// The game's constants.
+    pub config: GameConfig,
+    /// Record the trajectory.
+    pub record_path: bool,
+    _sealed: Sealed,
+}
+
+fn check_policy(side: Side, p: Policy) -> Result<Policy, ExperimentError> {
+    match &p {
+        Policy::Strategy(s) => s.check_side(side).map_err(PlayError::from)?,
+        Policy::Learned(f) => {
+            if f.n_inputs() != 2 {
+                return Err(ExperimentError::Invalid {
+                    what: match side {
+                        Side::Pursuer => "pursuer",
+                        Side::Evader => "evader",
+                    },
+                    expected: "a Fis with 2 inputs (delta, delta_dot)",
+                    found: format!("a Fis with {} inputs", f.n_inputs()),
+                });
+            }
+        }
+    }
+    Ok(p)
+}
+
+impl PlayRequest {
+    /// Fill the defaults and check everything once.
+    pub fn resolve(self) -> Result<PlayPlan, ExperimentError> {
+        let game = self.game.unwrap_or(DEFAULT_PLAY_GAME);
+        let cfg = self.config.game;
+        cfg.validate().map_err(PlayError::from)?;
+        let pursuer = self
+            .pursuer
+            .unwrap_or(Policy::Strategy(game.pursuer_strategy()));
+        let evader = self
+            .evader
+            .unwrap_or(Policy::Strategy(game.evader_strategy()));
+        let start = self.evader_start.unwrap_or((cfg.evader.x, cfg.evader.y));
+        Ok(PlayPlan {
+            game,
+            pursuer: check_policy(Side::Pursuer, pursuer)?,
+            evader: check_policy(Side::Evader, evader)?,
+            evader_start: check_start("evader_start", start)?,
+            steps: at_least_one("steps", self.steps.unwrap_or(game.episode_steps()))?,
+            config: cfg,
+            record_path: self.record_path,
+            _sealed: Sealed,
+        })
+    }
+}
+
+/// What `play --json` prints: what was played, then the outcome.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PlayReport {
+    /// The game, 1 to 3.
+    pub game: PaperGame,
+    /// The pursuer's strategy name, or `fis` for a learned actor.
+    pub pursuer: String,
+    /// The evader's strategy name, or `fis`.
+    pub evader: String,
+    /// The evader's start (m).
+    pub evader_start: [f64; 2],
+    /// Sampling time (s).
+    pub dt: f64,
+    /// Most steps.
+    pub max_steps: usize,
+    /// The outcome (the path is not part of the JSON).
+    #[serde(flatten)]
+    pub result: crate::play::PlayResult,
+}
+
+fn policy_name(p: &Policy) -> String {
+    match p {
+        Policy::Strategy(s) => s.name().to_string(),
+        Policy::Learned(_) => "fis".to_string(),
+    }
+}
+
+impl PlayReport {
+    /// The outcome as one sentence.
+    pub fn render_text(&self) -> String {
+        let who = format!(
+            "game {}: {} pursuer vs {} evader from ({}, {})",
+            self.game, self.pursuer, self.evader, self.evader_start[0], self.evader_start[1]
+        );
+        let r = &self.result;
+        match r.capture_time {
+            Some(t) => format!(
+                "{who}: captured at t = {t:.2} s ({} steps); min distance {:.4} m\n",
+                r.steps, r.min_distance
+            ),
+            None => format!(
+                "{who}: no capture in {} steps ({:.2} s); min distance {:.4} m, final distance {:.4} m\n",
+                r.steps,
+                r.steps as f64 * self.dt,
+                r.min_distance,
+                r.final_distance
+            ),
+        }
+    }
+}
+
+/// Play a checked request.
+pub fn run_play(plan: &PlayPlan) -> PlayReport {
+    let result = crate::train::evaluate(
+        &plan.config,
+        &plan.pursuer,
+        &plan.evader,
+        plan.evader_start,
+        plan.steps,
+        plan.record_path,
+    );
+    PlayReport {
+        game: plan.game,
+        pursuer: policy_name(&plan.pursuer),
+        evader: policy_name(&plan.evader),
+        evader_start: [plan.evader_start.0, plan.evader_start.1],
+        dt: plan.config.dt,
+        max_steps: plan.steps,
+        result,
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// train
+// ---------------------------------------------------------------------------------------------
+
+/// What `train` runs: one learner on one game, `trials` independent trials, each trained
+/// pursuer evaluated (noise-free) from every evaluation start. `None` fields take the
+/// defaults of the module table.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct TrainRequest {
+    /// The learner.
+    pub algorithm: Option<Algorithm>,
+    /// The game (game 3: the learned pursuer is evaluated against the learned evader).
+    pub game: Option<PaperGame>,
+    /// Episodes per trial.
+    pub episodes: Option<usize>,
+    /// Steps per episode, and the evaluation game's limit.
+    pub steps: Option<usize>,
+    /// Independent trials.
+    pub trials: Option<usize>,
+    /// The run seed.
+    pub seed: Option<u64>,
+    /// Evader starts of the evaluation games.
+    pub eval_starts: Option<Vec<(f64, f64)>>,
+    /// The run configuration.
+    pub config: RunConfig,
+}
+
+/// A checked [`TrainRequest`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrainPlan {
+    /// What each trial trains.
+    pub spec: TrainSpec,
+    /// Independent trials.
+    pub trials: usize,
+    /// The run seed.
+    pub seed: u64,
+    /// Evader starts of the evaluation games.
+    pub eval_starts: Vec<(f64, f64)>,
+    _sealed: Sealed,
+}
+
+impl TrainRequest {
+    /// Fill the defaults and check everything once.
+    pub fn resolve(self) -> Result<TrainPlan, ExperimentError> {
+        let algorithm = self.algorithm.unwrap_or(DEFAULT_ALGORITHM);
+        let game = self.game.unwrap_or(DEFAULT_TRAIN_GAME);
+        let episodes = at_least_one("episodes", self.episodes.unwrap_or(DEFAULT_EPISODES))?;
+        let steps = at_least_one("steps", self.steps.unwrap_or(game.episode_steps()))?;
+        let trials = at_least_one("trials", self.trials.unwrap_or(DEFAULT_TRIALS))?;
+        let eval_starts = self
+            .eval_starts
+            .unwrap_or_else(|| game.evaluation_starts().to_vec());
+        if eval_starts.is_empty() {
+            return Err(ExperimentError::Invalid {
+                what: "eval_starts",
+                expected: "at least one start",
+                found: "none".into(),
+            });
+        }
+        for &s in &eval_starts {
+            check_start("eval_starts", s)?;
+        }
+        self.config.validate()?;
+        Ok(TrainPlan {
+            spec: TrainSpec::checked(algorithm, game, episodes, steps, self.config),
+            trials,
+            seed: self.seed.unwrap_or(DEFAULT_SEED),
+            eval_starts,
+            _sealed: Sealed,
+        })
+    }
+}
+
+impl TrainPlan {
+    /// Episodes trained over all trials (for a progress bar).
+    pub fn total_episodes(&self) -> u64 {
+        (self.trials as u64).saturating_mul(self.spec.episodes() as u64)
+    }
+
+    /// The default output folder, cleanrl style: `runs/game2__rgfacl__seed7`.
+    pub fn default_out(&self) -> PathBuf {
+        Path::new("runs").join(format!(
+            "game{}__{}__seed{}",
+            self.spec.game(),
+            self.spec.algorithm(),
+            self.seed
+        ))
+    }
+
+    /// The command that reruns this plan (with `--config config.toml` appended by the folder).
+    pub fn rerun(&self) -> String {
+        let s = &self.spec;
+        let mut rerun = format!(
+            "rgfacl train --algo {} --game {} --episodes {} --steps {} --trials {} --seed {}",
+            s.algorithm(),
+            s.game(),
+            s.episodes(),
+            s.steps(),
+            self.trials,
+            self.seed
+        );
+        for (x, y) in &self.eval_starts {
+            let _ = write!(rerun, " --eval-start={x},{y}");
+        }
+        rerun
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// reproduce
+// ---------------------------------------------------------------------------------------------
+
+/// Which of the paper's results to reproduce.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Reproduce {
+    /// One of Tables 2-4.
+    Table(u8),
+    /// One of Figures 4-9.
+    Figure(u8),
+    /// Tables 2-4 and Figures 4-9, plus `REPORT.md`.
+    All,
+}
+
+/// What `reproduce` runs: the paper's settings for each table and figure, with optional
+/// overrides (trials; episodes and steps for quick checks only).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReproduceRequest {
+    /// Which results.
+    pub what: Reproduce,
+    /// The run seed.
+    pub seed: Option<u64>,
+    /// Trials per learner instead of the paper's (tables: 20; figures: 1).
+    pub trials: Option<usize>,
+    /// Episodes per trial instead of the paper's.
+    pub episodes: Option<usize>,
+    /// Steps per episode instead of the paper's.
+    pub steps: Option<usize>,
+    /// The run configuration.
+    pub config: RunConfig,
+}
+
+impl ReproduceRequest {
+    /// The paper's settings for `what`, seed 1, the default configuration.
+    pub fn new(what: Reproduce) -> Self {
+        ReproduceRequest {
+            what,
+            seed: None,
+            trials: None,
+            episodes: None,
+            steps: None,
+            config: RunConfig::default(),
+        }
+    }
+
+    /// Check everything once.
+    pub fn resolve(self) -> Result<ReproducePlan, ExperimentError> {
+        let experiments = match self.what {
+            Reproduce::Table(n) => vec![Experiment::Table(TableSpec::get(n)?)],
+            Reproduce::Figure(n) => vec![Experiment::Figure(FigureSpec::get(n)?)],
+            Reproduce::All => Experiment::all(),
+        };
+        for (what, v) in [
+            ("trials", self.trials),
+            ("episodes", self.episodes),
+            ("steps", self.steps),
+        ] {
+            if let Some(v) = v {
+                at_least_one(what, v)?;
+            }
+        }
+        self.config.validate()?;
+        Ok(ReproducePlan {
+            what: self.what,
+            experiments,
+            opts: RunOptions {
+                seed: self.seed.unwrap_or(DEFAULT_SEED),
+                trials: self.trials,
+                episodes: self.episodes,
+                steps: self.steps,
+                config: self.config,
+                _sealed: Sealed,
+            },
+        })
+    }
+}
+
+/// Settings shared by the experiments of one `reproduce` run: seed, configuration, and the
+/// overrides of the paper's trials, episodes and steps. Checked: made by
+/// [`ReproduceRequest::resolve`] only.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunOptions {
+    /// The run seed; trial `k` is seeded from `(seed, k)`.
+    pub seed: u64,
+    /// Trials per learner instead of the paper's.
+    pub trials: Option<usize>,
+    /// Episodes per trial instead of the paper's.
+    pub episodes: Option<usize>,
+    /// Steps per episode instead of the paper's.
+    pub steps: Option<usize>,
+    /// The run configuration.
+    pub config: RunConfig,
+    _sealed: Sealed,
+}
+
+impl RunOptions {
+    /// `(episodes, steps, trials)` with the overrides applied to the given defaults.
+    pub fn resolve(&self, episodes: usize, steps: usize, trials: usize) -> (usize, usize, usize) {
+        (
+            self.episodes.unwrap_or(episodes),
+            self.steps.unwrap_or(steps),
+            self.trials.unwrap_or(trials),
+        )
+    }
+
+    /// The overrides as command-line flags, for the rerun line of `config.toml`.
+    pub(crate) fn override_flags(&self) -> String {
+        let mut s = String::new();
+        if let Some(e) = self.episodes {
+            let _ = write!(s, " --episodes {e}");
+        }
+        if let Some(st) = self.steps {
+            let _ = write!(s, " --steps {st}");
+        }
+        s
+    }
+}
+
+/// A checked [`ReproduceRequest`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReproducePlan {
+    /// Which results were asked for.
+    pub what: Reproduce,
+    /// The experiments, tables first.
+    pub experiments: Vec<Experiment>,
+    /// Seed, overrides and configuration.
+    pub opts: RunOptions,
+}
+
+impl ReproducePlan {
+    /// Episodes trained over the whole run (for a progress bar).
+    pub fn total_episodes(&self) -> u64 {
+        self.experiments
+            .iter()
+            .map(|e| e.total_episodes(&self.opts))
+            .sum()
+    }
+
+    /// The default output folder: `runs/table3`, `runs/figure6`, or `runs/paper` for all.
+    pub fn default_out(&self) -> PathBuf {
+        match (self.what, self.experiments.first()) {
+            (Reproduce::All, _) | (_, None) => PathBuf::from("runs/paper"),
+            (_, Some(e)) => Path::new("runs").join(e.name()),
+        }
+    }
+}

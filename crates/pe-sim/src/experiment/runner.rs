@@ -1,0 +1,492 @@
+//! The runners: checked plans in, results (and, with an output folder, files) out.
+//!
+//! | runner | what | result |
+//! | --- | --- | --- |
+//! | [`run_train`] | one learner, N trials, evaluated from chosen starts | [`TableRun`] |
+//! | [`run_table`] | the classical row and the three learners of one table | [`TableRun`] |
+//! | [`run_figure`] | game 3 with one learner; learned and classical paths | [`FigureRun`] |
+//! | [`run_all`] | every table and figure, plus `REPORT.md` | [`AllResult`] |
+//! | [`run_reproduce`] | whichever of the three a [`ReproducePlan`] asks for | [`ReproduceRun`] |
+//!
+//! Every runner reduces to one list of jobs (one trained and evaluated trial each), run in
+//! parallel with rayon and collected in job order, so nothing depends on the thread count;
+//! [`run_all`] puts every table's and figure's trials in one list, so both cores stay busy to
+//! the end of the run.
+
+use std::path::Path;
+
+use rayon::prelude::*;
+
+use super::catalogue::{Experiment, FigureSpec, Method, TableSpec};
+use super::error::ExperimentError;
+use super::folder;
+use super::records::{ActorCriticFis, Checkpoint, CurveRow, Records, TrialRow};
+use super::request::{Reproduce, ReproducePlan, RunOptions, TrainPlan};
+use super::results::{
+    eval_row, AllResult, EvalRow, ExperimentResult, FigureResult, FigureRun, PathSummary,
+    TableResult, TableRun,
+};
+use crate::paper::PaperGame;
+use crate::play::PlayResult;
+use crate::train::{evaluate, train_trial, Policy, TrainSpec};
+
+/// A trained and evaluated trial.
+struct Trained {
+    trial: usize,
+    checkpoint: Checkpoint,
+    curve: Vec<CurveRow>,
+    evals: Vec<PlayResult>,
+}
+
+/// The work of one experiment: `trials` trials of each spec, evaluated from `starts`.
+struct Work<'a> {
+    specs: Vec<TrainSpec>,
+    trials: usize,
+    starts: &'a [(f64, f64)],
+    record_paths: bool,
+}
+
+impl Work<'_> {
+    fn jobs(&self) -> impl Iterator<Item = (&Self, usize, usize)> + '_ {
+        (0..self.specs.len()).flat_map(move |s| (0..self.trials).map(move |t| (self, s, t)))
+    }
+}
+
+/// Train and evaluate one trial of `work.specs[s]`.
+fn run_job(
+    work: &Work<'_>,
+    s: usize,
+    trial: usize,
+    seed: u64,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Trained, ExperimentError> {
+    let spec = &work.specs[s];
+    let r = train_trial(spec, seed, trial, progress).map_err(|source| ExperimentError::Trial {
+        algorithm: spec.algorithm(),
+        trial,
+        source,
+    })?;
+    let (p, e) = r.policies(spec.game());
+    let cfg = &spec.config().game;
+    let evals = work
+        .starts
+        .iter()
+        .map(|&st| evaluate(cfg, &p, &e, st, spec.steps(), work.record_paths))
+        .collect();
+    let pair = |l: &fuzzy_core::ActorCritic| ActorCriticFis {
+        actor: l.actor.clone(),
+        critic: l.critic.approx.clone(),
+    };
+    let curve = r
+        .curve
+        .iter()
+        .map(|c| CurveRow {
+            algorithm: spec.algorithm(),
+            trial,
+            episode: c.episode,
+            captured: c.captured,
+            capture_time: c.capture_time,
+            steps: c.steps,
+            return_pursuer: c.return_pursuer,
+            mean_abs_td: c.mean_abs_td,
+        })
+        .collect();
+    Ok(Trained {
+        trial,
+        checkpoint: Checkpoint {
+            algorithm: spec.algorithm(),
+            game: spec.game(),
+            trial,
+            seed,
+            episodes: spec.episodes(),
+            steps: spec.steps(),
+            pursuer: pair(&r.pursuer),
+            evader: r.evader.as_ref().map(pair),
+        },
+        curve,
+        evals,
+    })
+}
+
+/// Every job of every work item, in parallel; results per work item in (spec, trial) order,
+/// whatever the thread count. The first failing job in that order wins.
+fn run_works(
+    works: &[Work<'_>],
+    seed: u64,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<Vec<Trained>>, ExperimentError> {
+    let jobs: Vec<(&Work<'_>, usize, usize)> = works.iter().flat_map(Work::jobs).collect();
+    let mut done = jobs
+        .par_iter()
+        .map(|&(w, s, t)| run_job(w, s, t, seed, progress))
+        .collect::<Vec<_>>()
+        .into_iter();
+    works
+        .iter()
+        .map(|w| {
+            done.by_ref()
+                .take(w.specs.len() * w.trials)
+                .collect::<Result<Vec<_>, _>>()
+        })
+        .collect()
+}
+
+fn trial_row(method: Method, trial: Option<usize>, start: (f64, f64), r: &PlayResult) -> TrialRow {
+    TrialRow {
+        algorithm: method,
+        trial,
+        start_x: start.0,
+        start_y: start.1,
+        captured: r.captured,
+        capture_time: r.capture_time,
+        min_distance: r.min_distance,
+    }
+}
+
+/// Rows, trial rows, curves and checkpoints of trained learners: rows in (learner, start)
+/// order, trial rows in (learner, trial, start) order. `trained` holds `specs.len()` blocks of
+/// trials, one per spec.
+fn learner_records(
+    specs: &[TrainSpec],
+    trained: Vec<Trained>,
+    starts: &[(f64, f64)],
+    paper: impl Fn(Method, usize) -> Option<super::catalogue::PaperCell>,
+    rows: &mut Vec<EvalRow>,
+    records: &mut Records,
+) {
+    let per_spec = trained.len() / specs.len().max(1);
+    for (spec, mine) in specs.iter().zip(trained.chunks(per_spec.max(1))) {
+        let m: Method = spec.algorithm().into();
+        for (i, &st) in starts.iter().enumerate() {
+            rows.push(eval_row(
+                m,
+                st,
+                mine.iter().map(|t| &t.evals[i]),
+                paper(m, i),
+            ));
+        }
+        for t in mine {
+            for (i, &st) in starts.iter().enumerate() {
+                records
+                    .trials
+                    .push(trial_row(m, Some(t.trial), st, &t.evals[i]));
+            }
+        }
+    }
+    for t in trained {
+        records.curves.extend(t.curve);
+        records.checkpoints.push(t.checkpoint);
+    }
+}
+
+/// Train one learner as `rgfacl train` does; with `out`, write the run folder there
+/// (`config.toml` first).
+pub fn run_train(
+    plan: &TrainPlan,
+    out: Option<&Path>,
+    progress: &(dyn Fn() + Sync),
+) -> Result<TableRun, ExperimentError> {
+    if let Some(dir) = out {
+        folder::write_config(dir, &folder::Header::train(plan), plan.spec.config())?;
+    }
+    let work = Work {
+        specs: vec![plan.spec.clone()],
+        trials: plan.trials,
+        starts: &plan.eval_starts,
+        record_paths: false,
+    };
+    let trained = run_works(std::slice::from_ref(&work), plan.seed, progress)?
+        .pop()
+        .unwrap_or_default();
+    let mut rows = Vec::new();
+    let mut records = Records::default();
+    learner_records(
+        &work.specs,
+        trained,
+        &plan.eval_starts,
+        |_, _| None,
+        &mut rows,
+        &mut records,
+    );
+    let spec = &plan.spec;
+    let run = TableRun {
+        result: TableResult {
+            table: None,
+            game: spec.game(),
+            episodes: spec.episodes(),
+            steps: spec.steps(),
+            trials: plan.trials,
+            seed: plan.seed,
+            rows,
+        },
+        records,
+    };
+    if let Some(dir) = out {
+        folder::write_table_run(dir, &run)?;
+    }
+    Ok(run)
+}
+
+fn table_work(table: &'static TableSpec, opts: &RunOptions) -> Work<'static> {
+    let (episodes, steps, trials) = opts.resolve(table.episodes, table.steps, table.trials);
+    Work {
+        specs: table
+            .learners
+            .iter()
+            .map(|&a| TrainSpec::checked(a, table.game, episodes, steps, opts.config.clone()))
+            .collect(),
+        trials,
+        starts: table.starts,
+        record_paths: false,
+    }
+}
+
+fn figure_work(fig: &'static FigureSpec, opts: &RunOptions) -> Work<'static> {
+    let (episodes, steps, trials) = opts.resolve(fig.episodes, fig.steps, fig.trials);
+    Work {
+        specs: vec![TrainSpec::checked(
+            fig.algorithm,
+            PaperGame::Three,
+            episodes,
+            steps,
+            opts.config.clone(),
+        )],
+        trials,
+        starts: std::slice::from_ref(&fig.start),
+        record_paths: true,
+    }
+}
+
+/// The classical row, then the learners' rows, of a table whose trials are trained.
+fn table_run(
+    table: &TableSpec,
+    opts: &RunOptions,
+    work: &Work<'_>,
+    trained: Vec<Trained>,
+) -> TableRun {
+    let (episodes, steps, trials) = opts.resolve(table.episodes, table.steps, table.trials);
+    let mut rows = Vec::new();
+    let mut records = Records::default();
+    let classical = Policy::Strategy(table.game.pursuer_strategy());
+    let evader = Policy::Strategy(table.game.evader_strategy());
+    for (i, &st) in table.starts.iter().enumerate() {
+        let r = evaluate(&opts.config.game, &classical, &evader, st, steps, false);
+        let paper = table.paper_cell(Method::Classical, i);
+        rows.push(eval_row(Method::Classical, st, [&r], paper));
+        records
+            .trials
+            .push(trial_row(Method::Classical, None, st, &r));
+    }
+    learner_records(
+        &work.specs,
+        trained,
+        table.starts,
+        |m, i| table.paper_cell(m, i),
+        &mut rows,
+        &mut records,
+    );
+    TableRun {
+        result: TableResult {
+            table: Some(table.number),
+            game: table.game,
+            episodes,
+            steps,
+            trials,
+            seed: opts.seed,
+            rows,
+        },
+        records,
+    }
+}
+
+/// The learned paths (one per trial) and the classical one of a figure whose trials are
+/// trained.
+fn figure_run(fig: &FigureSpec, opts: &RunOptions, trained: Vec<Trained>) -> FigureRun {
+    let (episodes, steps, trials) = opts.resolve(fig.episodes, fig.steps, fig.trials);
+    let game = PaperGame::Three;
+    let classical = evaluate(
+        &opts.config.game,
+        &Policy::Strategy(game.pursuer_strategy()),
+        &Policy::Strategy(game.evader_strategy()),
+        fig.start,
+        steps,
+        true,
+    );
+    let mut records = Records::default();
+    let mut learned = Vec::new();
+    let mut learned_paths = Vec::new();
+    let m: Method = fig.algorithm.into();
+    for t in &trained {
+        learned.push(PathSummary::new(Some(t.trial), &t.evals[0]));
+        records
+            .trials
+            .push(trial_row(m, Some(t.trial), fig.start, &t.evals[0]));
+    }
+    records
+        .trials
+        .push(trial_row(Method::Classical, None, fig.start, &classical));
+    for mut t in trained {
+        learned_paths.push(std::mem::take(&mut t.evals[0].path));
+        records.curves.extend(t.curve);
+        records.checkpoints.push(t.checkpoint);
+    }
+    FigureRun {
+        result: FigureResult {
+            figure: fig.number,
+            game,
+            algorithm: fig.algorithm,
+            episodes,
+            steps,
+            trials,
+            seed: opts.seed,
+            start: [fig.start.0, fig.start.1],
+            learned,
+            classical: PathSummary::new(None, &classical),
+            paper: fig.paper,
+        },
+        records,
+        learned_paths,
+        classical_path: classical.path,
+    }
+}
+
+/// A table's or a figure's run.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ExperimentRun {
+    /// A table.
+    Table(TableRun),
+    /// A figure.
+    Figure(FigureRun),
+}
+
+impl ExperimentRun {
+    /// The result printed by `--json`.
+    pub fn result(&self) -> ExperimentResult {
+        match self {
+            ExperimentRun::Table(t) => ExperimentResult::Table(t.result.clone()),
+            ExperimentRun::Figure(f) => ExperimentResult::Figure(f.result.clone()),
+        }
+    }
+}
+
+fn work_of(e: &Experiment, opts: &RunOptions) -> Work<'static> {
+    match *e {
+        Experiment::Table(t) => table_work(t, opts),
+        Experiment::Figure(f) => figure_work(f, opts),
+    }
+}
+
+/// Run `experiments` with all their trials in one parallel pool; with `out`, each into
+/// `out/<name>` when `nested` (`reproduce --all`), else into `out` itself. Every
+/// `config.toml` is written before any training starts.
+fn run_experiments(
+    experiments: &[Experiment],
+    opts: &RunOptions,
+    out: Option<&Path>,
+    nested: bool,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<ExperimentRun>, ExperimentError> {
+    let dir_of = |e: &Experiment| out.map(|d| if nested { d.join(e.name()) } else { d.into() });
+    for e in experiments {
+        if let Some(dir) = dir_of(e) {
+            folder::write_config(&dir, &folder::Header::experiment(e, opts), &opts.config)?;
+        }
+    }
+    let works: Vec<Work<'static>> = experiments.iter().map(|e| work_of(e, opts)).collect();
+    let trained = run_works(&works, opts.seed, progress)?;
+    let mut runs = Vec::with_capacity(experiments.len());
+    for ((e, work), trained) in experiments.iter().zip(&works).zip(trained) {
+        let run = match *e {
+            Experiment::Table(t) => ExperimentRun::Table(table_run(t, opts, work, trained)),
+            Experiment::Figure(f) => ExperimentRun::Figure(figure_run(f, opts, trained)),
+        };
+        if let Some(dir) = dir_of(e) {
+            match &run {
+                ExperimentRun::Table(t) => folder::write_table_run(&dir, t)?,
+                ExperimentRun::Figure(f) => folder::write_figure_run(&dir, f)?,
+            }
+        }
+        runs.push(run);
+    }
+    Ok(runs)
+}
+
+/// Run one of Tables 2-4: the classical row and the table's learners; with `out`, write the
+/// run folder there (`config.toml` first).
+pub fn run_table(
+    table: &'static TableSpec,
+    opts: &RunOptions,
+    out: Option<&Path>,
+    progress: &(dyn Fn() + Sync),
+) -> Result<TableRun, ExperimentError> {
+    match run_experiments(&[Experiment::Table(table)], opts, out, false, progress)?.pop() {
+        Some(ExperimentRun::Table(t)) => Ok(t),
+        _ => unreachable!("one table in, one table out"),
+    }
+}
+
+/// Run one of Figures 4-9: game 3 with the figure's learner for both robots, then the paths
+/// from the figure's start (learned vs learned per trial, classical vs classical once); with
+/// `out`, write the run folder there (`config.toml` first).
+pub fn run_figure(
+    fig: &'static FigureSpec,
+    opts: &RunOptions,
+    out: Option<&Path>,
+    progress: &(dyn Fn() + Sync),
+) -> Result<FigureRun, ExperimentError> {
+    match run_experiments(&[Experiment::Figure(fig)], opts, out, false, progress)?.pop() {
+        Some(ExperimentRun::Figure(f)) => Ok(f),
+        _ => unreachable!("one figure in, one figure out"),
+    }
+}
+
+/// Run Tables 2-4 and Figures 4-9; with `out`, each into `out/table2`, ..., `out/figure9`, the
+/// combined `out/REPORT.md`, and last `out/timings.json`.
+pub fn run_all(
+    opts: &RunOptions,
+    out: Option<&Path>,
+    progress: &(dyn Fn() + Sync),
+) -> Result<AllResult, ExperimentError> {
+    let t0 = std::time::Instant::now();
+    let runs = run_experiments(&Experiment::all(), opts, out, true, progress)?;
+    let all = AllResult {
+        seed: opts.seed,
+        experiments: runs.iter().map(ExperimentRun::result).collect(),
+    };
+    if let Some(dir) = out {
+        folder::write_report(dir, &all, opts)?;
+        let timings = folder::Timings {
+            threads: rayon::current_num_threads(),
+            wall_seconds: t0.elapsed().as_secs_f64(),
+        };
+        folder::write_timings(dir, &timings)?;
+    }
+    Ok(all)
+}
+
+/// What [`run_reproduce`] returns.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ReproduceRun {
+    /// One table or figure.
+    One(Box<ExperimentRun>),
+    /// Everything.
+    All(AllResult),
+}
+
+/// Run a checked `reproduce` request; with `out`, write there (see [`run_all`],
+/// [`run_table`], [`run_figure`]).
+pub fn run_reproduce(
+    plan: &ReproducePlan,
+    out: Option<&Path>,
+    progress: &(dyn Fn() + Sync),
+) -> Result<ReproduceRun, ExperimentError> {
+    let opts = &plan.opts;
+    if plan.what == Reproduce::All {
+        return Ok(ReproduceRun::All(run_all(opts, out, progress)?));
+    }
+    let mut runs = run_experiments(&plan.experiments, opts, out, false, progress)?;
+    match runs.pop() {
+        Some(run) if runs.is_empty() => Ok(ReproduceRun::One(Box::new(run))),
+        _ => unreachable!("a table or figure plan holds one experiment"),
+    }
+}
