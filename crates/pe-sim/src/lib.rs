@@ -78,6 +78,7 @@
 #![warn(missing_docs)]
 
 pub mod config;
+pub mod control;
 pub mod dynamics;
 pub mod experiment;
 pub mod game;

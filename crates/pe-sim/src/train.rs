@@ -18,6 +18,7 @@ use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 
 use crate::config::{ConfigError, GameConfig};
+use crate::control::RunControl;
 use crate::game::{Game, Side};
 use crate::paper::PaperGame;
 use crate::play::{play_controllers, PlayResult};
@@ -37,6 +38,9 @@ pub enum TrainError {
     /// A FIS could not be built.
     #[error("fis: {0}")]
     Fis(#[from] FisError),
+    /// The run was stopped from outside (Ctrl-C, SIGTERM, `KeyboardInterrupt`).
+    #[error("interrupted")]
+    Interrupted,
     /// A training-start or FIS-initialisation setting is invalid.
     #[error("{field} = {value}: {expected}")]
     Setting {
@@ -322,18 +326,23 @@ impl Trial {
 }
 
 /// Train one trial: fresh learners seeded from `(seed, trial)`, then `spec.episodes()`
-/// episodes. `on_episode` is called after every episode (for progress bars).
+/// episodes. `control` is told after every episode (for progress bars) and asked whether to
+/// stop before every episode ([`TrainError::Interrupted`]); a closure `&|| ...` is a control
+/// that only ticks.
 pub fn train_trial(
     spec: &TrainSpec,
     seed: u64,
     trial: usize,
-    on_episode: &(dyn Fn() + Sync),
+    control: &dyn RunControl,
 ) -> Result<TrialResult, TrainError> {
     let mut run = Trial::new(spec, seed, trial)?;
     let mut curve = Vec::with_capacity(spec.episodes);
     for episode in 0..spec.episodes {
+        if control.cancelled() {
+            return Err(TrainError::Interrupted);
+        }
         curve.push(run.episode(spec, episode)?);
-        on_episode();
+        control.episode_done();
     }
     Ok(TrialResult {
         trial,

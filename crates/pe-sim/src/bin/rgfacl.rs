@@ -19,9 +19,12 @@ use fuzzy_core::Algorithm;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::Serialize;
 
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use pe_sim::control::{Control, FolderMode};
 use pe_sim::experiment::{
-    run_play, run_reproduce, run_train, PlayRequest, Reproduce, ReproduceRequest, ReproduceRun,
-    TrainRequest,
+    run_play, run_reproduce, run_train, Checkpoint, ExperimentError, PlayRequest, Reproduce,
+    ReproduceRequest, ReproduceRun, TrainRequest,
 };
 use pe_sim::output::write_csv_atomic;
 use pe_sim::paper::PaperGame;
@@ -48,6 +51,80 @@ enum Command {
     /// Run one of the paper's Tables 2-4 or Figures 4-9, or all of them, and print ours beside
     /// the paper's numbers.
     Reproduce(ReproduceArgs),
+    /// Play one noise-free game with a saved controller (`controllers/<algo>_trial<NN>.json`
+    /// of a run folder) as the pursuer (and, game 3, its learned evader).
+    Eval(EvalArgs),
+    /// Write a saved controller's actor (or critic) as a fuzzylite FLL file.
+    Export(ExportArgs),
+}
+
+/// Where a run writes: `--out DIR` (refusing a folder holding another run unless `--force`)
+/// or `--resume DIR`.
+#[derive(Debug, Args)]
+struct OutArgs {
+    /// Output folder; a folder holding anything but this same run is refused unless --force
+    /// [default: see the command].
+    #[arg(long, value_name = "DIR", conflicts_with = "resume")]
+    out: Option<PathBuf>,
+
+    /// Clear the output folder first, whatever it holds.
+    #[arg(long, requires = "out")]
+    force: bool,
+
+    /// Continue the interrupted run in DIR (same command, configuration and version) from the
+    /// trials it finished; the finished folder is the same, byte for byte, as an
+    /// uninterrupted run's.
+    #[arg(long, value_name = "DIR")]
+    resume: Option<PathBuf>,
+}
+
+impl OutArgs {
+    fn resolve(self, default: impl FnOnce() -> PathBuf) -> (PathBuf, FolderMode) {
+        match (self.resume, self.out) {
+            (Some(dir), _) => (dir, FolderMode::Resume),
+            (None, Some(dir)) if self.force => (dir, FolderMode::Force),
+            (None, Some(dir)) => (dir, FolderMode::New),
+            (None, None) => (default(), FolderMode::New),
+        }
+    }
+}
+
+/// Set by the first SIGINT / SIGTERM; a second one exits at once.
+static CANCEL: AtomicBool = AtomicBool::new(false);
+
+fn install_signal_handler() {
+    let _ = ctrlc::set_handler(|| {
+        if CANCEL.swap(true, Ordering::SeqCst) {
+            std::process::exit(130);
+        }
+    });
+}
+
+/// An interrupted run, reported with exit code 130.
+#[derive(Debug)]
+struct Stopped(String);
+
+impl std::fmt::Display for Stopped {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for Stopped {}
+
+/// A run's error, with an interruption said as what was kept and how to go on.
+fn stopped(e: ExperimentError, dir: &Path) -> anyhow::Error {
+    match e {
+        ExperimentError::Interrupted { finished, total } => Stopped(format!(
+            "interrupted: {finished} of {total} trials had finished; they are kept in `{}` \
+             (its manifest.json says \"running\"); rerun the same command with `--resume {}` \
+             in place of --out to finish it",
+            dir.display(),
+            dir.display()
+        ))
+        .into(),
+        e => e.into(),
+    }
 }
 
 /// Flags every command shares.
@@ -107,9 +184,9 @@ struct TrainArgs {
           allow_hyphen_values = true, action = clap::ArgAction::Append)]
     eval_start: Vec<(f64, f64)>,
 
-    /// Output folder [default: runs/game<G>__<algo>__seed<S>].
-    #[arg(long, value_name = "DIR")]
-    out: Option<PathBuf>,
+    /// [default output folder: runs/game<G>__<algo>__seed<S>]
+    #[command(flatten)]
+    out: OutArgs,
 
     #[command(flatten)]
     common: Common,
@@ -147,9 +224,9 @@ struct ReproduceArgs {
     #[arg(long, value_name = "S")]
     seed: Option<u64>,
 
-    /// Output folder [default: runs/table<N>, runs/figure<N>, or runs/paper for --all].
-    #[arg(long, value_name = "DIR")]
-    out: Option<PathBuf>,
+    /// [default output folder: runs/table<N>, runs/figure<N>, or runs/paper for --all]
+    #[command(flatten)]
+    out: OutArgs,
 
     #[command(flatten)]
     common: Common,
@@ -292,11 +369,13 @@ fn run_train_cmd(args: TrainArgs) -> Result<()> {
         config: args.common.run_config()?,
     };
     let plan = req.resolve()?;
-    let dir = args.out.unwrap_or_else(|| plan.default_out());
+    let (dir, mode) = args.out.resolve(|| plan.default_out());
     let bar = progress_bar(plan.total_episodes(), args.quiet);
-    let run = run_train(&plan, Some(&dir), &|| bar.inc(1));
+    let tick = || bar.inc(1);
+    let control = Control::new(&tick).with_cancel(&CANCEL).with_folder(mode);
+    let run = run_train(&plan, Some(&dir), &control);
     bar.finish_and_clear();
-    let run = run?;
+    let run = run.map_err(|e| stopped(e, &dir))?;
     note(args.quiet, &dir);
     print_out(args.common.json, &run.result, || run.result.render_text())
 }
@@ -316,11 +395,13 @@ fn run_reproduce_cmd(args: ReproduceArgs) -> Result<()> {
         config: args.common.run_config()?,
     };
     let plan = req.resolve()?;
-    let dir = args.out.unwrap_or_else(|| plan.default_out());
+    let (dir, mode) = args.out.resolve(|| plan.default_out());
     let bar = progress_bar(plan.total_episodes(), args.quiet);
-    let run = run_reproduce(&plan, Some(&dir), &|| bar.inc(1));
+    let tick = || bar.inc(1);
+    let control = Control::new(&tick).with_cancel(&CANCEL).with_folder(mode);
+    let run = run_reproduce(&plan, Some(&dir), &control);
     bar.finish_and_clear();
-    let run = run?;
+    let run = run.map_err(|e| stopped(e, &dir))?;
     note(args.quiet, &dir);
     match run {
         ReproduceRun::All(all) => print_out(args.common.json, &all, || {
@@ -335,6 +416,111 @@ fn run_reproduce_cmd(args: ReproduceArgs) -> Result<()> {
             print_out(args.common.json, &result, || result.render_text())
         }
     }
+}
+
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+struct EvalArgs {
+    /// A saved controller: `controllers/<algo>_trial<NN>.json` of a run folder.
+    #[arg(long, value_name = "FILE.json")]
+    controller: PathBuf,
+
+    /// The game: 1 (simple evader), 2 (intelligent evader) or 3 (the controller's own learned
+    /// evader, game-3 controllers only) [default: the controller's game].
+    #[arg(long, value_parser = game_parser())]
+    game: Option<PaperGame>,
+
+    /// The evader's start, e.g. `--evader-start=-5,9` [default: the config's game.evader x, y].
+    #[arg(long, value_name = "X,Y", value_parser = parse_point, allow_hyphen_values = true)]
+    evader_start: Option<(f64, f64)>,
+
+    /// Maximum number of steps [default: the game's episode length, 600 or 3000].
+    #[arg(long, value_name = "N", value_parser = parse_count)]
+    steps: Option<usize>,
+
+    #[command(flatten)]
+    common: Common,
+
+    /// Write the trajectory to this CSV file.
+    #[arg(long, value_name = "FILE.csv")]
+    path: Option<PathBuf>,
+}
+
+fn run_eval_cmd(args: EvalArgs) -> Result<()> {
+    let c = Checkpoint::load(&args.controller)?;
+    let game = args.game.unwrap_or(c.game);
+    let evader = match (game, &c.evader) {
+        (PaperGame::Three, Some(e)) => Policy::Learned(e.actor.clone()),
+        (PaperGame::Three, None) => {
+            anyhow::bail!(
+                "game 3 needs a game-3 controller (one with a learned evader); `{}` is from game {}",
+                args.controller.display(),
+                c.game
+            )
+        }
+        (g, _) => Policy::Strategy(g.evader_strategy()),
+    };
+    let req = PlayRequest {
+        game: Some(game),
+        pursuer: Some(Policy::Learned(c.pursuer.actor.clone())),
+        evader: Some(evader),
+        evader_start: args.evader_start,
+        steps: args.steps,
+        config: args.common.run_config()?,
+        record_path: args.path.is_some(),
+    };
+    let report = run_play(&req.resolve()?);
+    if let Some(path) = &args.path {
+        write_csv_atomic(path, &report.result.path)?;
+    }
+    print_out(args.common.json, &report, || report.render_text())
+}
+
+#[derive(Debug, Args)]
+struct ExportArgs {
+    /// A saved controller: `controllers/<algo>_trial<NN>.json` of a run folder.
+    #[arg(long, value_name = "FILE.json")]
+    controller: PathBuf,
+
+    /// The FLL file to write.
+    #[arg(long, value_name = "FILE.fll")]
+    fll: PathBuf,
+
+    /// Which robot's controller (evader: game-3 controllers only).
+    #[arg(long, value_parser = ["pursuer", "evader"], default_value = "pursuer")]
+    side: String,
+
+    /// The actor (the steering controller) or the critic (the value estimate).
+    #[arg(long, value_parser = ["actor", "critic"], default_value = "actor")]
+    part: String,
+}
+
+fn run_export_cmd(args: ExportArgs) -> Result<()> {
+    let c = Checkpoint::load(&args.controller)?;
+    let pair = match (args.side.as_str(), &c.evader) {
+        ("evader", Some(e)) => e,
+        ("evader", None) => anyhow::bail!(
+            "`{}` has no evader (only game-3 controllers do)",
+            args.controller.display()
+        ),
+        _ => &c.pursuer,
+    };
+    let (fis, output) = match args.part.as_str() {
+        "critic" => (&pair.critic, "value"),
+        _ => (&pair.actor, "steering"),
+    };
+    let engine = format!("{}_{}_trial{:02}_{}_{}", c.algorithm, args.side, c.trial, args.part, c.game);
+    let inputs = ["delta".to_string(), "delta_dot".to_string()];
+    let text = fuzzy_core::fll::to_fll(fis, &engine, &inputs, output).map_err(anyhow::Error::msg)?;
+    pe_sim::output::write_atomic(&args.fll, |w| {
+        w.write_all(text.as_bytes())
+            .map_err(|source| pe_sim::output::OutputError::Io {
+                path: args.fll.clone(),
+                source,
+            })
+    })?;
+    eprintln!("wrote {}", args.fll.display());
+    Ok(())
 }
 
 /// clap's message on one line, without its usage and help hints.
@@ -368,13 +554,20 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    install_signal_handler();
     let result = match cli.command {
         Command::Play(args) => run_play_cmd(args),
         Command::Train(args) => run_train_cmd(args),
         Command::Reproduce(args) => run_reproduce_cmd(args),
+        Command::Eval(args) => run_eval_cmd(args),
+        Command::Export(args) => run_export_cmd(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
+        Err(e) if e.downcast_ref::<Stopped>().is_some() => {
+            eprintln!("{e}");
+            ExitCode::from(130)
+        }
         Err(e) => {
             // Library errors already include their cause in their message: print the top level
             // only (anyhow's `{:#}` would repeat the cause).

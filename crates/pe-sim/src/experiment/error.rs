@@ -74,4 +74,54 @@ pub enum ExperimentError {
     /// An output file could not be written.
     #[error(transparent)]
     Output(#[from] OutputError),
+    /// The run was stopped (Ctrl-C, SIGTERM, `KeyboardInterrupt`) before it finished.
+    #[error("interrupted: {finished} of {total} trials had finished")]
+    Interrupted {
+        /// Trials finished (and, with an output folder, recorded for `--resume`).
+        finished: usize,
+        /// Trials of the whole run.
+        total: usize,
+    },
+    /// A count or size is above its limit (checked before anything is allocated or written).
+    #[error("{what} must be at most {limit}, found {found}")]
+    TooLarge {
+        /// What was counted (the argument's name, or a product of them).
+        what: &'static str,
+        /// The limit.
+        limit: u64,
+        /// What was asked for.
+        found: u64,
+    },
+    /// The output folder cannot be used for this run.
+    #[error("cannot use output folder `{}`: {why}", path.display())]
+    FolderInUse {
+        /// The folder.
+        path: PathBuf,
+        /// Why not, and what to do.
+        why: &'static str,
+    },
+    /// `--resume` of a folder whose run differs from the one asked for.
+    #[error("cannot resume `{}`: its run differs in {fields} (it was `{was}`); rerun that command with --resume, or use --force or another --out", path.display())]
+    ResumeMismatch {
+        /// The folder.
+        path: PathBuf,
+        /// The manifest fields that differ.
+        fields: String,
+        /// The folder's command.
+        was: String,
+    },
+    /// `--resume` of a finished run.
+    #[error("run folder `{}` is already complete; nothing to resume", path.display())]
+    AlreadyComplete {
+        /// The folder.
+        path: PathBuf,
+    },
+    /// The output folder could not be cleared.
+    #[error("cannot clear `{}`: {source}", path.display())]
+    Clear {
+        /// The file or folder that would not go.
+        path: PathBuf,
+        /// The underlying error.
+        source: std::io::Error,
+    },
 }

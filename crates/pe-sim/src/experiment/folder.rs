@@ -201,3 +201,317 @@ pub fn write_timings(dir: &Path, t: &Timings) -> Result<(), ExperimentError> {
     write_json_atomic(&dir.join("timings.json"), t)?;
     Ok(())
 }
+
+// ---------------------------------------------------------------------------------------------
+// The manifest, the folder policy and the finished trials of an unfinished run
+// ---------------------------------------------------------------------------------------------
+
+/// The format of `manifest.json` (and of the trial files of `.partial/`); a folder written
+/// with another format is not resumed.
+pub const MANIFEST_FORMAT: u32 = 1;
+
+/// `manifest.json`: written first with `status = "running"`, rewritten last with `"complete"`.
+/// Two runs are the same run when everything but `status` is equal.
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
+pub struct Manifest {
+    /// [`MANIFEST_FORMAT`].
+    pub format: u32,
+    /// `running` until the run has written everything, then `complete`.
+    pub status: String,
+    /// The version of rgfacl that wrote the folder.
+    pub version: String,
+    /// The command that reruns this run (without `--config`).
+    pub command: String,
+    /// The run seed.
+    pub seed: u64,
+    /// The full resolved configuration.
+    pub config: serde_json::Value,
+}
+
+impl Manifest {
+    fn new(command: String, seed: u64, cfg: &RunConfig) -> Result<Manifest, ExperimentError> {
+        let config = serde_json::to_value(cfg).map_err(|e| ExperimentError::Invalid {
+            what: "config",
+            expected: "a configuration that can be written as JSON",
+            found: e.to_string(),
+        })?;
+        Ok(Manifest {
+            format: MANIFEST_FORMAT,
+            status: STATUS_RUNNING.into(),
+            version: env!("CARGO_PKG_VERSION").into(),
+            command,
+            seed,
+            config,
+        })
+    }
+
+    pub(crate) fn train(plan: &TrainPlan) -> Result<Manifest, ExperimentError> {
+        Manifest::new(plan.rerun(), plan.seed, plan.spec.config())
+    }
+
+    pub(crate) fn experiment(e: &Experiment, opts: &RunOptions) -> Result<Manifest, ExperimentError> {
+        let h = Header::experiment(e, opts);
+        Manifest::new(h.rerun, opts.seed, &opts.config)
+    }
+
+    pub(crate) fn all(opts: &RunOptions) -> Result<Manifest, ExperimentError> {
+        let mut command = format!("rgfacl reproduce --all --seed {}", opts.seed);
+        if let Some(t) = opts.trials {
+            let _ = write!(command, " --trials {t}");
+        }
+        command.push_str(&opts.override_flags());
+        Manifest::new(command, opts.seed, &opts.config)
+    }
+
+    /// What differs from `other`, ignoring `status`; empty for the same run.
+    fn differences(&self, other: &Manifest) -> Vec<&'static str> {
+        let mut d = Vec::new();
+        if self.format != other.format {
+            d.push("format");
+        }
+        if self.version != other.version {
+            d.push("version");
+        }
+        if self.command != other.command {
+            d.push("command");
+        }
+        if self.seed != other.seed {
+            d.push("seed");
+        }
+        if self.config != other.config {
+            d.push("config");
+        }
+        d
+    }
+}
+
+const STATUS_RUNNING: &str = "running";
+const STATUS_COMPLETE: &str = "complete";
+const MANIFEST: &str = "manifest.json";
+/// Where an unfinished run keeps its finished trials; removed when the run completes.
+pub const PARTIAL_DIR: &str = ".partial";
+
+/// A finished trial of an unfinished run, `.partial/<unit>.json`: what it learned and its
+/// learning curve (its evaluation games are replayed from the controllers on resume).
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
+pub(crate) struct TrialUnit {
+    pub(crate) format: u32,
+    pub(crate) checkpoint: super::records::Checkpoint,
+    pub(crate) curve: Vec<super::records::CurveRow>,
+}
+
+/// An output folder opened for a run: the manifest is written, the policy applied.
+#[derive(Debug)]
+pub struct RunFolder {
+    dir: std::path::PathBuf,
+    manifest: Manifest,
+}
+
+fn dir_entries(dir: &Path) -> Result<Vec<std::path::PathBuf>, ExperimentError> {
+    let rd = std::fs::read_dir(dir).map_err(|source| ExperimentError::Read {
+        path: dir.to_path_buf(),
+        source,
+    })?;
+    let mut v = Vec::new();
+    for e in rd {
+        let e = e.map_err(|source| ExperimentError::Read {
+            path: dir.to_path_buf(),
+            source,
+        })?;
+        v.push(e.path());
+    }
+    Ok(v)
+}
+
+fn read_manifest(dir: &Path) -> Option<Manifest> {
+    let text = std::fs::read_to_string(dir.join(MANIFEST)).ok()?;
+    serde_json::from_str(&text).ok()
+}
+
+fn remove_path(p: &Path) -> Result<(), ExperimentError> {
+    let r = if p.is_dir() && !p.is_symlink() {
+        std::fs::remove_dir_all(p)
+    } else {
+        std::fs::remove_file(p)
+    };
+    r.map_err(|source| ExperimentError::Clear {
+        path: p.to_path_buf(),
+        source,
+    })
+}
+
+/// Empty `dir` (its contents, not `dir` itself); refuses a folder that holds the working
+/// directory.
+fn clear_dir(dir: &Path) -> Result<(), ExperimentError> {
+    if let (Ok(d), Ok(cwd)) = (dir.canonicalize(), std::env::current_dir()) {
+        if cwd.starts_with(&d) {
+            return Err(ExperimentError::FolderInUse {
+                path: dir.to_path_buf(),
+                why: "it holds the working directory; --force will not clear it",
+            });
+        }
+    }
+    for p in dir_entries(dir)? {
+        remove_path(&p)?;
+    }
+    Ok(())
+}
+
+/// Remove the temporary files a killed writer can leave (`.<name>.tmp-<pid>-<n>`), anywhere
+/// under `dir`.
+fn remove_temporaries(dir: &Path) -> Result<(), ExperimentError> {
+    for p in dir_entries(dir)? {
+        let name = p.file_name().map(|n| n.to_string_lossy().into_owned());
+        if p.is_dir() && !p.is_symlink() {
+            remove_temporaries(&p)?;
+        } else if name.is_some_and(|n| n.starts_with('.') && n.contains(".tmp-")) {
+            remove_path(&p)?;
+        }
+    }
+    Ok(())
+}
+
+impl RunFolder {
+    /// Open `dir` for the run `manifest` describes under `mode`, then write the manifest
+    /// (`status = "running"`). Nothing is written when the folder is refused.
+    pub(crate) fn open(
+        dir: &Path,
+        manifest: Manifest,
+        mode: crate::control::FolderMode,
+    ) -> Result<RunFolder, ExperimentError> {
+        use crate::control::FolderMode;
+        let exists = dir.is_dir();
+        if dir.exists() && !exists {
+            return Err(ExperimentError::FolderInUse {
+                path: dir.to_path_buf(),
+                why: "it is a file, not a folder",
+            });
+        }
+        let empty = !exists || dir_entries(dir)?.is_empty();
+        let old = if exists { read_manifest(dir) } else { None };
+        match mode {
+            FolderMode::Resume => {
+                let Some(old) = old else {
+                    return Err(ExperimentError::FolderInUse {
+                        path: dir.to_path_buf(),
+                        why: "it holds no manifest.json of an rgfacl run, so there is nothing to resume",
+                    });
+                };
+                let diff = old.differences(&manifest);
+                if !diff.is_empty() {
+                    return Err(ExperimentError::ResumeMismatch {
+                        path: dir.to_path_buf(),
+                        fields: diff.join(", "),
+                        was: old.command,
+                    });
+                }
+                remove_temporaries(dir)?;
+                if old.status == STATUS_COMPLETE {
+                    let partial = dir.join(PARTIAL_DIR);
+                    if partial.exists() {
+                        remove_path(&partial)?;
+                    }
+                    return Err(ExperimentError::AlreadyComplete {
+                        path: dir.to_path_buf(),
+                    });
+                }
+            }
+            FolderMode::Force => {
+                if exists {
+                    clear_dir(dir)?;
+                }
+            }
+            FolderMode::New => {
+                let same = old.as_ref().is_some_and(|o| o.differences(&manifest).is_empty());
+                if !empty && !same {
+                    return Err(ExperimentError::FolderInUse {
+                        path: dir.to_path_buf(),
+                        why: if old.is_some() {
+                            "it holds another run (a different command, configuration, seed or version); \
+                             use --force to clear it, --resume to continue that run, or another --out"
+                        } else {
+                            "it is not empty and holds no rgfacl run; use --force to clear it or another --out"
+                        },
+                    });
+                }
+                if same {
+                    // The same run again: start it afresh.
+                    clear_dir(dir)?;
+                }
+            }
+        }
+        create_dir(dir)?;
+        let f = RunFolder {
+            dir: dir.to_path_buf(),
+            manifest,
+        };
+        write_json_atomic(&dir.join(MANIFEST), &f.manifest)?;
+        Ok(f)
+    }
+
+    /// The folder.
+    pub fn dir(&self) -> &Path {
+        &self.dir
+    }
+
+    fn unit_path(&self, key: &str) -> std::path::PathBuf {
+        self.dir.join(PARTIAL_DIR).join(format!("{key}.json"))
+    }
+
+    /// The finished trial `key`, if an earlier attempt recorded it.
+    pub(crate) fn load_unit(&self, key: &str) -> Result<Option<TrialUnit>, ExperimentError> {
+        let path = self.unit_path(key);
+        let text = match std::fs::read_to_string(&path) {
+            Ok(t) => t,
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+            Err(source) => return Err(ExperimentError::Read { path, source }),
+        };
+        let unit: TrialUnit =
+            serde_json::from_str(&text).map_err(|e| ExperimentError::Checkpoint {
+                path: path.clone(),
+                message: e.to_string(),
+            })?;
+        if unit.format != MANIFEST_FORMAT {
+            return Err(ExperimentError::Checkpoint {
+                path,
+                message: format!(
+                    "trial file format {} (this rgfacl writes {MANIFEST_FORMAT})",
+                    unit.format
+                ),
+            });
+        }
+        unit.checkpoint
+            .validate()
+            .map_err(|message| ExperimentError::Checkpoint { path, message })?;
+        Ok(Some(unit))
+    }
+
+    /// Record the finished trial `key` durably (atomic write, synced).
+    pub(crate) fn store_unit(&self, key: &str, unit: &TrialUnit) -> Result<(), ExperimentError> {
+        create_dir(&self.dir.join(PARTIAL_DIR))?;
+        write_json_atomic(&self.unit_path(key), unit)?;
+        Ok(())
+    }
+
+    /// Trials recorded so far.
+    pub fn finished_units(&self) -> usize {
+        std::fs::read_dir(self.dir.join(PARTIAL_DIR))
+            .map(|rd| {
+                rd.filter_map(Result::ok)
+                    .filter(|e| e.file_name().to_string_lossy().ends_with(".json"))
+                    .count()
+            })
+            .unwrap_or(0)
+    }
+
+    /// Mark the run complete (rewrite the manifest), then drop `.partial/`.
+    pub(crate) fn complete(mut self) -> Result<(), ExperimentError> {
+        self.manifest.status = STATUS_COMPLETE.into();
+        write_json_atomic(&self.dir.join(MANIFEST), &self.manifest)?;
+        let partial = self.dir.join(PARTIAL_DIR);
+        if partial.exists() {
+            remove_path(&partial)?;
+        }
+        Ok(())
+    }
+}

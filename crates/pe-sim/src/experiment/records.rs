@@ -32,7 +32,7 @@ pub struct TrialRow {
 }
 
 /// One training episode; a row of `curves.csv`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CurveRow {
     /// The learner.
     pub algorithm: Algorithm,
@@ -62,10 +62,21 @@ pub struct ActorCriticFis {
     pub critic: Fis,
 }
 
+/// The format of checkpoint files this version writes and reads.
+pub const CHECKPOINT_VERSION: u32 = 1;
+
+/// The largest checkpoint file read (a 2-input FIS with the largest MF count the
+/// configuration allows is far smaller).
+pub const MAX_CHECKPOINT_BYTES: u64 = 16 << 20;
+
 /// A trained trial's controllers; `controllers/<algo>_trial<NN>.json`. Round-trips exactly
-/// through JSON.
+/// through JSON. [`Checkpoint::load`] checks the format version, the game, the shapes (every
+/// FIS has the 2 inputs of the game's observation) and, through [`Fis`]'s own checks, that
+/// every number is finite.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Checkpoint {
+    /// The file format, [`CHECKPOINT_VERSION`].
+    pub version: u32,
     /// The learner.
     pub algorithm: Algorithm,
     /// The game, 1 to 3.
@@ -90,16 +101,89 @@ impl Checkpoint {
         format!("{}_trial{:02}.json", self.algorithm, self.trial)
     }
 
-    /// Read a checkpoint written by a run.
+    /// Read a checkpoint written by a run (at most [`MAX_CHECKPOINT_BYTES`]) and check it
+    /// ([`Checkpoint::validate`]).
     pub fn load(path: &Path) -> Result<Checkpoint, ExperimentError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ExperimentError::Read {
+        use std::io::Read as _;
+        let read_err = |source| ExperimentError::Read {
             path: path.to_path_buf(),
             source,
-        })?;
-        serde_json::from_str(&text).map_err(|e| ExperimentError::Checkpoint {
+        };
+        let file = std::fs::File::open(path).map_err(read_err)?;
+        let mut bytes = Vec::new();
+        file.take(MAX_CHECKPOINT_BYTES + 1)
+            .read_to_end(&mut bytes)
+            .map_err(read_err)?;
+        let bad = |message: String| ExperimentError::Checkpoint {
             path: path.to_path_buf(),
-            message: e.to_string(),
-        })
+            message,
+        };
+        if bytes.len() as u64 > MAX_CHECKPOINT_BYTES {
+            return Err(bad(format!(
+                "larger than the limit of {MAX_CHECKPOINT_BYTES} bytes"
+            )));
+        }
+        Checkpoint::from_json_bytes(&bytes).map_err(bad)
+    }
+
+    /// Parse and check a checkpoint from JSON bytes (what [`Checkpoint::load`] does after
+    /// reading the file); the error says what is wrong.
+    pub fn from_json_bytes(bytes: &[u8]) -> Result<Checkpoint, String> {
+        // The version first, so a future format is named as such rather than as a parse error.
+        #[derive(Deserialize)]
+        struct Version {
+            version: Option<serde_json::Value>,
+        }
+        let v: Version = serde_json::from_slice(bytes).map_err(|e| e.to_string())?;
+        match v.version {
+            None => return Err("no `version` field (not a checkpoint of this rgfacl)".into()),
+            Some(serde_json::Value::Number(n)) if n.as_u64() == Some(CHECKPOINT_VERSION.into()) => {}
+            Some(other) => {
+                return Err(format!(
+                    "format version {other}: this rgfacl reads version {CHECKPOINT_VERSION}"
+                ))
+            }
+        }
+        let c: Checkpoint = serde_json::from_slice(bytes).map_err(|e| e.to_string())?;
+        c.validate()?;
+        Ok(c)
+    }
+
+    /// Check what parsing cannot: the version, that an evader is present exactly in game 3,
+    /// and that every FIS takes the 2 inputs $(\delta, \dot\delta)$.
+    pub fn validate(&self) -> Result<(), String> {
+        if self.version != CHECKPOINT_VERSION {
+            return Err(format!(
+                "format version {}: this rgfacl reads version {CHECKPOINT_VERSION}",
+                self.version
+            ));
+        }
+        match (self.game, &self.evader) {
+            (PaperGame::Three, None) => {
+                return Err("game 3 checkpoint without an `evader`".into());
+            }
+            (PaperGame::One | PaperGame::Two, Some(_)) => {
+                return Err(format!(
+                    "game {} checkpoint with an `evader` (only game 3 trains one)",
+                    self.game
+                ));
+            }
+            _ => {}
+        }
+        let mut fis = vec![("pursuer.actor", &self.pursuer.actor), ("pursuer.critic", &self.pursuer.critic)];
+        if let Some(e) = &self.evader {
+            fis.push(("evader.actor", &e.actor));
+            fis.push(("evader.critic", &e.critic));
+        }
+        for (name, f) in fis {
+            if f.n_inputs() != 2 {
+                return Err(format!(
+                    "{name} has {} inputs; a controller of this game takes 2 (delta, delta_dot)",
+                    f.n_inputs()
+                ));
+            }
+        }
+        Ok(())
     }
 
     /// The learned pursuer, and the learned evader (game 3) or the game's evader strategy.

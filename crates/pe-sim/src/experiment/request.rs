@@ -48,6 +48,67 @@ pub const DEFAULT_TRIALS: usize = 20;
 /// 10 km keeps every distance and time finite with room for any real experiment.
 pub const MAX_START_COORD: f64 = 1e4;
 
+/// The most trials of one learner in one run (the paper: 20).
+pub const MAX_TRIALS: usize = 10_000;
+/// The most training episodes per trial (the paper: at most 1000).
+pub const MAX_EPISODES: usize = 1_000_000;
+/// The most steps per episode or game (the paper: at most 3000, i.e. 150 s).
+pub const MAX_STEPS: usize = 1_000_000;
+/// The most evaluation starts (the paper: at most 6).
+pub const MAX_EVAL_STARTS: usize = 1_000;
+/// The most learning-curve rows a run keeps in memory and writes (`episodes x trials x
+/// learners`; about 80 bytes each, so at most about 1 GB). The paper's largest run, Table 4,
+/// has 60,000.
+pub const MAX_CURVE_ROWS: u64 = 10_000_000;
+/// The most path rows a figure run keeps (`(steps + 1) x trials`; about 70 bytes each).
+pub const MAX_PATH_ROWS: u64 = 10_000_000;
+
+fn at_most(what: &'static str, v: usize, limit: usize) -> Result<usize, ExperimentError> {
+    if v > limit {
+        return Err(ExperimentError::TooLarge {
+            what,
+            limit: limit as u64,
+            found: v as u64,
+        });
+    }
+    Ok(v)
+}
+
+/// A count: at least 1, at most `limit`.
+fn count_in(what: &'static str, v: usize, limit: usize) -> Result<usize, ExperimentError> {
+    at_most(what, at_least_one(what, v)?, limit)
+}
+
+/// The sizes of one run's work, `(specs, trials, record_paths)` per experiment, against
+/// [`MAX_CURVE_ROWS`] and [`MAX_PATH_ROWS`]; checked before anything is allocated or written.
+pub(crate) fn check_work(works: &[(&[TrainSpec], usize, bool)]) -> Result<(), ExperimentError> {
+    let (mut curve, mut path) = (0u64, 0u64);
+    for &(specs, trials, record_paths) in works {
+        for s in specs {
+            let t = trials as u64;
+            curve = curve.saturating_add(t.saturating_mul(s.episodes() as u64));
+            if record_paths {
+                path = path.saturating_add(t.saturating_mul(s.steps() as u64 + 1));
+            }
+        }
+    }
+    if curve > MAX_CURVE_ROWS {
+        return Err(ExperimentError::TooLarge {
+            what: "episodes x trials x learners (learning-curve rows)",
+            limit: MAX_CURVE_ROWS,
+            found: curve,
+        });
+    }
+    if path > MAX_PATH_ROWS {
+        return Err(ExperimentError::TooLarge {
+            what: "(steps + 1) x trials (path rows of a figure)",
+            limit: MAX_PATH_ROWS,
+            found: path,
+        });
+    }
+    Ok(())
+}
+
 /// Only `resolve` makes a plan.
 #[derive(Debug, Clone, PartialEq)]
 struct Sealed;
@@ -157,7 +218,11 @@ impl PlayRequest {
             pursuer: check_policy(Side::Pursuer, pursuer)?,
             evader: check_policy(Side::Evader, evader)?,
             evader_start: check_start("evader_start", start)?,
-            steps: at_least_one("steps", self.steps.unwrap_or(game.episode_steps()))?,
+            steps: count_in(
+                "steps",
+                self.steps.unwrap_or(game.episode_steps()),
+                MAX_STEPS,
+            )?,
             config: cfg,
             record_path: self.record_path,
             _sealed: Sealed,
@@ -283,9 +348,17 @@ impl TrainRequest {
     pub fn resolve(self) -> Result<TrainPlan, ExperimentError> {
         let algorithm = self.algorithm.unwrap_or(DEFAULT_ALGORITHM);
         let game = self.game.unwrap_or(DEFAULT_TRAIN_GAME);
-        let episodes = at_least_one("episodes", self.episodes.unwrap_or(DEFAULT_EPISODES))?;
-        let steps = at_least_one("steps", self.steps.unwrap_or(game.episode_steps()))?;
-        let trials = at_least_one("trials", self.trials.unwrap_or(DEFAULT_TRIALS))?;
+        let episodes = count_in(
+            "episodes",
+            self.episodes.unwrap_or(DEFAULT_EPISODES),
+            MAX_EPISODES,
+        )?;
+        let steps = count_in(
+            "steps",
+            self.steps.unwrap_or(game.episode_steps()),
+            MAX_STEPS,
+        )?;
+        let trials = count_in("trials", self.trials.unwrap_or(DEFAULT_TRIALS), MAX_TRIALS)?;
         let eval_starts = self
             .eval_starts
             .unwrap_or_else(|| game.evaluation_starts().to_vec());
@@ -296,6 +369,7 @@ impl TrainRequest {
                 found: "none".into(),
             });
         }
+        at_most("eval_starts", eval_starts.len(), MAX_EVAL_STARTS)?;
         for &s in &eval_starts {
             check_start("eval_starts", s)?;
         }
@@ -398,13 +472,13 @@ impl ReproduceRequest {
             Reproduce::Figure(n) => vec![Experiment::Figure(FigureSpec::get(n)?)],
             Reproduce::All => Experiment::all(),
         };
-        for (what, v) in [
-            ("trials", self.trials),
-            ("episodes", self.episodes),
-            ("steps", self.steps),
+        for (what, v, limit) in [
+            ("trials", self.trials, MAX_TRIALS),
+            ("episodes", self.episodes, MAX_EPISODES),
+            ("steps", self.steps, MAX_STEPS),
         ] {
             if let Some(v) = v {
-                at_least_one(what, v)?;
+                count_in(what, v, limit)?;
             }
         }
         self.config.validate()?;

@@ -26,9 +26,13 @@ use super::results::{
     eval_row, AllResult, EvalRow, ExperimentResult, FigureResult, FigureRun, PathSummary,
     TableResult, TableRun,
 };
+use super::folder::{RunFolder, TrialUnit, MANIFEST_FORMAT};
+use super::records::CHECKPOINT_VERSION;
+use super::request::check_work;
+use crate::control::RunControl;
 use crate::paper::PaperGame;
 use crate::play::PlayResult;
-use crate::train::{evaluate, train_trial, Policy, TrainSpec};
+use crate::train::{evaluate, train_trial, Policy, TrainError, TrainSpec};
 
 /// A trained and evaluated trial.
 struct Trained {
@@ -40,6 +44,8 @@ struct Trained {
 
 /// The work of one experiment: `trials` trials of each spec, evaluated from `starts`.
 struct Work<'a> {
+    /// Names this work's trials in `.partial/` (the experiment's name; empty for `train`).
+    name: String,
     specs: Vec<TrainSpec>,
     trials: usize,
     starts: &'a [(f64, f64)],
@@ -52,75 +58,137 @@ impl Work<'_> {
     }
 }
 
-/// Train and evaluate one trial of `work.specs[s]`.
+/// Train (or, resuming, load) and evaluate one trial of `work.specs[s]`; with a folder, the
+/// trained trial is recorded in `.partial/` before it is evaluated.
 fn run_job(
     work: &Work<'_>,
     s: usize,
     trial: usize,
     seed: u64,
-    progress: &(dyn Fn() + Sync),
+    folder: Option<&RunFolder>,
+    control: &dyn RunControl,
 ) -> Result<Trained, ExperimentError> {
     let spec = &work.specs[s];
-    let r = train_trial(spec, seed, trial, progress).map_err(|source| ExperimentError::Trial {
-        algorithm: spec.algorithm(),
-        trial,
-        source,
-    })?;
-    let (p, e) = r.policies(spec.game());
+    let key = if work.name.is_empty() {
+        format!("{}_trial{trial:02}", spec.algorithm())
+    } else {
+        format!("{}__{}_trial{trial:02}", work.name, spec.algorithm())
+    };
+    let interrupted = || ExperimentError::Interrupted {
+        finished: 0,
+        total: 0,
+    };
+    let loaded = match folder {
+        Some(f) => f.load_unit(&key)?,
+        None => None,
+    };
+    let unit = match loaded {
+        Some(u) => {
+            for _ in 0..spec.episodes() {
+                control.episode_done();
+            }
+            u
+        }
+        None => {
+            if control.cancelled() {
+                return Err(interrupted());
+            }
+            let r = train_trial(spec, seed, trial, control).map_err(|source| match source {
+                TrainError::Interrupted => interrupted(),
+                source => ExperimentError::Trial {
+                    algorithm: spec.algorithm(),
+                    trial,
+                    source,
+                },
+            })?;
+            let pair = |l: &fuzzy_core::ActorCritic| ActorCriticFis {
+                actor: l.actor.clone(),
+                critic: l.critic.approx.clone(),
+            };
+            let curve = r
+                .curve
+                .iter()
+                .map(|c| CurveRow {
+                    algorithm: spec.algorithm(),
+                    trial,
+                    episode: c.episode,
+                    captured: c.captured,
+                    capture_time: c.capture_time,
+                    steps: c.steps,
+                    return_pursuer: c.return_pursuer,
+                    mean_abs_td: c.mean_abs_td,
+                })
+                .collect();
+            let unit = TrialUnit {
+                format: MANIFEST_FORMAT,
+                checkpoint: Checkpoint {
+                    version: CHECKPOINT_VERSION,
+                    algorithm: spec.algorithm(),
+                    game: spec.game(),
+                    trial,
+                    seed,
+                    episodes: spec.episodes(),
+                    steps: spec.steps(),
+                    pursuer: pair(&r.pursuer),
+                    evader: r.evader.as_ref().map(pair),
+                },
+                curve,
+            };
+            if let Some(f) = folder {
+                f.store_unit(&key, &unit)?;
+            }
+            unit
+        }
+    };
+    // The evaluation games are a function of the controllers, so a resumed trial replays them
+    // exactly from its checkpoint.
+    let (p, e) = unit.checkpoint.policies();
     let cfg = &spec.config().game;
     let evals = work
         .starts
         .iter()
         .map(|&st| evaluate(cfg, &p, &e, st, spec.steps(), work.record_paths))
         .collect();
-    let pair = |l: &fuzzy_core::ActorCritic| ActorCriticFis {
-        actor: l.actor.clone(),
-        critic: l.critic.approx.clone(),
-    };
-    let curve = r
-        .curve
-        .iter()
-        .map(|c| CurveRow {
-            algorithm: spec.algorithm(),
-            trial,
-            episode: c.episode,
-            captured: c.captured,
-            capture_time: c.capture_time,
-            steps: c.steps,
-            return_pursuer: c.return_pursuer,
-            mean_abs_td: c.mean_abs_td,
-        })
-        .collect();
     Ok(Trained {
         trial,
-        checkpoint: Checkpoint {
-            algorithm: spec.algorithm(),
-            game: spec.game(),
-            trial,
-            seed,
-            episodes: spec.episodes(),
-            steps: spec.steps(),
-            pursuer: pair(&r.pursuer),
-            evader: r.evader.as_ref().map(pair),
-        },
-        curve,
+        checkpoint: unit.checkpoint,
+        curve: unit.curve,
         evals,
     })
 }
 
 /// Every job of every work item, in parallel; results per work item in (spec, trial) order,
-/// whatever the thread count. The first failing job in that order wins.
+/// whatever the thread count. The first failing job in that order wins, except that an
+/// interruption is reported as such, with the count of trials that finished.
 fn run_works(
     works: &[Work<'_>],
     seed: u64,
-    progress: &(dyn Fn() + Sync),
+    folder: Option<&RunFolder>,
+    control: &dyn RunControl,
 ) -> Result<Vec<Vec<Trained>>, ExperimentError> {
+    crate::control::cap_threads();
     let jobs: Vec<(&Work<'_>, usize, usize)> = works.iter().flat_map(Work::jobs).collect();
-    let mut done = jobs
+    let done = jobs
         .par_iter()
-        .map(|&(w, s, t)| run_job(w, s, t, seed, progress))
-        .collect::<Vec<_>>()
-        .into_iter();
+        .map(|&(w, s, t)| run_job(w, s, t, seed, folder, control))
+        .collect::<Vec<_>>();
+    let is_interrupt = |r: &Result<Trained, ExperimentError>| {
+        matches!(r, Err(ExperimentError::Interrupted { .. }))
+    };
+    if done.iter().any(is_interrupt) {
+        if let Some(pos) = done.iter().position(|r| r.is_err() && !is_interrupt(r)) {
+            let mut done = done;
+            return Err(done.swap_remove(pos).err().unwrap_or(ExperimentError::Interrupted {
+                finished: 0,
+                total: 0,
+            }));
+        }
+        return Err(ExperimentError::Interrupted {
+            finished: done.iter().filter(|r| r.is_ok()).count(),
+            total: done.len(),
+        });
+    }
+    let mut done = done.into_iter();
     works
         .iter()
         .map(|w| {
@@ -184,20 +252,35 @@ fn learner_records(
 pub fn run_train(
     plan: &TrainPlan,
     out: Option<&Path>,
-    progress: &(dyn Fn() + Sync),
+    control: &dyn RunControl,
 ) -> Result<TableRun, ExperimentError> {
-    if let Some(dir) = out {
-        folder::write_config(dir, &folder::Header::train(plan), plan.spec.config())?;
-    }
     let work = Work {
+        name: String::new(),
         specs: vec![plan.spec.clone()],
         trials: plan.trials,
         starts: &plan.eval_starts,
         record_paths: false,
     };
-    let trained = run_works(std::slice::from_ref(&work), plan.seed, progress)?
-        .pop()
-        .unwrap_or_default();
+    check_work(&[(&work.specs, plan.trials, work.record_paths)])?;
+    let run_folder = match out {
+        Some(dir) => Some(RunFolder::open(
+            dir,
+            folder::Manifest::train(plan)?,
+            control.folder_mode(),
+        )?),
+        None => None,
+    };
+    if let Some(f) = &run_folder {
+        folder::write_config(f.dir(), &folder::Header::train(plan), plan.spec.config())?;
+    }
+    let trained = run_works(
+        std::slice::from_ref(&work),
+        plan.seed,
+        run_folder.as_ref(),
+        control,
+    )?
+    .pop()
+    .unwrap_or_default();
     let mut rows = Vec::new();
     let mut records = Records::default();
     learner_records(
@@ -221,8 +304,9 @@ pub fn run_train(
         },
         records,
     };
-    if let Some(dir) = out {
-        folder::write_table_run(dir, &run)?;
+    if let Some(f) = run_folder {
+        folder::write_table_run(f.dir(), &run)?;
+        f.complete()?;
     }
     Ok(run)
 }
@@ -230,6 +314,7 @@ pub fn run_train(
 fn table_work(table: &'static TableSpec, opts: &RunOptions) -> Work<'static> {
     let (episodes, steps, trials) = opts.resolve(table.episodes, table.steps, table.trials);
     Work {
+        name: Experiment::Table(table).name(),
         specs: table
             .learners
             .iter()
@@ -244,6 +329,7 @@ fn table_work(table: &'static TableSpec, opts: &RunOptions) -> Work<'static> {
 fn figure_work(fig: &'static FigureSpec, opts: &RunOptions) -> Work<'static> {
     let (episodes, steps, trials) = opts.resolve(fig.episodes, fig.steps, fig.trials);
     Work {
+        name: Experiment::Figure(fig).name(),
         specs: vec![TrainSpec::checked(
             fig.algorithm,
             PaperGame::Three,
@@ -376,24 +462,32 @@ fn work_of(e: &Experiment, opts: &RunOptions) -> Work<'static> {
     }
 }
 
-/// Run `experiments` with all their trials in one parallel pool; with `out`, each into
-/// `out/<name>` when `nested` (`reproduce --all`), else into `out` itself. Every
+/// Run `experiments` with all their trials in one parallel pool; with a folder, each into
+/// `<folder>/<name>` when `nested` (`reproduce --all`), else into the folder itself. Every
 /// `config.toml` is written before any training starts.
 fn run_experiments(
     experiments: &[Experiment],
     opts: &RunOptions,
-    out: Option<&Path>,
+    run_folder: Option<&RunFolder>,
     nested: bool,
-    progress: &(dyn Fn() + Sync),
+    control: &dyn RunControl,
 ) -> Result<Vec<ExperimentRun>, ExperimentError> {
-    let dir_of = |e: &Experiment| out.map(|d| if nested { d.join(e.name()) } else { d.into() });
+    let dir_of = |e: &Experiment| {
+        run_folder.map(|f| {
+            if nested {
+                f.dir().join(e.name())
+            } else {
+                f.dir().to_path_buf()
+            }
+        })
+    };
     for e in experiments {
         if let Some(dir) = dir_of(e) {
             folder::write_config(&dir, &folder::Header::experiment(e, opts), &opts.config)?;
         }
     }
     let works: Vec<Work<'static>> = experiments.iter().map(|e| work_of(e, opts)).collect();
-    let trained = run_works(&works, opts.seed, progress)?;
+    let trained = run_works(&works, opts.seed, run_folder, control)?;
     let mut runs = Vec::with_capacity(experiments.len());
     for ((e, work), trained) in experiments.iter().zip(&works).zip(trained) {
         let run = match *e {
@@ -411,55 +505,98 @@ fn run_experiments(
     Ok(runs)
 }
 
+/// Check the sizes of `experiments` against the limits, then open `out` (if any) for them.
+fn open_for(
+    experiments: &[Experiment],
+    opts: &RunOptions,
+    out: Option<&Path>,
+    manifest: impl FnOnce() -> Result<folder::Manifest, ExperimentError>,
+    control: &dyn RunControl,
+) -> Result<Option<RunFolder>, ExperimentError> {
+    let works: Vec<Work<'static>> = experiments.iter().map(|e| work_of(e, opts)).collect();
+    let sizes: Vec<_> = works
+        .iter()
+        .map(|w| (&w.specs[..], w.trials, w.record_paths))
+        .collect();
+    check_work(&sizes)?;
+    match out {
+        Some(dir) => Ok(Some(RunFolder::open(dir, manifest()?, control.folder_mode())?)),
+        None => Ok(None),
+    }
+}
+
+fn run_one(
+    e: Experiment,
+    opts: &RunOptions,
+    out: Option<&Path>,
+    control: &dyn RunControl,
+) -> Result<ExperimentRun, ExperimentError> {
+    let f = open_for(&[e], opts, out, || folder::Manifest::experiment(&e, opts), control)?;
+    let run = run_experiments(&[e], opts, f.as_ref(), false, control)?
+        .pop()
+        .ok_or(ExperimentError::Interrupted {
+            finished: 0,
+            total: 0,
+        })?;
+    if let Some(f) = f {
+        f.complete()?;
+    }
+    Ok(run)
+}
+
 /// Run one of Tables 2-4: the classical row and the table's learners; with `out`, write the
-/// run folder there (`config.toml` first).
+/// run folder there (`manifest.json` and `config.toml` first).
 pub fn run_table(
     table: &'static TableSpec,
     opts: &RunOptions,
     out: Option<&Path>,
-    progress: &(dyn Fn() + Sync),
+    control: &dyn RunControl,
 ) -> Result<TableRun, ExperimentError> {
-    match run_experiments(&[Experiment::Table(table)], opts, out, false, progress)?.pop() {
-        Some(ExperimentRun::Table(t)) => Ok(t),
-        _ => unreachable!("one table in, one table out"),
+    match run_one(Experiment::Table(table), opts, out, control)? {
+        ExperimentRun::Table(t) => Ok(t),
+        ExperimentRun::Figure(_) => unreachable!("one table in, one table out"),
     }
 }
 
 /// Run one of Figures 4-9: game 3 with the figure's learner for both robots, then the paths
 /// from the figure's start (learned vs learned per trial, classical vs classical once); with
-/// `out`, write the run folder there (`config.toml` first).
+/// `out`, write the run folder there (`manifest.json` and `config.toml` first).
 pub fn run_figure(
     fig: &'static FigureSpec,
     opts: &RunOptions,
     out: Option<&Path>,
-    progress: &(dyn Fn() + Sync),
+    control: &dyn RunControl,
 ) -> Result<FigureRun, ExperimentError> {
-    match run_experiments(&[Experiment::Figure(fig)], opts, out, false, progress)?.pop() {
-        Some(ExperimentRun::Figure(f)) => Ok(f),
-        _ => unreachable!("one figure in, one figure out"),
+    match run_one(Experiment::Figure(fig), opts, out, control)? {
+        ExperimentRun::Figure(f) => Ok(f),
+        ExperimentRun::Table(_) => unreachable!("one figure in, one figure out"),
     }
 }
 
-/// Run Tables 2-4 and Figures 4-9; with `out`, each into `out/table2`, ..., `out/figure9`, the
-/// combined `out/REPORT.md`, and last `out/timings.json`.
+/// Run Tables 2-4 and Figures 4-9; with `out`, `out/manifest.json` first, each into
+/// `out/table2`, ..., `out/figure9`, the combined `out/REPORT.md`, `out/timings.json`, and last
+/// the manifest marked complete.
 pub fn run_all(
     opts: &RunOptions,
     out: Option<&Path>,
-    progress: &(dyn Fn() + Sync),
+    control: &dyn RunControl,
 ) -> Result<AllResult, ExperimentError> {
     let t0 = std::time::Instant::now();
-    let runs = run_experiments(&Experiment::all(), opts, out, true, progress)?;
+    let experiments = Experiment::all();
+    let f = open_for(&experiments, opts, out, || folder::Manifest::all(opts), control)?;
+    let runs = run_experiments(&experiments, opts, f.as_ref(), true, control)?;
     let all = AllResult {
         seed: opts.seed,
         experiments: runs.iter().map(ExperimentRun::result).collect(),
     };
-    if let Some(dir) = out {
-        folder::write_report(dir, &all, opts)?;
+    if let Some(f) = f {
+        folder::write_report(f.dir(), &all, opts)?;
         let timings = folder::Timings {
             threads: rayon::current_num_threads(),
             wall_seconds: t0.elapsed().as_secs_f64(),
         };
-        folder::write_timings(dir, &timings)?;
+        folder::write_timings(f.dir(), &timings)?;
+        f.complete()?;
     }
     Ok(all)
 }
@@ -478,15 +615,14 @@ pub enum ReproduceRun {
 pub fn run_reproduce(
     plan: &ReproducePlan,
     out: Option<&Path>,
-    progress: &(dyn Fn() + Sync),
+    control: &dyn RunControl,
 ) -> Result<ReproduceRun, ExperimentError> {
     let opts = &plan.opts;
     if plan.what == Reproduce::All {
-        return Ok(ReproduceRun::All(run_all(opts, out, progress)?));
+        return Ok(ReproduceRun::All(run_all(opts, out, control)?));
     }
-    let mut runs = run_experiments(&plan.experiments, opts, out, false, progress)?;
-    match runs.pop() {
-        Some(run) if runs.is_empty() => Ok(ReproduceRun::One(Box::new(run))),
+    match plan.experiments[..] {
+        [e] => Ok(ReproduceRun::One(Box::new(run_one(e, opts, out, control)?))),
         _ => unreachable!("a table or figure plan holds one experiment"),
     }
 }
