@@ -223,6 +223,8 @@ def train(
     eval_starts: Sequence[tuple[float, float]] | None = None,
     out: str | PathLike[str] | None = None,
     progress: bool = False,
+    force: bool = False,
+    resume: bool = False,
 ) -> dict[str, Any]:
     """``rgfacl train``; ``None`` takes the library's default (rgfacl, game 2, 200 episodes,
     the game's episode length, 20 trials, seed 1, the game's paper starts, no output folder)."""
@@ -238,6 +240,8 @@ def reproduce(
     progress: bool = False,
     episodes: int | None = None,
     steps: int | None = None,
+    force: bool = False,
+    resume: bool = False,
 ) -> dict[str, Any]:
     """``rgfacl reproduce --table N``, ``--figure N`` or ``--all``."""
 

@@ -66,6 +66,8 @@ def train(
     eval_starts: Iterable[tuple[float, float]] | None = None,
     out: PathArg = None,
     progress: bool = False,
+    force: bool = False,
+    resume: bool = False,
 ) -> dict[str, Any]:
     """Train one learner for ``trials`` independent trials and evaluate each trained pursuer
     (noise-free) from the evaluation starts, as ``rgfacl train`` does. Every argument left
@@ -93,6 +95,11 @@ def train(
         binary's default is ``runs/game<G>__<algo>__seed<S>``).
     progress:
         Write ``done/total episodes`` to ``sys.stderr`` while training.
+    force, resume:
+        What to do when ``out`` is not empty (as the binary's ``--force`` and ``--resume``):
+        by default a folder holding anything but this same run is refused (``ValueError``);
+        ``force=True`` clears it first; ``resume=True`` continues the interrupted run there
+        (same arguments, configuration and version) from the trials it finished.
 
     Returns
     -------
@@ -108,7 +115,10 @@ def train(
         ``critic``, ``evader_actor``, ``evader_critic`` as :class:`Fis`, the evader's ``None``
         outside game 3).
 
-    Training runs in Rust with the GIL released. Bad arguments raise ``ValueError``.
+    Training runs in Rust with the GIL released; Ctrl-C (or interrupting a Jupyter kernel)
+    stops it within about 0.1 s plus one episode and raises ``KeyboardInterrupt``, keeping the
+    finished trials in ``out`` for ``resume=True``. Bad arguments raise ``ValueError``, a
+    missing config file ``FileNotFoundError``.
     """
     return _core.train(
         algo,
@@ -121,6 +131,8 @@ def train(
         _starts(eval_starts),
         _path(out),
         progress,
+        force,
+        resume,
     )
 
 
@@ -133,6 +145,8 @@ def reproduce(
     config: RunConfigLike = None,
     out: PathArg = None,
     progress: bool = False,
+    force: bool = False,
+    resume: bool = False,
     *,
     _episodes: int | None = None,
     _steps: int | None = None,
@@ -150,7 +164,7 @@ def reproduce(
         ``text``).
     trials:
         Trials per learner (default: the paper's, 20 for tables and 1 for figures).
-    seed, config, out, progress:
+    seed, config, out, progress, force, resume:
         As for :func:`train` (seed default 1); without ``out`` nothing is written (the binary's default is
         ``runs/table<N>`` or ``runs/figure<N>``).
     _episodes, _steps:
@@ -179,6 +193,8 @@ def reproduce(
         progress,
         _episodes,
         _steps,
+        force,
+        resume,
     )
 
 

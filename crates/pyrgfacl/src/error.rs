@@ -10,7 +10,10 @@
 //! say) pass through unchanged. Nothing here panics, so no `PanicException` reaches Python for
 //! bad input.
 
-use pyo3::exceptions::PyValueError;
+use std::io::ErrorKind::NotFound;
+
+use pe_sim::experiment::ExperimentError;
+use pyo3::exceptions::{PyFileNotFoundError, PyKeyboardInterrupt, PyValueError};
 use pyo3::PyErr;
 
 /// The error type of every fallible binding.
@@ -94,13 +97,34 @@ impl From<Error> for PyErr {
     fn from(e: Error) -> PyErr {
         match e {
             Error::Fis(e) => PyValueError::new_err(e.to_string()),
-            Error::Config(e) => PyValueError::new_err(e.to_string()),
+            Error::Config(e) => match &e {
+                pe_sim::ConfigError::Io { source, .. } if source.kind() == NotFound => {
+                    PyFileNotFoundError::new_err(e.to_string())
+                }
+                _ => PyValueError::new_err(e.to_string()),
+            },
             Error::Play(e) => PyValueError::new_err(e.to_string()),
             Error::Strategy(e) => PyValueError::new_err(e.to_string()),
-            Error::Train(e) => PyValueError::new_err(e.to_string()),
-            Error::Experiment(e) => PyValueError::new_err(e.to_string()),
+            Error::Train(e) => experiment_error(ExperimentError::Train(e)),
+            Error::Experiment(e) => experiment_error(e),
             Error::Arg(msg) => PyValueError::new_err(msg),
             Error::Py(e) => e,
         }
+    }
+}
+
+/// A missing file is `FileNotFoundError`, an interrupted run `KeyboardInterrupt`, the rest
+/// `ValueError`.
+fn experiment_error(e: ExperimentError) -> PyErr {
+    match &e {
+        ExperimentError::Read { source, .. } if source.kind() == NotFound => {
+            PyFileNotFoundError::new_err(e.to_string())
+        }
+        ExperimentError::Train(pe_sim::train::TrainError::Config(pe_sim::ConfigError::Io {
+            source,
+            ..
+        })) if source.kind() == NotFound => PyFileNotFoundError::new_err(e.to_string()),
+        ExperimentError::Interrupted { .. } => PyKeyboardInterrupt::new_err(e.to_string()),
+        _ => PyValueError::new_err(e.to_string()),
     }
 }

@@ -30,6 +30,8 @@ use pe_sim::experiment::{
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
+use pe_sim::control::{Control, FolderMode, RunControl};
+
 use crate::convert::{array_out, count, seed as seed_arg, whole};
 use crate::error::{arg, Result};
 use crate::fis::Fis;
@@ -55,54 +57,99 @@ fn progress_line(label: &str, done: u64, total: u64) -> String {
     format!("\r{label}: {done}/{total} episodes ({pct}%)")
 }
 
-/// Runs `work` with the GIL released. With `show`, `work` runs on a scoped thread while this
-/// one writes `label: done/total episodes (p%)` to Python's `sys.stderr` every quarter second
-/// (re-attaching only to write), and a last line with a newline at the end.
-fn detached<T, F>(py: Python<'_>, label: &str, total: u64, show: bool, work: F) -> T
+/// How often the calling thread wakes to check for signals (and redraw the progress line).
+const SIGNAL_CHECK: Duration = Duration::from_millis(100);
+/// How often the progress line is redrawn.
+const PROGRESS_EVERY: u32 = 3;
+
+/// Runs `work` on a scoped thread with the GIL released, and keeps this (the calling) thread
+/// answering signals: it wakes every 100 ms, re-attaches and calls `check_signals`, so Ctrl-C
+/// (or a Jupyter kernel interrupt) raises `KeyboardInterrupt` within about 0.1 s plus one
+/// training episode. On a signal it sets the run's cancel flag, waits for the worker (which
+/// stops before its next episode) and returns the signal's exception. With `show`, it also
+/// writes `label: done/total episodes (p%)` to Python's `sys.stderr` about every 0.3 s, and a
+/// last line with a newline at the end.
+fn detached<T, F>(
+    py: Python<'_>,
+    label: &str,
+    total: u64,
+    show: bool,
+    folder: FolderMode,
+    work: F,
+) -> PyResult<T>
 where
     T: Send,
-    F: FnOnce(&(dyn Fn() + Sync)) -> T + Send,
+    F: FnOnce(&dyn RunControl) -> T + Send,
 {
-    if !show {
-        return py.detach(|| work(&|| {}));
-    }
-    let (done, finished) = (&AtomicU64::new(0), &AtomicBool::new(false));
+    let (done, finished, cancel) = (
+        &AtomicU64::new(0),
+        &AtomicBool::new(false),
+        &AtomicBool::new(false),
+    );
     py.detach(|| {
         std::thread::scope(|s| {
             let me = std::thread::current();
             let worker = s.spawn(move || {
-                let r = work(&|| {
+                let tick = || {
                     done.fetch_add(1, Ordering::Relaxed);
-                });
+                };
+                let control = Control::new(&tick).with_cancel(cancel).with_folder(folder);
+                let r = work(&control);
                 finished.store(true, Ordering::Release);
                 me.unpark();
                 r
             });
             let mut shown = None;
+            let mut wakes = 0u32;
+            let mut signal: Option<PyErr> = None;
             // `finished` wakes this thread as soon as the work is done; `is_finished` ends the
             // loop should the work panic instead (the panic is then re-raised by `join`).
             while !(finished.load(Ordering::Acquire) || worker.is_finished()) {
-                std::thread::park_timeout(Duration::from_millis(250));
-                let n = done.load(Ordering::Relaxed);
-                if shown != Some(n) {
-                    shown = Some(n);
-                    write_stderr(&progress_line(label, n, total));
+                std::thread::park_timeout(SIGNAL_CHECK);
+                if signal.is_none() {
+                    if let Err(e) = Python::attach(|py| py.check_signals()) {
+                        cancel.store(true, Ordering::Relaxed);
+                        signal = Some(e);
+                    }
+                }
+                wakes = wakes.wrapping_add(1);
+                if show && signal.is_none() && wakes % PROGRESS_EVERY == 0 {
+                    let n = done.load(Ordering::Relaxed);
+                    if shown != Some(n) {
+                        shown = Some(n);
+                        write_stderr(&progress_line(label, n, total));
+                    }
                 }
             }
             let out = match worker.join() {
                 Ok(r) => r,
                 Err(panic) => std::panic::resume_unwind(panic),
             };
-            let n = done.load(Ordering::Relaxed);
-            let last = if shown == Some(n) {
-                String::new()
-            } else {
-                progress_line(label, n, total)
-            };
-            write_stderr(&format!("{last}\n"));
-            out
+            if show {
+                let n = done.load(Ordering::Relaxed);
+                let last = if shown == Some(n) {
+                    String::new()
+                } else {
+                    progress_line(label, n, total)
+                };
+                write_stderr(&format!("{last}\n"));
+            }
+            match signal {
+                Some(e) => Err(e),
+                None => Ok(out),
+            }
         })
     })
+}
+
+/// The folder policy of `force` and `resume`.
+fn folder_mode(force: bool, resume: bool) -> Result<FolderMode> {
+    match (force, resume) {
+        (true, true) => Err(arg("give at most one of force=True and resume=True")),
+        (true, false) => Ok(FolderMode::Force),
+        (false, true) => Ok(FolderMode::Resume),
+        (false, false) => Ok(FolderMode::New),
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -234,7 +281,8 @@ fn figure_run_dict(py: Python<'_>, run: FigureRun) -> Result<Bound<'_, PyDict>> 
 /// without it nothing is written.
 #[pyfunction]
 #[pyo3(signature = (algo = None, game = None, episodes = None, steps = None, trials = None,
-                    seed = None, config = None, eval_starts = None, out = None, progress = false))]
+                    seed = None, config = None, eval_starts = None, out = None, progress = false,
+                    force = false, resume = false))]
 #[allow(clippy::too_many_arguments)]
 pub fn train<'py>(
     py: Python<'py>,
@@ -248,7 +296,10 @@ pub fn train<'py>(
     eval_starts: Option<Vec<(f64, f64)>>,
     out: Option<PathBuf>,
     progress: bool,
+    force: bool,
+    resume: bool,
 ) -> Result<Bound<'py, PyDict>> {
+    let mode = folder_mode(force, resume)?;
     let req = TrainRequest {
         algorithm: algo.map(str::parse::<Algorithm>).transpose().map_err(arg)?,
         game: game.map(paper_game).transpose()?,
@@ -265,9 +316,9 @@ pub fn train<'py>(
         plan.spec.algorithm(),
         plan.spec.game()
     );
-    let run = detached(py, &label, plan.total_episodes(), progress, |tick| {
-        run_train(&plan, out.as_deref(), tick)
-    })?;
+    let run = detached(py, &label, plan.total_episodes(), progress, mode, |c| {
+        run_train(&plan, out.as_deref(), c)
+    })??;
     table_run_dict(py, run)
 }
 
@@ -278,7 +329,8 @@ pub fn train<'py>(
 /// With `out`, writes the run folder there as the binary does; without it nothing is written.
 #[pyfunction]
 #[pyo3(signature = (table = None, figure = None, all = false, trials = None, seed = None,
-                    config = None, out = None, progress = false, episodes = None, steps = None))]
+                    config = None, out = None, progress = false, episodes = None, steps = None,
+                    force = false, resume = false))]
 #[allow(clippy::too_many_arguments)]
 pub fn reproduce<'py>(
     py: Python<'py>,
@@ -292,7 +344,10 @@ pub fn reproduce<'py>(
     progress: bool,
     episodes: Option<&Bound<'py, PyAny>>,
     steps: Option<&Bound<'py, PyAny>>,
+    force: bool,
+    resume: bool,
 ) -> Result<Bound<'py, PyDict>> {
+    let mode = folder_mode(force, resume)?;
     let number = |obj: &Bound<'py, PyAny>, name: &str, expected: &str| -> Result<u8> {
         let v = whole(obj, name)?;
         u8::try_from(v).map_err(|_| {
@@ -326,9 +381,9 @@ pub fn reproduce<'py>(
         Reproduce::All => "rgfacl reproduce --all".to_string(),
     };
     let out = out.as_deref();
-    let run = detached(py, &label, plan.total_episodes(), progress, |tick| {
-        run_reproduce(&plan, out, tick)
-    })?;
+    let run = detached(py, &label, plan.total_episodes(), progress, mode, |c| {
+        run_reproduce(&plan, out, c)
+    })??;
     match run {
         ReproduceRun::One(one) => match *one {
             ExperimentRun::Table(t) => table_run_dict(py, t),

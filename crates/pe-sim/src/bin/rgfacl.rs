@@ -509,9 +509,13 @@ fn run_export_cmd(args: ExportArgs) -> Result<()> {
         "critic" => (&pair.critic, "value"),
         _ => (&pair.actor, "steering"),
     };
-    let engine = format!("{}_{}_trial{:02}_{}_{}", c.algorithm, args.side, c.trial, args.part, c.game);
+    let engine = format!(
+        "{}_{}_trial{:02}_{}_{}",
+        c.algorithm, args.side, c.trial, args.part, c.game
+    );
     let inputs = ["delta".to_string(), "delta_dot".to_string()];
-    let text = fuzzy_core::fll::to_fll(fis, &engine, &inputs, output).map_err(anyhow::Error::msg)?;
+    let text =
+        fuzzy_core::fll::to_fll(fis, &engine, &inputs, output).map_err(anyhow::Error::msg)?;
     pe_sim::output::write_atomic(&args.fll, |w| {
         w.write_all(text.as_bytes())
             .map_err(|source| pe_sim::output::OutputError::Io {

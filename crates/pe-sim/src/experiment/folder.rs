@@ -249,7 +249,10 @@ impl Manifest {
         Manifest::new(plan.rerun(), plan.seed, plan.spec.config())
     }
 
-    pub(crate) fn experiment(e: &Experiment, opts: &RunOptions) -> Result<Manifest, ExperimentError> {
+    pub(crate) fn experiment(
+        e: &Experiment,
+        opts: &RunOptions,
+    ) -> Result<Manifest, ExperimentError> {
         let h = Header::experiment(e, opts);
         Manifest::new(h.rerun, opts.seed, &opts.config)
     }
@@ -422,7 +425,9 @@ impl RunFolder {
                 }
             }
             FolderMode::New => {
-                let same = old.as_ref().is_some_and(|o| o.differences(&manifest).is_empty());
+                let same = old
+                    .as_ref()
+                    .is_some_and(|o| o.differences(&manifest).is_empty());
                 if !empty && !same {
                     return Err(ExperimentError::FolderInUse {
                         path: dir.to_path_buf(),

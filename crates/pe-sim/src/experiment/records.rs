@@ -137,7 +137,8 @@ impl Checkpoint {
         let v: Version = serde_json::from_slice(bytes).map_err(|e| e.to_string())?;
         match v.version {
             None => return Err("no `version` field (not a checkpoint of this rgfacl)".into()),
-            Some(serde_json::Value::Number(n)) if n.as_u64() == Some(CHECKPOINT_VERSION.into()) => {}
+            Some(serde_json::Value::Number(n)) if n.as_u64() == Some(CHECKPOINT_VERSION.into()) => {
+            }
             Some(other) => {
                 return Err(format!(
                     "format version {other}: this rgfacl reads version {CHECKPOINT_VERSION}"
@@ -170,7 +171,10 @@ impl Checkpoint {
             }
             _ => {}
         }
-        let mut fis = vec![("pursuer.actor", &self.pursuer.actor), ("pursuer.critic", &self.pursuer.critic)];
+        let mut fis = vec![
+            ("pursuer.actor", &self.pursuer.actor),
+            ("pursuer.critic", &self.pursuer.critic),
+        ];
         if let Some(e) = &self.evader {
             fis.push(("evader.actor", &e.actor));
             fis.push(("evader.critic", &e.critic));

@@ -20,15 +20,15 @@ use rayon::prelude::*;
 use super::catalogue::{Experiment, FigureSpec, Method, TableSpec};
 use super::error::ExperimentError;
 use super::folder;
+use super::folder::{RunFolder, TrialUnit, MANIFEST_FORMAT};
+use super::records::CHECKPOINT_VERSION;
 use super::records::{ActorCriticFis, Checkpoint, CurveRow, Records, TrialRow};
+use super::request::check_work;
 use super::request::{Reproduce, ReproducePlan, RunOptions, TrainPlan};
 use super::results::{
     eval_row, AllResult, EvalRow, ExperimentResult, FigureResult, FigureRun, PathSummary,
     TableResult, TableRun,
 };
-use super::folder::{RunFolder, TrialUnit, MANIFEST_FORMAT};
-use super::records::CHECKPOINT_VERSION;
-use super::request::check_work;
 use crate::control::RunControl;
 use crate::paper::PaperGame;
 use crate::play::PlayResult;
@@ -178,10 +178,13 @@ fn run_works(
     if done.iter().any(is_interrupt) {
         if let Some(pos) = done.iter().position(|r| r.is_err() && !is_interrupt(r)) {
             let mut done = done;
-            return Err(done.swap_remove(pos).err().unwrap_or(ExperimentError::Interrupted {
-                finished: 0,
-                total: 0,
-            }));
+            return Err(done
+                .swap_remove(pos)
+                .err()
+                .unwrap_or(ExperimentError::Interrupted {
+                    finished: 0,
+                    total: 0,
+                }));
         }
         return Err(ExperimentError::Interrupted {
             finished: done.iter().filter(|r| r.is_ok()).count(),
@@ -520,7 +523,11 @@ fn open_for(
         .collect();
     check_work(&sizes)?;
     match out {
-        Some(dir) => Ok(Some(RunFolder::open(dir, manifest()?, control.folder_mode())?)),
+        Some(dir) => Ok(Some(RunFolder::open(
+            dir,
+            manifest()?,
+            control.folder_mode(),
+        )?)),
         None => Ok(None),
     }
 }
@@ -531,7 +538,13 @@ fn run_one(
     out: Option<&Path>,
     control: &dyn RunControl,
 ) -> Result<ExperimentRun, ExperimentError> {
-    let f = open_for(&[e], opts, out, || folder::Manifest::experiment(&e, opts), control)?;
+    let f = open_for(
+        &[e],
+        opts,
+        out,
+        || folder::Manifest::experiment(&e, opts),
+        control,
+    )?;
     let run = run_experiments(&[e], opts, f.as_ref(), false, control)?
         .pop()
         .ok_or(ExperimentError::Interrupted {
@@ -583,7 +596,13 @@ pub fn run_all(
 ) -> Result<AllResult, ExperimentError> {
     let t0 = std::time::Instant::now();
     let experiments = Experiment::all();
-    let f = open_for(&experiments, opts, out, || folder::Manifest::all(opts), control)?;
+    let f = open_for(
+        &experiments,
+        opts,
+        out,
+        || folder::Manifest::all(opts),
+        control,
+    )?;
     let runs = run_experiments(&experiments, opts, f.as_ref(), true, control)?;
     let all = AllResult {
         seed: opts.seed,
