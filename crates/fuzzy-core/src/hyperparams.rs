@@ -94,6 +94,13 @@ impl std::str::FromStr for Algorithm {
     }
 }
 
+/// The largest learning rate `alpha` or `beta` accepted: a step of the normalised-firing
+/// gradient larger than 1 overshoots by construction (the defaults are 0.02 and 0.005).
+pub const MAX_LEARNING_RATE: f64 = 1.0;
+/// The largest exploration noise `sigma_n` accepted (steering limits are below pi/2, so noise
+/// beyond this only saturates).
+pub const MAX_SIGMA_N: f64 = 100.0;
+
 /// The learning settings the paper leaves out. Every field has a default; in TOML, set any
 /// subset under `[learner]`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -102,10 +109,13 @@ pub struct LearnerConfig {
     /// Discount factor $\gamma \in [0, 1)$.
     pub gamma: f64,
     /// Critic learning rate $\alpha$ per episode.
+    #[serde(deserialize_with = "crate::schedule::patch_alpha")]
     pub alpha: Schedule,
     /// Actor learning rate $\beta$ per episode.
+    #[serde(deserialize_with = "crate::schedule::patch_beta")]
     pub beta: Schedule,
     /// Exploration noise $\sigma_n$ per episode: $u_c = u_t + \mathcal N(0, \sigma_n)$.
+    #[serde(deserialize_with = "crate::schedule::patch_sigma_n")]
     pub sigma_n: Schedule,
     /// If set, the executed action $u_c$ is clipped to `[lo, hi]` (and the clipped value is
     /// what the actor update sees). `None`: the action is used as drawn (the paper's form; the
@@ -171,8 +181,11 @@ impl LearnerConfig {
             });
         }
         self.alpha.check("alpha", false)?;
+        self.alpha.check_at_most("alpha", MAX_LEARNING_RATE, "must be at most 1")?;
         self.beta.check("beta", false)?;
+        self.beta.check_at_most("beta", MAX_LEARNING_RATE, "must be at most 1")?;
         self.sigma_n.check("sigma_n", true)?;
+        self.sigma_n.check_at_most("sigma_n", MAX_SIGMA_N, "must be at most 100")?;
         if !(0.0..=1.0).contains(&self.trace_lambda) {
             return Err(LearnerError::Hyper {
                 field: "trace_lambda",

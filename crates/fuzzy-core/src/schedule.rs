@@ -84,6 +84,29 @@ impl Schedule {
         }
     }
 
+    /// Check that no value the schedule takes exceeds `max` (`start`, `value`, `end` and
+    /// `min`; a checked schedule only moves between them), naming `field` in the error.
+    pub fn check_at_most(
+        &self,
+        field: &'static str,
+        max: f64,
+        expected: &'static str,
+    ) -> Result<(), LearnerError> {
+        let values: &[f64] = match self {
+            Schedule::Constant { value } => &[*value],
+            Schedule::Exponential { start, min, .. } => &[*start, *min],
+            Schedule::Linear { start, end, .. } => &[*start, *end],
+        };
+        match values.iter().find(|v| !(**v <= max)) {
+            Some(&value) => Err(LearnerError::Hyper {
+                field,
+                value,
+                expected,
+            }),
+            None => Ok(()),
+        }
+    }
+
     /// Check that every value the schedule can take is finite and `>= 0` (or `> 0` when
     /// `positive`), naming `field` in the error.
     pub fn check(&self, field: &'static str, positive: bool) -> Result<(), LearnerError> {
@@ -124,9 +147,157 @@ impl Schedule {
     }
 }
 
+/// A schedule as written in a configuration file: any subset of its fields. Fields left out
+/// keep the default schedule's when the kind is the default's (so `[learner.alpha]` with only
+/// `start = 0.01` keeps the default decay); a different `kind` needs its own fields.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SchedulePatch {
+    kind: Option<String>,
+    value: Option<f64>,
+    start: Option<f64>,
+    decay: Option<f64>,
+    min: Option<f64>,
+    end: Option<f64>,
+    episodes: Option<usize>,
+    hold: Option<usize>,
+}
+
+impl SchedulePatch {
+    fn apply(self, base: Schedule) -> Result<Schedule, String> {
+        let base_kind = match base {
+            Schedule::Constant { .. } => "constant",
+            Schedule::Exponential { .. } => "exponential",
+            Schedule::Linear { .. } => "linear",
+        };
+        let kind = self.kind.as_deref().unwrap_or(base_kind);
+        let same = kind == base_kind;
+        let need = |v: Option<f64>, from_base: Option<f64>, name: &str| {
+            v.or(if same { from_base } else { None })
+                .ok_or_else(|| format!("missing field `{name}` for kind = \"{kind}\""))
+        };
+        let (b_value, b_start, b_decay, b_min, b_end, b_eps, b_hold) = match base {
+            Schedule::Constant { value } => (Some(value), None, None, None, None, None, None),
+            Schedule::Exponential {
+                start,
+                decay,
+                min,
+                hold,
+            } => (None, Some(start), Some(decay), Some(min), None, None, Some(hold)),
+            Schedule::Linear {
+                start,
+                end,
+                episodes,
+                hold,
+            } => (None, Some(start), None, None, Some(end), Some(episodes), Some(hold)),
+        };
+        let hold = || self.hold.or(if same { b_hold } else { None }).unwrap_or(0);
+        let stray = |fields: &[(&str, bool)]| match fields.iter().find(|(_, set)| *set) {
+            Some((name, _)) => Err(format!(
+                "field `{name}` does not belong to kind = \"{kind}\""
+            )),
+            None => Ok(()),
+        };
+        match kind {
+            "constant" => {
+                stray(&[
+                    ("start", self.start.is_some()),
+                    ("decay", self.decay.is_some()),
+                    ("min", self.min.is_some()),
+                    ("end", self.end.is_some()),
+                    ("episodes", self.episodes.is_some()),
+                    ("hold", self.hold.is_some()),
+                ])?;
+                Ok(Schedule::Constant {
+                    value: need(self.value, b_value, "value")?,
+                })
+            }
+            "exponential" => {
+                stray(&[
+                    ("value", self.value.is_some()),
+                    ("end", self.end.is_some()),
+                    ("episodes", self.episodes.is_some()),
+                ])?;
+                Ok(Schedule::Exponential {
+                    start: need(self.start, b_start, "start")?,
+                    decay: need(self.decay, b_decay, "decay")?,
+                    min: self.min.or(if same { b_min } else { None }).unwrap_or(0.0),
+                    hold: hold(),
+                })
+            }
+            "linear" => {
+                stray(&[
+                    ("value", self.value.is_some()),
+                    ("decay", self.decay.is_some()),
+                    ("min", self.min.is_some()),
+                ])?;
+                let episodes = self
+                    .episodes
+                    .or(if same { b_eps } else { None })
+                    .ok_or_else(|| format!("missing field `episodes` for kind = \"{kind}\""))?;
+                Ok(Schedule::Linear {
+                    start: need(self.start, b_start, "start")?,
+                    end: need(self.end, b_end, "end")?,
+                    episodes,
+                    hold: hold(),
+                })
+            }
+            other => Err(format!(
+                "unknown schedule kind `{other}`: expected constant, exponential or linear"
+            )),
+        }
+    }
+}
+
+fn patch<'de, D: serde::Deserializer<'de>>(d: D, base: Schedule) -> Result<Schedule, D::Error> {
+    SchedulePatch::deserialize(d)?
+        .apply(base)
+        .map_err(serde::de::Error::custom)
+}
+
+pub(crate) fn patch_alpha<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Schedule, D::Error> {
+    patch(d, crate::LearnerConfig::default().alpha)
+}
+
+pub(crate) fn patch_beta<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Schedule, D::Error> {
+    patch(d, crate::LearnerConfig::default().beta)
+}
+
+pub(crate) fn patch_sigma_n<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Schedule, D::Error> {
+    patch(d, crate::LearnerConfig::default().sigma_n)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_partial_schedule_keeps_the_default_fields() {
+        let c: crate::LearnerConfig = serde_json::from_str(r#"{"alpha": {"start": 0.01}}"#).unwrap();
+        let d = crate::LearnerConfig::default();
+        match (c.alpha, d.alpha) {
+            (
+                Schedule::Exponential { start, decay, min, hold },
+                Schedule::Exponential { decay: d2, min: m2, hold: h2, .. },
+            ) => {
+                assert_eq!(start, 0.01);
+                assert_eq!((decay, min, hold), (d2, m2, h2));
+            }
+            other => panic!("{other:?}"),
+        }
+        assert_eq!(c.beta, d.beta);
+        let e = serde_json::from_str::<crate::LearnerConfig>(r#"{"alpha": {"kind": "linear", "start": 0.1}}"#)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("missing field `episodes`"), "{e}");
+        let e = serde_json::from_str::<crate::LearnerConfig>(r#"{"alpha": {"value": 0.1}}"#)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("does not belong"), "{e}");
+        let c: crate::LearnerConfig =
+            serde_json::from_str(r#"{"alpha": {"kind": "constant", "value": 0.1}}"#).unwrap();
+        assert_eq!(c.alpha, Schedule::constant(0.1));
+    }
 
     #[test]
     fn schedules_evaluate_as_documented() {

@@ -51,6 +51,17 @@ pub enum ConfigError {
         /// The value found.
         value: f64,
     },
+    /// A quantity outside the range this simulation accepts (far beyond any physical robot or
+    /// game, where distances, times or learning would overflow).
+    #[error("`{field}` must be {range}, found {value}")]
+    OutOfRange {
+        /// Dotted path of the field, e.g. `dt`.
+        field: &'static str,
+        /// The value found.
+        value: f64,
+        /// The accepted range, in words.
+        range: &'static str,
+    },
     /// A steering limit at or beyond $\pi/2$, where $\tan u$ of Eq. (27) is unbounded.
     #[error("`{field}` must be below pi/2 = 1.5707963 rad (tan(u) in Eq. 27 is unbounded there), found {value}")]
     SteerTooLarge {
@@ -158,7 +169,9 @@ impl RobotConfig {
     /// order speed, wheelbase, max_steer, x, y, theta.
     fn validate(&self, names: [&'static str; 6]) -> Result<(), ConfigError> {
         positive(names[0], self.speed)?;
+        at_most(names[0], self.speed, MAX_SPEED, "in (0, 1000] m/s")?;
         positive(names[1], self.wheelbase)?;
+        at_most(names[1], self.wheelbase, MAX_LENGTH, "in (0, 10000] m")?;
         positive(names[2], self.max_steer)?;
         if self.max_steer >= FRAC_PI_2 {
             return Err(ConfigError::SteerTooLarge {
@@ -167,8 +180,11 @@ impl RobotConfig {
             });
         }
         finite(names[3], self.x)?;
+        at_most(names[3], self.x.abs(), MAX_LENGTH, "within +-10000 m")?;
         finite(names[4], self.y)?;
+        at_most(names[4], self.y.abs(), MAX_LENGTH, "within +-10000 m")?;
         finite(names[5], self.theta)?;
+        at_most(names[5], self.theta.abs(), MAX_ANGLE, "within +-1000 rad")?;
         Ok(())
     }
 
@@ -265,7 +281,14 @@ impl GameConfig {
     /// $\pi/2$), capture radius and $\bar d$ override; finite start poses.
     pub fn validate(&self) -> Result<(), ConfigError> {
         positive("dt", self.dt)?;
+        at_most("dt", self.dt, MAX_DT, "in (0, 1] s")?;
         positive("capture_radius", self.capture_radius)?;
+        at_most(
+            "capture_radius",
+            self.capture_radius,
+            MAX_LENGTH,
+            "in (0, 10000] m",
+        )?;
         self.pursuer.validate([
             "pursuer.speed",
             "pursuer.wheelbase",
@@ -284,6 +307,7 @@ impl GameConfig {
         ])?;
         if let Some(d) = self.d_bar {
             positive("d_bar", d)?;
+            at_most("d_bar", d, MAX_LENGTH, "in (0, 10000] m")?;
         }
         if !self.capture_reward.is_finite() {
             return Err(ConfigError::NotFinite {
@@ -291,6 +315,12 @@ impl GameConfig {
                 value: self.capture_reward,
             });
         }
+        at_most(
+            "capture_reward",
+            self.capture_reward.abs(),
+            MAX_REWARD,
+            "within +-1e6",
+        )?;
         Ok(())
     }
 
@@ -366,6 +396,29 @@ fn positive(field: &'static str, value: f64) -> Result<(), ConfigError> {
         Ok(())
     } else {
         Err(ConfigError::NotPositive { field, value })
+    }
+}
+
+/// The largest sampling time (s); the paper's is 0.05 s.
+pub const MAX_DT: f64 = 1.0;
+/// The largest speed (m/s); the paper's robots drive at 1 and 2 m/s.
+pub const MAX_SPEED: f64 = 1e3;
+/// The largest length or |coordinate| (m): wheelbase, capture radius, start positions.
+pub const MAX_LENGTH: f64 = 1e4;
+/// The largest |heading| (rad) of a start.
+pub const MAX_ANGLE: f64 = 1e3;
+/// The largest |capture reward|.
+pub const MAX_REWARD: f64 = 1e6;
+
+fn at_most(field: &'static str, value: f64, max: f64, range: &'static str) -> Result<(), ConfigError> {
+    if value <= max {
+        Ok(())
+    } else {
+        Err(ConfigError::OutOfRange {
+            field,
+            value,
+            range,
+        })
     }
 }
 

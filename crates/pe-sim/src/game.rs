@@ -135,6 +135,16 @@ impl std::fmt::Display for Side {
     }
 }
 
+/// A steering value that is NaN or infinite, refused by [`Game::checked_step`].
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[error("{side:?} steering must be a finite number (rad), found {value}")]
+pub struct NonFiniteSteer {
+    /// The robot.
+    pub side: Side,
+    /// The value found.
+    pub value: f64,
+}
+
 /// What one [`Game::step`] produced.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StepOutcome {
@@ -232,10 +242,24 @@ impl Game {
         self.captured = self.distance < self.cfg.capture_radius;
     }
 
+    /// [`Game::step`] for steering from outside the library: a NaN or infinite `u_p` or `u_e`
+    /// is refused (the game is left unchanged) instead of propagating into the state.
+    pub fn checked_step(&mut self, u_p: f64, u_e: f64) -> Result<StepOutcome, NonFiniteSteer> {
+        for (side, u) in [(Side::Pursuer, u_p), (Side::Evader, u_e)] {
+            if !u.is_finite() {
+                return Err(NonFiniteSteer { side, value: u });
+            }
+        }
+        Ok(self.step(u_p, u_e))
+    }
+
     /// Advances both cars by one sample with steering `u_p` and `u_e` (each clamped to its robot's
-    /// limit), then checks capture and computes the reward.
+    /// limit), then checks capture and computes the reward. The steering must be finite (the
+    /// library's strategies and learners only produce finite values; it is checked in debug
+    /// builds); [`Game::checked_step`] checks it for callers that cannot promise that.
     #[inline]
     pub fn step(&mut self, u_p: f64, u_e: f64) -> StepOutcome {
+        debug_assert!(u_p.is_finite() && u_e.is_finite(), "non-finite steering");
         let before = self.distance;
         let dt = self.cfg.dt;
         self.pursuer = step_car(&self.pursuer, u_p, &self.cfg.pursuer, dt);
@@ -378,6 +402,20 @@ impl Game {
 mod tests {
     use super::*;
     use std::f64::consts::PI;
+
+    #[test]
+    fn checked_step_refuses_non_finite_steering_and_leaves_the_game_alone() {
+        let cfg = GameConfig::default();
+        let mut g = Game::new(&cfg, (-5.0, 9.0));
+        let before = (*g.pursuer(), *g.evader(), g.steps());
+        for (u_p, u_e) in [(f64::NAN, 0.0), (0.0, f64::INFINITY), (f64::NEG_INFINITY, f64::NAN)] {
+            let e = g.checked_step(u_p, u_e).unwrap_err();
+            assert!(e.to_string().contains("finite"), "{e}");
+        }
+        assert_eq!((*g.pursuer(), *g.evader(), g.steps()), before);
+        assert!(g.checked_step(0.1, -0.1).is_ok());
+        assert_eq!(g.steps(), 1);
+    }
 
     #[test]
     fn initial_observation_has_zero_rate() {

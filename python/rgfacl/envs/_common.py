@@ -14,6 +14,38 @@ RENDER_FPS = 20  # one frame per sample at the paper's T = 0.05 s
 RENDER_MODES = ("rgb_array",)
 
 
+def check_render_mode(render_mode: str | None) -> str | None:
+    """``render_mode``, checked: ``None`` or ``"rgb_array"``; ``"human"`` is refused with the
+    reason (a window needs pygame, which this package does not use)."""
+    if render_mode is None or render_mode in RENDER_MODES:
+        return render_mode
+    if render_mode == "human":
+        raise ValueError(
+            "render_mode='human' is not supported: a window would need pygame, which rgfacl does "
+            "not depend on; use render_mode='rgb_array' and show the frames yourself "
+            "(e.g. with matplotlib's imshow)"
+        )
+    raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
+
+
+def steering(action: Any, name: str = "action") -> float:
+    """One steering angle (rad) from an action: a number, or an array holding exactly one
+    finite number (shape ``()``, ``(1,)``, ...); anything else is a ``ValueError`` naming
+    ``name``."""
+    try:
+        a = np.asarray(action, dtype=np.float64)
+    except (TypeError, ValueError) as e:
+        raise ValueError(f"{name} must be one steering angle (rad), got {action!r}") from e
+    if a.size != 1:
+        raise ValueError(
+            f"{name} must hold exactly one steering angle (rad), got shape {a.shape}"
+        )
+    u = float(a.reshape(-1)[0])
+    if not np.isfinite(u):
+        raise ValueError(f"{name} must be a finite steering angle (rad), got {u}")
+    return u
+
+
 def observation_bounds(cfg: _core.GameConfig) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Bounds of (delta, delta_dot): delta in (-pi, pi], delta_dot = wrap(diff) / T."""
     high = np.array([math.pi, math.pi / cfg.dt], dtype=np.float64)

@@ -86,9 +86,7 @@ class PursuitEvasionParallelEnv(ParallelEnv[str, NDArray[np.float64], NDArray[np
         self.start_range, self.min_start_distance = _common.check_start_options(
             start_range, min_start_distance
         )
-        if render_mode is not None and render_mode not in _common.RENDER_MODES:
-            raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
-        self.render_mode = render_mode
+        self.render_mode = _common.check_render_mode(render_mode)
         self.possible_agents = list(AGENTS)
         self.agents: list[str] = []
         low, high = _common.observation_bounds(self.config)
@@ -144,7 +142,7 @@ class PursuitEvasionParallelEnv(ParallelEnv[str, NDArray[np.float64], NDArray[np
         missing = [a for a in AGENTS if a not in actions]
         if missing:
             raise ValueError(f"actions are missing for {missing}")
-        u = {a: float(np.asarray(actions[a], dtype=np.float64).reshape(-1)[0]) for a in AGENTS}
+        u = {a: _common.steering(actions[a], f"actions[{a!r}]") for a in AGENTS}
         captured, distance, reward = self.game.step(u["pursuer"], u["evader"])
         truncated = not captured and self.game.steps >= self.max_steps
         if self.render_mode is not None:

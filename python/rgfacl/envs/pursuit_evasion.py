@@ -111,9 +111,7 @@ class PursuitEvasionEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
         self.start_range, self.min_start_distance = _common.check_start_options(
             start_range, min_start_distance
         )
-        if render_mode is not None and render_mode not in _common.RENDER_MODES:
-            raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
-        self.render_mode = render_mode
+        self.render_mode = _common.check_render_mode(render_mode)
 
         low, high = _common.observation_bounds(self.config)
         self.observation_space = spaces.Box(low, high, shape=(2,), dtype=np.float64)
@@ -144,7 +142,7 @@ class PursuitEvasionEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
     def step(
         self, action: NDArray[np.float64] | SupportsFloat
     ) -> tuple[NDArray[np.float64], float, bool, bool, dict[str, Any]]:
-        u_p = float(np.asarray(action, dtype=np.float64).reshape(-1)[0])
+        u_p = _common.steering(action)
         u_e = self.evader_strategy.steer(self.game, "evader")
         captured, distance, reward = self.game.step(u_p, u_e)
         truncated = not captured and self.game.steps >= self.max_steps
