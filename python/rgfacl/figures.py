@@ -1,10 +1,12 @@
-"""Draw the reproduction's figures from the folder ``rgfacl reproduce --all --out DIR`` wrote.
+"""Draw the figures of any run folder: of ``rgfacl train``, ``reproduce --table N``,
+``--figure N`` or ``--all``.
 
     python -m rgfacl.figures runs/paper
 
-writes ``figureN/figureN.png`` (the paths of Figs. 4-9: learned starred, classical dotted) and
-``tableN/learning_curves.png`` (capture time per episode, median and interquartile range over the
-trials, one curve per learner) next to the CSV files they are drawn from. Needs matplotlib
+writes ``<figure>.png`` (the paths of Figs. 4-9: learned starred, classical dotted) where a folder
+holds paths, and ``learning_curves.png`` (capture time per episode, median and interquartile range
+over the trials, one curve per learner) where it holds ``curves.csv``, next to the CSV files they
+are drawn from, and prints one line per file saying what it shows. Needs matplotlib
 (``pip install .[plot]``).
 """
 
@@ -51,49 +53,81 @@ def read_curves(csv_path: Path, column: str = "capture_time") -> dict[str, np.nd
     return out
 
 
-def draw(run_dir: Path) -> list[Path]:
-    """Draw every figure the run folder has data for; return the files written."""
+def _unit_dirs(run_dir: Path) -> list[Path]:
+    """The folder itself (a ``train``, ``--table`` or ``--figure`` run) and its ``table*`` and
+    ``figure*`` subfolders (``reproduce --all``)."""
+    subs = [d for d in sorted(run_dir.iterdir()) if d.is_dir() and d.name.startswith(("table", "figure"))]
+    return [run_dir, *subs]
+
+
+def draw_described(run_dir: Path) -> list[tuple[Path, str]]:
+    """Draw every figure the run folder has data for, whatever run wrote it (``train``,
+    ``reproduce --table``, ``--figure`` or ``--all``); return ``(file, what it shows)`` pairs."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    written = []
-    for fig_dir in sorted(run_dir.glob("figure*")):
-        learned = sorted(fig_dir.glob("learned_path_trial*.csv"))
-        classical = fig_dir / "classical_path.csv"
-        if not learned or not classical.exists():
-            continue
-        fig = plot.paths(
-            [read_path(p) for p in learned],
-            read_path(classical),
-            title=f"{fig_dir.name}: learned (starred) vs classical (dotted)",
-        )
-        out = fig_dir / f"{fig_dir.name}.png"
-        fig.savefig(out, dpi=120, bbox_inches="tight")
-        plt.close(fig)
-        written.append(out)
-    for table_dir in sorted(run_dir.glob("table*")):
-        curves = table_dir / "curves.csv"
-        if not curves.exists():
-            continue
-        fig = plot.learning_curves(read_curves(curves), title=f"{table_dir.name}: training capture time")
-        out = table_dir / "learning_curves.png"
-        fig.savefig(out, dpi=120, bbox_inches="tight")
-        plt.close(fig)
-        written.append(out)
+    written: list[tuple[Path, str]] = []
+    for d in _unit_dirs(run_dir):
+        name = d.resolve().name
+        learned = sorted(d.glob("learned_path_trial*.csv"))
+        classical = d / "classical_path.csv"
+        if learned and classical.exists():
+            fig = plot.paths(
+                [read_path(p) for p in learned],
+                read_path(classical),
+                title=f"{name}: learned (starred) vs classical (dotted)",
+            )
+            out = d / f"{name}.png"
+            fig.savefig(out, dpi=120, bbox_inches="tight")
+            plt.close(fig)
+            written.append((out, f"paths: {len(learned)} learned (one per trial) and the classical one"))
+        curves = d / "curves.csv"
+        if curves.exists():
+            grids = read_curves(curves)
+            if not grids:
+                continue
+            fig = plot.learning_curves(grids, title=f"{name}: training capture time")
+            out = d / "learning_curves.png"
+            fig.savefig(out, dpi=120, bbox_inches="tight")
+            plt.close(fig)
+            trials = {a: g.shape[0] for a, g in grids.items()}
+            written.append(
+                (out, "learning curves (capture time per episode) of "
+                 + ", ".join(f"{a} ({n} trials)" for a, n in trials.items()))
+            )
     return written
+
+
+def draw(run_dir: Path) -> list[Path]:
+    """Draw every figure the run folder has data for; return the files written."""
+    return [p for p, _ in draw_described(run_dir)]
+
+
+def _status(run_dir: Path) -> str | None:
+    import json
+
+    try:
+        return str(json.loads((run_dir / "manifest.json").read_text())["status"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m rgfacl.figures", description=__doc__.split("\n\n")[0])
-    parser.add_argument("run_dir", type=Path, help="folder written by `rgfacl reproduce --all --out DIR`")
+    parser.add_argument(
+        "run_dir", type=Path, help="a run folder: of `rgfacl train`, `reproduce --table N`, `--figure N` or `--all`"
+    )
     args = parser.parse_args(argv)
     if not args.run_dir.is_dir():
         print(f"error: {args.run_dir} is not a folder", file=sys.stderr)
         return 2
+    if _status(args.run_dir) == "running":
+        print(f"note: {args.run_dir} is an unfinished run (manifest.json says running); drawing what it holds",
+              file=sys.stderr)
     try:
-        written = draw(args.run_dir)
+        written = draw_described(args.run_dir)
     except (ValueError, OSError, KeyError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
@@ -103,8 +137,8 @@ def main(argv: list[str] | None = None) -> int:
     if not written:
         print(f"error: no figure or table data under {args.run_dir}", file=sys.stderr)
         return 2
-    for p in written:
-        print(p)
+    for p, what in written:
+        print(f"drew {p}: {what}")
     return 0
 
 
