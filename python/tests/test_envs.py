@@ -125,7 +125,7 @@ def test_render_rgb_array() -> None:
         (dict(config={"dt": 0.0}), "`dt` must be a finite number > 0"),
         (dict(start_range=-1.0), "start_range must be a finite number > 0"),
         (dict(min_start_distance=20.0), "min_start_distance must be >= 0 and below start_range"),
-        (dict(render_mode="human"), "render_mode must be None or 'rgb_array'"),
+        (dict(render_mode="human"), "render_mode='human' is not supported: a window would need pygame"),
     ],
 )
 def test_bad_env_arguments_raise_value_error(kwargs, message) -> None:

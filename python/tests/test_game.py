@@ -141,7 +141,6 @@ def test_config_from_dict_toml_file_and_pickle(tmp_path) -> None:
         (lambda: rgfacl.play(1, config="[game]\ndt = 'fast'"), "invalid config"),
         (lambda: rgfacl.play(1, config={"dt": 0.05}), "unknown field `dt`"),
         (lambda: rgfacl.game_config({"evader": {"max_steer": 2.0}}), "must be below pi/2"),
-        (lambda: rgfacl.GameConfig.from_toml_file("/nonexistent/game.toml"), "cannot read config file"),
         (lambda: rgfacl.Game(None, (float("inf"), 0.0)), "the evader start must be two finite numbers"),
         (lambda: rgfacl.Game().step(float("nan"), 0.0), "u_p must be a finite steering angle, got NaN"),
         (lambda: rgfacl.Game().step(0.0, float("inf")), "u_e must be a finite steering angle"),

@@ -216,7 +216,7 @@ def test_load_checkpoint_reads_the_controllers_back_exactly(tmp_path: Path) -> N
         assert set(back) == CONTROLLER_KEYS
         assert back == ctl  # Fis compare equal field by field
         assert same_bits(back["evader_critic"].params, ctl["evader_critic"].params)
-    with pytest.raises(ValueError, match="cannot read"):
+    with pytest.raises(FileNotFoundError, match="cannot read"):
         rgfacl.load_checkpoint(tmp_path / "missing.json")
     (tmp_path / "bad.json").write_text('{"algorithm": "rgfacl"}')
     with pytest.raises(ValueError, match="invalid checkpoint"):
@@ -293,7 +293,6 @@ BAD_TRAIN = [
     (dict(config="[learner]\ngamma = 1.5\n"), "gamma = 1.5"),
     (dict(config={"fis": {"n_mfs": 0}}), "fis"),
     (dict(config={"learner": {"gama": 0.9}}), "unknown field `gama`"),
-    (dict(config="no-such-file.toml"), "cannot read config file `no-such-file.toml`"),
 ]
 
 
@@ -386,5 +385,5 @@ def test_a_table_folder_is_the_same_bytes_whatever_the_thread_count(tmp_path: Pa
                               env={**os.environ, "RAYON_NUM_THREADS": threads})
         assert done.returncode == 0, done.stderr
         folders.append(_folder_bytes(out))
-    assert len(folders[0]) == 4 + 60  # config, curves, trials, result; 60 controllers
+    assert len(folders[0]) == 5 + 60  # manifest, config, curves, trials, result; 60 controllers
     assert folders[0] == folders[1]

@@ -181,11 +181,14 @@ impl LearnerConfig {
             });
         }
         self.alpha.check("alpha", false)?;
-        self.alpha.check_at_most("alpha", MAX_LEARNING_RATE, "must be at most 1")?;
+        self.alpha
+            .check_at_most("alpha", MAX_LEARNING_RATE, "must be at most 1")?;
         self.beta.check("beta", false)?;
-        self.beta.check_at_most("beta", MAX_LEARNING_RATE, "must be at most 1")?;
+        self.beta
+            .check_at_most("beta", MAX_LEARNING_RATE, "must be at most 1")?;
         self.sigma_n.check("sigma_n", true)?;
-        self.sigma_n.check_at_most("sigma_n", MAX_SIGMA_N, "must be at most 100")?;
+        self.sigma_n
+            .check_at_most("sigma_n", MAX_SIGMA_N, "must be at most 100")?;
         if !(0.0..=1.0).contains(&self.trace_lambda) {
             return Err(LearnerError::Hyper {
                 field: "trace_lambda",

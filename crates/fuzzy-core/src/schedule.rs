@@ -183,13 +183,29 @@ impl SchedulePatch {
                 decay,
                 min,
                 hold,
-            } => (None, Some(start), Some(decay), Some(min), None, None, Some(hold)),
+            } => (
+                None,
+                Some(start),
+                Some(decay),
+                Some(min),
+                None,
+                None,
+                Some(hold),
+            ),
             Schedule::Linear {
                 start,
                 end,
                 episodes,
                 hold,
-            } => (None, Some(start), None, None, Some(end), Some(episodes), Some(hold)),
+            } => (
+                None,
+                Some(start),
+                None,
+                None,
+                Some(end),
+                Some(episodes),
+                Some(hold),
+            ),
         };
         let hold = || self.hold.or(if same { b_hold } else { None }).unwrap_or(0);
         let stray = |fields: &[(&str, bool)]| match fields.iter().find(|(_, set)| *set) {
@@ -273,12 +289,23 @@ mod tests {
 
     #[test]
     fn a_partial_schedule_keeps_the_default_fields() {
-        let c: crate::LearnerConfig = serde_json::from_str(r#"{"alpha": {"start": 0.01}}"#).unwrap();
+        let c: crate::LearnerConfig =
+            serde_json::from_str(r#"{"alpha": {"start": 0.01}}"#).unwrap();
         let d = crate::LearnerConfig::default();
         match (c.alpha, d.alpha) {
             (
-                Schedule::Exponential { start, decay, min, hold },
-                Schedule::Exponential { decay: d2, min: m2, hold: h2, .. },
+                Schedule::Exponential {
+                    start,
+                    decay,
+                    min,
+                    hold,
+                },
+                Schedule::Exponential {
+                    decay: d2,
+                    min: m2,
+                    hold: h2,
+                    ..
+                },
             ) => {
                 assert_eq!(start, 0.01);
                 assert_eq!((decay, min, hold), (d2, m2, h2));
@@ -286,9 +313,11 @@ mod tests {
             other => panic!("{other:?}"),
         }
         assert_eq!(c.beta, d.beta);
-        let e = serde_json::from_str::<crate::LearnerConfig>(r#"{"alpha": {"kind": "linear", "start": 0.1}}"#)
-            .unwrap_err()
-            .to_string();
+        let e = serde_json::from_str::<crate::LearnerConfig>(
+            r#"{"alpha": {"kind": "linear", "start": 0.1}}"#,
+        )
+        .unwrap_err()
+        .to_string();
         assert!(e.contains("missing field `episodes`"), "{e}");
         let e = serde_json::from_str::<crate::LearnerConfig>(r#"{"alpha": {"value": 0.1}}"#)
             .unwrap_err()

@@ -410,7 +410,12 @@ pub const MAX_ANGLE: f64 = 1e3;
 /// The largest |capture reward|.
 pub const MAX_REWARD: f64 = 1e6;
 
-fn at_most(field: &'static str, value: f64, max: f64, range: &'static str) -> Result<(), ConfigError> {
+fn at_most(
+    field: &'static str,
+    value: f64,
+    max: f64,
+    range: &'static str,
+) -> Result<(), ConfigError> {
     if value <= max {
         Ok(())
     } else {

@@ -174,8 +174,10 @@ impl StepOutcome {
 }
 
 /// The game state: both cars, the step count and what the observations need. Plain data (no heap);
-/// stepping, observing and resetting never allocate.
-#[derive(Debug, Clone)]
+/// stepping, observing and resetting never allocate. Serialises whole (for saving a game
+/// part-way, e.g. Python's pickle); a deserialised game should be checked with
+/// [`Game::check`].
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Game {
     cfg: GameConfig,
     d_bar: f64,
@@ -240,6 +242,33 @@ impl Game {
         self.update_geometry();
         self.delta_dot = [0.0; 2];
         self.captured = self.distance < self.cfg.capture_radius;
+    }
+
+    /// Check a game that did not come from [`Game::new`] (e.g. deserialised): a valid
+    /// configuration and finite state.
+    pub fn check(&self) -> Result<(), String> {
+        self.cfg.validate().map_err(|e| e.to_string())?;
+        let nums = [
+            self.d_bar,
+            self.reward_scale,
+            self.pursuer.x,
+            self.pursuer.y,
+            self.pursuer.theta,
+            self.evader.x,
+            self.evader.y,
+            self.evader.theta,
+            self.distance,
+            self.los,
+            self.delta[0],
+            self.delta[1],
+            self.delta_dot[0],
+            self.delta_dot[1],
+        ];
+        if nums.iter().all(|v| v.is_finite()) {
+            Ok(())
+        } else {
+            Err("the game state holds a non-finite number".into())
+        }
     }
 
     /// [`Game::step`] for steering from outside the library: a NaN or infinite `u_p` or `u_e`
@@ -408,7 +437,11 @@ mod tests {
         let cfg = GameConfig::default();
         let mut g = Game::new(&cfg, (-5.0, 9.0));
         let before = (*g.pursuer(), *g.evader(), g.steps());
-        for (u_p, u_e) in [(f64::NAN, 0.0), (0.0, f64::INFINITY), (f64::NEG_INFINITY, f64::NAN)] {
+        for (u_p, u_e) in [
+            (f64::NAN, 0.0),
+            (0.0, f64::INFINITY),
+            (f64::NEG_INFINITY, f64::NAN),
+        ] {
             let e = g.checked_step(u_p, u_e).unwrap_err();
             assert!(e.to_string().contains("finite"), "{e}");
         }

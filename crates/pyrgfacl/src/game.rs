@@ -74,6 +74,27 @@ impl Game {
         })
     }
 
+    /// The whole game state as JSON (floats exact), for saving a game part-way.
+    fn to_json(&self) -> Result<String> {
+        serde_json::to_string(&self.inner).map_err(|e| crate::error::json("game", e))
+    }
+
+    /// A game from [`Game::to_json`]'s text, checked (valid configuration, finite state).
+    #[classmethod]
+    fn from_json(_cls: &Bound<'_, pyo3::types::PyType>, text: &str) -> Result<Self> {
+        let inner: RGame = serde_json::from_str(text).map_err(|e| crate::error::json("game", e))?;
+        inner.check().map_err(arg)?;
+        Ok(Game { inner })
+    }
+
+    /// Pickle (and so `copy.deepcopy`) through the JSON form.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> Result<Bound<'py, pyo3::types::PyTuple>> {
+        let py = slf.py();
+        let from_json = slf.get_type().getattr("from_json")?;
+        let args = pyo3::types::PyTuple::new(py, [slf.borrow().to_json()?])?;
+        Ok(pyo3::types::PyTuple::new(py, [from_json, args.into_any()])?)
+    }
+
     /// Start a new episode: pursuer at its configured pose, evader at `evader_start`.
     fn reset(&mut self, evader_start: (f64, f64)) -> Result<()> {
         self.inner.reset(check_start(evader_start)?);

@@ -46,6 +46,13 @@ impl Strategy {
         Ok(self.inner.steer(&game.inner, parse_side(side)?))
     }
 
+    /// Pickle (and `copy.deepcopy`) as `Strategy(name)`.
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, pyo3::types::PyType>, (&'static str,))> {
+        Ok((slf.get_type(), (slf.get().inner.name(),)))
+    }
+
     fn __repr__(&self) -> String {
         format!("Strategy({:?})", self.inner.name())
     }

@@ -30,8 +30,7 @@ def check_render_mode(render_mode: str | None) -> str | None:
 
 def steering(action: Any, name: str = "action") -> float:
     """One steering angle (rad) from an action: a number, or an array holding exactly one
-    finite number (shape ``()``, ``(1,)``, ...); anything else is a ``ValueError`` naming
-    ``name``."""
+    number (shape ``()``, ``(1,)``, ...); anything else is a ``ValueError`` naming ``name``."""
     try:
         a = np.asarray(action, dtype=np.float64)
     except (TypeError, ValueError) as e:
@@ -40,10 +39,8 @@ def steering(action: Any, name: str = "action") -> float:
         raise ValueError(
             f"{name} must hold exactly one steering angle (rad), got shape {a.shape}"
         )
-    u = float(a.reshape(-1)[0])
-    if not np.isfinite(u):
-        raise ValueError(f"{name} must be a finite steering angle (rad), got {u}")
-    return u
+    # Finiteness is checked by Game.step, which names u_p / u_e.
+    return float(a.reshape(-1)[0])
 
 
 def observation_bounds(cfg: _core.GameConfig) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
