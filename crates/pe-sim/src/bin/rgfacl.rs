@@ -580,3 +580,99 @@ fn main() -> ExitCode {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::{clap_one_line, Cli};
+    use clap::{CommandFactory, Parser};
+    use proptest::prelude::{prop, prop_assert, prop_oneof, proptest, ProptestConfig};
+    use proptest::strategy::Strategy;
+
+    #[test]
+    fn the_command_line_is_well_formed() {
+        Cli::command().debug_assert();
+    }
+
+    fn token() -> impl Strategy<Value = String> {
+        let known = prop::sample::select(vec![
+            "play",
+            "train",
+            "reproduce",
+            "eval",
+            "export",
+            "--game",
+            "--algo",
+            "--episodes",
+            "--steps",
+            "--trials",
+            "--seed",
+            "--eval-start",
+            "--eval-start=-5,9",
+            "--out",
+            "--force",
+            "--resume",
+            "--config",
+            "--json",
+            "--quiet",
+            "--table",
+            "--figure",
+            "--all",
+            "--pursuer",
+            "--evader",
+            "--evader-start",
+            "--evader-start=1e308,0",
+            "--path",
+            "--controller",
+            "--fll",
+            "--side",
+            "--part",
+            "--help",
+            "--version",
+            "-h",
+            "1",
+            "2",
+            "3",
+            "9",
+            "0",
+            "-1",
+            "rgfacl",
+            "qlfis",
+            "facl",
+            "classical",
+            "simple",
+            "intelligent",
+            "nan",
+            "inf",
+            "1e308",
+            "18446744073709551616",
+            "x,y",
+            "1,2,3",
+            "",
+            "=",
+            "--",
+            "-",
+            "\u{0}",
+            "é",
+        ])
+        .prop_map(str::to_string);
+        prop_oneof![4 => known, 1 => "\\PC{0,12}"]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 2000, failure_persistence: None, ..ProptestConfig::default() })]
+
+        /// Random argument vectors: the parser returns a command or an error, never panics,
+        /// and every error renders as one line.
+        #[test]
+        fn the_parser_never_panics(args in prop::collection::vec(token(), 0..8)) {
+            let argv = std::iter::once("rgfacl".to_string()).chain(args);
+            if let Err(e) = Cli::try_parse_from(argv) {
+                let line = clap_one_line(&e);
+                prop_assert!(line.starts_with("error:") || e.kind() == clap::error::ErrorKind::DisplayHelp
+                    || e.kind() == clap::error::ErrorKind::DisplayVersion
+                    || e.kind() == clap::error::ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand);
+                prop_assert!(!line.contains('\n'));
+            }
+        }
+    }
+}
