@@ -97,7 +97,7 @@ impl Schedule {
             Schedule::Exponential { start, min, .. } => &[*start, *min],
             Schedule::Linear { start, end, .. } => &[*start, *end],
         };
-        match values.iter().find(|v| !(**v <= max)) {
+        match values.iter().find(|v| v.is_nan() || **v > max) {
             Some(&value) => Err(LearnerError::Hyper {
                 field,
                 value,

@@ -209,6 +209,7 @@ fn out_writes_config_first_then_the_records_and_reruns_from_its_config() {
             "controllers/rgfacl_trial00.json",
             "controllers/rgfacl_trial01.json",
             "curves.csv",
+            "manifest.json",
             "result.json",
             "trials.csv"
         ]

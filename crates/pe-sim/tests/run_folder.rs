@@ -117,7 +117,7 @@ fn sigkill_then_resume_gives_the_bytes_of_an_uninterrupted_run() {
         }
     }
     let kept = units(&killed);
-    assert!(kept >= 4 && kept < 15, "kept {kept} trials");
+    assert!((4..15).contains(&kept), "kept {kept} trials");
 
     // A different run may not resume it.
     let mut other = args.clone();
@@ -173,7 +173,7 @@ fn sigint_stops_a_train_run_and_says_what_it_kept() {
     );
     assert!(!stderr.contains("panicked"), "{stderr}");
     let kept = units(&dir);
-    assert!(kept >= 1 && kept < 6, "kept {kept}");
+    assert!((1..6).contains(&kept), "kept {kept}");
     assert!(stderr.contains(&format!("{kept} of 6 trials")), "{stderr}");
     // Resume finishes it; the folder equals an uninterrupted run's.
     let resumed = rgfacl_env(
