@@ -63,7 +63,8 @@ enum Command {
 #[derive(Debug, Args)]
 struct OutArgs {
     /// Output folder; a folder holding anything but this same run is refused unless --force
-    /// [default: see the command].
+    /// [default: train: runs/game{G}__{algo}__seed{S}; reproduce: runs/table{N},
+    /// runs/figure{N}, or runs/paper for --all].
     #[arg(long, value_name = "DIR", conflicts_with = "resume")]
     out: Option<PathBuf>,
 
@@ -184,7 +185,7 @@ struct TrainArgs {
           allow_hyphen_values = true, action = clap::ArgAction::Append)]
     eval_start: Vec<(f64, f64)>,
 
-    /// [default output folder: runs/game<G>__<algo>__seed<S>]
+    // --out, --force, --resume.
     #[command(flatten)]
     out: OutArgs,
 
@@ -224,7 +225,7 @@ struct ReproduceArgs {
     #[arg(long, value_name = "S")]
     seed: Option<u64>,
 
-    /// [default output folder: runs/table<N>, runs/figure<N>, or runs/paper for --all]
+    // --out, --force, --resume.
     #[command(flatten)]
     out: OutArgs,
 
