@@ -177,3 +177,35 @@ def test_bad_python_inputs_each_raise_their_clear_error(tmp_path: Path) -> None:
     assert not other, "\n".join(other)
     assert not left, left
     assert os.listdir(tmp_path / "foreign") == ["notes.txt"]
+
+
+def test_interrupting_a_jupyter_kernel_stops_a_long_train_call() -> None:
+    jupyter_client = pytest.importorskip("jupyter_client")
+    pytest.importorskip("ipykernel")
+    km = jupyter_client.KernelManager(kernel_name="python3")
+    km.kernel_cmd = [sys.executable, "-m", "ipykernel_launcher", "-f", "{connection_file}"]
+    km.start_kernel()
+    try:
+        kc = km.client()
+        kc.start_channels()
+        kc.wait_for_ready(timeout=60)
+        kc.execute_interactive("import rgfacl", timeout=60)
+        msg_id = kc.execute("rgfacl.train(game=2, episodes=200000, trials=2)")
+        time.sleep(1.5)
+        t0 = time.monotonic()
+        km.interrupt_kernel()
+        while True:
+            reply = kc.get_shell_msg(timeout=10)
+            if reply["parent_header"].get("msg_id") == msg_id:
+                break
+        elapsed = time.monotonic() - t0
+        assert reply["content"]["status"] == "error"
+        assert reply["content"]["ename"] == "KeyboardInterrupt"
+        print(f"\nJupyter interrupt -> KeyboardInterrupt reply after {elapsed:.3f} s")
+        assert elapsed < 1.0
+        # The kernel is alive and usable afterwards.
+        ok = kc.execute_interactive("1 + 1", timeout=30)
+        assert ok["content"]["status"] == "ok"
+        kc.stop_channels()
+    finally:
+        km.shutdown_kernel(now=True)
