@@ -121,6 +121,46 @@ pub fn play_game(
     ))
 }
 
+/// [`play_controllers`] handing each path row to `on_row` as it is made (the start, then one
+/// row per step) instead of keeping the path: memory stays constant however many steps are
+/// played. The returned result's `path` is empty.
+pub fn play_controllers_streaming<P, E, F>(
+    game: &mut Game,
+    pursuer: &mut P,
+    evader: &mut E,
+    max_steps: usize,
+    mut on_row: F,
+) -> PlayResult
+where
+    P: Controller + ?Sized,
+    E: Controller + ?Sized,
+    F: FnMut(&PathRow),
+{
+    pursuer.reset();
+    evader.reset();
+    on_row(&PathRow::from_game(game));
+    let mut min_distance = game.distance();
+    let mut captured = game.is_captured();
+    let mut taken = 0;
+    while !captured && taken < max_steps {
+        let u_p = pursuer.steer(game.observe(Side::Pursuer), game, Side::Pursuer);
+        let u_e = evader.steer(game.observe(Side::Evader), game, Side::Evader);
+        let out = game.step(u_p, u_e);
+        taken += 1;
+        min_distance = min_distance.min(out.distance);
+        captured = out.captured;
+        on_row(&PathRow::from_game(game));
+    }
+    PlayResult {
+        captured,
+        capture_time: captured.then(|| game.time()),
+        steps: game.steps(),
+        min_distance,
+        final_distance: game.distance(),
+        path: Vec::new(),
+    }
+}
+
 /// Plays `game` from its current state (normally fresh) with any two controllers until capture
 /// or until `max_steps` steps have been taken in this call. Calls each controller's `reset`
 /// first. Capture is checked after each step; a game that starts captured ends at once.

@@ -263,3 +263,79 @@ fn out_refuses_another_run_and_force_clears_it() {
     assert_eq!(std::fs::read_dir(&foreign).unwrap().count(), 1);
     let _ = std::fs::remove_dir_all(&base);
 }
+
+#[test]
+fn eval_and_export_run_a_saved_controller() {
+    let base = scratch("eval");
+    let dir = base.join("g3");
+    let r = rgfacl_env(
+        &[
+            "train",
+            "--game",
+            "3",
+            "--episodes",
+            "2",
+            "--steps",
+            "60",
+            "--trials",
+            "1",
+            "--quiet",
+            "--out",
+            dir.to_str().unwrap(),
+        ],
+        None,
+    );
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let ck = dir.join("controllers/rgfacl_trial00.json");
+    let c = ck.to_str().unwrap();
+    // eval replays the evaluation game of the run: the same outcome as trials.csv's row.
+    let trials = std::fs::read_to_string(dir.join("trials.csv")).unwrap();
+    let row = trials.lines().nth(1).unwrap().to_string();
+    let f: Vec<&str> = row.split(',').collect();
+    let start = format!("--evader-start={},{}", f[2], f[3]);
+    let e = rgfacl_env(
+        &["eval", "--controller", c, &start, "--steps", "60", "--json"],
+        None,
+    );
+    assert!(e.status.success(), "{}", String::from_utf8_lossy(&e.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&e.stdout).unwrap();
+    assert_eq!(
+        (
+            v["game"].as_u64(),
+            v["pursuer"].as_str(),
+            v["evader"].as_str()
+        ),
+        (Some(3), Some("fis"), Some("fis"))
+    );
+    let min_distance: f64 = row.rsplit(',').next().unwrap().parse().unwrap();
+    assert_eq!(v["min_distance"].as_f64(), Some(min_distance), "{row}");
+    // Against game 1's evader instead.
+    let g1 = rgfacl_env(&["eval", "--controller", c, "--game", "1", "--json"], None);
+    assert!(g1.status.success());
+    assert!(String::from_utf8_lossy(&g1.stdout).contains("\"evader\":\"simple\""));
+    // export writes FLL for each robot and part.
+    for (side, part) in [("pursuer", "actor"), ("evader", "critic")] {
+        let fll = base.join(format!("{side}_{part}.fll"));
+        let x = rgfacl_env(
+            &[
+                "export",
+                "--controller",
+                c,
+                "--fll",
+                fll.to_str().unwrap(),
+                "--side",
+                side,
+                "--part",
+                part,
+            ],
+            None,
+        );
+        assert!(x.status.success(), "{}", String::from_utf8_lossy(&x.stderr));
+        let text = std::fs::read_to_string(&fll).unwrap();
+        assert!(
+            text.starts_with("Engine: ") && text.contains("InputVariable: delta_dot"),
+            "{text}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&base);
+}

@@ -26,7 +26,6 @@ use pe_sim::experiment::{
     run_play, run_reproduce, run_train, Checkpoint, ExperimentError, PlayRequest, Reproduce,
     ReproduceRequest, ReproduceRun, TrainRequest,
 };
-use pe_sim::output::write_csv_atomic;
 use pe_sim::paper::PaperGame;
 use pe_sim::play::parse_point;
 use pe_sim::strategy::Strategy;
@@ -288,11 +287,46 @@ fn run_play_cmd(args: PlayArgs) -> Result<()> {
         config: args.common.run_config()?,
         record_path: args.path.is_some(),
     };
-    let report = run_play(&req.resolve()?);
-    if let Some(path) = &args.path {
-        write_csv_atomic(path, &report.result.path)?;
-    }
+    let report = play_to(&req.resolve()?, args.path.as_deref())?;
     print_out(args.common.json, &report, || report.render_text())
+}
+
+/// Play `plan`; with `path`, stream the trajectory to that CSV file row by row (atomically:
+/// the file appears, whole, when the game is over), so memory stays constant whatever
+/// `--steps` is.
+fn play_to(
+    plan: &pe_sim::experiment::PlayPlan,
+    path: Option<&Path>,
+) -> Result<pe_sim::experiment::PlayReport> {
+    let Some(path) = path else {
+        return Ok(run_play(plan));
+    };
+    let mut report = None;
+    pe_sim::output::write_atomic(path, |w| {
+        let mut csv = csv::Writer::from_writer(w);
+        let mut failed = None;
+        let r = pe_sim::experiment::run_play_streaming(plan, |row| {
+            if failed.is_none() {
+                if let Err(e) = csv.serialize(row) {
+                    failed = Some(e);
+                }
+            }
+        });
+        report = Some(r);
+        let csv_err = |source| pe_sim::output::OutputError::Csv {
+            path: path.to_path_buf(),
+            source,
+        };
+        if let Some(e) = failed {
+            return Err(csv_err(e));
+        }
+        csv.flush()
+            .map_err(|source| pe_sim::output::OutputError::Io {
+                path: path.to_path_buf(),
+                source,
+            })
+    })?;
+    report.ok_or_else(|| anyhow::anyhow!("internal error: the game was not played"))
 }
 
 /// A count (steps, episodes, trials): a whole number >= 1.
@@ -470,10 +504,7 @@ fn run_eval_cmd(args: EvalArgs) -> Result<()> {
         config: args.common.run_config()?,
         record_path: args.path.is_some(),
     };
-    let report = run_play(&req.resolve()?);
-    if let Some(path) = &args.path {
-        write_csv_atomic(path, &report.result.path)?;
-    }
+    let report = play_to(&req.resolve()?, args.path.as_deref())?;
     print_out(args.common.json, &report, || report.render_text())
 }
 

@@ -281,6 +281,28 @@ impl PlayReport {
     }
 }
 
+/// Play a checked request, handing every path row to `on_row` as it is made (the start, then
+/// one per step) rather than keeping them: what `play --path` streams to its CSV file. The
+/// report's path is empty; `plan.record_path` is ignored.
+pub fn run_play_streaming(
+    plan: &PlayPlan,
+    on_row: impl FnMut(&crate::play::PathRow),
+) -> PlayReport {
+    let mut game = crate::game::Game::new(&plan.config, plan.evader_start);
+    let (mut p, mut e) = (plan.pursuer.clone(), plan.evader.clone());
+    let result =
+        crate::play::play_controllers_streaming(&mut game, &mut p, &mut e, plan.steps, on_row);
+    PlayReport {
+        game: plan.game,
+        pursuer: policy_name(&plan.pursuer),
+        evader: policy_name(&plan.evader),
+        evader_start: [plan.evader_start.0, plan.evader_start.1],
+        dt: plan.config.dt,
+        max_steps: plan.steps,
+        result,
+    }
+}
+
 /// Play a checked request.
 pub fn run_play(plan: &PlayPlan) -> PlayReport {
     let result = crate::train::evaluate(
