@@ -39,7 +39,9 @@
 //!           Experiment { Table, Figure }: all(), name(), total_episodes(&RunOptions), run(..)
 //!           RunOptions { seed, trials, episodes, steps, config }     // overrides are Option
 //!           TrainRequest::new(Algorithm, PaperGame) { episodes, steps, trials, seed, eval_starts, config }
-//!           run_train(&TrainRequest, out: Option<&Path>, progress: &(dyn Fn() + Sync)) -> Result<TableRun, ExperimentError>
+//!           run_train(&TrainPlan, out: Option<&Path>, control: &dyn RunControl) -> Result<TableRun, ExperimentError>
+//! control   trait RunControl { episode_done, cancelled, folder_mode }  // any `Fn() + Sync` is one
+//!           Control::new(&progress).with_cancel(&AtomicBool).with_folder(FolderMode::{New, Force, Resume})
 //!           run_table(&TableSpec, &RunOptions, out, progress) -> Result<TableRun, ExperimentError>
 //!           run_figure(&FigureSpec, &RunOptions, out, progress) -> Result<FigureRun, ExperimentError>
 //!           run_all(&RunOptions, out, progress) -> Result<AllResult, ExperimentError>  // + REPORT.md
