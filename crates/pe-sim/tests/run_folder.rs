@@ -175,6 +175,14 @@ fn sigint_stops_a_train_run_and_says_what_it_kept() {
     let kept = units(&dir);
     assert!((1..6).contains(&kept), "kept {kept}");
     assert!(stderr.contains(&format!("{kept} of 6 trials")), "{stderr}");
+    // Plain --out of the same run does not throw the finished trials away.
+    let again = rgfacl_env(
+        &[&args[..], &["--out", dir.to_str().unwrap()]].concat(),
+        None,
+    );
+    assert_eq!(again.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&again.stderr).contains("unfinished attempt"));
+    assert_eq!(units(&dir), kept);
     // Resume finishes it; the folder equals an uninterrupted run's.
     let resumed = rgfacl_env(
         &[&args[..], &["--resume", dir.to_str().unwrap()]].concat(),

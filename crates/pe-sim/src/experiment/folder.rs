@@ -440,6 +440,15 @@ impl RunFolder {
                     });
                 }
                 if same {
+                    let unfinished = old.as_ref().is_some_and(|o| o.status != STATUS_COMPLETE);
+                    if unfinished && dir.join(PARTIAL_DIR).exists() {
+                        return Err(ExperimentError::FolderInUse {
+                            path: dir.to_path_buf(),
+                            why:
+                                "it holds an unfinished attempt at this same run; use --resume to \
+                                  continue it, or --force to start again",
+                        });
+                    }
                     // The same run again: start it afresh.
                     clear_dir(dir)?;
                 }

@@ -545,12 +545,9 @@ fn run_one(
         || folder::Manifest::experiment(&e, opts),
         control,
     )?;
-    let run = run_experiments(&[e], opts, f.as_ref(), false, control)?
-        .pop()
-        .ok_or(ExperimentError::Interrupted {
-            finished: 0,
-            total: 0,
-        })?;
+    let Some(run) = run_experiments(&[e], opts, f.as_ref(), false, control)?.pop() else {
+        unreachable!("one experiment in, one run out")
+    };
     if let Some(f) = f {
         f.complete()?;
     }
