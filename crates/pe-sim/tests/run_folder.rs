@@ -118,6 +118,7 @@ fn sigkill_then_resume_gives_the_bytes_of_an_uninterrupted_run() {
     }
     let kept = units(&killed);
     assert!((4..15).contains(&kept), "kept {kept} trials");
+    eprintln!("SIGKILL after {kept} of 15 trials were recorded");
 
     // A different run may not resume it.
     let mut other = args.clone();
