@@ -184,6 +184,16 @@ fn sigint_stops_a_train_run_and_says_what_it_kept() {
     assert_eq!(again.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&again.stderr).contains("unfinished attempt"));
     assert_eq!(units(&dir), kept);
+    // A folder written by another version is not resumed.
+    let manifest = dir.join("manifest.json");
+    let text = std::fs::read_to_string(&manifest).unwrap();
+    let version = format!("\"version\": \"{}\"", env!("CARGO_PKG_VERSION"));
+    assert!(text.contains(&version), "{text}");
+    std::fs::write(&manifest, text.replace(&version, "\"version\": \"0.0.1\"")).unwrap();
+    let other = rgfacl_env(&[&args[..], &["--resume", dir.to_str().unwrap()]].concat(), None);
+    assert_eq!(other.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&other.stderr).contains("differs in version"));
+    std::fs::write(&manifest, text).unwrap();
     // Resume finishes it; the folder equals an uninterrupted run's.
     let resumed = rgfacl_env(
         &[&args[..], &["--resume", dir.to_str().unwrap()]].concat(),
