@@ -190,7 +190,10 @@ fn sigint_stops_a_train_run_and_says_what_it_kept() {
     let version = format!("\"version\": \"{}\"", env!("CARGO_PKG_VERSION"));
     assert!(text.contains(&version), "{text}");
     std::fs::write(&manifest, text.replace(&version, "\"version\": \"0.0.1\"")).unwrap();
-    let other = rgfacl_env(&[&args[..], &["--resume", dir.to_str().unwrap()]].concat(), None);
+    let other = rgfacl_env(
+        &[&args[..], &["--resume", dir.to_str().unwrap()]].concat(),
+        None,
+    );
     assert_eq!(other.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&other.stderr).contains("differs in version"));
     std::fs::write(&manifest, text).unwrap();
