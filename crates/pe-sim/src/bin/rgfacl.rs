@@ -61,6 +61,10 @@ struct Common {
     /// Print one JSON object instead of text.
     #[arg(long)]
     json: bool,
+
+    /// No progress bar and no notes on stderr.
+    #[arg(long)]
+    quiet: bool,
 }
 
 impl Common {
@@ -107,16 +111,12 @@ struct TrainArgs {
           allow_hyphen_values = true, action = clap::ArgAction::Append)]
     eval_start: Vec<(f64, f64)>,
 
-    /// Output folder [default: runs/game<G>__<algo>__seed<S>].
+    /// Output folder; by default `runs/game<G>__<algo>__seed<S>`.
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
 
     #[command(flatten)]
     common: Common,
-
-    /// No progress bar and no notes on stderr.
-    #[arg(long)]
-    quiet: bool,
 }
 
 #[derive(Debug, Args)]
@@ -147,16 +147,12 @@ struct ReproduceArgs {
     #[arg(long, value_name = "S")]
     seed: Option<u64>,
 
-    /// Output folder [default: runs/table<N>, runs/figure<N>, or runs/paper for --all].
+    /// Output folder; by default `runs/table<N>`, `runs/figure<N>`, or `runs/paper` for --all.
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
 
     #[command(flatten)]
     common: Common,
-
-    /// No progress bar and no notes on stderr.
-    #[arg(long)]
-    quiet: bool,
 
     /// Episodes instead of the paper's (quick checks and tests only).
     #[arg(long, value_name = "N", value_parser = parse_count, hide = true)]
@@ -293,11 +289,11 @@ fn run_train_cmd(args: TrainArgs) -> Result<()> {
     };
     let plan = req.resolve()?;
     let dir = args.out.unwrap_or_else(|| plan.default_out());
-    let bar = progress_bar(plan.total_episodes(), args.quiet);
+    let bar = progress_bar(plan.total_episodes(), args.common.quiet);
     let run = run_train(&plan, Some(&dir), &|| bar.inc(1));
     bar.finish_and_clear();
     let run = run?;
-    note(args.quiet, &dir);
+    note(args.common.quiet, &dir);
     print_out(args.common.json, &run.result, || run.result.render_text())
 }
 
@@ -317,11 +313,11 @@ fn run_reproduce_cmd(args: ReproduceArgs) -> Result<()> {
     };
     let plan = req.resolve()?;
     let dir = args.out.unwrap_or_else(|| plan.default_out());
-    let bar = progress_bar(plan.total_episodes(), args.quiet);
+    let bar = progress_bar(plan.total_episodes(), args.common.quiet);
     let run = run_reproduce(&plan, Some(&dir), &|| bar.inc(1));
     bar.finish_and_clear();
     let run = run?;
-    note(args.quiet, &dir);
+    note(args.common.quiet, &dir);
     match run {
         ReproduceRun::All(all) => print_out(args.common.json, &all, || {
             all.experiments

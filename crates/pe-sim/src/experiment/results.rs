@@ -142,7 +142,7 @@ pub enum ExperimentResult {
     Figure(FigureResult),
 }
 
-/// What [`run_all`] returns.
+/// What [`super::run_all`] returns.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct AllResult {
     /// The run seed.
