@@ -34,6 +34,9 @@
 //!                        final_distance, path: Vec<PathRow> }
 //!           PathRow { t, x_p, y_p, theta_p, x_e, y_e, theta_e, d }  // the CSV columns
 //! paper     PaperGame { One, Two, Three }, TABLE2_STARTS, TABLE3_STARTS, GAME3_START, ...
+//! batch     BatchGame::new(BatchSpec { game, evader, max_steps, start_range, min_start_distance }, n)
+//!           BatchGame::reset(seeds, start, mask), step(&actions, &mut StepOut)  // N games, autoreset
+//! np_random NpRandom::from_seed(u128), uniform(low, high)             // numpy's PCG64 stream
 //! output    write_csv_atomic, write_json_atomic, write_atomic        // temp file + rename
 //! experiment TABLES: [TableSpec; 3], FIGURES: [FigureSpec; 6]        // the paper's numbers as data
 //!           Experiment { Table, Figure }: all(), name(), total_episodes(&RunOptions), run(..)
@@ -77,10 +80,12 @@
 
 #![warn(missing_docs)]
 
+pub mod batch;
 pub mod config;
 pub mod dynamics;
 pub mod experiment;
 pub mod game;
+pub mod np_random;
 pub mod output;
 pub mod paper;
 pub mod play;
