@@ -16,15 +16,26 @@ environments and plots.
   :func:`load_checkpoint` reads a trained trial back from a run folder; :class:`RunConfig` is
   ``--config``.
 - ``rgfacl/PursuitEvasion-v0`` -- the Gymnasium environment (registered on import),
-  :class:`rgfacl.envs.PursuitEvasionEnv`; :class:`rgfacl.envs.PursuitEvasionParallelEnv` is the
-  PettingZoo version of game 3 (needs ``pettingzoo``).
+  :class:`rgfacl.envs.PursuitEvasionEnv`; ``gymnasium.make_vec`` on it gives the native vector
+  environment :class:`rgfacl.envs.PursuitEvasionVectorEnv` (``num_envs`` games stepped in one
+  Rust call); :class:`rgfacl.envs.PursuitEvasionParallelEnv` is the PettingZoo version of game 3
+  (needs ``pettingzoo``).
 - :mod:`rgfacl.plot` -- the paper's path figures, learning curves, membership functions (needs
   ``matplotlib``: ``pip install .[plot]``).
 """
 
 from __future__ import annotations
 
-from rgfacl._core import Fis, Game, GameConfig, PaperGame, RunConfig, Strategy, __version__
+from rgfacl._core import (
+    Fis,
+    Game,
+    GameConfig,
+    PaperGame,
+    RunConfig,
+    Strategy,
+    VecGame,
+    __version__,
+)
 from rgfacl._play import game_config, play
 from rgfacl._train import load_checkpoint, reproduce, run_config, train
 
@@ -36,6 +47,7 @@ __all__ = [
     "PaperGame",
     "RunConfig",
     "Strategy",
+    "VecGame",
     "__version__",
     "game_config",
     "load_checkpoint",
@@ -54,7 +66,11 @@ def _register() -> None:
     except ImportError:  # the Fis and the game work without gymnasium
         return
     if ENV_ID not in gymnasium.registry:
-        gymnasium.register(id=ENV_ID, entry_point="rgfacl.envs.pursuit_evasion:PursuitEvasionEnv")
+        gymnasium.register(
+            id=ENV_ID,
+            entry_point="rgfacl.envs.pursuit_evasion:PursuitEvasionEnv",
+            vector_entry_point="rgfacl.envs.vector:PursuitEvasionVectorEnv",
+        )
 
 
 _register()

@@ -13,6 +13,7 @@ __all__ = [
     "PaperGame",
     "RunConfig",
     "Strategy",
+    "VecGame",
     "__version__",
     "load_checkpoint",
     "play_game",
@@ -23,6 +24,7 @@ __all__ = [
 __version__: str
 
 _F64 = NDArray[np.float64]
+_Bool = NDArray[np.bool_]
 
 @final
 class Fis:
@@ -177,6 +179,47 @@ class PaperGame:
     def __eq__(self, other: object, /) -> bool: ...
     def __ne__(self, other: object, /) -> bool: ...
     __hash__: None  # type: ignore[assignment]
+
+@final
+class VecGame:
+    """``num_envs`` games stepped together with the evader's fixed strategy, per-game seeds and
+    autoreset on the next step: ``VecGame(num_envs, config=None, evader="intelligent",
+    max_steps=None, start_range=10.0, min_start_distance=2.0)`` (``max_steps`` default 3000)."""
+
+    def __new__(
+        cls,
+        num_envs: int,
+        config: GameConfig | None = None,
+        evader: _StrategyName | str = "intelligent",
+        max_steps: int | None = None,
+        start_range: float = 10.0,
+        min_start_distance: float = 2.0,
+    ) -> VecGame: ...
+    @property
+    def num_envs(self) -> int: ...
+    @property
+    def max_steps(self) -> int: ...
+    @property
+    def evader(self) -> str: ...
+    @property
+    def config(self) -> GameConfig: ...
+    def reset(
+        self,
+        seeds: Sequence[int | None] | None = None,
+        evader_start: tuple[float, float] | None = None,
+        mask: Sequence[bool] | None = None,
+    ) -> tuple[_F64, _F64, _F64]:
+        """``(obs (N, 2), distance (N,), starts (N, 2))``; starts are NaN for games not reset."""
+    def step(
+        self, actions: ArrayLike
+    ) -> tuple[
+        _F64, _F64, _Bool, _Bool, _F64, _F64, _F64, _Bool, _F64 | None
+    ]:
+        """``(obs, reward, terminated, truncated, distance, time, evader_action, reset, starts)``."""
+    def observe(self) -> _F64: ...
+    def poses(self) -> _F64: ...
+    def steps(self) -> NDArray[np.int64]: ...
+    def pending_reset(self) -> _Bool: ...
 
 def play_game(
     config: GameConfig | None,

@@ -8,6 +8,7 @@
 //! | `_core.GameConfig` | [`pe_sim::config::GameConfig`] |
 //! | `_core.Game` | [`pe_sim::game::Game`] |
 //! | `_core.Strategy` | [`pe_sim::strategy::Strategy`] |
+//! | `_core.VecGame` | [`pe_sim::batch::BatchGame`] |
 //! | `_core.PaperGame` | [`pe_sim::paper::PaperGame`] |
 //! | `_core.play_game` | [`pe_sim::play::play_game`] |
 //! | `_core.RunConfig` | [`pe_sim::train::RunConfig`] |
@@ -33,6 +34,7 @@ pub mod paper;
 pub mod play;
 pub mod strategy;
 pub mod train;
+pub mod vector;
 
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -43,6 +45,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<strategy::Strategy>()?;
     m.add_class::<paper::PaperGame>()?;
     m.add_class::<train::RunConfig>()?;
+    m.add_class::<vector::VecGame>()?;
     m.add_function(wrap_pyfunction!(play::play_game, m)?)?;
     m.add_function(wrap_pyfunction!(experiment::train, m)?)?;
     m.add_function(wrap_pyfunction!(experiment::reproduce, m)?)?;

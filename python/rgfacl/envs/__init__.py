@@ -1,12 +1,13 @@
 """Environments over the Rust game: :class:`PursuitEvasionEnv` (Gymnasium, registered as
-``rgfacl/PursuitEvasion-v0``) and :class:`PursuitEvasionParallelEnv` (PettingZoo, game 3; needs
-``pettingzoo``, imported on first use)."""
+``rgfacl/PursuitEvasion-v0``), :class:`PursuitEvasionVectorEnv` (its native Gymnasium vector
+environment, what ``gymnasium.make_vec`` returns for it) and :class:`PursuitEvasionParallelEnv`
+(PettingZoo, game 3; needs ``pettingzoo``, imported on first use)."""
 
 from __future__ import annotations
 
 from typing import Any
 
-__all__ = ["PursuitEvasionEnv", "PursuitEvasionParallelEnv"]
+__all__ = ["PursuitEvasionEnv", "PursuitEvasionParallelEnv", "PursuitEvasionVectorEnv"]
 
 
 def __getattr__(name: str) -> Any:
@@ -15,6 +16,10 @@ def __getattr__(name: str) -> Any:
         from rgfacl.envs.pursuit_evasion import PursuitEvasionEnv
 
         return PursuitEvasionEnv
+    if name == "PursuitEvasionVectorEnv":
+        from rgfacl.envs.vector import PursuitEvasionVectorEnv
+
+        return PursuitEvasionVectorEnv
     if name == "PursuitEvasionParallelEnv":
         try:
             from rgfacl.envs.parallel import PursuitEvasionParallelEnv
