@@ -224,6 +224,13 @@ def test_bad_actions_are_value_errors(actions: np.ndarray, match: str) -> None:
         env.step(actions)
 
 
+def test_step_before_reset_is_an_error_as_for_sync_vector_env() -> None:
+    native, sync = make_pair(2)
+    for env in (native, sync):
+        with pytest.raises(gym.error.ResetNeeded):
+            env.step(np.zeros((2, 1)))
+
+
 def test_bad_actions_change_nothing() -> None:
     env = PursuitEvasionVectorEnv(num_envs=2)
     obs, _ = env.reset(seed=1)

@@ -107,7 +107,9 @@ class PursuitEvasionVectorEnv(
 
     Actions are an array of shape ``(num_envs, 1)`` (the batched action space) or
     ``(num_envs,)``, float32 or float64, all finite (that of a game being reset too). Every call
-    returns fresh arrays. Rendering is not supported (``render_mode`` must be ``None``).
+    returns fresh arrays. ``step`` before the first ``reset`` raises
+    ``gymnasium.error.ResetNeeded``. Rendering is not supported (``render_mode`` must be
+    ``None``).
     """
 
     metadata = {"autoreset_mode": AutoresetMode.NEXT_STEP, "render_modes": []}
@@ -158,6 +160,7 @@ class PursuitEvasionVectorEnv(
         self.action_space = batch_space(self.single_action_space, n)
         self.metadata = dict(type(self).metadata)
         self._ones = np.ones(n, dtype=np.bool_)
+        self._has_reset = False
 
     def reset(
         self,
@@ -172,6 +175,7 @@ class PursuitEvasionVectorEnv(
         obs, distance, starts = self.vec_game.reset(
             seeds, start, None if mask is None else mask.tolist()
         )
+        self._has_reset = True
         chosen = self._ones.copy() if mask is None else mask.copy()
         infos: dict[str, Any] = {
             "distance": np.where(chosen, distance, 0.0),
@@ -192,6 +196,9 @@ class PursuitEvasionVectorEnv(
         NDArray[np.bool_],
         dict[str, Any],
     ]:
+        if not self._has_reset:
+            # As gymnasium.make's OrderEnforcing does for the single environment.
+            raise gym.error.ResetNeeded("Cannot call step() before calling reset()")
         obs, reward, terminated, truncated, distance, time, u_e, reset, starts = (
             self.vec_game.step(actions)
         )
