@@ -16,7 +16,8 @@ Run from the repository root after ``bash scripts/python-tests.sh`` (which build
     .venv/bin/python python/benchmarks/bench_vector.py [--sizes 64 1024] [--steps S] [--repeats R]
 
 Prints, for each N, the best of R repeats of S vector steps (the native env gets ``--native-steps``
-per repeat, default 10 x S, as it is much faster), and the ratio.
+per repeat, default 10 x S, as it is much faster), and the ratio. The repeats of the two
+alternate, so that both see the same load.
 """
 
 from __future__ import annotations
@@ -39,18 +40,14 @@ def make(n: int, mode: str) -> Any:
         return gym.make_vec(rgfacl.ENV_ID, num_envs=n, vectorization_mode=mode, game=2)
 
 
-def steps_per_second(env: Any, actions: np.ndarray, repeats: int) -> float:
-    """Best env-steps/s over `repeats` runs of ``len(actions)`` vector steps."""
-    n = env.num_envs
-    best = math.inf
-    for r in range(repeats):
-        env.reset(seed=r)
-        step = env.step
-        t0 = time.perf_counter()
-        for a in actions:
-            step(a)
-        best = min(best, time.perf_counter() - t0)
-    return len(actions) * n / best
+def run_seconds(env: Any, actions: np.ndarray, seed: int) -> float:
+    """Wall time of ``len(actions)`` vector steps after ``reset(seed=seed)``."""
+    env.reset(seed=seed)
+    step = env.step
+    t0 = time.perf_counter()
+    for a in actions:
+        step(a)
+    return time.perf_counter() - t0
 
 
 def main() -> None:
@@ -58,7 +55,7 @@ def main() -> None:
     ap.add_argument("--sizes", type=int, nargs="+", default=[64, 1024])
     ap.add_argument("--steps", type=int, default=200, help="vector steps per SyncVectorEnv repeat")
     ap.add_argument("--native-steps", type=int, default=None, help="per native repeat (10 x steps)")
-    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--repeats", type=int, default=5)
     args = ap.parse_args()
     native_steps = args.native_steps or 10 * args.steps
     print(f"rgfacl {rgfacl.__version__}, gymnasium {gym.__version__}, numpy {np.__version__}")
@@ -70,8 +67,12 @@ def main() -> None:
         u = native.single_action_space.high[0]
         a_native = rng.uniform(-u, u, size=(native_steps, n, 1))
         a_sync = a_native[: args.steps]
-        fast = steps_per_second(native, a_native, args.repeats)
-        slow = steps_per_second(sync, a_sync, args.repeats)
+        # Repeats alternate between the two so that both see the same load on a shared machine.
+        t_native = t_sync = math.inf
+        for r in range(args.repeats):
+            t_native = min(t_native, run_seconds(native, a_native, r))
+            t_sync = min(t_sync, run_seconds(sync, a_sync, r))
+        fast, slow = native_steps * n / t_native, args.steps * n / t_sync
         print(f"{n:>6} {fast:>18,.0f} {slow:>14,.0f} {fast / slow:>6.0f}x")
         native.close()
         sync.close()
