@@ -8,6 +8,7 @@
 //! | `_core.GameConfig` | [`pe_sim::config::GameConfig`] |
 //! | `_core.Game` | [`pe_sim::game::Game`] |
 //! | `_core.Strategy` | [`pe_sim::strategy::Strategy`] |
+//! | `_core.VecGame` | [`pe_sim::batch::BatchGame`] |
 //! | `_core.PaperGame` | [`pe_sim::paper::PaperGame`] |
 //! | `_core.play` | [`pe_sim::experiment::PlayRequest`], [`pe_sim::experiment::run_play`] |
 //! | `_core.RunConfig` | [`pe_sim::run_config::RunConfig`] |
@@ -32,6 +33,7 @@ pub mod paper;
 pub mod play;
 pub mod strategy;
 pub mod train;
+pub mod vector;
 
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -42,6 +44,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<strategy::Strategy>()?;
     m.add_class::<paper::PaperGame>()?;
     m.add_class::<train::RunConfig>()?;
+    m.add_class::<vector::VecGame>()?;
     m.add_function(wrap_pyfunction!(play::play, m)?)?;
     m.add_function(wrap_pyfunction!(experiment::train, m)?)?;
     m.add_function(wrap_pyfunction!(experiment::reproduce, m)?)?;
