@@ -9,6 +9,7 @@
 //! | --- | --- |
 //! | [`fis`] | the FIS, Eqs. 11–17, and its gradients, Eqs. 39, 61, 77 |
 //! | [`approx`] | the differentiable value-approximator trait the critic is written against |
+//! | [`baird`] | Baird's counterexample through the critic: direct diverges, residual converges |
 //! | [`learner`] | critic (direct / residual, Eqs. 34–38) and actor (Eq. 82) updates |
 //! | [`hyperparams`] | the learners' settings, checked once |
 //! | [`schedule`] | per-episode learning-rate and exploration schedules |
@@ -17,6 +18,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod approx;
+pub mod baird;
 pub mod error;
 pub mod fis;
 pub mod hyperparams;
