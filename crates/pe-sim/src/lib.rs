@@ -34,6 +34,9 @@
 //!                        final_distance, path: Vec<PathRow> }
 //!           PathRow { t, x_p, y_p, theta_p, x_e, y_e, theta_e, d }  // the CSV columns
 //! paper     PaperGame { One, Two, Three }, TABLE2_STARTS, TABLE3_STARTS, GAME3_START, ...
+//! stats     wilson(k, n, z), mean_interval(xs, confidence), paired_t_test(a, b),
+//!           binom_test(k, n, p), mcnemar_exact(a, b), mcnemar_exact_counts(b, c), holm(ps),
+//!           student_t_cdf / student_t_sf / student_t_quantile, reg_inc_beta, ln_gamma
 //! output    write_csv_atomic, write_json_atomic, write_atomic        // temp file + rename
 //! experiment TABLES: [TableSpec; 3], FIGURES: [FigureSpec; 6]        // the paper's numbers as data
 //!           Experiment { Table, Figure }: all(), name(), total_episodes(&RunOptions), run(..)
@@ -84,6 +87,7 @@ pub mod game;
 pub mod output;
 pub mod paper;
 pub mod play;
+pub mod stats;
 pub mod strategy;
 pub mod train;
 
