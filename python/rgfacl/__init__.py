@@ -15,6 +15,9 @@ environments and plots.
   numpy arrays, the trained controllers as :class:`Fis`, and the paths of a figure;
   :func:`load_checkpoint` reads a trained trial back from a run folder; :class:`RunConfig` is
   ``--config``.
+- :func:`baird` -- Baird's counterexample through the learners' critic: the direct update's
+  weights diverge, the residual gradient's converge (``rgfacl baird``).
+- :mod:`rgfacl.stats` -- Wilson and t intervals, exact McNemar and paired t tests, Holm.
 - ``rgfacl/PursuitEvasion-v0`` -- the Gymnasium environment (registered on import),
   :class:`rgfacl.envs.PursuitEvasionEnv`; :class:`rgfacl.envs.PursuitEvasionParallelEnv` is the
   PettingZoo version of game 3 (needs ``pettingzoo``).
@@ -25,6 +28,7 @@ environments and plots.
 from __future__ import annotations
 
 from rgfacl._core import Fis, Game, GameConfig, PaperGame, RunConfig, Strategy, __version__
+from rgfacl._core import baird
 from rgfacl._play import game_config, play
 from rgfacl._train import load_checkpoint, reproduce, run_config, train
 
@@ -37,6 +41,7 @@ __all__ = [
     "RunConfig",
     "Strategy",
     "__version__",
+    "baird",
     "game_config",
     "load_checkpoint",
     "play",

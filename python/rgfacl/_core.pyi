@@ -14,9 +14,21 @@ __all__ = [
     "RunConfig",
     "Strategy",
     "__version__",
+    "baird",
     "load_checkpoint",
     "play_game",
     "reproduce",
+    "stats_Z95",
+    "stats_binom_test",
+    "stats_holm",
+    "stats_mcnemar_exact",
+    "stats_mcnemar_exact_counts",
+    "stats_mean_interval",
+    "stats_paired_t_test",
+    "stats_t_cdf",
+    "stats_t_quantile",
+    "stats_t_sf",
+    "stats_wilson",
     "train",
 ]
 
@@ -239,3 +251,27 @@ def reproduce(
     """``rgfacl reproduce --table N`` or ``--figure N``."""
 
 def load_checkpoint(path: str | PathLike[str]) -> dict[str, Any]: ...
+
+def baird(
+    sweeps: int | None = None,
+    alpha: float = 0.01,
+    gamma: float = 0.99,
+    initial_weights: ArrayLike | None = None,
+    record_every: int | None = None,
+) -> dict[str, Any]:
+    """Baird's counterexample through the critic, direct and residual updates (``rgfacl baird``):
+    ``settings``, ``direct`` and ``residual`` (``sweep``, ``weight_norm``, ``value_rms``,
+    ``bellman_rms``, ``weights`` arrays and ``overflowed_at``) and ``text``."""
+
+stats_Z95: float
+
+def stats_wilson(successes: int, trials: int, z: float = ...) -> dict[str, float]: ...
+def stats_mean_interval(sample: ArrayLike, confidence: float = 0.95) -> dict[str, float]: ...
+def stats_paired_t_test(first: ArrayLike, second: ArrayLike) -> dict[str, float]: ...
+def stats_binom_test(successes: int, trials: int, p: float = 0.5) -> float: ...
+def stats_mcnemar_exact(first: ArrayLike, second: ArrayLike) -> dict[str, float]: ...
+def stats_mcnemar_exact_counts(first_only: int, second_only: int) -> dict[str, float]: ...
+def stats_holm(p_values: ArrayLike) -> _F64: ...
+def stats_t_cdf(t: float, df: float) -> float: ...
+def stats_t_sf(t: float, df: float) -> float: ...
+def stats_t_quantile(q: float, df: float) -> float: ...

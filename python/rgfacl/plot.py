@@ -1,5 +1,6 @@
-"""Figures: the paper's path plots (Figs. 4-9), learning curves across trials, and the membership
-functions of a :class:`rgfacl.Fis` before and after training.
+"""Figures: the paper's path plots (Figs. 4-9), learning curves across trials, the membership
+functions of a :class:`rgfacl.Fis` before and after training, and Baird's counterexample
+(:func:`baird`).
 
 matplotlib is optional (``pip install .[plot]``); it is imported when a function here is called.
 Every function returns the matplotlib ``Figure`` (drawn into ``ax`` when one is given).
@@ -191,4 +192,44 @@ def membership_functions(
                 ax.set_ylabel(r"$\mu$")
     axes[0, -1].legend(loc="upper right", fontsize="small")
     fig.tight_layout()
+    return fig
+
+
+#: Colours of the two critic updates in :func:`baird`.
+BAIRD_COLOURS = {"direct": "tab:red", "residual": "tab:blue"}
+
+
+def baird(
+    result: Mapping[str, Any],
+    ax: Axes | None = None,
+    logx: bool = False,
+    title: str | None = None,
+) -> Figure:
+    """A result of :func:`rgfacl.baird` against sweeps on a log scale: for the direct (red) and
+    the residual gradient (blue) update, the weight norm ``|w|`` (solid) and the RMS value error
+    (dashed; the true values are all zero). A run whose weights overflowed ends with a cross.
+    ``logx`` puts the sweeps on a log scale too (sweep 0 is then left out)."""
+    missing = {"direct", "residual"} - set(result)
+    if missing:
+        raise ValueError(f"result must be a result of rgfacl.baird; missing {sorted(missing)}")
+    fig, ax = _axes(ax, figsize=(7, 4))
+    for kind in ("direct", "residual"):
+        run = result[kind]
+        sweep = np.asarray(run["sweep"], dtype=np.float64)
+        keep = sweep > 0 if logx else np.ones(sweep.shape, dtype=bool)
+        colour = BAIRD_COLOURS[kind]
+        for key, style, label in (("weight_norm", "-", "|w|"), ("value_rms", "--", "rms value error")):
+            y = np.asarray(run[key], dtype=np.float64)
+            y = np.where(y > 0, y, np.nan)
+            ax.plot(sweep[keep], y[keep], style, color=colour, lw=1.5, label=f"{kind}: {label}")
+            if run["overflowed_at"] is not None and keep.any():
+                ax.plot(sweep[keep][-1], y[keep][-1], "x", color=colour, ms=8)
+    ax.set_yscale("log")
+    if logx:
+        ax.set_xscale("log")
+    ax.set_xlabel("sweep")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(loc="best", fontsize="small")
+    if title:
+        ax.set_title(title)
     return fig

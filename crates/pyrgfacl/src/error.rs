@@ -18,6 +18,10 @@ use pyo3::PyErr;
 pub enum Error {
     /// A fuzzy-core error: bad FIS parameters or inputs.
     Fis(fuzzy_core::FisError),
+    /// A fuzzy-core learner error (e.g. bad settings of the Baird run).
+    Learner(fuzzy_core::LearnerError),
+    /// A pe-sim statistics error (a bad count, sample or p-value).
+    Stats(pe_sim::stats::StatsError),
     /// A pe-sim configuration error: a bad field, bad TOML or JSON, an unreadable file.
     Config(pe_sim::ConfigError),
     /// A pe-sim game that cannot be set up (bad config, start or strategy).
@@ -46,6 +50,18 @@ pub fn arg(msg: impl Into<String>) -> Error {
 impl From<fuzzy_core::FisError> for Error {
     fn from(e: fuzzy_core::FisError) -> Self {
         Error::Fis(e)
+    }
+}
+
+impl From<fuzzy_core::LearnerError> for Error {
+    fn from(e: fuzzy_core::LearnerError) -> Self {
+        Error::Learner(e)
+    }
+}
+
+impl From<pe_sim::stats::StatsError> for Error {
+    fn from(e: pe_sim::stats::StatsError) -> Self {
+        Error::Stats(e)
     }
 }
 
@@ -94,6 +110,8 @@ impl From<Error> for PyErr {
     fn from(e: Error) -> PyErr {
         match e {
             Error::Fis(e) => PyValueError::new_err(e.to_string()),
+            Error::Learner(e) => PyValueError::new_err(e.to_string()),
+            Error::Stats(e) => PyValueError::new_err(e.to_string()),
             Error::Config(e) => PyValueError::new_err(e.to_string()),
             Error::Play(e) => PyValueError::new_err(e.to_string()),
             Error::Strategy(e) => PyValueError::new_err(e.to_string()),

@@ -14,6 +14,8 @@
 //! | `_core.train` | [`pe_sim::experiment::run_train`] |
 //! | `_core.reproduce` | [`pe_sim::experiment::run_table`], [`pe_sim::experiment::run_figure`] |
 //! | `_core.load_checkpoint` | [`pe_sim::experiment::Checkpoint::load`] |
+//! | `_core.baird` | [`fuzzy_core::baird::run`] |
+//! | `_core.stats_*` | [`pe_sim::stats`] |
 //!
 //! Errors are mapped to Python exceptions in one place, [`error`].
 //!
@@ -22,6 +24,7 @@
 
 use pyo3::prelude::*;
 
+pub mod baird;
 pub mod config;
 pub mod convert;
 pub mod error;
@@ -31,6 +34,7 @@ pub mod fll;
 pub mod game;
 pub mod paper;
 pub mod play;
+pub mod stats;
 pub mod strategy;
 pub mod train;
 
@@ -47,5 +51,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(experiment::train, m)?)?;
     m.add_function(wrap_pyfunction!(experiment::reproduce, m)?)?;
     m.add_function(wrap_pyfunction!(experiment::load_checkpoint, m)?)?;
+    m.add_function(wrap_pyfunction!(baird::baird, m)?)?;
+    stats::register(m)?;
     Ok(())
 }
