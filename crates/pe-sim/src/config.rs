@@ -9,6 +9,8 @@
 //! dt = 0.05                 # sampling time T (s)
 //! capture_radius = 0.1      # d_c (m)
 //! reward = "closing_distance"
+//! integrator = "euler"      # or "exact_arc": Eq. 27 solved exactly for constant steering
+//! capture_time = "steps"    # or "steps_plus_one": capture time (steps + 1) x T
 //!
 //! [pursuer]                 # a partial table keeps the pursuer's other defaults
 //! speed = 2.0               # V (m/s)
@@ -98,6 +100,33 @@ pub enum CaptureTest {
     /// Also after the pursuer's move and before the evader's, as if within a sample the pursuer
     /// moved first (both steering commands still come from the state at $t$).
     Sequential,
+}
+
+/// How Eq. (27) is integrated over one sample (the steering held constant over it either way).
+/// The paper does not say.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Integrator {
+    /// One explicit Euler step from the heading at the start of the sample
+    /// ([`crate::dynamics::step_car`]).
+    #[default]
+    Euler,
+    /// The exact solution for constant steering: a circular arc of radius $L / \tan u$, or a
+    /// straight segment when $u = 0$ ([`crate::dynamics::step_car_exact_arc`]).
+    ExactArc,
+}
+
+/// How a capture time is counted from the number of samples played. The paper reports whole
+/// multiples of $T$ but does not say which.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CaptureTime {
+    /// (steps taken) $\times T$: the time at the end of the capturing sample.
+    #[default]
+    Steps,
+    /// (steps taken $+ 1$) $\times T$, as if the sample in which capture is detected were counted
+    /// too. A capture at the start (no step taken) still counts as time 0.
+    StepsPlusOne,
 }
 
 /// One car-like robot: its parameters (Eq. 27) and its starting pose.
@@ -196,6 +225,10 @@ impl RobotPatch {
     }
 }
 
+fn is_default<T: Default + PartialEq>(v: &T) -> bool {
+    *v == T::default()
+}
+
 fn de_pursuer<'de, D: Deserializer<'de>>(d: D) -> Result<RobotConfig, D::Error> {
     Ok(RobotPatch::deserialize(d)?.apply(RobotConfig::PAPER_PURSUER))
 }
@@ -222,6 +255,14 @@ pub struct GameConfig {
     pub reward: RewardKind,
     /// When the capture test is applied within a sample (default: after both robots moved).
     pub capture_test: CaptureTest,
+    /// How Eq. (27) is integrated over a sample (default: explicit Euler). Left out of the
+    /// serialised config when it is the default, so default configs print as before.
+    #[serde(skip_serializing_if = "is_default")]
+    pub integrator: Integrator,
+    /// How capture times are counted (default: steps $\times T$). Left out of the serialised
+    /// config when it is the default.
+    #[serde(skip_serializing_if = "is_default")]
+    pub capture_time: CaptureTime,
     /// Added to the pursuer's reward on the step that captures (negated for the evader).
     /// 0 (the default) leaves the reward as in PARAMETERS.md; a positive value makes capture
     /// itself worth something, which the closing-distance reward alone does not.
@@ -241,6 +282,8 @@ impl Default for GameConfig {
             capture_radius: 0.1,
             reward: RewardKind::ClosingDistance,
             capture_test: CaptureTest::AfterStep,
+            integrator: Integrator::Euler,
+            capture_time: CaptureTime::Steps,
             capture_reward: 0.0,
             d_bar: None,
         }

@@ -26,8 +26,13 @@
 //! Why Euler: the paper gives the sampling time but no integrator; its reported capture times are
 //! whole multiples of $T$, and with this scheme (and capture checked after each step, $d < d_c$)
 //! the classical pursuer's capture times land within one sample of its Table 2 (see
-//! `tests/paper_tables.rs`). The whole scheme lives in [`step_car`], so swapping it (e.g. for the
-//! exact arc of constant steering) is a one-function change.
+//! `tests/paper_tables.rs`). The whole scheme lives in [`step_car`].
+//!
+//! # Integrator: exact arc (optional)
+//!
+//! With `integrator = "exact_arc"` in the game config, [`step_car_exact_arc`] is used instead:
+//! the steering is still held for one sample, but Eq. (27) is then solved exactly over it (a
+//! circular arc, or a straight segment when $u = 0$).
 //!
 //! Headings are kept in $(-\pi, \pi]$ by [`wrap_angle`].
 
@@ -35,7 +40,7 @@ use std::f64::consts::{PI, TAU};
 
 use serde::{Deserialize, Serialize};
 
-use crate::config::RobotConfig;
+use crate::config::{Integrator, RobotConfig};
 
 /// Pose of one car: position (m) and heading (rad) in $(-\pi, \pi]$.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -104,10 +109,115 @@ pub fn step_car(state: &CarState, steer: f64, robot: &RobotConfig, dt: f64) -> C
     }
 }
 
+/// One step of Eq. (27) over `dt` integrated *exactly* for the steering held constant over the
+/// sample (steer clamped to the robot's limit, new heading wrapped into $(-\pi, \pi]$): the car
+/// turns at the constant rate $\omega = \tfrac{V}{L}\tan u$ and moves along a circle of radius
+/// $L / \tan u$ (a straight line when $u = 0$),
+///
+/// $$
+/// \theta_{t+1} = \theta_t + \omega T,\quad
+/// x_{t+1} = x_t + V T\,\operatorname{sinc}\!\bigl(\tfrac{\omega T}{2}\bigr)\cos\bigl(\theta_t + \tfrac{\omega T}{2}\bigr),\quad
+/// y_{t+1} = y_t + V T\,\operatorname{sinc}\!\bigl(\tfrac{\omega T}{2}\bigr)\sin\bigl(\theta_t + \tfrac{\omega T}{2}\bigr),
+/// $$
+///
+/// with $\operatorname{sinc} a = \sin a / a$ (1 at 0): the chord of the arc, written so that it
+/// stays accurate as $\omega \to 0$. Selected by `integrator = "exact_arc"` in the game config.
+///
+/// ```
+/// use pe_sim::config::RobotConfig;
+/// use pe_sim::dynamics::{step_car_exact_arc, CarState};
+/// let r = RobotConfig::PAPER_PURSUER;
+/// let straight = step_car_exact_arc(&CarState::new(0.0, 0.0, 0.0), 0.0, &r, 0.05);
+/// assert_eq!((straight.x, straight.y, straight.theta), (0.1, 0.0, 0.0));
+/// // At full lock the car stays on its turning circle, centred at (0, L / tan u_max).
+/// let radius = r.min_turn_radius();
+/// let turned = step_car_exact_arc(&CarState::new(0.0, 0.0, 0.0), 0.5, &r, 0.05);
+/// assert!((turned.x.hypot(turned.y - radius) - radius).abs() < 1e-15);
+/// ```
+#[inline]
+pub fn step_car_exact_arc(state: &CarState, steer: f64, robot: &RobotConfig, dt: f64) -> CarState {
+    let u = clamp_steer(steer, robot.max_steer);
+    let v = robot.speed;
+    let turn = dt * v / robot.wheelbase * u.tan();
+    let half = 0.5 * turn;
+    let sinc = if half == 0.0 { 1.0 } else { half.sin() / half };
+    let (sin, cos) = (state.theta + half).sin_cos();
+    let chord = dt * v * sinc;
+    CarState {
+        x: state.x + chord * cos,
+        y: state.y + chord * sin,
+        theta: wrap_angle(state.theta + turn),
+    }
+}
+
+/// One step by the chosen integrator: [`step_car`] or [`step_car_exact_arc`].
+#[inline]
+pub fn step_car_with(
+    integrator: Integrator,
+    state: &CarState,
+    steer: f64,
+    robot: &RobotConfig,
+    dt: f64,
+) -> CarState {
+    match integrator {
+        Integrator::Euler => step_car(state, steer, robot, dt),
+        Integrator::ExactArc => step_car_exact_arc(state, steer, robot, dt),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use proptest::prelude::*;
+
+    #[test]
+    fn exact_arc_is_the_limit_of_many_small_euler_steps() {
+        for (robot, u) in [
+            (RobotConfig::PAPER_PURSUER, 0.5),
+            (RobotConfig::PAPER_PURSUER, -0.2),
+            (RobotConfig::PAPER_EVADER, 1.0),
+            (RobotConfig::PAPER_EVADER, 1e-9),
+            (RobotConfig::PAPER_EVADER, 0.0),
+        ] {
+            let start = CarState::new(1.0, -2.0, 2.5);
+            let dt = 0.05;
+            let exact = step_car_exact_arc(&start, u, &robot, dt);
+            // Euler's error per unit time is O(h); with 100 000 substeps it is below 1e-6 m.
+            let n = 100_000;
+            let mut euler = start;
+            for _ in 0..n {
+                euler = step_car(&euler, u, &robot, dt / n as f64);
+            }
+            let gap = (exact.x - euler.x).hypot(exact.y - euler.y);
+            assert!(gap < 1e-6, "u = {u}: gap {gap}");
+            assert!(wrap_angle(exact.theta - euler.theta).abs() < 1e-9);
+            // And it differs from one Euler step by O(T^2) when turning.
+            let one = step_car(&start, u, &robot, dt);
+            let gap1 = (exact.x - one.x).hypot(exact.y - one.y);
+            if u.abs() > 0.1 {
+                assert!(gap1 > 1e-4, "u = {u}: one Euler step is {gap1} away");
+            } else {
+                assert!(gap1 < 1e-9);
+            }
+        }
+    }
+
+    #[test]
+    fn exact_arc_stays_on_the_turning_circle_for_many_steps() {
+        let r = RobotConfig::PAPER_EVADER;
+        let radius = r.min_turn_radius();
+        let mut s = CarState::default();
+        for _ in 0..10_000 {
+            s = step_car_exact_arc(&s, -r.max_steer, &r, 0.05);
+            // Turning right (u < 0) from heading 0 at the origin: centre (0, -radius).
+            assert!((s.x.hypot(s.y + radius) - radius).abs() < 1e-9, "{s:?}");
+        }
+        let straight = step_car_exact_arc(&CarState::new(0.0, 0.0, 1.0), 0.0, &r, 0.05);
+        assert_eq!(
+            straight,
+            step_car(&CarState::new(0.0, 0.0, 1.0), 0.0, &r, 0.05)
+        );
+    }
 
     #[test]
     fn wrap_edges() {

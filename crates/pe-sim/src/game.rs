@@ -34,7 +34,8 @@
 //!
 //! Both cars follow Eq. (27), integrated by one explicit Euler step each from the same instant
 //! ([`crate::dynamics::step_car`]): actions are computed from the state at $t$, then both cars
-//! move to $t + T$.
+//! move to $t + T$. With `integrator = "exact_arc"` each car instead follows the exact arc of its
+//! constant steering over the sample ([`crate::dynamics::step_car_exact_arc`]).
 //!
 //! ## Reward
 //!
@@ -52,7 +53,8 @@
 //!
 //! $$ d = \sqrt{(x_e - x_p)^2 + (y_e - y_p)^2} < d_c \tag{33} $$
 //!
-//! The capture time is (steps taken) $\times T$. Truncation at the episode length (600 steps in
+//! The capture time is (steps taken) $\times T$, or (steps taken $+ 1$) $\times T$ with
+//! `capture_time = "steps_plus_one"` ([`Game::capture_time`]). Truncation at the episode length (600 steps in
 //! game 1, 3000 in games 2 and 3) is the caller's. The paper does not say when within a sample
 //! the test is applied: by default ([`CaptureTest::AfterStep`]) after both robots have moved;
 //! with [`CaptureTest::Sequential`] also after the pursuer's move and before the evader's,
@@ -76,8 +78,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::config::{CaptureTest, GameConfig, RewardKind, RobotConfig};
-use crate::dynamics::{step_car, wrap_angle, CarState};
+use crate::config::{CaptureTest, CaptureTime, GameConfig, RewardKind, RobotConfig};
+use crate::dynamics::{step_car_with, wrap_angle, CarState};
 
 /// Which robot.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -224,7 +226,8 @@ impl Game {
     pub fn step(&mut self, u_p: f64, u_e: f64) -> StepOutcome {
         let before = self.distance;
         let dt = self.cfg.dt;
-        self.pursuer = step_car(&self.pursuer, u_p, &self.cfg.pursuer, dt);
+        let integrator = self.cfg.integrator;
+        self.pursuer = step_car_with(integrator, &self.pursuer, u_p, &self.cfg.pursuer, dt);
         let captured_midway = self.cfg.capture_test == CaptureTest::Sequential && {
             let (dx, dy) = (
                 self.evader.x - self.pursuer.x,
@@ -232,7 +235,7 @@ impl Game {
             );
             (dx * dx + dy * dy).sqrt() < self.cfg.capture_radius
         };
-        self.evader = step_car(&self.evader, u_e, &self.cfg.evader, dt);
+        self.evader = step_car_with(integrator, &self.evader, u_e, &self.cfg.evader, dt);
         self.steps += 1;
         let old_delta = self.delta;
         self.update_geometry();
@@ -315,6 +318,18 @@ impl Game {
     #[inline]
     pub fn time(&self) -> f64 {
         self.steps as f64 * self.cfg.dt
+    }
+
+    /// The time to report for a capture now, by the config's `capture_time` count: steps
+    /// $\times T$ (the default, the same as [`Game::time`]) or (steps $+ 1$) $\times T$ (0 when
+    /// no step has been taken).
+    #[inline]
+    pub fn capture_time(&self) -> f64 {
+        match self.cfg.capture_time {
+            CaptureTime::Steps => self.time(),
+            CaptureTime::StepsPlusOne if self.steps == 0 => 0.0,
+            CaptureTime::StepsPlusOne => (self.steps + 1) as f64 * self.cfg.dt,
+        }
     }
 
     /// The pursuer's pose.

@@ -6,7 +6,9 @@
 //!
 //! ```text
 //! config    GameConfig { pursuer: RobotConfig, evader: RobotConfig, dt, capture_radius,
-//!                        reward: RewardKind, d_bar: Option<f64> }   // Default = Section 6
+//!                        reward: RewardKind, capture_test: CaptureTest,
+//!                        integrator: Integrator, capture_time: CaptureTime,
+//!                        d_bar: Option<f64> }                       // Default = Section 6
 //!           GameConfig::validate(&self) -> Result<(), ConfigError>
 //!           GameConfig::from_toml_str(&str) / from_toml_file(path) -> Result<GameConfig, ConfigError>
 //!           GameConfig::d_bar(&self) -> f64                          // Eq. 32 unless overridden
@@ -14,6 +16,7 @@
 //!           RewardKind { ClosingDistance (default), Sparse }
 //! dynamics  CarState { x, y, theta }
 //!           step_car(&CarState, steer, &RobotConfig, dt) -> CarState // Eq. 27, explicit Euler
+//!           step_car_exact_arc(..), step_car_with(Integrator, ..)   // exact arc of constant steer
 //!           wrap_angle(f64) -> f64                                   // into (-pi, pi]
 //! game      Side { Pursuer, Evader }
 //!           Game::new(&GameConfig, evader_start: (f64, f64)) -> Game
@@ -21,7 +24,7 @@
 //!           Game::reset(&mut self, evader_start), reset_states(&mut self, p, e)
 //!           Game::step(&mut self, u_p, u_e) -> StepOutcome { captured, distance, reward_pursuer }
 //!           Game::observe(&self, Side) -> [f64; 2]                   // [delta, delta_dot]
-//!           Game::distance(), time(), steps(), is_captured(), pursuer(), evader(), car(Side), ...
+//!           Game::distance(), time(), capture_time(), steps(), is_captured(), pursuer(), car(Side), ...
 //! strategy  Strategy { Classical, SimpleEvader, IntelligentEvader }  // clap ValueEnum + serde
 //!           Strategy::steer(self, &Game, Side) -> f64                // Eqs. 28-32
 //!           trait Controller { fn steer(&mut self, obs: [f64; 2], &Game, Side) -> f64; fn reset() }
@@ -91,7 +94,9 @@ pub mod stats;
 pub mod strategy;
 pub mod train;
 
-pub use config::{CaptureTest, ConfigError, GameConfig, RewardKind, RobotConfig};
+pub use config::{
+    CaptureTest, CaptureTime, ConfigError, GameConfig, Integrator, RewardKind, RobotConfig,
+};
 pub use dynamics::{step_car, wrap_angle, CarState};
 pub use game::{Game, Side, StepOutcome};
 pub use play::{play_controllers, play_game, PathRow, PlayError, PlayResult};

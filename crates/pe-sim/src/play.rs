@@ -155,7 +155,7 @@ pub fn play_controllers<P: Controller + ?Sized, E: Controller + ?Sized>(
     }
     PlayResult {
         captured,
-        capture_time: captured.then(|| game.time()),
+        capture_time: captured.then(|| game.capture_time()),
         steps: game.steps(),
         min_distance,
         final_distance: game.distance(),

@@ -345,7 +345,7 @@ pub fn train_trial(
         curve.push(EpisodeStats {
             episode,
             captured,
-            capture_time: captured.then(|| game.time()),
+            capture_time: captured.then(|| game.capture_time()),
             steps,
             return_pursuer: ret,
             mean_abs_td: if steps > 0 {
