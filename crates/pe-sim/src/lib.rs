@@ -24,7 +24,7 @@
 //!           Game::reset(&mut self, evader_start), reset_states(&mut self, p, e)
 //!           Game::step(&mut self, u_p, u_e) -> StepOutcome { captured, distance, reward_pursuer }
 //!           Game::observe(&self, Side) -> [f64; 2]                   // [delta, delta_dot]
-//!           Game::distance(), time(), capture_time(), steps(), is_captured(), pursuer(), car(Side), ...
+//!           Game::distance(), time(), capture_time(), steps(), is_captured(), pursuer(), evader(), car(Side), ...
 //! strategy  Strategy { Classical, SimpleEvader, IntelligentEvader }  // clap ValueEnum + serde
 //!           Strategy::steer(self, &Game, Side) -> f64                // Eqs. 28-32
 //!           trait Controller { fn steer(&mut self, obs: [f64; 2], &Game, Side) -> f64; fn reset() }

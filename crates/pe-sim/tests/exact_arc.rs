@@ -158,3 +158,31 @@ fn defaults_are_unchanged_and_new_keys_are_checked() {
         "{e}"
     );
 }
+
+#[test]
+fn table3_classical_still_never_captures_under_the_exact_arc_model() {
+    use pe_sim::paper::TABLE3_STARTS;
+    let cfg = GameConfig {
+        integrator: Integrator::ExactArc,
+        capture_time: CaptureTime::StepsPlusOne,
+        ..GameConfig::default()
+    };
+    for start in TABLE3_STARTS {
+        let r = play_game(
+            &cfg,
+            Strategy::Classical,
+            Strategy::IntelligentEvader,
+            start,
+            PaperGame::Two.episode_steps(),
+            false,
+        )
+        .unwrap();
+        eprintln!("{start:?}: min distance {:.4} m", r.min_distance);
+        assert!(
+            !r.captured,
+            "captured from {start:?} at {:?}",
+            r.capture_time
+        );
+        assert_eq!(r.steps, 3000);
+    }
+}
