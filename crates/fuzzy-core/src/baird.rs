@@ -69,8 +69,10 @@ pub const MAX_SWEEPS: usize = 1_000_000;
 /// The feature vector $\mathbf x(s)$ of state `s` (0-based: 0..=5 upper, 6 lower).
 ///
 /// # Panics
-/// Never for `s < N_STATES`; an index past the last state is a programming error and panics.
+/// If `s >= N_STATES` (there is no such state; the function is not an entry point for user
+/// input).
 pub fn features(s: usize) -> [f64; N_WEIGHTS] {
+    assert!(s < N_STATES, "Baird's problem has states 0..7, got {s}");
     let mut x = [0.0; N_WEIGHTS];
     if s == LOWER {
         x[6] = 1.0;
@@ -141,13 +143,9 @@ impl<A: ValueApproximator> ValueApproximator for Synchronous<A> {
                 found: direction.len(),
             });
         }
-        if let Some(previous) = self.tuned {
-            if previous != tuned {
-                return Err(LearnerError::Hyper {
-                    field: "tuned",
-                    value: f64::NAN,
-                    expected: "every step held back in one synchronous batch must tune the same parameters",
-                });
+        if let Some(first) = self.tuned {
+            if first != tuned {
+                return Err(LearnerError::MixedTuned { first, then: tuned });
             }
         }
         for (p, d) in self.pending.iter_mut().zip(direction) {

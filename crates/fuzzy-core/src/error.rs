@@ -124,6 +124,15 @@ pub enum LearnerError {
         /// length given
         found: usize,
     },
+    /// Steps held back for one synchronous update ([`crate::baird::Synchronous`]) asked to
+    /// tune different parameter sets.
+    #[error("one synchronous batch mixes steps tuning {first:?} and {then:?} parameters")]
+    MixedTuned {
+        /// what the first held-back step tuned
+        first: crate::fis::Tuned,
+        /// what a later step asked to tune
+        then: crate::fis::Tuned,
+    },
     /// The TD error or a value became non-finite (the learner diverged).
     #[error("learning diverged: {what} = {value} is not finite")]
     Diverged {

@@ -272,7 +272,9 @@ fn synchronous_holds_steps_back_until_commit() {
         Err(LearnerError::FeatureLength { .. })
     ));
     a.step(1.0, &[1.0, 1.0], Tuned::All).unwrap();
-    assert!(a.step(1.0, &[1.0, 1.0], Tuned::Consequents).is_err());
+    let e = a.step(1.0, &[1.0, 1.0], Tuned::Consequents).unwrap_err();
+    assert!(matches!(e, LearnerError::MixedTuned { .. }), "{e}");
+    assert!(e.to_string().contains("Consequents"), "{e}");
     assert!(a.step(f64::INFINITY, &[1.0, 1.0], Tuned::All).is_err());
     // An overflowing commit is refused and changes nothing.
     let mut b = Synchronous::new(Linear::new(vec![f64::MAX]));
