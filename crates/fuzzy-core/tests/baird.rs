@@ -3,9 +3,11 @@
 //! specific to each update (they flip when the updates are exchanged).
 
 use fuzzy_core::approx::{Linear, ValueApproximator};
+use std::sync::OnceLock;
+
 use fuzzy_core::baird::{
-    features, run, run_gradient, BairdSettings, BairdTrace, Synchronous, INITIAL_WEIGHTS, LOWER,
-    N_STATES, N_WEIGHTS,
+    features, run, run_gradient, BairdRun, BairdSettings, BairdTrace, Synchronous, INITIAL_WEIGHTS,
+    LOWER, N_STATES, N_WEIGHTS,
 };
 use fuzzy_core::{CriticGradient, LearnerError, Tuned};
 
@@ -33,6 +35,12 @@ fn long_run() -> BairdSettings {
         record_every: 1000,
         ..BairdSettings::default()
     }
+}
+
+/// [`long_run`]'s result, computed once for the tests that share it.
+fn long() -> &'static BairdRun {
+    static RUN: OnceLock<BairdRun> = OnceLock::new();
+    RUN.get_or_init(|| run(&long_run()).unwrap())
 }
 
 fn value(w: &[f64], s: usize) -> f64 {
@@ -114,7 +122,7 @@ fn direct_diverges_at_sutton_and_barto_settings() {
 
 #[test]
 fn residual_converges_and_direct_overflows_at_a_large_step() {
-    let r = run(&long_run()).unwrap();
+    let r = long();
     let res = &r.residual;
     assert_eq!(res.sweeps(), 500_000);
     assert_eq!(res.sweep.len(), 501);
@@ -136,11 +144,13 @@ fn residual_converges_and_direct_overflows_at_a_large_step() {
 #[test]
 fn the_checks_are_specific_to_each_update() {
     // Exchange the updates: each property must flip, so neither check passes vacuously.
-    let long = long_run();
-    let direct = run_gradient(&long, CriticGradient::Direct).unwrap();
-    let residual = run_gradient(&long, CriticGradient::Residual).unwrap();
-    assert!(converges(&residual, 1e-3) && !converges(&direct, 1e-3));
-    assert!(diverges(&direct) && !diverges(&residual));
+    let (direct, residual) = (&long().direct, &long().residual);
+    assert_eq!(
+        (direct.gradient, residual.gradient),
+        (CriticGradient::Direct, CriticGradient::Residual)
+    );
+    assert!(converges(residual, 1e-3) && !converges(direct, 1e-3));
+    assert!(diverges(direct) && !diverges(residual));
     let short = BairdSettings {
         sweeps: 10_000,
         ..BairdSettings::default()
