@@ -382,17 +382,17 @@ pub fn run(settings: &BairdSettings) -> Result<BairdRun, LearnerError> {
     })
 }
 
-fn cell(values: &[f64], k: usize) -> String {
-    match values.get(k) {
+fn cell(values: &[f64], k: Option<usize>) -> String {
+    match k.and_then(|k| values.get(k)) {
         Some(v) => format!("{v:.6e}"),
         None => "-".to_string(),
     }
 }
 
 impl BairdRun {
-    /// A plain-text table: the settings, then one line per recorded sweep with the weight norm
-    /// and the RMS value error of both updates (`-` once a run has stopped), then a one-line
-    /// summary per update.
+    /// A plain-text table: the settings, then one line per sweep recorded by either update with
+    /// the weight norm and the RMS value error of both (`-` where an update has no record of
+    /// that sweep, e.g. after its weights overflowed), then a one-line summary per update.
     pub fn render_text(&self) -> String {
         let s = &self.settings;
         let mut out = String::new();
@@ -407,18 +407,29 @@ impl BairdRun {
             "sweep", "direct |w|", "direct rms(v)", "residual |w|", "residual rms(v)"
         );
         let (d, r) = (&self.direct, &self.residual);
-        let rows = d.sweep.len().max(r.sweep.len());
-        let longer = if d.sweep.len() >= r.sweep.len() { d } else { r };
-        for k in 0..rows {
+        // One row per sweep recorded by either run (a run cut short by overflow ends with a
+        // sweep the other may not have recorded).
+        let (mut i, mut j) = (0, 0);
+        while i < d.sweep.len() || j < r.sweep.len() {
+            let sweep = match (d.sweep.get(i), r.sweep.get(j)) {
+                (Some(&a), Some(&b)) => a.min(b),
+                (Some(&a), None) => a,
+                (None, Some(&b)) => b,
+                (None, None) => break,
+            };
+            let di = (d.sweep.get(i) == Some(&sweep)).then_some(i);
+            let rj = (r.sweep.get(j) == Some(&sweep)).then_some(j);
             let _ = writeln!(
                 out,
                 "{:>8} {:>14} {:>14} {:>14} {:>14}",
-                longer.sweep[k],
-                cell(&d.weight_norm, k),
-                cell(&d.value_rms, k),
-                cell(&r.weight_norm, k),
-                cell(&r.value_rms, k),
+                sweep,
+                cell(&d.weight_norm, di),
+                cell(&d.value_rms, di),
+                cell(&r.weight_norm, rj),
+                cell(&r.value_rms, rj),
             );
+            i += usize::from(di.is_some());
+            j += usize::from(rj.is_some());
         }
         for t in [d, r] {
             let name = match t.gradient {

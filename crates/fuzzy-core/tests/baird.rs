@@ -254,6 +254,42 @@ fn text_and_json_reports() {
     assert!(lines[8].starts_with("# direct: after 5 sweeps"));
     assert!(lines[9].starts_with("# residual: after 5 sweeps"));
 
+    // A run cut short: its last sweep gets a row of its own, and later rows show "-" for it.
+    let cut = run(&BairdSettings {
+        sweeps: 3000,
+        alpha: 0.8,
+        record_every: 1000,
+        ..BairdSettings::default()
+    })
+    .unwrap();
+    let k = cut.direct.overflowed_at.unwrap();
+    let text = cut.render_text();
+    let rows: Vec<Vec<&str>> = text
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim_start().starts_with("sweep"))
+        .map(|l| l.split_whitespace().collect())
+        .collect();
+    let sweeps: Vec<String> = rows.iter().map(|r| r[0].to_string()).collect();
+    let want: Vec<String> = [0, 1000, k - 1, 2000, 3000]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    assert_eq!(sweeps, want, "{text}");
+    let last_direct = rows
+        .iter()
+        .position(|r| r[0] == (k - 1).to_string())
+        .unwrap();
+    assert_eq!(
+        rows[last_direct][3],
+        "-",
+        "the residual run has no record of sweep {}",
+        k - 1
+    );
+    assert_ne!(rows[last_direct][1], "-");
+    assert_eq!(rows[3][1], "-");
+    assert_eq!(rows[4][1], "-");
+    assert_ne!(rows[4][3], "-");
+
     let json: serde_json::Value = serde_json::to_value(&r).unwrap();
     assert_eq!(json["settings"]["sweeps"], 5);
     assert_eq!(json["direct"]["gradient"], "direct");
