@@ -256,3 +256,31 @@ fn help_and_version_succeed() {
         assert!(!out.stdout.is_empty());
     }
 }
+
+#[test]
+fn baird_prints_both_updates_and_rejects_bad_settings() {
+    let v = json(&["baird", "--sweeps", "50", "--json"]);
+    let norm = |g: &str| -> Vec<f64> {
+        v[g]["weight_norm"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect()
+    };
+    let (direct, residual) = (norm("direct"), norm("residual"));
+    assert_eq!((direct.len(), residual.len()), (51, 51));
+    assert!(direct[50] > direct[0] && residual[50] < residual[0], "{v}");
+    let out = rgfacl(&["baird", "--sweeps", "2"]);
+    assert_eq!(out.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("direct |w|"));
+    for bad in [["--alpha", "-1"], ["--alpha", "nan"], ["--sweeps", "0"]] {
+        let mut args = vec!["baird"];
+        args.extend(bad);
+        let msg = assert_bad_input(&args);
+        assert!(
+            msg.contains(bad[0].trim_start_matches("--")),
+            "{bad:?}: {msg}"
+        );
+    }
+}
