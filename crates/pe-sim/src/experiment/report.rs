@@ -134,13 +134,15 @@ impl TableResult {
                 let cell = match self.row(m, st) {
                     Some(r) => {
                         paper.push(r.paper);
+                        let ci = rate_interval(r);
                         match (r.mean_capture_time, r.std_capture_time) {
                             (Some(t), Some(sd)) if r.runs > 1 => format!(
-                                "{t:.2} ± {sd:.2}, {:.0}% ({}/{})",
+                                "{t:.2} ± {sd:.2}, {:.0}% ({}/{}{ci})",
                                 r.capture_rate * 100.0,
                                 r.captures,
                                 r.runs
                             ),
+                            (None, _) if r.runs > 1 => format!("No capture (0/{}{ci})", r.runs),
                             (t, _) => format_cell(t, r.capture_rate),
                         }
                     }
@@ -161,6 +163,15 @@ impl TableResult {
             }
         }
         s
+    }
+}
+
+/// `; 95 % CI a-b %`: the Wilson score interval of a cell's capture rate, for cells over
+/// several trials.
+fn rate_interval(r: &EvalRow) -> String {
+    match crate::stats::wilson(r.captures as u64, r.runs as u64, crate::stats::Z95) {
+        Ok(i) if r.runs > 1 => format!("; 95% CI {:.0}-{:.0}%", i.lo * 100.0, i.hi * 100.0),
+        _ => String::new(),
     }
 }
 
@@ -282,7 +293,7 @@ pub fn report_markdown(all: &AllResult, opts: &RunOptions) -> Result<String, Exp
          count are in `timings.json`.\n\n\
          Table cells, ours: mean capture time (s) over the trials whose trained pursuer captured \
          the evader in the noise-free evaluation game, ± the population standard deviation, and \
-         the capture rate (captures/trials). *Paper* rows: the numbers the paper reports (Table 2 \
+         the capture rate (captures/trials; 95% CI: the Wilson score interval). *Paper* rows: the numbers the paper reports (Table 2 \
          gives no rates; every row captured).\n",
         all.seed,
         opts.trials.map_or("20".into(), |t| t.to_string()),
