@@ -428,37 +428,69 @@ impl Fis {
     /// by `tuned`, then every width is raised to at least [`Fis::sigma_floor`]. A non-finite
     /// scale or a step that would make any parameter non-finite is rejected and nothing changes.
     pub fn apply_step(&mut self, scale: f64, grad: &[f64], tuned: Tuned) -> Result<(), FisError> {
+        let premise = match tuned {
+            Tuned::All => Some(scale),
+            Tuned::Consequents => None,
+        };
+        self.apply_split_step(premise, scale, grad)
+    }
+
+    /// One learning step with one scale for the premises (means and widths) and another for the
+    /// consequents: $m, \sigma \mathrel{+}= \text{premise}\cdot g$, $k \mathrel{+}= \text{consequent}\cdot g$.
+    /// `premise = None` leaves the premises alone (FACL). Widths are then raised to at least
+    /// [`Fis::sigma_floor`]. Non-finite scales, or a step that would make any parameter
+    /// non-finite, are rejected and nothing changes. With equal scales this is exactly
+    /// [`Fis::apply_step`] with [`Tuned::All`].
+    pub fn apply_split_step(
+        &mut self,
+        premise: Option<f64>,
+        consequent: f64,
+        grad: &[f64],
+    ) -> Result<(), FisError> {
         check_len("grad", self.params.len(), grad.len())?;
-        if !scale.is_finite() {
-            return Err(FisError::NonFiniteStep {
-                index: 0,
-                value: scale,
-            });
+        for scale in [premise.unwrap_or(0.0), consequent] {
+            if !scale.is_finite() {
+                return Err(FisError::NonFiniteStep {
+                    index: 0,
+                    value: scale,
+                });
+            }
         }
         let ht = self.h_total();
-        let start = match tuned {
-            Tuned::All => 0,
-            Tuned::Consequents => 2 * ht,
-        };
-        let (params, grad) = (&mut self.params[start..], &grad[start..]);
-        // A branch-free check first (it vectorises); the index is looked for only on failure.
-        let all_finite = params
-            .iter()
-            .zip(grad)
-            .fold(true, |ok, (p, g)| ok & (p + scale * g).is_finite());
-        if !all_finite {
-            let i = (0..params.len())
-                .find(|&i| !(params[i] + scale * grad[i]).is_finite())
-                .unwrap_or(0);
-            return Err(FisError::NonFiniteStep {
-                index: start + i,
-                value: grad[i],
-            });
+        let prem_scale = premise.unwrap_or(0.0);
+        let start = if premise.is_some() { 0 } else { 2 * ht };
+        let scale_at = |i: usize| if i < 2 * ht { prem_scale } else { consequent };
+        {
+            let (params, grad) = (&self.params[start..], &grad[start..]);
+            // A branch-free check first (it vectorises); the index is looked for only on failure.
+            let (p_prem, p_cons) = params.split_at(2 * ht - start);
+            let (g_prem, g_cons) = grad.split_at(2 * ht - start);
+            let ok = |ps: &[f64], gs: &[f64], scale: f64| {
+                ps.iter()
+                    .zip(gs)
+                    .fold(true, |ok, (p, g)| ok & (p + scale * g).is_finite())
+            };
+            if !(ok(p_prem, g_prem, prem_scale) && ok(p_cons, g_cons, consequent)) {
+                let i = (start..self.params.len())
+                    .find(|&i| !(self.params[i] + scale_at(i) * grad[i]).is_finite())
+                    .unwrap_or(start);
+                return Err(FisError::NonFiniteStep {
+                    index: i,
+                    value: grad[i],
+                });
+            }
         }
-        for (p, g) in params.iter_mut().zip(grad) {
-            *p += scale * g;
+        let (prem, cons) = self.params.split_at_mut(2 * ht);
+        let (g_prem, g_cons) = grad.split_at(2 * ht);
+        if premise.is_some() {
+            for (p, g) in prem.iter_mut().zip(g_prem) {
+                *p += prem_scale * g;
+            }
         }
-        if start < 2 * ht {
+        for (p, g) in cons.iter_mut().zip(g_cons) {
+            *p += consequent * g;
+        }
+        if premise.is_some() {
             let floor = self.sigma_floor;
             for s in &mut self.params[ht..2 * ht] {
                 if *s < floor {

@@ -172,6 +172,24 @@ impl<C: ValueApproximator> Critic<C> {
     }
 }
 
+/// The factor an actor's gradient $\partial u_t/\partial\psi^A$ is multiplied by in one actor
+/// update: $\beta\,\Delta_t\,(u_c - u_t)/\sigma_n$ (Eq. 82) for [`ActorRule::Gradient`], or
+/// $\beta\,\mathrm{sign}(\Delta_t (u_c - u_t))$ for [`ActorRule::Sign`]. `explore` is
+/// $u_c - u_t$. Every actor update in this crate goes through here.
+pub fn actor_scale(rule: ActorRule, beta: f64, td_error: f64, explore: f64, sigma_n: f64) -> f64 {
+    match rule {
+        ActorRule::Gradient => beta * td_error * explore / sigma_n,
+        ActorRule::Sign => {
+            let p = td_error * explore;
+            if p == 0.0 {
+                0.0
+            } else {
+                beta * p.signum()
+            }
+        }
+    }
+}
+
 /// The action an actor chose: its noise-free output and the executed, explored one.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Action {
@@ -308,18 +326,13 @@ impl<C: ValueApproximator> ActorCritic<C> {
         let step = self
             .critic
             .update(s, r, s_next, terminal, self.rates.alpha)?;
-        let explore = action.u_c - action.u;
-        let scale = match self.config.actor_rule {
-            ActorRule::Gradient => self.rates.beta * step.td_error * explore / self.rates.sigma_n,
-            ActorRule::Sign => {
-                let p = step.td_error * explore;
-                if p == 0.0 {
-                    0.0
-                } else {
-                    self.rates.beta * p.signum()
-                }
-            }
-        };
+        let scale = actor_scale(
+            self.config.actor_rule,
+            self.rates.beta,
+            step.td_error,
+            action.u_c - action.u,
+            self.rates.sigma_n,
+        );
         self.actor
             .apply_step(scale, &self.g_actor, self.algorithm.tuned())?;
         Ok(step)

@@ -12,17 +12,22 @@
 //! | [`learner`] | critic (direct / residual, Eqs. 34–38) and actor (Eq. 82) updates |
 //! | [`hyperparams`] | the learners' settings, checked once |
 //! | [`schedule`] | per-episode learning-rate and exploration schedules |
+//! | [`agent`] | an actor–critic agent for box observation and action spaces (any control task) |
+//! | [`episode`] | the environment trait and the one act / step / learn / evaluate loop |
 #![warn(missing_docs)]
 // Index loops mirror the paper's subscripts (i, j, l); iterator chains would hide them.
 #![allow(clippy::needless_range_loop)]
 
+pub mod agent;
 pub mod approx;
+pub mod episode;
 pub mod error;
 pub mod fis;
 pub mod hyperparams;
 pub mod learner;
 pub mod schedule;
 
+pub use agent::{Agent, AgentConfig, AgentError, AgentSpec};
 pub use error::{FisError, LearnerError};
 pub use fis::{Fis, FisSpec, Tuned};
 pub use hyperparams::{ActorRule, Algorithm, CriticGradient, LearnerConfig};

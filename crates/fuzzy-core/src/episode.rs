@@ -1,0 +1,465 @@
+//! The episode loop, written once: an [`Environment`] trait (reset with a seed, step with an
+//! action) and the act → step → learn driver around an [`Agent`], with periodic noise-free
+//! evaluation and best-snapshot keeping.
+//!
+//! One training episode (Algorithm 1, steps 3–13, with Gymnasium's end-of-episode flags):
+//!
+//! 1. [`Agent::begin_episode`] (rates from the schedules), $\mathbf s_0$ = `env.reset(seed)`;
+//! 2. repeat: $\mathbf a_t$ = [`Agent::act`]$(\mathbf s_t)$ (explored, clipped to the action
+//!    space); $(\mathbf s_{t+1}, r_t, \text{terminated}, \text{truncated})$ = `env.step`$(\mathbf a_t)$;
+//!    [`Agent::learn`]$(r_t, \mathbf s_{t+1}, \text{terminated})$ (truncation bootstraps);
+//! 3. until terminated or truncated (or `max_steps`, which counts as a truncation).
+//!
+//! An evaluation episode runs [`Agent::predict`] instead and learns nothing.
+//!
+//! ```
+//! use fuzzy_core::agent::{Agent, AgentConfig, AgentSpec};
+//! use fuzzy_core::episode::{self, Environment, LearnOptions, Transition};
+//! use fuzzy_core::Algorithm;
+//!
+//! /// x' = x + a; reward -|x'|; 20 steps.
+//! struct Line { x: f64, t: usize }
+//! impl Environment for Line {
+//!     type Error = std::convert::Infallible;
+//!     fn reset(&mut self, seed: u64) -> Result<Vec<f64>, Self::Error> {
+//!         self.x = (seed % 7) as f64 / 3.5 - 1.0;
+//!         self.t = 0;
+//!         Ok(vec![self.x])
+//!     }
+//!     fn step(&mut self, a: &[f64]) -> Result<Transition, Self::Error> {
+//!         self.x += a[0];
+//!         self.t += 1;
+//!         Ok(Transition { obs: vec![self.x], reward: -self.x.abs(), terminated: false, truncated: self.t == 20 })
+//!     }
+//! }
+//! let spec = AgentSpec {
+//!     algorithm: Algorithm::Qlfis,
+//!     obs_low: vec![-2.0], obs_high: vec![2.0], act_low: vec![-0.2], act_high: vec![0.2],
+//!     config: AgentConfig::default(),
+//! };
+//! let mut agent = Agent::new(spec, 0).unwrap();
+//! let opts = LearnOptions { episodes: 5, ..LearnOptions::default() };
+//! let report = episode::learn(&mut agent, &mut Line { x: 0.0, t: 0 }, &opts, |_| Ok(true)).unwrap();
+//! assert_eq!(report.returns.len(), 5);
+//! ```
+
+use thiserror::Error;
+
+use crate::agent::{Agent, AgentError};
+use crate::fis::Fis;
+
+/// What an environment returns from one step.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Transition {
+    /// The next observation $\mathbf s_{t+1}$.
+    pub obs: Vec<f64>,
+    /// The reward $r_t$ (unscaled).
+    pub reward: f64,
+    /// The task ended (a goal reached, a failure): nothing is bootstrapped from `obs`.
+    pub terminated: bool,
+    /// The episode was cut short (a time limit): the value of `obs` is bootstrapped.
+    pub truncated: bool,
+}
+
+/// A task with box observations and actions, Gymnasium-style.
+pub trait Environment {
+    /// What can go wrong inside the environment.
+    type Error;
+    /// Start an episode from a state drawn with `seed`; return the first observation.
+    fn reset(&mut self, seed: u64) -> Result<Vec<f64>, Self::Error>;
+    /// Apply `action` (already within the action bounds).
+    fn step(&mut self, action: &[f64]) -> Result<Transition, Self::Error>;
+}
+
+/// An error from the environment or from the agent.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum RunError<E> {
+    /// The environment (or a callback) failed.
+    #[error("environment error: {0:?}")]
+    Env(E),
+    /// The agent rejected something (a bad observation, a diverging step).
+    #[error(transparent)]
+    Agent(#[from] AgentError),
+}
+
+/// How one episode ended, and what it earned.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EpisodeStats {
+    /// Sum of the unscaled rewards.
+    pub ret: f64,
+    /// Steps taken.
+    pub steps: usize,
+    /// Whether it ended by termination (rather than truncation).
+    pub terminated: bool,
+}
+
+/// Whether an episode learns (explored actions) or evaluates (noise-free actions).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mode {
+    /// Explore and learn.
+    Learn,
+    /// Noise-free, no learning.
+    Evaluate,
+}
+
+/// Run one episode from `env.reset(seed)`. `max_steps` truncates it if the environment has no
+/// time limit of its own.
+pub fn run_episode<E: Environment>(
+    agent: &mut Agent,
+    env: &mut E,
+    seed: u64,
+    mode: Mode,
+    max_steps: Option<usize>,
+) -> Result<EpisodeStats, RunError<E::Error>> {
+    if mode == Mode::Learn {
+        agent.begin_episode();
+    }
+    let mut obs = env.reset(seed).map_err(RunError::Env)?;
+    let mut action = vec![0.0; agent.n_actions()];
+    let mut ret = 0.0;
+    let mut steps = 0;
+    loop {
+        match mode {
+            Mode::Learn => action.copy_from_slice(agent.act(&obs)?),
+            Mode::Evaluate => agent.predict(&obs, &mut action)?,
+        }
+        let tr = env.step(&action).map_err(RunError::Env)?;
+        steps += 1;
+        ret += tr.reward;
+        if mode == Mode::Learn {
+            agent.learn(tr.reward, &tr.obs, tr.terminated)?;
+        }
+        let limit = max_steps.is_some_and(|m| steps >= m);
+        if tr.terminated || tr.truncated || limit {
+            return Ok(EpisodeStats {
+                ret,
+                steps,
+                terminated: tr.terminated,
+            });
+        }
+        obs = tr.obs;
+    }
+}
+
+/// The noise-free return from each of `seeds`.
+pub fn evaluate<E: Environment>(
+    agent: &mut Agent,
+    env: &mut E,
+    seeds: &[u64],
+    max_steps: Option<usize>,
+) -> Result<Vec<f64>, RunError<E::Error>> {
+    seeds
+        .iter()
+        .map(|&s| run_episode(agent, env, s, Mode::Evaluate, max_steps).map(|e| e.ret))
+        .collect()
+}
+
+/// The reset seed of training episode `episode` for training seed `seed`: SplitMix64 of the
+/// pair, cut to 31 bits (any environment takes it). Evaluation seeds are chosen by the caller.
+pub fn train_reset_seed(seed: u64, episode: usize) -> u64 {
+    let mut z = seed
+        .wrapping_mul(0x9E37_79B9_7F4A_7C15)
+        .wrapping_add(episode as u64)
+        .wrapping_add(0x6A09_E667_F3BC_C909);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    (z ^ (z >> 31)) >> 33
+}
+
+/// Settings of [`learn`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct LearnOptions {
+    /// Training episodes.
+    pub episodes: usize,
+    /// Training seed: reseeds the agent's noise and picks the reset seeds
+    /// ([`train_reset_seed`]). `None` continues the agent's noise stream, with reset seeds from
+    /// the agent's noise seed.
+    pub seed: Option<u64>,
+    /// Evaluate every this many episodes (0: never).
+    pub eval_every: usize,
+    /// Reset seeds of the evaluation episodes (keep them apart from any final test seeds).
+    pub eval_seeds: Vec<u64>,
+    /// Restore the parameters of the best evaluation at the end.
+    pub keep_best: bool,
+    /// Truncate episodes after this many steps (for environments without a time limit).
+    pub max_steps: Option<usize>,
+}
+
+impl Default for LearnOptions {
+    fn default() -> Self {
+        LearnOptions {
+            episodes: 100,
+            seed: None,
+            eval_every: 0,
+            eval_seeds: (0..10).map(|k| 1_000_000 + k).collect(),
+            keep_best: false,
+            max_steps: None,
+        }
+    }
+}
+
+/// What the callback sees after each training episode.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Progress {
+    /// Index of the episode within this call (0-based).
+    pub episode: usize,
+    /// Its stats.
+    pub stats: EpisodeStats,
+    /// The mean noise-free return, when an evaluation followed this episode.
+    pub eval_mean: Option<f64>,
+}
+
+/// What [`learn`] did.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LearnReport {
+    /// Training returns, one per episode.
+    pub returns: Vec<f64>,
+    /// Evaluations: (episodes done, mean noise-free return over the evaluation seeds).
+    pub evals: Vec<(usize, f64)>,
+    /// The best evaluation (episodes done, mean), if any.
+    pub best: Option<(usize, f64)>,
+    /// Whether the parameters of `best` were restored.
+    pub restored_best: bool,
+    /// Whether the callback stopped training early.
+    pub stopped: bool,
+}
+
+/// Train `agent` on `env` for `opts.episodes` episodes. After each episode `callback` gets the
+/// [`Progress`]; returning `Ok(false)` stops training, an error aborts it.
+pub fn learn<E: Environment>(
+    agent: &mut Agent,
+    env: &mut E,
+    opts: &LearnOptions,
+    mut callback: impl FnMut(&Progress) -> Result<bool, E::Error>,
+) -> Result<LearnReport, RunError<E::Error>> {
+    if opts.eval_every > 0 && opts.eval_seeds.is_empty() {
+        return Err(AgentError::Setting {
+            field: "eval_episodes",
+            value: 0.0,
+            expected: "must be >= 1 when evaluating",
+        }
+        .into());
+    }
+    let base = match opts.seed {
+        Some(s) => {
+            agent.reseed(s);
+            s
+        }
+        None => agent.state().noise_seed,
+    };
+    let first = agent.episodes();
+    let mut report = LearnReport {
+        returns: Vec::with_capacity(opts.episodes),
+        evals: Vec::new(),
+        best: None,
+        restored_best: false,
+        stopped: false,
+    };
+    let mut best_fis: Option<(Fis, Vec<Fis>)> = None;
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    for episode in 0..opts.episodes {
+        let seed = train_reset_seed(base, first + episode);
+        let stats = run_episode(agent, env, seed, Mode::Learn, opts.max_steps)?;
+        report.returns.push(stats.ret);
+        let mut eval_mean = None;
+        if opts.eval_every > 0 && (episode + 1) % opts.eval_every == 0 {
+            let m = mean(&evaluate(agent, env, &opts.eval_seeds, opts.max_steps)?);
+            report.evals.push((episode + 1, m));
+            if report.best.map_or(true, |(_, b)| m > b) {
+                report.best = Some((episode + 1, m));
+                if opts.keep_best {
+                    best_fis = Some((agent.critic().clone(), agent.actors().to_vec()));
+                }
+            }
+            eval_mean = Some(m);
+        }
+        let go_on = callback(&Progress {
+            episode,
+            stats,
+            eval_mean,
+        })
+        .map_err(RunError::Env)?;
+        if !go_on {
+            report.stopped = true;
+            break;
+        }
+    }
+    if let Some((critic, actors)) = best_fis {
+        agent.set_fis(&critic, &actors)?;
+        report.restored_best = true;
+    }
+    Ok(report)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::agent::{AgentConfig, AgentSpec};
+    use crate::hyperparams::Algorithm;
+    use crate::schedule::Schedule;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    /// A 2-D point pushed by a 2-D action towards the origin; reward -|p|^2 per step,
+    /// termination inside radius 0.1, truncation at 50 steps.
+    struct Point {
+        p: [f64; 2],
+        t: usize,
+    }
+    impl Environment for Point {
+        type Error = String;
+        fn reset(&mut self, seed: u64) -> Result<Vec<f64>, String> {
+            let mut rng = ChaCha8Rng::seed_from_u64(seed);
+            self.p = [rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0)];
+            self.t = 0;
+            Ok(self.p.to_vec())
+        }
+        fn step(&mut self, a: &[f64]) -> Result<Transition, String> {
+            if a.len() != 2 || a.iter().any(|v| v.abs() > 0.1) {
+                return Err(format!("bad action {a:?}"));
+            }
+            self.p[0] += a[0];
+            self.p[1] += a[1];
+            self.t += 1;
+            let d2 = self.p[0] * self.p[0] + self.p[1] * self.p[1];
+            Ok(Transition {
+                obs: self.p.to_vec(),
+                reward: -d2,
+                terminated: d2 < 0.01,
+                truncated: self.t >= 50,
+            })
+        }
+    }
+
+    fn agent(algorithm: Algorithm, seed: u64) -> Agent {
+        let mut config = AgentConfig {
+            n_mfs: 5,
+            ..AgentConfig::default()
+        };
+        config.learner.gamma = 0.9;
+        config.learner.alpha = Schedule::constant(0.1);
+        config.learner.beta = Schedule::constant(0.05);
+        config.learner.sigma_n = Schedule::constant(0.5);
+        Agent::new(
+            AgentSpec {
+                algorithm,
+                obs_low: vec![-1.5; 2],
+                obs_high: vec![1.5; 2],
+                act_low: vec![-0.1; 2],
+                act_high: vec![0.1; 2],
+                config,
+            },
+            seed,
+        )
+        .unwrap()
+    }
+
+    fn env() -> Point {
+        Point { p: [0.0; 2], t: 0 }
+    }
+
+    #[test]
+    fn every_learner_improves_on_a_two_dimensional_action() {
+        let seeds: Vec<u64> = (500..520).collect();
+        for algorithm in Algorithm::ALL {
+            let mut a = agent(algorithm, 1);
+            let before = evaluate(&mut a, &mut env(), &seeds, None).unwrap();
+            let opts = LearnOptions {
+                episodes: 300,
+                seed: Some(4),
+                ..LearnOptions::default()
+            };
+            learn(&mut a, &mut env(), &opts, |_| Ok(true)).unwrap();
+            let after = evaluate(&mut a, &mut env(), &seeds, None).unwrap();
+            let (b, f) = (
+                before.iter().sum::<f64>() / 20.0,
+                after.iter().sum::<f64>() / 20.0,
+            );
+            assert!(f > 0.5 * b, "{algorithm}: {b} -> {f}");
+        }
+    }
+
+    #[test]
+    fn same_seed_same_parameters_bit_for_bit() {
+        let opts = LearnOptions {
+            episodes: 30,
+            seed: Some(11),
+            ..LearnOptions::default()
+        };
+        let run = |s: LearnOptions| {
+            let mut a = agent(Algorithm::Rgfacl, 0);
+            learn(&mut a, &mut env(), &s, |_| Ok(true)).unwrap();
+            a.state()
+        };
+        let (x, y) = (run(opts.clone()), run(opts.clone()));
+        assert_eq!(x, y);
+        let z = run(LearnOptions {
+            seed: Some(12),
+            ..opts
+        });
+        assert_ne!(x.critic, z.critic);
+    }
+
+    #[test]
+    fn callback_stops_and_evaluation_keeps_the_best() {
+        let mut a = agent(Algorithm::Qlfis, 0);
+        let opts = LearnOptions {
+            episodes: 40,
+            seed: Some(2),
+            eval_every: 10,
+            eval_seeds: vec![900, 901, 902],
+            keep_best: true,
+            max_steps: None,
+        };
+        let mut seen = 0;
+        let r = learn(&mut a, &mut env(), &opts, |p| {
+            seen += 1;
+            Ok(p.episode < 29)
+        })
+        .unwrap();
+        assert_eq!((seen, r.returns.len(), r.stopped), (30, 30, true));
+        assert_eq!(r.evals.len(), 3);
+        let (_, best) = r.best.unwrap();
+        assert!(r.evals.iter().all(|&(_, m)| m <= best));
+        assert!(r.restored_best);
+        let now = evaluate(&mut a, &mut env(), &opts.eval_seeds, None).unwrap();
+        assert_eq!(now.iter().sum::<f64>() / 3.0, best);
+    }
+
+    #[test]
+    fn env_errors_and_max_steps_are_honoured() {
+        struct Forever;
+        impl Environment for Forever {
+            type Error = String;
+            fn reset(&mut self, _: u64) -> Result<Vec<f64>, String> {
+                Ok(vec![0.0, 0.0])
+            }
+            fn step(&mut self, _: &[f64]) -> Result<Transition, String> {
+                Ok(Transition {
+                    obs: vec![0.0, 0.0],
+                    reward: 1.0,
+                    terminated: false,
+                    truncated: false,
+                })
+            }
+        }
+        let mut a = agent(Algorithm::Facl, 0);
+        let s = run_episode(&mut a, &mut Forever, 0, Mode::Learn, Some(17)).unwrap();
+        assert_eq!((s.steps, s.ret, s.terminated), (17, 17.0, false));
+        struct Broken;
+        impl Environment for Broken {
+            type Error = String;
+            fn reset(&mut self, _: u64) -> Result<Vec<f64>, String> {
+                Ok(vec![0.0])
+            }
+            fn step(&mut self, _: &[f64]) -> Result<Transition, String> {
+                Err("never".into())
+            }
+        }
+        let e = run_episode(&mut a, &mut Broken, 0, Mode::Learn, None).unwrap_err();
+        assert!(
+            matches!(e, RunError::Agent(AgentError::Length { .. })),
+            "{e:?}"
+        );
+    }
+}
