@@ -18,6 +18,8 @@ environments and plots.
 - ``rgfacl/PursuitEvasion-v0`` -- the Gymnasium environment (registered on import),
   :class:`rgfacl.envs.PursuitEvasionEnv`; :class:`rgfacl.envs.PursuitEvasionParallelEnv` is the
   PettingZoo version of game 3 (needs ``pettingzoo``).
+- :class:`FuzzyActorCritic` -- RGFACL / QLFIS / FACL on any Gymnasium environment with ``Box``
+  spaces (:mod:`rgfacl.agent`; SB3-like ``learn`` / ``predict`` / ``save`` / ``load``).
 - :mod:`rgfacl.plot` -- the paper's path figures, learning curves, membership functions (needs
   ``matplotlib``: ``pip install .[plot]``).
 """
@@ -27,10 +29,12 @@ from __future__ import annotations
 from rgfacl._core import Fis, Game, GameConfig, PaperGame, RunConfig, Strategy, __version__
 from rgfacl._play import game_config, play
 from rgfacl._train import load_checkpoint, reproduce, run_config, train
+from rgfacl.agent import FuzzyActorCritic
 
 __all__ = [
     "ENV_ID",
     "Fis",
+    "FuzzyActorCritic",
     "Game",
     "GameConfig",
     "PaperGame",

@@ -15,7 +15,9 @@
 //! - **Several action dimensions.** One actor FIS per action component $d$, each with its own
 //!   exploration noise $\sigma_d = \sigma_n(e)\,\nu_d$ ($\sigma_n$ the per-episode schedule,
 //!   $\nu_d$ = [`AgentConfig::noise_scale`], by default half the width of the action range) and
-//!   bounds. All actors share the critic's TD error $\Delta_t$.
+//!   bounds. All actors share the critic's TD error $\Delta_t$. Actor $d$ follows Eq. 82 with
+//!   $(u_{c,d} - u_d)/\sigma_n = \nu_d\,\xi$ ($\xi$ standard normal), so its step is in the
+//!   action's own units and one $\beta$ serves actions of any range.
 //! - **Clipping.** The action sent to the environment is the explored action
 //!   $u_{c,d} = u_d + \mathcal N(0, \sigma_d)$ clipped to the bounds; the actor update sees the
 //!   unclipped $u_{c,d}$ (clipping it would make $u_c - u$ a biased exploration signal at the
@@ -584,6 +586,39 @@ impl Agent {
         self.actors = actors.to_vec();
         Ok(())
     }
+    /// `fis` (one of the agent's, over normalised inputs) re-expressed over raw observations:
+    /// the input map is affine per component, $x_i = g_i (o_i - \text{low}_i) - c$, so a
+    /// Gaussian MF with mean $m$ and width $\sigma$ in $x$ is the one with mean
+    /// $(m + c)/g_i + \text{low}_i$ and width $\sigma / g_i$ in $o$, and the FIS output is the
+    /// same function of the observation (up to rounding).
+    pub fn in_obs_units(&self, fis: &Fis) -> Result<Fis, AgentError> {
+        let (n, h) = (fis.n_inputs(), fis.n_mfs());
+        if n != self.n_obs() {
+            return Err(AgentError::Length {
+                field: "FIS inputs",
+                expected: self.n_obs(),
+                found: n,
+            });
+        }
+        let c = self.spec.config.input_scale;
+        let mut means = fis.means().to_vec();
+        let mut sigmas = fis.sigmas().to_vec();
+        for i in 0..n {
+            let g = self.obs_gain[i];
+            for j in i * h..(i + 1) * h {
+                means[j] = (means[j] + c) / g + self.spec.obs_low[i];
+                sigmas[j] /= g;
+            }
+        }
+        let mut out = Fis::new(n, h, means, sigmas, fis.consequents().to_vec())
+            .map_err(LearnerError::from)?;
+        out.set_sigma_floor(
+            fis.sigma_floor() / self.obs_gain.iter().fold(0.0, |a: f64, g| a.max(*g)),
+        )
+        .map_err(LearnerError::from)?;
+        Ok(out)
+    }
+
     /// Episodes begun so far.
     pub fn episodes(&self) -> usize {
         self.episodes
@@ -703,13 +738,14 @@ impl Agent {
         let rule = self.spec.config.learner.actor_rule;
         let tuned = self.spec.algorithm.tuned();
         for d in 0..self.actors.len() {
-            let sigma = self.rates.sigma_n * self.noise_scale[d];
+            // Divided by the schedule's sigma_n, not by sigma_d: the step is then
+            // beta * delta * nu_d * xi (xi standard normal), in the action's own units.
             let scale = actor_scale(
                 rule,
                 self.rates.beta,
                 step.td_error,
                 self.u_c[d] - self.u[d],
-                sigma,
+                self.rates.sigma_n,
             );
             let premise = match tuned {
                 Tuned::All => Some(self.spec.config.premise_ratio * scale),
@@ -911,6 +947,32 @@ mod tests {
         assert_eq!(&a.actors()[0].params()[..h], &a0.params()[..h]);
         assert_ne!(a.critic().consequents(), c0.consequents());
         assert_ne!(a.actors()[0].consequents(), a0.consequents());
+    }
+
+    #[test]
+    fn fis_in_obs_units_is_the_same_function() {
+        let mut s = spec(2, 1);
+        s.obs_low = vec![-3.0, 0.0];
+        s.obs_high = vec![1.0, 10.0];
+        s.config.input_scale = 4.0;
+        let mut a = Agent::new(s, 2).unwrap();
+        a.begin_episode();
+        for k in 0..30 {
+            let o = [-3.0 + 0.13 * k as f64, 0.3 * k as f64];
+            a.act(&o).unwrap();
+            a.learn(o[0] - o[1], &[o[0] + 0.1, o[1] - 0.2], false)
+                .unwrap();
+        }
+        let mut actor = a.in_obs_units(&a.actors()[0].clone()).unwrap();
+        let mut critic = a.in_obs_units(&a.critic().clone()).unwrap();
+        let mut out = [0.0];
+        for o in [[-2.5, 1.0], [0.7, 9.0], [-1.0, 4.2]] {
+            a.predict(&o, &mut out).unwrap();
+            let z = actor.eval(&o).unwrap().clamp(-1.0, 1.0);
+            assert!((z - out[0]).abs() < 1e-9, "{z} vs {}", out[0]);
+            let v = a.value(&o).unwrap();
+            assert!((critic.eval(&o).unwrap() - v).abs() < 1e-9);
+        }
     }
 
     #[test]

@@ -29,6 +29,8 @@ pub enum Error {
     /// A pe-sim experiment that cannot be set up, run or written (bad run settings, unknown
     /// table or figure, bad TOML, an unreadable checkpoint, an unwritable output folder).
     Experiment(pe_sim::experiment::ExperimentError),
+    /// A fuzzy-core agent error: bad spaces or settings, a bad observation, a diverging step.
+    Agent(fuzzy_core::AgentError),
     /// A bad argument caught by the bindings (shape, name, range), with its message.
     Arg(String),
     /// Already a Python exception; passed through as is.
@@ -46,6 +48,12 @@ pub fn arg(msg: impl Into<String>) -> Error {
 impl From<fuzzy_core::FisError> for Error {
     fn from(e: fuzzy_core::FisError) -> Self {
         Error::Fis(e)
+    }
+}
+
+impl From<fuzzy_core::AgentError> for Error {
+    fn from(e: fuzzy_core::AgentError) -> Self {
+        Error::Agent(e)
     }
 }
 
@@ -99,6 +107,7 @@ impl From<Error> for PyErr {
             Error::Strategy(e) => PyValueError::new_err(e.to_string()),
             Error::Train(e) => PyValueError::new_err(e.to_string()),
             Error::Experiment(e) => PyValueError::new_err(e.to_string()),
+            Error::Agent(e) => PyValueError::new_err(e.to_string()),
             Error::Arg(msg) => PyValueError::new_err(msg),
             Error::Py(e) => e,
         }

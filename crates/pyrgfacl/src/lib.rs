@@ -5,6 +5,7 @@
 //! | Python | Rust |
 //! |---|---|
 //! | `_core.Fis` | [`fuzzy_core::Fis`] |
+//! | `_core.FuzzyAgent` | [`fuzzy_core::agent::Agent`], [`fuzzy_core::episode`] |
 //! | `_core.GameConfig` | [`pe_sim::config::GameConfig`] |
 //! | `_core.Game` | [`pe_sim::game::Game`] |
 //! | `_core.Strategy` | [`pe_sim::strategy::Strategy`] |
@@ -22,6 +23,7 @@
 
 use pyo3::prelude::*;
 
+pub mod agent;
 pub mod config;
 pub mod convert;
 pub mod error;
@@ -38,6 +40,7 @@ pub mod train;
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_class::<fis::Fis>()?;
+    m.add_class::<agent::FuzzyAgent>()?;
     m.add_class::<config::GameConfig>()?;
     m.add_class::<game::Game>()?;
     m.add_class::<strategy::Strategy>()?;
