@@ -62,11 +62,9 @@ TRANSFORMS: dict[str, Callable[[NDArray[Any]], NDArray[np.float64]]] = {
 
 
 def _box(space: Any, name: str) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    try:
-        from gymnasium import spaces
-    except ImportError:  # pragma: no cover - gymnasium is a dependency
-        spaces = None
-    if spaces is not None and not isinstance(space, spaces.Box):
+    from gymnasium import spaces
+
+    if not isinstance(space, spaces.Box):
         raise ValueError(
             f"{name} must be a gymnasium.spaces.Box, got {type(space).__name__} "
             f"({space}); discrete spaces are not supported"

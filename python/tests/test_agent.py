@@ -244,3 +244,25 @@ def test_bad_actions_and_observations_at_run_time() -> None:
         agent.learn(total_episodes=2, eval_every=1, eval_episodes=0)
     with pytest.raises(ValueError, match="deterministic"):
         agent.predict(np.zeros(2), deterministic=False)
+
+
+def test_pendulum_notebook_executes(monkeypatch: pytest.MonkeyPatch) -> None:
+    nbformat = pytest.importorskip("nbformat")
+    nbclient = pytest.importorskip("nbclient")
+    from pathlib import Path
+
+    monkeypatch.setenv("MPLBACKEND", "Agg")
+    examples = Path(__file__).resolve().parents[2] / "examples"
+    nb = nbformat.read(examples / "pendulum.ipynb", as_version=4)
+    client = nbclient.NotebookClient(
+        nb, timeout=120, kernel_name="python3", resources={"metadata": {"path": str(examples)}}
+    )
+    client.execute()
+    outputs = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", [])]
+    assert not [o for o in outputs if o.output_type == "error"]
+    text = "".join(o.get("text", "") for o in outputs)
+    assert "trained 300 episodes" in text
+    assert "identical parameters after load: True" in text
+    before = float(text.split("before training: mean return over 10 seeds")[1].split()[0])
+    after = float(text.split("after training: mean return over 10 seeds")[1].split()[0])
+    assert after > before

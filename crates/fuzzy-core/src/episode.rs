@@ -214,6 +214,8 @@ pub struct Progress {
 pub struct LearnReport {
     /// Training returns, one per episode.
     pub returns: Vec<f64>,
+    /// Training steps taken in all.
+    pub steps: usize,
     /// Evaluations: (episodes done, mean noise-free return over the evaluation seeds).
     pub evals: Vec<(usize, f64)>,
     /// The best evaluation (episodes done, mean), if any.
@@ -250,6 +252,7 @@ pub fn learn<E: Environment>(
     let first = agent.episodes();
     let mut report = LearnReport {
         returns: Vec::with_capacity(opts.episodes),
+        steps: 0,
         evals: Vec::new(),
         best: None,
         restored_best: false,
@@ -261,6 +264,7 @@ pub fn learn<E: Environment>(
         let seed = train_reset_seed(base, first + episode);
         let stats = run_episode(agent, env, seed, Mode::Learn, opts.max_steps)?;
         report.returns.push(stats.ret);
+        report.steps += stats.steps;
         let mut eval_mean = None;
         if opts.eval_every > 0 && (episode + 1) % opts.eval_every == 0 {
             let m = mean(&evaluate(agent, env, &opts.eval_seeds, opts.max_steps)?);
@@ -418,6 +422,7 @@ mod tests {
         })
         .unwrap();
         assert_eq!((seen, r.returns.len(), r.stopped), (30, 30, true));
+        assert!(r.steps >= 30 && r.steps <= 30 * 50, "{}", r.steps);
         assert_eq!(r.evals.len(), 3);
         let (_, best) = r.best.unwrap();
         assert!(r.evals.iter().all(|&(_, m)| m <= best));

@@ -358,7 +358,7 @@ impl FuzzyAgent {
 
     /// Train on `env` with the library's episode loop. `callback(progress: dict)` is called
     /// after each episode; returning `False` stops. Returns a dict with `returns` (per
-    /// episode), `eval_episodes`, `eval_means`, `best` and flags.
+    /// episode), `steps` (in all), `eval_episodes`, `eval_means`, `best` and flags.
     #[pyo3(signature = (env, episodes, seed = None, callback = None, eval_every = 0, eval_seeds = None, keep_best = false, max_steps = None, obs_transform = None))]
     #[allow(clippy::too_many_arguments)]
     fn learn<'py>(
@@ -412,6 +412,7 @@ impl FuzzyAgent {
         let d = PyDict::new(py);
         let n = report.returns.len();
         d.set_item("returns", array_out(py, &[n], report.returns)?)?;
+        d.set_item("steps", report.steps)?;
         let (xs, ys): (Vec<f64>, Vec<f64>) =
             report.evals.iter().map(|&(e, m)| (e as f64, m)).unzip();
         let k = xs.len();
