@@ -61,7 +61,7 @@ def main() -> None:
     def python_loop() -> float:
         core.begin_episode()
         t = time.perf_counter()
-        a = core.act(obs[0])
+        a: Any = core.act(obs[0])
         for i in range(1, n + 1):
             a = core.observe(-0.5, obs[i], False, False)
         t = time.perf_counter() - t

@@ -15,9 +15,7 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import platform
-import sys
 import time
 from pathlib import Path
 from typing import Any
@@ -57,11 +55,14 @@ SETTINGS: dict[str, dict[str, Any]] = {
     },
 }
 
-# Published RL-Zoo (Stable-Baselines3) scores for comparison (rl-baselines3-zoo benchmark table;
-# mean +- std of the final evaluation, budgets in environment steps).
+# Published RL-Zoo (Stable-Baselines3) scores, from the benchmark table of DLR-RM/rl-baselines3-zoo
+# (benchmark.md): one trained agent per row, mean +- std over its evaluation episodes,
+# training budget in environment steps.
 ZOO = {
-    "Pendulum-v1": "SAC about -150 to -180, TD3 about -150 to -200 (20k steps); PPO about -200 to -400 (1M steps)",
-    "MountainCarContinuous-v0": "SAC and TD3 solve it at > 90 (about 93-95, 50k-300k steps); PPO about 90",
+    "Pendulum-v1": "SAC -157.0 +- 88.7 and TD3 -151.9 +- 90.2 after 20k steps, PPO -172.2 +- 104.2 after 100k, "
+    "A2C -163.0 +- 103.2 after 1M",
+    "MountainCarContinuous-v0": "SAC 94.7 +- 1.1 after 50k steps, TD3 93.5 +- 0.1 after 300k, "
+    "PPO 88.3 +- 2.6 after 20k, A2C 91.2 +- 0.3 after 100k",
 }
 
 
@@ -265,15 +266,21 @@ def main() -> None:
         "- Wall times include the Gymnasium environment's own `step` (about half of each step's cost) and",
         "  depend on the load of the (shared, 2-core) machine; CPU time, the process's own, is the steadier figure.",
         "  `python/benchmarks/bench_agent.py` measures the agent's share.",
-        "- The comparison with RL-Zoo is loose: their numbers come from other evaluation protocols and budgets",
-        "  counted in steps (Pendulum: 1000 episodes here are 200k steps).",
-        "- The learners differ little here because with `premise_ratio` this small the premises barely move:",
-        "  QLFIS and FACL then differ only in those small premise steps, and RGFACL only in its critic gradient.",
+        "- The comparison with RL-Zoo is loose: each of their rows is one trained agent and its spread is over",
+        "  evaluation episodes, while the spread here is over training seeds; and their budgets are counted in",
+        "  environment steps (on Pendulum the fuzzy learners use 200k steps, ten times SAC's and TD3's 20k, but",
+        "  each step costs microseconds of CPU instead of a neural-network update).",
+        "- With `premise_ratio` this small the premises barely move, so QLFIS and FACL differ only by small",
+        "  premise steps, and RGFACL differs from QLFIS only by its residual-gradient critic.",
         "",
     ]
     (args.out / "gymnasium.md").write_text("\n".join(lines))
+    dump = {
+        env_id: [{k: v for k, v in r.items() if k not in ("agent", "train_returns")} for r in runs] for env_id, runs in results.items()
+    }
+    (fig_dir / "results.json").write_text(json.dumps({"total_seconds": total, "runs": dump}))
     print(f"wrote {args.out / 'gymnasium.md'} ({total:.0f} s)")
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    main()
