@@ -263,7 +263,7 @@ def main() -> None:
             f"{bw:.2f} s wall ({bc:.2f} s CPU)."
         )
     lines += [
-        "- Wall times include the Gymnasium environment's own `step` (about half of each step's cost) and",
+        "- Wall times include the Gymnasium environment's own `step` (most of each step's cost) and",
         "  depend on the load of the (shared, 2-core) machine; CPU time, the process's own, is the steadier figure.",
         "  `python/benchmarks/bench_agent.py` measures the agent's share.",
         "- The comparison with RL-Zoo is loose: each of their rows is one trained agent and its spread is over",
