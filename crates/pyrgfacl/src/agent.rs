@@ -406,7 +406,7 @@ impl FuzzyAgent {
             d.set_item("eval_mean", p.eval_mean)?;
             let r = cb.call1((d,))?;
             // SB3's convention: only an explicit False stops.
-            Ok(!(r.is_instance_of::<pyo3::types::PyBool>() && !r.is_truthy()?))
+            Ok(!r.is_instance_of::<pyo3::types::PyBool>() || r.is_truthy()?)
         })
         .map_err(run_err)?;
         let d = PyDict::new(py);
