@@ -85,6 +85,13 @@ def _schedule(name: str, value: Any) -> Any:
     raise ValueError(f"config[{name!r}] must be a number or a schedule dict, got {value!r}")
 
 
+def _check_max_steps(max_steps: Any) -> None:
+    if max_steps is None:
+        return
+    if isinstance(max_steps, bool) or not isinstance(max_steps, (int, np.integer)) or max_steps < 1:
+        raise ValueError(f"max_steps must be None or a whole number >= 1, got {max_steps!r}")
+
+
 _LEARNER_KEYS = ("gamma", "alpha", "beta", "sigma_n", "trace_lambda", "actor_rule")
 
 
@@ -298,6 +305,7 @@ class FuzzyActorCritic:
             raise ValueError("eval_episodes must be >= 1 when eval_every > 0")
         if callback is not None and not callable(callback):
             raise ValueError("callback must be callable or None")
+        _check_max_steps(max_steps)
         seeds = range(int(eval_seed), int(eval_seed) + int(eval_episodes))
         out = self._core.learn(
             self._env(env),
@@ -339,6 +347,7 @@ class FuzzyActorCritic:
         """Noise-free returns from the reset seeds ``seed, ..., seed + n_episodes - 1``."""
         if isinstance(n_episodes, bool) or not isinstance(n_episodes, (int, np.integer)) or n_episodes < 1:
             raise ValueError(f"n_episodes must be a whole number >= 1, got {n_episodes!r}")
+        _check_max_steps(max_steps)
         return self._core.evaluate(
             self._env(env),
             range(int(seed), int(seed) + int(n_episodes)),

@@ -244,6 +244,27 @@ def test_bad_actions_and_observations_at_run_time() -> None:
         agent.learn(total_episodes=2, eval_every=1, eval_episodes=0)
     with pytest.raises(ValueError, match="deterministic"):
         agent.predict(np.zeros(2), deterministic=False)
+    with pytest.raises(ValueError, match="max_steps"):
+        agent.learn(total_episodes=1, max_steps=-3)
+
+    class NanReward(PointEnv):
+        def step(self, action: np.ndarray) -> tuple[Any, float, bool, bool, dict[str, Any]]:
+            obs, _, term, trunc, info = super().step(action)
+            return obs, float("nan"), term, trunc, info
+
+    with pytest.raises(ValueError, match="reward"):
+        FuzzyActorCritic(NanReward(), **ranges).learn(total_episodes=1, seed=0)
+
+
+def test_max_steps_truncates_an_env_without_time_limit() -> None:
+    class Endless(PointEnv):
+        def step(self, action: np.ndarray) -> tuple[Any, float, bool, bool, dict[str, Any]]:
+            obs, r, _, _, info = super().step(action)
+            return obs, r, False, False, info
+
+    agent = FuzzyActorCritic(Endless(), obs_low=[-1, -1], obs_high=[1, 1], n_mfs=3)
+    agent.learn(total_episodes=3, seed=0, max_steps=25)
+    assert agent.history["steps"] == 75
 
 
 def test_pendulum_notebook_executes(monkeypatch: pytest.MonkeyPatch) -> None:
