@@ -153,7 +153,9 @@ class FuzzyActorCritic:
         consequent rate), ``sigma_n`` (exploration, in units of ``noise_scale``),
         ``trace_lambda``, ``actor_rule`` (``"gradient"`` or ``"sign"``). Rates and ``sigma_n``
         are numbers (constant) or per-episode schedule dicts such as
-        ``{"kind": "exponential", "start": 0.5, "decay": 0.999, "min": 0.05}``.
+        ``{"kind": "exponential", "start": 0.5, "decay": 0.999, "min": 0.05}``. Keys left out
+        take the agent defaults: ``gamma=0.95``, ``alpha=0.5``, ``beta=0.1``, ``sigma_n=0.5``,
+        ``trace_lambda=0``, ``actor_rule="gradient"``.
     obs_transform:
         ``None``, a callable applied to every observation, or the name of one in
         :data:`TRANSFORMS` (``"pendulum_angle"``). Only named transforms survive ``save``.
@@ -163,7 +165,8 @@ class FuzzyActorCritic:
         Observations are mapped to ``[-input_scale, input_scale]``; larger values make premise
         (mean and width) steps smaller relative to the MF spacing.
     premise_ratio:
-        Premise learning rates as a fraction of the consequent rates (0 freezes premises).
+        Premise learning rates as a fraction of the consequent rates (0 freezes premises). Keep
+        it small: at 0.05 no learner solved Pendulum-v1 (see ``docs/gymnasium.md``).
     noise_scale:
         Exploration per action component in action units per unit of ``sigma_n``; default half
         the width of each action range.
@@ -182,7 +185,7 @@ class FuzzyActorCritic:
         obs_transform: str | Callable[[NDArray[Any]], ArrayLike] | None = None,
         reward_scale: float = 1.0,
         input_scale: float = 1.0,
-        premise_ratio: float = 0.1,
+        premise_ratio: float = 1e-3,
         noise_scale: ArrayLike | None = None,
         act_low: ArrayLike | None = None,
         act_high: ArrayLike | None = None,

@@ -159,17 +159,18 @@ pub struct AgentConfig {
 }
 
 impl Default for AgentConfig {
-    /// Defaults meant as a starting point for small control tasks (the Gymnasium results in
-    /// `docs/gymnasium.md` say which values were used there): 7 MFs per input on $[-1, 1]$,
-    /// $\gamma = 0.98$, $\alpha = 0.05$, $\beta = 0.02$ (constant), $\sigma_n = 0.3$ of the
-    /// half action range, premises at a tenth of the consequent rates.
+    /// Defaults meant as a starting point for small control tasks, between the settings that
+    /// worked on Pendulum-v1 and MountainCarContinuous-v0 (`docs/gymnasium.md`): 7 MFs per input
+    /// on $[-1, 1]$, $\gamma = 0.95$, $\alpha = 0.5$, $\beta = 0.1$ (constant),
+    /// $\sigma_n = 0.5$ of the half action range, premises at $10^{-3}$ of the consequent rates
+    /// (premise steps near the consequent rates made both tasks fail).
     fn default() -> Self {
         AgentConfig {
             learner: LearnerConfig {
-                gamma: 0.98,
-                alpha: Schedule::constant(0.05),
-                beta: Schedule::constant(0.02),
-                sigma_n: Schedule::constant(0.3),
+                gamma: 0.95,
+                alpha: Schedule::constant(0.5),
+                beta: Schedule::constant(0.1),
+                sigma_n: Schedule::constant(0.5),
                 action_clip: None,
                 trace_lambda: 0.0,
                 actor_rule: ActorRule::Gradient,
@@ -177,7 +178,7 @@ impl Default for AgentConfig {
             n_mfs: 7,
             input_scale: 1.0,
             reward_scale: 1.0,
-            premise_ratio: 0.1,
+            premise_ratio: 1e-3,
             noise_scale: None,
         }
     }
