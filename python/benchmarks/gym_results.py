@@ -193,6 +193,31 @@ def main() -> None:
         f"which took {total:.0f} s in all on this machine ({platform.machine()}, Python {platform.python_version()}, "
         f"gymnasium {gym.__version__}; the machine was shared, so timings vary by up to 2x).",
         "",
+        "## Usage",
+        "",
+        "```python",
+        "import gymnasium as gym",
+        "from rgfacl import FuzzyActorCritic",
+        "",
+        'env = gym.make("Pendulum-v1")',
+        'agent = FuzzyActorCritic(env, algo="qlfis", n_mfs=9, obs_transform="pendulum_angle",',
+        "                         obs_low=[-3.1416, -8.0], obs_high=[3.1416, 8.0], reward_scale=1 / 16,",
+        "                         premise_ratio=0.0003,",
+        '                         config={"gamma": 0.9, "alpha": 0.5, "beta": 0.1, "sigma_n": 0.3})',
+        "agent.learn(total_episodes=1000, seed=0)          # returns self; curves in agent.history",
+        "action, _ = agent.predict(obs)                     # noise-free, SB3's (action, state) pair",
+        "returns = agent.evaluate(100, seed=0)              # noise-free returns from reset seeds 0..99",
+        'agent.save("pendulum.json")                        # FuzzyActorCritic.load(path, env=env)',
+        "print(agent.actor.to_fll())                        # the trained controller, an rgfacl.Fis",
+        "```",
+        "",
+        "Observations are mapped to `[-input_scale, input_scale]` per component from `obs_low..obs_high`",
+        "(default: the observation space's bounds, which must then be finite); one actor FIS per action",
+        "component, with its own noise and bounds; the action sent to the environment is clipped to the",
+        "action space while the update sees the unclipped explored action; a terminated step bootstraps",
+        "nothing, a truncated one bootstraps from the next state's value. `examples/pendulum.ipynb` is a",
+        "short walk-through.",
+        "",
         "## Protocol",
         "",
         f"- For each learner, {args.seeds} training seeds ({TRAIN_SEED0}..{TRAIN_SEED0 + args.seeds - 1}); each seeds the",
@@ -262,7 +287,19 @@ def main() -> None:
             f"  {env_id}: best learner {best_algo.upper()}, {bm:.1f} mean return, median training time "
             f"{bw:.2f} s wall ({bc:.2f} s CPU)."
         )
+    for env_id, runs in results.items():
+        bar = -200.0 if env_id.startswith("Pendulum") else 90.0
+        worse = {a: sum(r["eval_mean"] < bar for r in runs if r["algo"] == a) for a in ALGOS}
+        lines.append(
+            f"- {env_id}: training seeds scoring below {bar:g}: "
+            + ", ".join(f"{a.upper()} {worse[a]} of {args.seeds}" for a in ALGOS)
+            + "."
+        )
     lines += [
+        "- On Pendulum-v1 a few training seeds end with a controller that fails from some of the evaluation",
+        "  starts (their mean is far below the others'); evaluating on 10 validation starts during training",
+        "  and keeping the best parameters (`learn(eval_every=..., keep_best=True)`) did not catch them in a",
+        "  spot check, since those validation starts all succeeded.",
         "- Wall times include the Gymnasium environment's own `step` (most of each step's cost) and",
         "  depend on the load of the (shared, 2-core) machine; CPU time, the process's own, is the steadier figure.",
         "  `python/benchmarks/bench_agent.py` measures the agent's share.",
