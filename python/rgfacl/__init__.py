@@ -23,6 +23,8 @@ environments and plots.
   environment :class:`rgfacl.envs.PursuitEvasionVectorEnv` (``num_envs`` games stepped in one
   Rust call); :class:`rgfacl.envs.PursuitEvasionParallelEnv` is the PettingZoo version of game 3
   (needs ``pettingzoo``).
+- :class:`FuzzyActorCritic` -- RGFACL / QLFIS / FACL on any Gymnasium environment with ``Box``
+  spaces (:mod:`rgfacl.agent`; SB3-like ``learn`` / ``predict`` / ``save`` / ``load``).
 - :mod:`rgfacl.plot` -- the paper's path figures, learning curves, membership functions (needs
   ``matplotlib``: ``pip install .[plot]``).
 """
@@ -42,10 +44,12 @@ from rgfacl._core import (
 from rgfacl._core import baird
 from rgfacl._play import game_config, play
 from rgfacl._train import load_checkpoint, reproduce, run_config, train
+from rgfacl.agent import FuzzyActorCritic
 
 __all__ = [
     "ENV_ID",
     "Fis",
+    "FuzzyActorCritic",
     "Game",
     "GameConfig",
     "PaperGame",

@@ -36,6 +36,8 @@ pub enum Error {
     /// A pe-sim batch of games that cannot be built, reset or stepped (bad settings, wrong
     /// lengths, non-finite actions or starts).
     Batch(pe_sim::batch::BatchError),
+    /// A fuzzy-core agent error: bad spaces or settings, a bad observation, a diverging step.
+    Agent(fuzzy_core::AgentError),
     /// A bad argument caught by the bindings (shape, name, range), with its message.
     Arg(String),
     /// Already a Python exception; passed through as is.
@@ -65,6 +67,12 @@ impl From<fuzzy_core::LearnerError> for Error {
 impl From<pe_sim::stats::StatsError> for Error {
     fn from(e: pe_sim::stats::StatsError) -> Self {
         Error::Stats(e)
+    }
+}
+
+impl From<fuzzy_core::AgentError> for Error {
+    fn from(e: fuzzy_core::AgentError) -> Self {
+        Error::Agent(e)
     }
 }
 
@@ -127,6 +135,7 @@ impl From<Error> for PyErr {
             Error::Train(e) => PyValueError::new_err(e.to_string()),
             Error::Experiment(e) => PyValueError::new_err(e.to_string()),
             Error::Batch(e) => PyValueError::new_err(e.to_string()),
+            Error::Agent(e) => PyValueError::new_err(e.to_string()),
             Error::Arg(msg) => PyValueError::new_err(msg),
             Error::Py(e) => e,
         }
