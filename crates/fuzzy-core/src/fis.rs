@@ -383,27 +383,27 @@ impl Fis {
 
     /// The output $Z(\mathbf s)$ of Eq. 14.
     pub fn eval(&mut self, x: &[f64]) -> Result<f64, FisError> {
-        let s = self.dispatch_fire(x)?;
-        let k = &self.params[2 * self.h_total()..];
-        // The same expression, in the same order, as in `eval_grad_impl`, so that `eval` and
-        // `eval_grad` agree to the bit.
-        let inv_s = 1.0 / s;
-        let mut z = 0.0;
-        for (w, k) in self.scratch.w.iter().zip(k) {
-            z += w * inv_s * k;
-        }
-        Ok(z)
+        self.with_firing(x, |w, s, k| {
+            // The same expression, in the same order, as in `eval_grad_impl`, so that `eval`
+            // and `eval_grad` agree to the bit.
+            let inv_s = 1.0 / s;
+            let mut z = 0.0;
+            for (w, k) in w.iter().zip(k) {
+                z += w * inv_s * k;
+            }
+            z
+        })
     }
 
     /// The normalised firing strengths $\Phi_l(\mathbf s)$ of Eq. 15, written into `out`
     /// (length $L$).
     pub fn normalized_firing(&mut self, x: &[f64], out: &mut [f64]) -> Result<(), FisError> {
         check_len("out", self.n_rules(), out.len())?;
-        let s = self.dispatch_fire(x)?;
-        for (o, w) in out.iter_mut().zip(&self.scratch.w) {
-            *o = w / s;
-        }
-        Ok(())
+        self.with_firing(x, |w, s, _| {
+            for (o, w) in out.iter_mut().zip(w) {
+                *o = w / s;
+            }
+        })
     }
 
     /// The output $Z(\mathbf s)$ and, in `grad` (length [`Fis::n_params`], layout
@@ -411,16 +411,67 @@ impl Fis {
     /// allocation.
     pub fn eval_grad(&mut self, x: &[f64], grad: &mut [f64]) -> Result<f64, FisError> {
         check_len("grad", self.params.len(), grad.len())?;
+        let sc = &mut self.scratch;
         match (self.n_inputs, self.n_mfs) {
-            (2, 3) => eval_grad_impl(Fixed::<2, 3>, &self.params, &mut self.scratch, x, grad),
-            (n, h) => eval_grad_impl(Dyn { n, h }, &self.params, &mut self.scratch, x, grad),
+            (2, 3) => {
+                // The paper's shape: the working memory lives on the stack with compile-time
+                // sizes, so the kernel is fully unrolled and stays in registers.
+                let (mut mu, mut w, mut acc) = ([0.0; 6], [0.0; 9], [0.0; 6]);
+                let bufs = Bufs {
+                    inv_sigma: &sc.inv_sigma,
+                    mu: &mut mu,
+                    w: &mut w,
+                    acc: &mut acc,
+                };
+                eval_grad_impl(Fixed::<2, 3, 9>, &self.params, bufs, x, grad)
+            }
+            (n, h) => {
+                let l = sc.w.len();
+                let bufs = Bufs {
+                    inv_sigma: &sc.inv_sigma,
+                    mu: &mut sc.mu,
+                    w: &mut sc.w,
+                    acc: &mut sc.acc,
+                };
+                eval_grad_impl(Dyn { n, h, l }, &self.params, bufs, x, grad)
+            }
         }
     }
 
-    fn dispatch_fire(&mut self, x: &[f64]) -> Result<f64, FisError> {
+    /// Fire the rules at `x` and hand the shifted firing strengths and their sum to `then`.
+    #[inline(always)]
+    fn with_firing<R>(
+        &mut self,
+        x: &[f64],
+        then: impl FnOnce(&[f64], f64, &[f64]) -> R,
+    ) -> Result<R, FisError> {
+        let ht = self.h_total();
+        let sc = &mut self.scratch;
         match (self.n_inputs, self.n_mfs) {
-            (2, 3) => fire_impl(Fixed::<2, 3>, &self.params, &mut self.scratch, x),
-            (n, h) => fire_impl(Dyn { n, h }, &self.params, &mut self.scratch, x),
+            (2, 3) => {
+                let (mut mu, mut w) = ([0.0; 6], [0.0; 9]);
+                let s = fire_impl(
+                    Fixed::<2, 3, 9>,
+                    &self.params,
+                    &sc.inv_sigma,
+                    &mut mu,
+                    &mut w,
+                    x,
+                )?;
+                Ok(then(&w, s, &self.params[2 * ht..]))
+            }
+            (n, h) => {
+                let l = sc.w.len();
+                let s = fire_impl(
+                    Dyn { n, h, l },
+                    &self.params,
+                    &sc.inv_sigma,
+                    &mut sc.mu,
+                    &mut sc.w,
+                    x,
+                )?;
+                Ok(then(&sc.w, s, &self.params[2 * ht..]))
+            }
         }
     }
 
@@ -472,16 +523,18 @@ impl Fis {
 }
 
 /// The FIS shape seen by the kernels below. The kernels are written once; [`Fixed`] makes the
-/// loop bounds compile-time constants for the paper's shape (2 inputs, 3 MFs) so the compiler
-/// unrolls them, [`Dyn`] serves every other shape.
+/// loop bounds compile-time constants for the paper's shape (2 inputs, 3 MFs, 9 rules) so the
+/// compiler unrolls them, [`Dyn`] serves every other shape.
 trait Shape: Copy {
     fn n(self) -> usize;
     fn h(self) -> usize;
+    /// The number of rules, $h^n$.
+    fn l(self) -> usize;
 }
 
 #[derive(Clone, Copy)]
-struct Fixed<const N: usize, const H: usize>;
-impl<const N: usize, const H: usize> Shape for Fixed<N, H> {
+struct Fixed<const N: usize, const H: usize, const L: usize>;
+impl<const N: usize, const H: usize, const L: usize> Shape for Fixed<N, H, L> {
     #[inline(always)]
     fn n(self) -> usize {
         N
@@ -490,12 +543,17 @@ impl<const N: usize, const H: usize> Shape for Fixed<N, H> {
     fn h(self) -> usize {
         H
     }
+    #[inline(always)]
+    fn l(self) -> usize {
+        L
+    }
 }
 
 #[derive(Clone, Copy)]
 struct Dyn {
     n: usize,
     h: usize,
+    l: usize,
 }
 impl Shape for Dyn {
     #[inline(always)]
@@ -506,18 +564,37 @@ impl Shape for Dyn {
     fn h(self) -> usize {
         self.h
     }
+    #[inline(always)]
+    fn l(self) -> usize {
+        self.l
+    }
 }
 
-/// Fill `scratch.mu` with shifted memberships and `scratch.w` with shifted firing strengths
+/// Working memory of one evaluation: the FIS's own scratch vectors, or stack arrays for the
+/// fixed shape.
+struct Bufs<'a> {
+    /// $1/\sigma_j$, length H.
+    inv_sigma: &'a [f64],
+    /// Shifted memberships, length H.
+    mu: &'a mut [f64],
+    /// Shifted firing strengths, length L.
+    w: &'a mut [f64],
+    /// Per-MF sums, length H.
+    acc: &'a mut [f64],
+}
+
+/// Fill `mu` with shifted memberships and `w` with shifted firing strengths
 /// $\tilde\omega_l = \omega_l / \max_l \omega_l$; return $\sum_l \tilde\omega_l \ge 1$.
 #[inline(always)]
 fn fire_impl<S: Shape>(
     shape: S,
     params: &[f64],
-    scratch: &mut Scratch,
+    inv_sigma: &[f64],
+    mu: &mut [f64],
+    w: &mut [f64],
     x: &[f64],
 ) -> Result<f64, FisError> {
-    let (n, h) = (shape.n(), shape.h());
+    let (n, h, l) = (shape.n(), shape.h(), shape.l());
     if x.len() != n {
         return Err(FisError::InputLength {
             expected: n,
@@ -526,8 +603,9 @@ fn fire_impl<S: Shape>(
     }
     let ht = n * h;
     let means = &params[..ht];
-    let inv_sigma = &scratch.inv_sigma[..ht];
-    let mu = &mut scratch.mu[..ht];
+    let inv_sigma = &inv_sigma[..ht];
+    let mu = &mut mu[..ht];
+    let w = &mut w[..l];
     for i in 0..n {
         let xi = x[i];
         if !xi.is_finite() {
@@ -551,12 +629,12 @@ fn fire_impl<S: Shape>(
             });
         }
         for m in &mut mu[base..base + h] {
-            *m = (*m - emax).exp();
+            // The largest exponent shifts to exactly 0 and exp(0) = 1 exactly: skip that call.
+            *m = if *m == emax { 1.0 } else { (*m - emax).exp() };
         }
     }
     // Outer product, first input slowest: after input i, w[0..h^(i+1)] holds the partial
     // products, built in place from the back.
-    let w = &mut scratch.w;
     w[0] = 1.0;
     let mut len = 1;
     for i in 0..n {
@@ -577,17 +655,17 @@ fn fire_impl<S: Shape>(
 fn eval_grad_impl<S: Shape>(
     shape: S,
     params: &[f64],
-    scratch: &mut Scratch,
+    bufs: Bufs<'_>,
     x: &[f64],
     grad: &mut [f64],
 ) -> Result<f64, FisError> {
-    let s = fire_impl(shape, params, scratch, x)?;
-    let (n, h) = (shape.n(), shape.h());
+    let s = fire_impl(shape, params, bufs.inv_sigma, bufs.mu, bufs.w, x)?;
+    let (n, h, l) = (shape.n(), shape.h(), shape.l());
     let ht = n * h;
     let means = &params[..ht];
-    let k = &params[2 * ht..];
-    let l = k.len();
-    let w = &mut scratch.w[..l];
+    let k = &params[2 * ht..2 * ht + l];
+    let w = &mut bufs.w[..l];
+    let grad = &mut grad[..2 * ht + l];
     let inv_s = 1.0 / s;
     let mut z = 0.0;
     let (g_prem, g_k) = grad.split_at_mut(2 * ht);
@@ -602,7 +680,7 @@ fn eval_grad_impl<S: Shape>(
     }
     // Input i's MF a takes part in the rules whose i-th digit (base h, first input most
     // significant) is a: blocks of `stride = h^(n-1-i)` consecutive rules, every h*stride.
-    let acc = &mut scratch.acc[..ht];
+    let acc = &mut bufs.acc[..ht];
     acc.fill(0.0);
     let mut stride = 1;
     for i in (0..n).rev() {
@@ -618,7 +696,7 @@ fn eval_grad_impl<S: Shape>(
         }
         stride = block;
     }
-    let inv_sigma = &scratch.inv_sigma[..ht];
+    let inv_sigma = &bufs.inv_sigma[..ht];
     let (g_m, g_s) = g_prem.split_at_mut(ht);
     for i in 0..n {
         let xi = x[i];
