@@ -491,35 +491,69 @@ impl Fis {
             Tuned::All => 0,
             Tuned::Consequents => 2 * ht,
         };
-        let (params, grad) = (&mut self.params[start..], &grad[start..]);
-        // A branch-free check first (it vectorises); the index is looked for only on failure.
-        let all_finite = params
-            .iter()
-            .zip(grad)
-            .fold(true, |ok, (p, g)| ok & (p + scale * g).is_finite());
-        if !all_finite {
-            let i = (0..params.len())
-                .find(|&i| !(params[i] + scale * grad[i]).is_finite())
-                .unwrap_or(0);
+        // The paper's shape gets compile-time lengths (21 or 9 parameters), so both passes
+        // unroll; the arithmetic is the same either way.
+        let stepped = match (
+            <&mut [f64; 21]>::try_from(&mut self.params[..]),
+            <&[f64; 21]>::try_from(grad),
+        ) {
+            (Ok(p), Ok(g)) if ht == 6 => match tuned {
+                Tuned::All => step_slice(&mut p[..], &g[..], scale),
+                Tuned::Consequents => step_slice(&mut p[12..], &g[12..], scale),
+            },
+            _ => step_slice(&mut self.params[start..], &grad[start..], scale),
+        };
+        if let Err(i) = stepped {
             return Err(FisError::NonFiniteStep {
                 index: start + i,
-                value: grad[i],
+                value: grad[start + i],
             });
         }
-        for (p, g) in params.iter_mut().zip(grad) {
-            *p += scale * g;
-        }
         if start < 2 * ht {
-            let floor = self.sigma_floor;
-            for s in &mut self.params[ht..2 * ht] {
-                if *s < floor {
-                    *s = floor;
-                }
+            let (floor, inv) = (self.sigma_floor, &mut self.scratch.inv_sigma[..]);
+            if ht == 6 {
+                floor_and_refresh(&mut self.params[6..12], &mut inv[..6], floor);
+            } else {
+                floor_and_refresh(&mut self.params[ht..2 * ht], inv, floor);
             }
-            self.refresh_inv_sigma();
         }
         Ok(())
     }
+}
+
+/// Raise every width to at least `floor`, then refresh the cached reciprocals.
+#[inline(always)]
+fn floor_and_refresh(sigmas: &mut [f64], inv_sigma: &mut [f64], floor: f64) {
+    for s in sigmas.iter_mut() {
+        if *s < floor {
+            *s = floor;
+        }
+    }
+    for (inv, s) in inv_sigma.iter_mut().zip(sigmas.iter()) {
+        *inv = 1.0 / s;
+    }
+}
+
+/// `params += scale * grad` if every result is finite; otherwise nothing changes and the first
+/// offending index is returned.
+#[inline(always)]
+fn step_slice(params: &mut [f64], grad: &[f64], scale: f64) -> Result<(), usize> {
+    let grad = &grad[..params.len()];
+    // A branch-free check first (it vectorises); the index is looked for only on failure.
+    let all_finite = params
+        .iter()
+        .zip(grad)
+        .fold(true, |ok, (p, g)| ok & (p + scale * g).is_finite());
+    if !all_finite {
+        let i = (0..params.len())
+            .find(|&i| !(params[i] + scale * grad[i]).is_finite())
+            .unwrap_or(0);
+        return Err(i);
+    }
+    for (p, g) in params.iter_mut().zip(grad) {
+        *p += scale * g;
+    }
+    Ok(())
 }
 
 /// The FIS shape seen by the kernels below. The kernels are written once; [`Fixed`] makes the
