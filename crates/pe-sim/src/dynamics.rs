@@ -104,6 +104,65 @@ pub fn step_car(state: &CarState, steer: f64, robot: &RobotConfig, dt: f64) -> C
     }
 }
 
+/// [`step_car`] for one robot and one sampling period with its constants worked out once:
+/// $T V$, $T V / L$ and $\tan(\pm u_{\max})$. A saturated steering angle (the common case while
+/// exploring) then costs no `tan` call. [`CarStepper::step`] gives the same bits as
+/// [`step_car`] for every state and steering angle: the products are formed in the same order
+/// and the cached tangents are the values `tan` returns for exactly $\pm u_{\max}$.
+///
+/// ```
+/// use pe_sim::config::RobotConfig;
+/// use pe_sim::dynamics::{step_car, CarState, CarStepper};
+/// let r = RobotConfig::PAPER_PURSUER;
+/// let car = CarState::new(1.0, -2.0, 0.3);
+/// let fast = CarStepper::new(&r, 0.05);
+/// for u in [-9.0, -0.5, 0.1, 0.5, 9.0] {
+///     assert_eq!(fast.step(&car, u), step_car(&car, u, &r, 0.05));
+/// }
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CarStepper {
+    max_steer: f64,
+    /// $T V$.
+    travel: f64,
+    /// $T V / L$.
+    turn: f64,
+    /// $\tan(u_{\max})$ and $\tan(-u_{\max})$.
+    tan_max: [f64; 2],
+}
+
+impl CarStepper {
+    /// The constants of `robot` for a sampling period `dt`.
+    pub fn new(robot: &RobotConfig, dt: f64) -> Self {
+        let v = robot.speed;
+        CarStepper {
+            max_steer: robot.max_steer,
+            travel: dt * v,
+            turn: dt * v / robot.wheelbase,
+            tan_max: [robot.max_steer.tan(), (-robot.max_steer).tan()],
+        }
+    }
+
+    /// One explicit-Euler step, bit for bit [`step_car`] with this robot and period.
+    #[inline]
+    pub fn step(&self, state: &CarState, steer: f64) -> CarState {
+        let u = clamp_steer(steer, self.max_steer);
+        let tan = if u.to_bits() == self.max_steer.to_bits() {
+            self.tan_max[0]
+        } else if u.to_bits() == (-self.max_steer).to_bits() {
+            self.tan_max[1]
+        } else {
+            u.tan()
+        };
+        let (sin, cos) = state.theta.sin_cos();
+        CarState {
+            x: state.x + self.travel * cos,
+            y: state.y + self.travel * sin,
+            theta: wrap_angle(state.theta + self.turn * tan),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -174,6 +233,25 @@ mod tests {
             prop_assert!(w > -PI && w <= PI);
             let turns = (a - w) / TAU;
             prop_assert!((turns - turns.round()).abs() < 1e-9);
+        }
+
+        #[test]
+        fn stepper_is_step_car_bit_for_bit(
+            x in -50.0f64..50.0,
+            y in -50.0f64..50.0,
+            theta in -PI..=PI,
+            u in prop_oneof![-3.0f64..3.0, Just(0.5), Just(-0.5), Just(1.0), Just(-1.0), Just(0.0)],
+            dt in 0.001f64..1.0,
+            evader in any::<bool>(),
+        ) {
+            let r = if evader { RobotConfig::PAPER_EVADER } else { RobotConfig::PAPER_PURSUER };
+            let s = CarState::new(x, y, theta);
+            let a = CarStepper::new(&r, dt).step(&s, u);
+            let b = step_car(&s, u, &r, dt);
+            prop_assert_eq!(
+                (a.x.to_bits(), a.y.to_bits(), a.theta.to_bits()),
+                (b.x.to_bits(), b.y.to_bits(), b.theta.to_bits())
+            );
         }
 
         #[test]

@@ -33,7 +33,8 @@
 //! ## Dynamics
 //!
 //! Both cars follow Eq. (27), integrated by one explicit Euler step each from the same instant
-//! ([`crate::dynamics::step_car`]): actions are computed from the state at $t$, then both cars
+//! ([`crate::dynamics::step_car`], run through its cached form
+//! [`crate::dynamics::CarStepper`]): actions are computed from the state at $t$, then both cars
 //! move to $t + T$.
 //!
 //! ## Reward
@@ -77,7 +78,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::config::{CaptureTest, GameConfig, RewardKind, RobotConfig};
-use crate::dynamics::{step_car, wrap_angle, CarState};
+use crate::dynamics::{wrap_angle, CarState, CarStepper};
 
 /// Which robot.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -157,6 +158,8 @@ pub struct Game {
     d_bar: f64,
     /// $1 / ((V_p + V_e) T)$.
     reward_scale: f64,
+    /// Eq. (27) for the pursuer and the evader with `cfg.dt`, constants worked out once.
+    steppers: [CarStepper; 2],
     pursuer: CarState,
     evader: CarState,
     steps: usize,
@@ -184,6 +187,10 @@ impl Game {
             cfg: cfg.clone(),
             d_bar: cfg.d_bar(),
             reward_scale: 1.0 / ((cfg.pursuer.speed + cfg.evader.speed) * cfg.dt),
+            steppers: [
+                CarStepper::new(&cfg.pursuer, cfg.dt),
+                CarStepper::new(&cfg.evader, cfg.dt),
+            ],
             pursuer,
             evader,
             steps: 0,
@@ -224,7 +231,7 @@ impl Game {
     pub fn step(&mut self, u_p: f64, u_e: f64) -> StepOutcome {
         let before = self.distance;
         let dt = self.cfg.dt;
-        self.pursuer = step_car(&self.pursuer, u_p, &self.cfg.pursuer, dt);
+        self.pursuer = self.steppers[0].step(&self.pursuer, u_p);
         let captured_midway = self.cfg.capture_test == CaptureTest::Sequential && {
             let (dx, dy) = (
                 self.evader.x - self.pursuer.x,
@@ -232,7 +239,7 @@ impl Game {
             );
             (dx * dx + dy * dy).sqrt() < self.cfg.capture_radius
         };
-        self.evader = step_car(&self.evader, u_e, &self.cfg.evader, dt);
+        self.evader = self.steppers[1].step(&self.evader, u_e);
         self.steps += 1;
         let old_delta = self.delta;
         self.update_geometry();
