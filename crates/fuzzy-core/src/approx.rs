@@ -28,6 +28,20 @@ pub trait ValueApproximator {
     /// $\psi \leftarrow \psi + \text{scale} \cdot \text{direction}$, restricted to `tuned`
     /// where the approximator distinguishes premises from consequents.
     fn step(&mut self, scale: f64, direction: &[f64], tuned: Tuned) -> Result<(), LearnerError>;
+    /// Values and gradients at two inputs, `(V(xa), V(xb))`: the same results (and the same
+    /// error, `xa` first) as two [`ValueApproximator::value_grad`] calls, which is the default;
+    /// implementors override it when the pair is cheaper together.
+    fn value_grad_pair(
+        &mut self,
+        xa: &[f64],
+        xb: &[f64],
+        ga: &mut [f64],
+        gb: &mut [f64],
+    ) -> Result<(f64, f64), LearnerError> {
+        let va = self.value_grad(xa, ga)?;
+        let vb = self.value_grad(xb, gb)?;
+        Ok((va, vb))
+    }
     /// The value at `x`. The default computes and discards a gradient; implementors override it
     /// when a value alone is cheaper.
     fn value(&mut self, x: &[f64]) -> Result<f64, LearnerError> {
@@ -45,6 +59,15 @@ impl ValueApproximator for Fis {
     }
     fn step(&mut self, scale: f64, direction: &[f64], tuned: Tuned) -> Result<(), LearnerError> {
         Ok(self.apply_step(scale, direction, tuned)?)
+    }
+    fn value_grad_pair(
+        &mut self,
+        xa: &[f64],
+        xb: &[f64],
+        ga: &mut [f64],
+        gb: &mut [f64],
+    ) -> Result<(f64, f64), LearnerError> {
+        Ok(self.eval_grad_pair(xa, xb, ga, gb)?)
     }
     fn value(&mut self, x: &[f64]) -> Result<f64, LearnerError> {
         Ok(self.eval(x)?)

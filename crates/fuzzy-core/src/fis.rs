@@ -438,6 +438,38 @@ impl Fis {
         }
     }
 
+    /// [`Fis::eval_grad`] at two inputs with the same parameters, as one call: bit for bit the
+    /// same outputs, gradients and errors as `eval_grad(xa, ga)` followed by
+    /// `eval_grad(xb, gb)`. For the paper's shape the two evaluations run side by side (the
+    /// residual-gradient critic needs $V$ and $\partial V/\partial\psi$ at both
+    /// $\mathbf s_t$ and $\mathbf s_{t+1}$); other shapes make the two calls.
+    pub fn eval_grad_pair(
+        &mut self,
+        xa: &[f64],
+        xb: &[f64],
+        ga: &mut [f64],
+        gb: &mut [f64],
+    ) -> Result<(f64, f64), FisError> {
+        if let (true, Ok(x0), Ok(x1), Ok(g0), Ok(g1), Ok(p)) = (
+            self.n_inputs == 2 && self.n_mfs == 3,
+            <&[f64; 2]>::try_from(xa),
+            <&[f64; 2]>::try_from(xb),
+            <&mut [f64; 21]>::try_from(&mut *ga),
+            <&mut [f64; 21]>::try_from(&mut *gb),
+            <&[f64; 21]>::try_from(&self.params[..]),
+        ) {
+            let inv: &[f64; 6] = (&self.scratch.inv_sigma[..6]).try_into().expect("2x3");
+            if let Some(z) = pair_2x3(p, inv, [*x0, *x1], [g0, g1]) {
+                return Ok(z);
+            }
+        }
+        // Other shapes, wrong lengths, or an input the kernel refuses: the plain calls, which
+        // also produce the errors in the documented order.
+        let za = self.eval_grad(xa, ga)?;
+        let zb = self.eval_grad(xb, gb)?;
+        Ok((za, zb))
+    }
+
     /// Fire the rules at `x` and hand the shifted firing strengths and their sum to `then`.
     #[inline(always)]
     fn with_firing<R>(
@@ -519,6 +551,102 @@ impl Fis {
         }
         Ok(())
     }
+}
+
+/// Two evaluations of the 2-input, 3-MF FIS side by side (lane `k` is input `x[k]`), each
+/// with exactly the operations, in exactly the order, of `eval_grad_impl` for that shape (the
+/// shift by the maximum exponent, `exp(0) = 1`, the outer product, the sums and Eqs. 39, 61,
+/// 77). Storing the lanes next to each other lets the compiler pair the arithmetic in SIMD
+/// registers. Returns `None`, having written nothing, when an input is non-finite or too far
+/// from every mean; the caller then takes the plain path, which reports the error.
+#[inline(always)]
+fn pair_2x3(
+    p: &[f64; 21],
+    inv: &[f64; 6],
+    x: [[f64; 2]; 2],
+    g: [&mut [f64; 21]; 2],
+) -> Option<(f64, f64)> {
+    const K: usize = 2;
+    if !x.iter().flatten().all(|v| v.is_finite()) {
+        return None;
+    }
+    let (m, k) = (&p[..6], &p[12..]);
+    // Exponents e[j][lane], then memberships.
+    let mut mu = [[0.0f64; K]; 6];
+    for i in 0..2 {
+        let mut emax = [f64::NEG_INFINITY; K];
+        for j in 3 * i..3 * i + 3 {
+            for l in 0..K {
+                let d = (x[l][i] - m[j]) * inv[j];
+                let e = -(d * d);
+                mu[j][l] = e;
+                emax[l] = emax[l].max(e);
+            }
+        }
+        if !emax.iter().all(|e| e.is_finite()) {
+            return None;
+        }
+        for row in &mut mu[3 * i..3 * i + 3] {
+            for l in 0..K {
+                let e = row[l];
+                row[l] = if e == emax[l] {
+                    1.0
+                } else {
+                    (e - emax[l]).exp()
+                };
+            }
+        }
+    }
+    // Firing strengths w[rule][lane] (first input slowest) and their sum, summed from -0.0
+    // in rule order as `Iterator::sum` does.
+    let mut w = [[0.0f64; K]; 9];
+    let mut s = [-0.0f64; K];
+    for r in 0..9 {
+        for l in 0..K {
+            w[r][l] = 1.0 * mu[r / 3][l] * mu[3 + r % 3][l];
+            s[l] += w[r][l];
+        }
+    }
+    let mut inv_s = [0.0f64; K];
+    let mut z = [0.0f64; K];
+    for l in 0..K {
+        inv_s[l] = 1.0 / s[l];
+    }
+    for r in 0..9 {
+        for l in 0..K {
+            let phi = w[r][l] * inv_s[l];
+            g[l][12 + r] = phi; // Eq. 39
+            z[l] += phi * k[r];
+        }
+    }
+    // c_r = (k_r - Z) omega_r / sum(omega), reusing w.
+    for r in 0..9 {
+        for l in 0..K {
+            w[r][l] = (k[r] - z[l]) * w[r][l] * inv_s[l];
+        }
+    }
+    // Per-MF sums in the kernel's order: for input 1 one rule per block, blocks added in turn
+    // onto 0.0; for input 0 one block of three rules (summed from -0.0) added onto 0.0.
+    let mut acc = [[0.0f64; K]; 6];
+    for a in 0..3 {
+        for l in 0..K {
+            let mut t = 0.0;
+            for outer in [0, 3, 6] {
+                t += -0.0 + w[outer + a][l];
+            }
+            acc[3 + a][l] = t;
+            acc[a][l] = 0.0 + (-0.0 + w[3 * a][l] + w[3 * a + 1][l] + w[3 * a + 2][l]);
+        }
+    }
+    for j in 0..6 {
+        for l in 0..K {
+            let dx = x[l][j / 3] - m[j];
+            let t = 2.0 * dx * inv[j] * inv[j] * acc[j][l];
+            g[l][j] = t; // Eq. 77
+            g[l][6 + j] = t * dx * inv[j]; // Eq. 61
+        }
+    }
+    Some((z[0], z[1]))
 }
 
 /// Raise every width to at least `floor`, then refresh the cached reciprocals.

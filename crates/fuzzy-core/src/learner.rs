@@ -120,13 +120,16 @@ impl<C: ValueApproximator> Critic<C> {
         terminal: bool,
         alpha: f64,
     ) -> Result<CriticStep, LearnerError> {
-        let v = self.approx.value_grad(s, &mut self.g_now)?;
-        let v_next = if terminal {
-            0.0
-        } else {
-            match self.gradient {
-                CriticGradient::Residual => self.approx.value_grad(s_next, &mut self.g_next)?,
-                CriticGradient::Direct => self.approx.value(s_next)?,
+        let (v, v_next) = match (terminal, self.gradient) {
+            (true, _) => (self.approx.value_grad(s, &mut self.g_now)?, 0.0),
+            // Both gradients at once (the same results as two calls, s first).
+            (false, CriticGradient::Residual) => {
+                self.approx
+                    .value_grad_pair(s, s_next, &mut self.g_now, &mut self.g_next)?
+            }
+            (false, CriticGradient::Direct) => {
+                let v = self.approx.value_grad(s, &mut self.g_now)?;
+                (v, self.approx.value(s_next)?)
             }
         };
         let td = r + self.gamma * v_next - v;

@@ -132,6 +132,64 @@ proptest! {
     }
 }
 
+/// Two inputs for one FIS: mostly near the means, sometimes non-finite or absurdly far, so the
+/// error paths are compared too.
+fn input_pair() -> impl Strategy<Value = (Fis, Vec<f64>, Vec<f64>)> {
+    let coord = prop_oneof![
+        8 => -40.0f64..40.0,
+        1 => Just(f64::NAN),
+        1 => Just(1e300),
+    ];
+    fis_and_input().prop_flat_map(move |(fis, x)| {
+        let n = x.len();
+        (
+            Just(fis),
+            prop::collection::vec(coord.clone(), n),
+            prop::collection::vec(coord.clone(), n),
+        )
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(512))]
+
+    #[test]
+    fn eval_grad_pair_is_two_eval_grads_bit_for_bit((fis, xa, xb) in input_pair()) {
+        let p = fis.n_params();
+        let (mut one, mut two) = (fis.clone(), fis);
+        let (mut ga, mut gb) = (vec![7.0; p], vec![7.0; p]);
+        let seq = one
+            .eval_grad(&xa, &mut ga)
+            .and_then(|za| Ok((za, one.eval_grad(&xb, &mut gb)?)));
+        let (mut ha, mut hb) = (vec![7.0; p], vec![7.0; p]);
+        let pair = two.eval_grad_pair(&xa, &xb, &mut ha, &mut hb);
+        match (seq, pair) {
+            (Ok((za, zb)), Ok((ya, yb))) => {
+                prop_assert_eq!((za.to_bits(), zb.to_bits()), (ya.to_bits(), yb.to_bits()));
+            }
+            (Err(e), Err(f)) => prop_assert_eq!(e.to_string(), f.to_string()),
+            (seq, pair) => prop_assert!(false, "sequential {seq:?} vs pair {pair:?}"),
+        }
+        prop_assert_eq!(bits(&ga), bits(&ha));
+        prop_assert_eq!(bits(&gb), bits(&hb));
+    }
+}
+
+#[test]
+fn eval_grad_pair_checks_lengths_like_eval_grad() {
+    let mut fis = Fis::grid(&[(-1.0, 1.0), (-2.0, 2.0)], 3, 0.5).unwrap();
+    let p = fis.n_params();
+    let (mut ga, mut gb, mut short) = (vec![0.0; p], vec![0.0; p], vec![0.0; p - 1]);
+    let e = fis
+        .eval_grad_pair(&[0.1, 0.2], &[0.3], &mut ga, &mut gb)
+        .unwrap_err();
+    assert!(e.to_string().contains("input"), "{e}");
+    let e = fis
+        .eval_grad_pair(&[0.1, 0.2], &[0.3, 0.1], &mut ga, &mut short)
+        .unwrap_err();
+    assert!(e.to_string().contains("grad"), "{e}");
+}
+
 #[test]
 fn a_failed_step_changes_nothing() {
     let mut fis = Fis::grid(&[(-1.0, 1.0), (-2.0, 2.0)], 3, 0.5).unwrap();
