@@ -97,6 +97,22 @@ struct Scratch {
     acc: Vec<f64>,
     /// $1/\sigma_j$, length H; derived from the widths, refreshed whenever they change.
     inv_sigma: Vec<f64>,
+    /// The last firing of the 2x3 kernel, while the premises have not changed since.
+    memo: Option<FireMemo>,
+    /// Whether firings are remembered: true until a step changes the premises. A learner that
+    /// tunes premises (RGFACL, QLFIS) changes them every step, so remembering would only cost;
+    /// one that tunes consequents only (FACL) evaluates its critic at $\mathbf s_{t+1}$ and
+    /// then, one step later, at the same state again.
+    remember: bool,
+}
+
+/// Shifted firing strengths and their sum at one input of a 2x3 FIS (the input kept as bits,
+/// so a hit means the very same input).
+#[derive(Debug, Clone, Copy)]
+struct FireMemo {
+    x: [u64; 2],
+    w: [f64; 9],
+    s: f64,
 }
 
 impl PartialEq for Scratch {
@@ -240,6 +256,8 @@ impl Fis {
                 w: vec![0.0; l],
                 acc: vec![0.0; h_total],
                 inv_sigma: vec![0.0; h_total],
+                memo: None,
+                remember: true,
             },
         };
         fis.refresh_inv_sigma();
@@ -350,6 +368,7 @@ impl Fis {
         check_finite("consequents", &params[2 * h..])?;
         self.params.copy_from_slice(params);
         self.refresh_inv_sigma();
+        self.scratch.memo = None;
         Ok(())
     }
 
@@ -417,23 +436,24 @@ impl Fis {
                 // The paper's shape: the working memory lives on the stack with compile-time
                 // sizes, so the kernel is fully unrolled and stays in registers.
                 let (mut mu, mut w, mut acc) = ([0.0; 6], [0.0; 9], [0.0; 6]);
+                let s = fire_2x3(&self.params, sc, &mut mu, &mut w, x)?;
                 let bufs = Bufs {
                     inv_sigma: &sc.inv_sigma,
-                    mu: &mut mu,
                     w: &mut w,
                     acc: &mut acc,
                 };
-                eval_grad_impl(Fixed::<2, 3, 9>, &self.params, bufs, x, grad)
+                Ok(grad_impl(Fixed::<2, 3, 9>, &self.params, bufs, s, x, grad))
             }
             (n, h) => {
                 let l = sc.w.len();
+                let shape = Dyn { n, h, l };
+                let s = fire_impl(shape, &self.params, &sc.inv_sigma, &mut sc.mu, &mut sc.w, x)?;
                 let bufs = Bufs {
                     inv_sigma: &sc.inv_sigma,
-                    mu: &mut sc.mu,
                     w: &mut sc.w,
                     acc: &mut sc.acc,
                 };
-                eval_grad_impl(Dyn { n, h, l }, &self.params, bufs, x, grad)
+                Ok(grad_impl(shape, &self.params, bufs, s, x, grad))
             }
         }
     }
@@ -482,14 +502,7 @@ impl Fis {
         match (self.n_inputs, self.n_mfs) {
             (2, 3) => {
                 let (mut mu, mut w) = ([0.0; 6], [0.0; 9]);
-                let s = fire_impl(
-                    Fixed::<2, 3, 9>,
-                    &self.params,
-                    &sc.inv_sigma,
-                    &mut mu,
-                    &mut w,
-                    x,
-                )?;
+                let s = fire_2x3(&self.params, sc, &mut mu, &mut w, x)?;
                 Ok(then(&w, s, &self.params[2 * ht..]))
             }
             (n, h) => {
@@ -542,6 +555,8 @@ impl Fis {
             });
         }
         if start < 2 * ht {
+            self.scratch.memo = None;
+            self.scratch.remember = false;
             let (floor, inv) = (self.sigma_floor, &mut self.scratch.inv_sigma[..]);
             if ht == 6 {
                 floor_and_refresh(&mut self.params[6..12], &mut inv[..6], floor);
@@ -732,13 +747,11 @@ impl Shape for Dyn {
     }
 }
 
-/// Working memory of one evaluation: the FIS's own scratch vectors, or stack arrays for the
+/// Working memory of one gradient pass: the FIS's own scratch vectors, or stack arrays for the
 /// fixed shape.
 struct Bufs<'a> {
     /// $1/\sigma_j$, length H.
     inv_sigma: &'a [f64],
-    /// Shifted memberships, length H.
-    mu: &'a mut [f64],
     /// Shifted firing strengths, length L.
     w: &'a mut [f64],
     /// Per-MF sums, length H.
@@ -812,16 +825,45 @@ fn fire_impl<S: Shape>(
     Ok(w[..len].iter().sum())
 }
 
-/// Output and gradient (Eqs. 14, 39, 61, 77) in one pass over the shifted firing strengths.
+/// [`fire_impl`] for the 2x3 shape, reusing the remembered firing when `x` is, bit for bit,
+/// the input it was taken at (the premises have not changed since: every premise change
+/// drops it). A hit returns exactly what firing again would.
 #[inline(always)]
-fn eval_grad_impl<S: Shape>(
+fn fire_2x3(
+    params: &[f64],
+    sc: &mut Scratch,
+    mu: &mut [f64; 6],
+    w: &mut [f64; 9],
+    x: &[f64],
+) -> Result<f64, FisError> {
+    let key = match x {
+        [a, b] => Some([a.to_bits(), b.to_bits()]),
+        _ => None,
+    };
+    if let (Some(memo), Some(key)) = (&sc.memo, key) {
+        if memo.x == key {
+            *w = memo.w;
+            return Ok(memo.s);
+        }
+    }
+    let s = fire_impl(Fixed::<2, 3, 9>, params, &sc.inv_sigma, mu, w, x)?;
+    if let (true, Some(x)) = (sc.remember, key) {
+        sc.memo = Some(FireMemo { x, w: *w, s });
+    }
+    Ok(s)
+}
+
+/// Output and gradient (Eqs. 14, 39, 61, 77) in one pass over the shifted firing strengths
+/// `bufs.w` (their sum `s`) that [`fire_impl`] left.
+#[inline(always)]
+fn grad_impl<S: Shape>(
     shape: S,
     params: &[f64],
     bufs: Bufs<'_>,
+    s: f64,
     x: &[f64],
     grad: &mut [f64],
-) -> Result<f64, FisError> {
-    let s = fire_impl(shape, params, bufs.inv_sigma, bufs.mu, bufs.w, x)?;
+) -> f64 {
     let (n, h, l) = (shape.n(), shape.h(), shape.l());
     let ht = n * h;
     let means = &params[..ht];
@@ -870,5 +912,5 @@ fn eval_grad_impl<S: Shape>(
             g_s[j] = t * dx * inv_sig; // Eq. 61
         }
     }
-    Ok(z)
+    z
 }
