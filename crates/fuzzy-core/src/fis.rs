@@ -97,8 +97,11 @@ struct Scratch {
     acc: Vec<f64>,
     /// $1/\sigma_j$, length H; derived from the widths, refreshed whenever they change.
     inv_sigma: Vec<f64>,
-    /// The last firing of the 2x3 kernel, while the premises have not changed since.
-    memo: Option<FireMemo>,
+    /// The last firing of the 2x3 kernel (boxed: it is only needed by FACL and would otherwise
+    /// double the size of a `Fis`).
+    memo: Box<FireMemo>,
+    /// Whether `memo` holds a firing taken at the current premises.
+    memo_valid: bool,
     /// Whether firings are remembered: true until a step changes the premises. A learner that
     /// tunes premises (RGFACL, QLFIS) changes them every step, so remembering would only cost;
     /// one that tunes consequents only (FACL) evaluates its critic at $\mathbf s_{t+1}$ and
@@ -256,7 +259,12 @@ impl Fis {
                 w: vec![0.0; l],
                 acc: vec![0.0; h_total],
                 inv_sigma: vec![0.0; h_total],
-                memo: None,
+                memo: Box::new(FireMemo {
+                    x: [0; 2],
+                    w: [0.0; 9],
+                    s: 0.0,
+                }),
+                memo_valid: false,
                 remember: true,
             },
         };
@@ -368,7 +376,7 @@ impl Fis {
         check_finite("consequents", &params[2 * h..])?;
         self.params.copy_from_slice(params);
         self.refresh_inv_sigma();
-        self.scratch.memo = None;
+        self.scratch.memo_valid = false;
         Ok(())
     }
 
@@ -555,7 +563,7 @@ impl Fis {
             });
         }
         if start < 2 * ht {
-            self.scratch.memo = None;
+            self.scratch.memo_valid = false;
             self.scratch.remember = false;
             let (floor, inv) = (self.sigma_floor, &mut self.scratch.inv_sigma[..]);
             if ht == 6 {
@@ -840,15 +848,16 @@ fn fire_2x3(
         [a, b] => Some([a.to_bits(), b.to_bits()]),
         _ => None,
     };
-    if let (Some(memo), Some(key)) = (&sc.memo, key) {
-        if memo.x == key {
-            *w = memo.w;
-            return Ok(memo.s);
+    if let (true, Some(key)) = (sc.memo_valid, key) {
+        if sc.memo.x == key {
+            *w = sc.memo.w;
+            return Ok(sc.memo.s);
         }
     }
     let s = fire_impl(Fixed::<2, 3, 9>, params, &sc.inv_sigma, mu, w, x)?;
     if let (true, Some(x)) = (sc.remember, key) {
-        sc.memo = Some(FireMemo { x, w: *w, s });
+        *sc.memo = FireMemo { x, w: *w, s };
+        sc.memo_valid = true;
     }
     Ok(s)
 }
