@@ -51,15 +51,19 @@ pub trait ValueApproximator {
 }
 
 impl ValueApproximator for Fis {
+    #[inline]
     fn n_params(&self) -> usize {
         Fis::n_params(self)
     }
+    #[inline]
     fn value_grad(&mut self, x: &[f64], grad: &mut [f64]) -> Result<f64, LearnerError> {
         Ok(self.eval_grad(x, grad)?)
     }
+    #[inline]
     fn step(&mut self, scale: f64, direction: &[f64], tuned: Tuned) -> Result<(), LearnerError> {
         Ok(self.apply_step(scale, direction, tuned)?)
     }
+    #[inline]
     fn value_grad_pair(
         &mut self,
         xa: &[f64],
@@ -69,6 +73,7 @@ impl ValueApproximator for Fis {
     ) -> Result<(f64, f64), LearnerError> {
         Ok(self.eval_grad_pair(xa, xb, ga, gb)?)
     }
+    #[inline]
     fn value(&mut self, x: &[f64]) -> Result<f64, LearnerError> {
         Ok(self.eval(x)?)
     }

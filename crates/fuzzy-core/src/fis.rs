@@ -409,6 +409,7 @@ impl Fis {
     }
 
     /// The output $Z(\mathbf s)$ of Eq. 14.
+    #[inline]
     pub fn eval(&mut self, x: &[f64]) -> Result<f64, FisError> {
         self.with_firing(x, |w, s, k| {
             // The same expression, in the same order, as in `eval_grad_impl`, so that `eval`
@@ -436,6 +437,7 @@ impl Fis {
     /// The output $Z(\mathbf s)$ and, in `grad` (length [`Fis::n_params`], layout
     /// `[means, sigmas, consequents]`), its exact gradient: Eqs. 77, 61 and 39. One pass, no
     /// allocation.
+    #[inline]
     pub fn eval_grad(&mut self, x: &[f64], grad: &mut [f64]) -> Result<f64, FisError> {
         check_len("grad", self.params.len(), grad.len())?;
         let sc = &mut self.scratch;
@@ -471,6 +473,7 @@ impl Fis {
     /// `eval_grad(xb, gb)`. For the paper's shape the two evaluations run side by side (the
     /// residual-gradient critic needs $V$ and $\partial V/\partial\psi$ at both
     /// $\mathbf s_t$ and $\mathbf s_{t+1}$); other shapes make the two calls.
+    #[inline]
     pub fn eval_grad_pair(
         &mut self,
         xa: &[f64],
@@ -531,6 +534,7 @@ impl Fis {
     /// One learning step $\psi \leftarrow \psi + \text{scale}\cdot g$ on the parameters selected
     /// by `tuned`, then every width is raised to at least [`Fis::sigma_floor`]. A non-finite
     /// scale or a step that would make any parameter non-finite is rejected and nothing changes.
+    #[inline]
     pub fn apply_step(&mut self, scale: f64, grad: &[f64], tuned: Tuned) -> Result<(), FisError> {
         check_len("grad", self.params.len(), grad.len())?;
         if !scale.is_finite() {
