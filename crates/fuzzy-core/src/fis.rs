@@ -555,8 +555,11 @@ impl Fis {
             <&[f64; 21]>::try_from(grad),
         ) {
             (Ok(p), Ok(g)) if ht == 6 => match tuned {
-                Tuned::All => step_slice(&mut p[..], &g[..], scale),
-                Tuned::Consequents => step_slice(&mut p[12..], &g[12..], scale),
+                Tuned::All => step_fixed(p, g, scale),
+                Tuned::Consequents => match (p.last_chunk_mut::<9>(), g.last_chunk::<9>()) {
+                    (Some(p), Some(g)) => step_fixed(p, g, scale),
+                    _ => step_slice(&mut p[12..], &g[12..], scale),
+                },
             },
             _ => step_slice(&mut self.params[start..], &grad[start..], scale),
         };
@@ -686,6 +689,31 @@ fn floor_and_refresh(sigmas: &mut [f64], inv_sigma: &mut [f64], floor: f64) {
     }
     for (inv, s) in inv_sigma.iter_mut().zip(sigmas.iter()) {
         *inv = 1.0 / s;
+    }
+}
+
+/// [`step_slice`] for a compile-time length: the new values go to a stack array first, and
+/// one probe per lane pair, $\sum (v - v)$, is 0 exactly when every new value is finite ($v - v$
+/// is $+0$ for a finite $v$ and NaN otherwise), so the check is a few packed subtractions and
+/// the values are computed once.
+#[inline(always)]
+#[allow(clippy::eq_op)] // `v - v` is the finiteness probe, not a mistake.
+fn step_fixed<const N: usize>(
+    params: &mut [f64; N],
+    grad: &[f64; N],
+    scale: f64,
+) -> Result<(), usize> {
+    let mut new = [0.0f64; N];
+    let mut probe = [0.0f64; 2];
+    for i in 0..N {
+        new[i] = params[i] + scale * grad[i];
+        probe[i % 2] += new[i] - new[i];
+    }
+    if probe[0] == 0.0 && probe[1] == 0.0 {
+        *params = new;
+        Ok(())
+    } else {
+        Err(new.iter().position(|v| !v.is_finite()).unwrap_or(0))
     }
 }
 
