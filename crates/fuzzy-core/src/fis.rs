@@ -111,6 +111,25 @@ struct Scratch {
     acc: Vec<f64>,
     /// $1/\sigma_j$, length H; derived from the widths, refreshed whenever they change.
     inv_sigma: Vec<f64>,
+    /// The last firing of the 2x3 kernel (boxed: it is only needed by FACL and would otherwise
+    /// double the size of a `Fis`).
+    memo: Box<FireMemo>,
+    /// Whether `memo` holds a firing taken at the current premises.
+    memo_valid: bool,
+    /// Whether firings are remembered: true until a step changes the premises. A learner that
+    /// tunes premises (RGFACL, QLFIS) changes them every step, so remembering would only cost;
+    /// one that tunes consequents only (FACL) evaluates its critic at $\mathbf s_{t+1}$ and
+    /// then, one step later, at the same state again.
+    remember: bool,
+}
+
+/// Shifted firing strengths and their sum at one input of a 2x3 FIS (the input kept as bits,
+/// so a hit means the very same input).
+#[derive(Debug, Clone, Copy)]
+struct FireMemo {
+    x: [u64; 2],
+    w: [f64; 9],
+    s: f64,
 }
 
 impl PartialEq for Scratch {
@@ -254,6 +273,13 @@ impl Fis {
                 w: vec![0.0; l],
                 acc: vec![0.0; h_total],
                 inv_sigma: vec![0.0; h_total],
+                memo: Box::new(FireMemo {
+                    x: [0; 2],
+                    w: [0.0; 9],
+                    s: 0.0,
+                }),
+                memo_valid: false,
+                remember: true,
             },
         };
         fis.refresh_inv_sigma();
@@ -364,6 +390,7 @@ impl Fis {
         check_finite("consequents", &params[2 * h..])?;
         self.params.copy_from_slice(params);
         self.refresh_inv_sigma();
+        self.scratch.memo_valid = false;
         Ok(())
     }
 
@@ -396,71 +423,198 @@ impl Fis {
     }
 
     /// The output $Z(\mathbf s)$ of Eq. 14.
+    #[inline]
     pub fn eval(&mut self, x: &[f64]) -> Result<f64, FisError> {
-        let s = self.dispatch_fire(x)?;
-        let k = &self.params[2 * self.h_total()..];
-        // The same expression, in the same order, as in `eval_grad_impl`, so that `eval` and
-        // `eval_grad` agree to the bit.
-        let inv_s = 1.0 / s;
-        let mut z = 0.0;
-        for (w, k) in self.scratch.w.iter().zip(k) {
-            z += w * inv_s * k;
-        }
-        Ok(z)
+        self.with_firing(x, |w, s, k| {
+            // The same expression, in the same order, as in `eval_grad_impl`, so that `eval`
+            // and `eval_grad` agree to the bit.
+            let inv_s = 1.0 / s;
+            let mut z = 0.0;
+            for (w, k) in w.iter().zip(k) {
+                z += w * inv_s * k;
+            }
+            z
+        })
     }
 
     /// The normalised firing strengths $\Phi_l(\mathbf s)$ of Eq. 15, written into `out`
     /// (length $L$).
     pub fn normalized_firing(&mut self, x: &[f64], out: &mut [f64]) -> Result<(), FisError> {
         check_len("out", self.n_rules(), out.len())?;
-        let s = self.dispatch_fire(x)?;
-        for (o, w) in out.iter_mut().zip(&self.scratch.w) {
-            *o = w / s;
-        }
-        Ok(())
+        self.with_firing(x, |w, s, _| {
+            for (o, w) in out.iter_mut().zip(w) {
+                *o = w / s;
+            }
+        })
     }
 
     /// The output $Z(\mathbf s)$ and, in `grad` (length [`Fis::n_params`], layout
     /// `[means, sigmas, consequents]`), its exact gradient: Eqs. 77, 61 and 39. One pass, no
     /// allocation.
+    #[inline]
     pub fn eval_grad(&mut self, x: &[f64], grad: &mut [f64]) -> Result<f64, FisError> {
         check_len("grad", self.params.len(), grad.len())?;
+        let sc = &mut self.scratch;
         match (self.n_inputs, self.n_mfs) {
-            (2, 3) => eval_grad_impl(Fixed::<2, 3>, &self.params, &mut self.scratch, x, grad),
-            (n, h) => eval_grad_impl(Dyn { n, h }, &self.params, &mut self.scratch, x, grad),
+            (2, 3) => {
+                // The paper's shape: the working memory lives on the stack with compile-time
+                // sizes, so the kernel is fully unrolled and stays in registers.
+                let (mut mu, mut w, mut acc) = ([0.0; 6], [0.0; 9], [0.0; 6]);
+                let s = fire_2x3(&self.params, sc, &mut mu, &mut w, x)?;
+                let bufs = Bufs {
+                    inv_sigma: &sc.inv_sigma,
+                    w: &mut w,
+                    acc: &mut acc,
+                };
+                Ok(grad_impl(Fixed::<2, 3, 9>, &self.params, bufs, s, x, grad))
+            }
+            (n, h) => {
+                let l = sc.w.len();
+                let shape = Dyn { n, h, l };
+                let s = fire_impl(shape, &self.params, &sc.inv_sigma, &mut sc.mu, &mut sc.w, x)?;
+                let bufs = Bufs {
+                    inv_sigma: &sc.inv_sigma,
+                    w: &mut sc.w,
+                    acc: &mut sc.acc,
+                };
+                Ok(grad_impl(shape, &self.params, bufs, s, x, grad))
+            }
         }
     }
 
-    fn dispatch_fire(&mut self, x: &[f64]) -> Result<f64, FisError> {
+    /// [`Fis::eval_grad`] at two inputs with the same parameters, as one call: bit for bit the
+    /// same outputs, gradients and errors as `eval_grad(xa, ga)` followed by
+    /// `eval_grad(xb, gb)`. For the paper's shape the two evaluations run side by side (the
+    /// residual-gradient critic needs $V$ and $\partial V/\partial\psi$ at both
+    /// $\mathbf s_t$ and $\mathbf s_{t+1}$); other shapes make the two calls.
+    #[inline]
+    pub fn eval_grad_pair(
+        &mut self,
+        xa: &[f64],
+        xb: &[f64],
+        ga: &mut [f64],
+        gb: &mut [f64],
+    ) -> Result<(f64, f64), FisError> {
+        if let (true, Ok(x0), Ok(x1), Ok(g0), Ok(g1), Ok(p)) = (
+            self.n_inputs == 2 && self.n_mfs == 3,
+            <&[f64; 2]>::try_from(xa),
+            <&[f64; 2]>::try_from(xb),
+            <&mut [f64; 21]>::try_from(&mut *ga),
+            <&mut [f64; 21]>::try_from(&mut *gb),
+            <&[f64; 21]>::try_from(&self.params[..]),
+        ) {
+            let inv: &[f64; 6] = (&self.scratch.inv_sigma[..6]).try_into().expect("2x3");
+            if let Some(z) = pair_2x3(p, inv, [*x0, *x1], [g0, g1]) {
+                return Ok(z);
+            }
+        }
+        // Other shapes, wrong lengths, or an input the kernel refuses: the plain calls, which
+        // also produce the errors in the documented order.
+        let za = self.eval_grad(xa, ga)?;
+        let zb = self.eval_grad(xb, gb)?;
+        Ok((za, zb))
+    }
+
+    /// Fire the rules at `x` and hand the shifted firing strengths and their sum to `then`.
+    #[inline(always)]
+    fn with_firing<R>(
+        &mut self,
+        x: &[f64],
+        then: impl FnOnce(&[f64], f64, &[f64]) -> R,
+    ) -> Result<R, FisError> {
+        let ht = self.h_total();
+        let sc = &mut self.scratch;
         match (self.n_inputs, self.n_mfs) {
-            (2, 3) => fire_impl(Fixed::<2, 3>, &self.params, &mut self.scratch, x),
-            (n, h) => fire_impl(Dyn { n, h }, &self.params, &mut self.scratch, x),
+            (2, 3) => {
+                let (mut mu, mut w) = ([0.0; 6], [0.0; 9]);
+                let s = fire_2x3(&self.params, sc, &mut mu, &mut w, x)?;
+                Ok(then(&w, s, &self.params[2 * ht..]))
+            }
+            (n, h) => {
+                let l = sc.w.len();
+                let s = fire_impl(
+                    Dyn { n, h, l },
+                    &self.params,
+                    &sc.inv_sigma,
+                    &mut sc.mu,
+                    &mut sc.w,
+                    x,
+                )?;
+                Ok(then(&sc.w, s, &self.params[2 * ht..]))
+            }
         }
     }
 
     /// One learning step $\psi \leftarrow \psi + \text{scale}\cdot g$ on the parameters selected
     /// by `tuned`, then every width is raised to at least [`Fis::sigma_floor`]. A non-finite
     /// scale or a step that would make any parameter non-finite is rejected and nothing changes.
+    #[inline]
     pub fn apply_step(&mut self, scale: f64, grad: &[f64], tuned: Tuned) -> Result<(), FisError> {
-        let premise = match tuned {
-            Tuned::All => Some(scale),
-            Tuned::Consequents => None,
+        check_len("grad", self.params.len(), grad.len())?;
+        if !scale.is_finite() {
+            return Err(FisError::NonFiniteStep {
+                index: 0,
+                value: scale,
+            });
+        }
+        let ht = self.h_total();
+        let start = match tuned {
+            Tuned::All => 0,
+            Tuned::Consequents => 2 * ht,
         };
-        self.apply_split_step(premise, scale, grad)
+        // The paper's shape gets compile-time lengths (21 or 9 parameters), so both passes
+        // unroll; the arithmetic is the same either way.
+        let stepped = match (
+            <&mut [f64; 21]>::try_from(&mut self.params[..]),
+            <&[f64; 21]>::try_from(grad),
+        ) {
+            (Ok(p), Ok(g)) if ht == 6 => match tuned {
+                Tuned::All => step_fixed(p, g, scale),
+                Tuned::Consequents => match (p.last_chunk_mut::<9>(), g.last_chunk::<9>()) {
+                    (Some(p), Some(g)) => step_fixed(p, g, scale),
+                    _ => step_slice(&mut p[12..], &g[12..], scale),
+                },
+            },
+            _ => step_slice(&mut self.params[start..], &grad[start..], scale),
+        };
+        if let Err(i) = stepped {
+            return Err(FisError::NonFiniteStep {
+                index: start + i,
+                value: grad[start + i],
+            });
+        }
+        if start < 2 * ht {
+            self.scratch.memo_valid = false;
+            self.scratch.remember = false;
+            let (floor, inv) = (self.sigma_floor, &mut self.scratch.inv_sigma[..]);
+            if ht == 6 {
+                floor_and_refresh(&mut self.params[6..12], &mut inv[..6], floor);
+            } else {
+                floor_and_refresh(&mut self.params[ht..2 * ht], inv, floor);
+            }
+        }
+        Ok(())
     }
 
     /// One learning step with one scale for the premises (means and widths) and another for the
     /// consequents: $m, \sigma \mathrel{+}= \text{premise}\cdot g$, $k \mathrel{+}= \text{consequent}\cdot g$.
     /// `premise = None` leaves the premises alone (FACL). Widths are then raised to at least
     /// [`Fis::sigma_floor`]. Non-finite scales, or a step that would make any parameter
-    /// non-finite, are rejected and nothing changes. With equal scales this is exactly
-    /// [`Fis::apply_step`] with [`Tuned::All`].
+    /// non-finite, are rejected and nothing changes. With equal scales (or no premise step) this
+    /// is exactly [`Fis::apply_step`], which it then calls.
     pub fn apply_split_step(
         &mut self,
         premise: Option<f64>,
         consequent: f64,
         grad: &[f64],
     ) -> Result<(), FisError> {
+        match premise {
+            None => return self.apply_step(consequent, grad, Tuned::Consequents),
+            Some(p) if p.to_bits() == consequent.to_bits() => {
+                return self.apply_step(consequent, grad, Tuned::All)
+            }
+            Some(_) => {}
+        }
         check_len("grad", self.params.len(), grad.len())?;
         for scale in [premise.unwrap_or(0.0), consequent] {
             if !scale.is_finite() {
@@ -505,29 +659,184 @@ impl Fis {
             *p += consequent * g;
         }
         if premise.is_some() {
-            let floor = self.sigma_floor;
-            for s in &mut self.params[ht..2 * ht] {
-                if *s < floor {
-                    *s = floor;
-                }
-            }
-            self.refresh_inv_sigma();
+            self.scratch.memo_valid = false;
+            self.scratch.remember = false;
+            let (floor, inv) = (self.sigma_floor, &mut self.scratch.inv_sigma[..]);
+            floor_and_refresh(&mut self.params[ht..2 * ht], inv, floor);
         }
         Ok(())
     }
 }
 
+/// Two evaluations of the 2-input, 3-MF FIS side by side (lane `k` is input `x[k]`), each
+/// with exactly the operations, in exactly the order, of `eval_grad_impl` for that shape (the
+/// shift by the maximum exponent, `exp(0) = 1`, the outer product, the sums and Eqs. 39, 61,
+/// 77). Storing the lanes next to each other lets the compiler pair the arithmetic in SIMD
+/// registers. Returns `None`, having written nothing, when an input is non-finite or too far
+/// from every mean; the caller then takes the plain path, which reports the error.
+#[inline(always)]
+fn pair_2x3(
+    p: &[f64; 21],
+    inv: &[f64; 6],
+    x: [[f64; 2]; 2],
+    g: [&mut [f64; 21]; 2],
+) -> Option<(f64, f64)> {
+    const K: usize = 2;
+    if !x.iter().flatten().all(|v| v.is_finite()) {
+        return None;
+    }
+    let (m, k) = (&p[..6], &p[12..]);
+    // Exponents e[j][lane], then memberships.
+    let mut mu = [[0.0f64; K]; 6];
+    for i in 0..2 {
+        let mut emax = [f64::NEG_INFINITY; K];
+        for j in 3 * i..3 * i + 3 {
+            for l in 0..K {
+                let d = (x[l][i] - m[j]) * inv[j];
+                let e = -(d * d);
+                mu[j][l] = e;
+                emax[l] = emax[l].max(e);
+            }
+        }
+        if !emax.iter().all(|e| e.is_finite()) {
+            return None;
+        }
+        for row in &mut mu[3 * i..3 * i + 3] {
+            for l in 0..K {
+                let e = row[l];
+                row[l] = if e == emax[l] {
+                    1.0
+                } else {
+                    (e - emax[l]).exp()
+                };
+            }
+        }
+    }
+    // Firing strengths w[rule][lane] (first input slowest) and their sum, summed from -0.0
+    // in rule order as `Iterator::sum` does.
+    let mut w = [[0.0f64; K]; 9];
+    let mut s = [-0.0f64; K];
+    for r in 0..9 {
+        for l in 0..K {
+            w[r][l] = 1.0 * mu[r / 3][l] * mu[3 + r % 3][l];
+            s[l] += w[r][l];
+        }
+    }
+    let mut inv_s = [0.0f64; K];
+    let mut z = [0.0f64; K];
+    for l in 0..K {
+        inv_s[l] = 1.0 / s[l];
+    }
+    for r in 0..9 {
+        for l in 0..K {
+            let phi = w[r][l] * inv_s[l];
+            g[l][12 + r] = phi; // Eq. 39
+            z[l] += phi * k[r];
+        }
+    }
+    // c_r = (k_r - Z) omega_r / sum(omega), reusing w.
+    for r in 0..9 {
+        for l in 0..K {
+            w[r][l] = (k[r] - z[l]) * w[r][l] * inv_s[l];
+        }
+    }
+    // Per-MF sums in the kernel's order: for input 1 one rule per block, blocks added in turn
+    // onto 0.0; for input 0 one block of three rules (summed from -0.0) added onto 0.0.
+    let mut acc = [[0.0f64; K]; 6];
+    for a in 0..3 {
+        for l in 0..K {
+            let mut t = 0.0;
+            for outer in [0, 3, 6] {
+                t += -0.0 + w[outer + a][l];
+            }
+            acc[3 + a][l] = t;
+            acc[a][l] = 0.0 + (-0.0 + w[3 * a][l] + w[3 * a + 1][l] + w[3 * a + 2][l]);
+        }
+    }
+    for j in 0..6 {
+        for l in 0..K {
+            let dx = x[l][j / 3] - m[j];
+            let t = 2.0 * dx * inv[j] * inv[j] * acc[j][l];
+            g[l][j] = t; // Eq. 77
+            g[l][6 + j] = t * dx * inv[j]; // Eq. 61
+        }
+    }
+    Some((z[0], z[1]))
+}
+
+/// Raise every width to at least `floor`, then refresh the cached reciprocals.
+#[inline(always)]
+fn floor_and_refresh(sigmas: &mut [f64], inv_sigma: &mut [f64], floor: f64) {
+    for s in sigmas.iter_mut() {
+        if *s < floor {
+            *s = floor;
+        }
+    }
+    for (inv, s) in inv_sigma.iter_mut().zip(sigmas.iter()) {
+        *inv = 1.0 / s;
+    }
+}
+
+/// [`step_slice`] for a compile-time length: the new values go to a stack array first, and
+/// one probe per lane pair, $\sum (v - v)$, is 0 exactly when every new value is finite ($v - v$
+/// is $+0$ for a finite $v$ and NaN otherwise), so the check is a few packed subtractions and
+/// the values are computed once.
+#[inline(always)]
+#[allow(clippy::eq_op)] // `v - v` is the finiteness probe, not a mistake.
+fn step_fixed<const N: usize>(
+    params: &mut [f64; N],
+    grad: &[f64; N],
+    scale: f64,
+) -> Result<(), usize> {
+    let mut new = [0.0f64; N];
+    let mut probe = [0.0f64; 2];
+    for i in 0..N {
+        new[i] = params[i] + scale * grad[i];
+        probe[i % 2] += new[i] - new[i];
+    }
+    if probe[0] == 0.0 && probe[1] == 0.0 {
+        *params = new;
+        Ok(())
+    } else {
+        Err(new.iter().position(|v| !v.is_finite()).unwrap_or(0))
+    }
+}
+
+/// `params += scale * grad` if every result is finite; otherwise nothing changes and the first
+/// offending index is returned.
+#[inline(always)]
+fn step_slice(params: &mut [f64], grad: &[f64], scale: f64) -> Result<(), usize> {
+    let grad = &grad[..params.len()];
+    // A branch-free check first (it vectorises); the index is looked for only on failure.
+    let all_finite = params
+        .iter()
+        .zip(grad)
+        .fold(true, |ok, (p, g)| ok & (p + scale * g).is_finite());
+    if !all_finite {
+        let i = (0..params.len())
+            .find(|&i| !(params[i] + scale * grad[i]).is_finite())
+            .unwrap_or(0);
+        return Err(i);
+    }
+    for (p, g) in params.iter_mut().zip(grad) {
+        *p += scale * g;
+    }
+    Ok(())
+}
+
 /// The FIS shape seen by the kernels below. The kernels are written once; [`Fixed`] makes the
-/// loop bounds compile-time constants for the paper's shape (2 inputs, 3 MFs) so the compiler
-/// unrolls them, [`Dyn`] serves every other shape.
+/// loop bounds compile-time constants for the paper's shape (2 inputs, 3 MFs, 9 rules) so the
+/// compiler unrolls them, [`Dyn`] serves every other shape.
 trait Shape: Copy {
     fn n(self) -> usize;
     fn h(self) -> usize;
+    /// The number of rules, $h^n$.
+    fn l(self) -> usize;
 }
 
 #[derive(Clone, Copy)]
-struct Fixed<const N: usize, const H: usize>;
-impl<const N: usize, const H: usize> Shape for Fixed<N, H> {
+struct Fixed<const N: usize, const H: usize, const L: usize>;
+impl<const N: usize, const H: usize, const L: usize> Shape for Fixed<N, H, L> {
     #[inline(always)]
     fn n(self) -> usize {
         N
@@ -536,12 +845,17 @@ impl<const N: usize, const H: usize> Shape for Fixed<N, H> {
     fn h(self) -> usize {
         H
     }
+    #[inline(always)]
+    fn l(self) -> usize {
+        L
+    }
 }
 
 #[derive(Clone, Copy)]
 struct Dyn {
     n: usize,
     h: usize,
+    l: usize,
 }
 impl Shape for Dyn {
     #[inline(always)]
@@ -552,18 +866,35 @@ impl Shape for Dyn {
     fn h(self) -> usize {
         self.h
     }
+    #[inline(always)]
+    fn l(self) -> usize {
+        self.l
+    }
 }
 
-/// Fill `scratch.mu` with shifted memberships and `scratch.w` with shifted firing strengths
+/// Working memory of one gradient pass: the FIS's own scratch vectors, or stack arrays for the
+/// fixed shape.
+struct Bufs<'a> {
+    /// $1/\sigma_j$, length H.
+    inv_sigma: &'a [f64],
+    /// Shifted firing strengths, length L.
+    w: &'a mut [f64],
+    /// Per-MF sums, length H.
+    acc: &'a mut [f64],
+}
+
+/// Fill `mu` with shifted memberships and `w` with shifted firing strengths
 /// $\tilde\omega_l = \omega_l / \max_l \omega_l$; return $\sum_l \tilde\omega_l \ge 1$.
 #[inline(always)]
 fn fire_impl<S: Shape>(
     shape: S,
     params: &[f64],
-    scratch: &mut Scratch,
+    inv_sigma: &[f64],
+    mu: &mut [f64],
+    w: &mut [f64],
     x: &[f64],
 ) -> Result<f64, FisError> {
-    let (n, h) = (shape.n(), shape.h());
+    let (n, h, l) = (shape.n(), shape.h(), shape.l());
     if x.len() != n {
         return Err(FisError::InputLength {
             expected: n,
@@ -572,8 +903,9 @@ fn fire_impl<S: Shape>(
     }
     let ht = n * h;
     let means = &params[..ht];
-    let inv_sigma = &scratch.inv_sigma[..ht];
-    let mu = &mut scratch.mu[..ht];
+    let inv_sigma = &inv_sigma[..ht];
+    let mu = &mut mu[..ht];
+    let w = &mut w[..l];
     for i in 0..n {
         let xi = x[i];
         if !xi.is_finite() {
@@ -597,12 +929,12 @@ fn fire_impl<S: Shape>(
             });
         }
         for m in &mut mu[base..base + h] {
-            *m = (*m - emax).exp();
+            // The largest exponent shifts to exactly 0 and exp(0) = 1 exactly: skip that call.
+            *m = if *m == emax { 1.0 } else { (*m - emax).exp() };
         }
     }
     // Outer product, first input slowest: after input i, w[0..h^(i+1)] holds the partial
     // products, built in place from the back.
-    let w = &mut scratch.w;
     w[0] = 1.0;
     let mut len = 1;
     for i in 0..n {
@@ -618,22 +950,52 @@ fn fire_impl<S: Shape>(
     Ok(w[..len].iter().sum())
 }
 
-/// Output and gradient (Eqs. 14, 39, 61, 77) in one pass over the shifted firing strengths.
+/// [`fire_impl`] for the 2x3 shape, reusing the remembered firing when `x` is, bit for bit,
+/// the input it was taken at (the premises have not changed since: every premise change
+/// drops it). A hit returns exactly what firing again would.
 #[inline(always)]
-fn eval_grad_impl<S: Shape>(
+fn fire_2x3(
+    params: &[f64],
+    sc: &mut Scratch,
+    mu: &mut [f64; 6],
+    w: &mut [f64; 9],
+    x: &[f64],
+) -> Result<f64, FisError> {
+    let key = match x {
+        [a, b] => Some([a.to_bits(), b.to_bits()]),
+        _ => None,
+    };
+    if let (true, Some(key)) = (sc.memo_valid, key) {
+        if sc.memo.x == key {
+            *w = sc.memo.w;
+            return Ok(sc.memo.s);
+        }
+    }
+    let s = fire_impl(Fixed::<2, 3, 9>, params, &sc.inv_sigma, mu, w, x)?;
+    if let (true, Some(x)) = (sc.remember, key) {
+        *sc.memo = FireMemo { x, w: *w, s };
+        sc.memo_valid = true;
+    }
+    Ok(s)
+}
+
+/// Output and gradient (Eqs. 14, 39, 61, 77) in one pass over the shifted firing strengths
+/// `bufs.w` (their sum `s`) that [`fire_impl`] left.
+#[inline(always)]
+fn grad_impl<S: Shape>(
     shape: S,
     params: &[f64],
-    scratch: &mut Scratch,
+    bufs: Bufs<'_>,
+    s: f64,
     x: &[f64],
     grad: &mut [f64],
-) -> Result<f64, FisError> {
-    let s = fire_impl(shape, params, scratch, x)?;
-    let (n, h) = (shape.n(), shape.h());
+) -> f64 {
+    let (n, h, l) = (shape.n(), shape.h(), shape.l());
     let ht = n * h;
     let means = &params[..ht];
-    let k = &params[2 * ht..];
-    let l = k.len();
-    let w = &mut scratch.w[..l];
+    let k = &params[2 * ht..2 * ht + l];
+    let w = &mut bufs.w[..l];
+    let grad = &mut grad[..2 * ht + l];
     let inv_s = 1.0 / s;
     let mut z = 0.0;
     let (g_prem, g_k) = grad.split_at_mut(2 * ht);
@@ -648,7 +1010,7 @@ fn eval_grad_impl<S: Shape>(
     }
     // Input i's MF a takes part in the rules whose i-th digit (base h, first input most
     // significant) is a: blocks of `stride = h^(n-1-i)` consecutive rules, every h*stride.
-    let acc = &mut scratch.acc[..ht];
+    let acc = &mut bufs.acc[..ht];
     acc.fill(0.0);
     let mut stride = 1;
     for i in (0..n).rev() {
@@ -664,7 +1026,7 @@ fn eval_grad_impl<S: Shape>(
         }
         stride = block;
     }
-    let inv_sigma = &scratch.inv_sigma[..ht];
+    let inv_sigma = &bufs.inv_sigma[..ht];
     let (g_m, g_s) = g_prem.split_at_mut(ht);
     for i in 0..n {
         let xi = x[i];
@@ -676,5 +1038,5 @@ fn eval_grad_impl<S: Shape>(
             g_s[j] = t * dx * inv_sig; // Eq. 61
         }
     }
-    Ok(z)
+    z
 }

@@ -33,7 +33,8 @@
 //! ## Dynamics
 //!
 //! Both cars follow Eq. (27), integrated by one explicit Euler step each from the same instant
-//! ([`crate::dynamics::step_car`]): actions are computed from the state at $t$, then both cars
+//! ([`crate::dynamics::step_car`], run through its cached form
+//! [`crate::dynamics::CarStepper`]): actions are computed from the state at $t$, then both cars
 //! move to $t + T$. With `integrator = "exact_arc"` each car instead follows the exact arc of its
 //! constant steering over the sample ([`crate::dynamics::step_car_exact_arc`]).
 //!
@@ -78,8 +79,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::config::{CaptureTest, CaptureTime, GameConfig, RewardKind, RobotConfig};
-use crate::dynamics::{step_car_with, wrap_angle, CarState};
+use crate::config::{CaptureTest, CaptureTime, GameConfig, Integrator, RewardKind, RobotConfig};
+use crate::dynamics::{step_car_exact_arc, wrap_angle, CarState, CarStepper};
 
 /// Which robot.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -173,6 +174,8 @@ pub struct Game {
     d_bar: f64,
     /// $1 / ((V_p + V_e) T)$.
     reward_scale: f64,
+    /// Eq. (27) for the pursuer and the evader with `cfg.dt`, constants worked out once.
+    steppers: [CarStepper; 2],
     pursuer: CarState,
     evader: CarState,
     steps: usize,
@@ -200,6 +203,10 @@ impl Game {
             cfg: cfg.clone(),
             d_bar: cfg.d_bar(),
             reward_scale: 1.0 / ((cfg.pursuer.speed + cfg.evader.speed) * cfg.dt),
+            steppers: [
+                CarStepper::new(&cfg.pursuer, cfg.dt),
+                CarStepper::new(&cfg.evader, cfg.dt),
+            ],
             pursuer,
             evader,
             steps: 0,
@@ -240,8 +247,10 @@ impl Game {
     pub fn step(&mut self, u_p: f64, u_e: f64) -> StepOutcome {
         let before = self.distance;
         let dt = self.cfg.dt;
-        let integrator = self.cfg.integrator;
-        self.pursuer = step_car_with(integrator, &self.pursuer, u_p, &self.cfg.pursuer, dt);
+        self.pursuer = match self.cfg.integrator {
+            Integrator::Euler => self.steppers[0].step(&self.pursuer, u_p),
+            Integrator::ExactArc => step_car_exact_arc(&self.pursuer, u_p, &self.cfg.pursuer, dt),
+        };
         let captured_midway = self.cfg.capture_test == CaptureTest::Sequential && {
             let (dx, dy) = (
                 self.evader.x - self.pursuer.x,
@@ -249,7 +258,10 @@ impl Game {
             );
             (dx * dx + dy * dy).sqrt() < self.cfg.capture_radius
         };
-        self.evader = step_car_with(integrator, &self.evader, u_e, &self.cfg.evader, dt);
+        self.evader = match self.cfg.integrator {
+            Integrator::Euler => self.steppers[1].step(&self.evader, u_e),
+            Integrator::ExactArc => step_car_exact_arc(&self.evader, u_e, &self.cfg.evader, dt),
+        };
         self.steps += 1;
         let old_delta = self.delta;
         self.update_geometry();

@@ -124,7 +124,7 @@ fn defaults_are_unchanged_and_new_keys_are_checked() {
         (Integrator::Euler, CaptureTime::Steps)
     );
     // A default config serialises exactly as before the options existed.
-    let toml = d.to_toml_string();
+    let toml = d.to_toml_string().unwrap();
     assert!(
         !toml.contains("integrator") && !toml.contains("capture_time"),
         "{toml}"
@@ -140,7 +140,7 @@ fn defaults_are_unchanged_and_new_keys_are_checked() {
         capture_time: CaptureTime::StepsPlusOne,
         ..GameConfig::default()
     };
-    let text = c.to_toml_string();
+    let text = c.to_toml_string().unwrap();
     assert!(text.contains("integrator = \"exact_arc\""), "{text}");
     assert_eq!(GameConfig::from_toml_str(&text).unwrap(), c);
     let e = GameConfig::from_toml_str("integrator = \"rk4\"")
