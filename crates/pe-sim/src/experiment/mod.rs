@@ -12,6 +12,7 @@
 //! | [`records`] | per-trial records: evaluation games, learning curves, checkpoints |
 //! | [`folder`] | the run folder and its files |
 //! | [`report`] | text and markdown rendering, `REPORT.md` |
+//! | [`sweep`] | `rgfacl sweep`: grids of run configurations, one row per point, learner and start set ([`sweep::SweepRequest`], [`sweep::run_sweep`]) |
 //! | [`error`] | [`ExperimentError`] |
 //!
 //! **Cells.** A table cell is the mean capture time (s) over the trials whose trained pursuer
@@ -33,6 +34,7 @@ pub mod report;
 pub mod request;
 pub mod results;
 pub mod runner;
+pub mod sweep;
 
 pub use catalogue::{
     Experiment, FigureSpec, Method, PaperCell, PaperRow, TableSpec, FIGURES, TABLES,
