@@ -48,6 +48,37 @@ enum Command {
     /// Run one of the paper's Tables 2-4 or Figures 4-9, or all of them, and print ours beside
     /// the paper's numbers.
     Reproduce(ReproduceArgs),
+    /// Train and score every point of a grid of run configurations (docs/sweep.md): rows per
+    /// point, learner and start set in DIR/rows.csv and DIR/rows.json.
+    Sweep(SweepArgs),
+}
+
+#[derive(Debug, Args)]
+struct SweepArgs {
+    /// The grid file: [sweep] (what each point runs), [grid] (full product of dotted config
+    /// keys) or [[points]] (listed points), optional [base] or `base = FILE`.
+    #[arg(long, value_name = "GRID.toml")]
+    grid: PathBuf,
+
+    /// Output folder: grid.toml, points/NNNN.json, then rows.json, rows.csv, games.csv.
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
+
+    /// Trials per learner and point instead of the grid's.
+    #[arg(long, value_name = "N", value_parser = parse_count)]
+    trials: Option<usize>,
+
+    /// Run seed instead of the grid's; trial k is seeded from (seed, k) at every point.
+    #[arg(long, value_name = "S")]
+    seed: Option<u64>,
+
+    /// Continue the sweep already in DIR: skip the points whose files are there.
+    #[arg(long)]
+    resume: bool,
+
+    /// No progress bar and no notes on stderr.
+    #[arg(long)]
+    quiet: bool,
 }
 
 /// Flags every command shares.
@@ -337,6 +368,42 @@ fn run_reproduce_cmd(args: ReproduceArgs) -> Result<()> {
     }
 }
 
+fn run_sweep_cmd(args: SweepArgs) -> Result<()> {
+    use pe_sim::experiment::sweep::{prepare_folder, run_sweep, SweepRequest};
+    let mut req = SweepRequest::from_file(&args.grid)?;
+    req.trials = args.trials;
+    req.seed = args.seed;
+    let plan = req.resolve()?;
+    let todo = prepare_folder(&plan, &args.out, args.resume)?;
+    let bar = if args.quiet || !std::io::stderr().is_terminal() {
+        ProgressBar::hidden()
+    } else {
+        let bar =
+            ProgressBar::with_draw_target(Some(plan.len() as u64), ProgressDrawTarget::stderr());
+        let style = ProgressStyle::with_template(
+            "{elapsed_precise} [{wide_bar}] {pos}/{len} points, eta {eta}",
+        )
+        .unwrap_or_else(|_| ProgressStyle::default_bar())
+        .progress_chars("=> ");
+        bar.set_style(style);
+        bar.set_position((plan.len() - todo.len()) as u64);
+        bar
+    };
+    let run = run_sweep(&plan, &args.out, true, &|| bar.inc(1), &|| {});
+    bar.finish_and_clear();
+    let run = run?;
+    if !args.quiet {
+        eprintln!(
+            "{} points ({} run now), {} rows: wrote {}",
+            plan.len(),
+            todo.len(),
+            run.points.iter().map(|p| p.rows.len()).sum::<usize>(),
+            args.out.display()
+        );
+    }
+    Ok(())
+}
+
 /// clap's message on one line, without its usage and help hints.
 fn clap_one_line(e: &clap::Error) -> String {
     let rendered = e.render().to_string();
@@ -372,6 +439,7 @@ fn main() -> ExitCode {
         Command::Play(args) => run_play_cmd(args),
         Command::Train(args) => run_train_cmd(args),
         Command::Reproduce(args) => run_reproduce_cmd(args),
+        Command::Sweep(args) => run_sweep_cmd(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

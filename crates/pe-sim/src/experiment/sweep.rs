@@ -32,7 +32,9 @@ use crate::output::{write_atomic, write_csv_atomic, write_json_atomic, OutputErr
 use crate::paper::PaperGame;
 use crate::play::PlayResult;
 use crate::toml_text::describe_error;
-use crate::train::{evaluate, train_trial, validation_starts, Policy, RunConfig, TrainError, TrainSpec};
+use crate::train::{
+    evaluate, train_trial, validation_starts, Policy, RunConfig, TrainError, TrainSpec,
+};
 
 /// Validation starts per point when the grid does not say (the historical search used 12).
 pub const DEFAULT_VALIDATION_STARTS: usize = 12;
@@ -134,7 +136,18 @@ fn wilson95(k: usize, n: usize) -> (f64, f64) {
     let denom = 1.0 + z2 / n;
     let centre = (p + z2 / (2.0 * n)) / denom;
     let half = Z975 * (p * (1.0 - p) / n + z2 / (4.0 * n * n)).sqrt() / denom;
-    ((centre - half).max(0.0), (centre + half).min(1.0))
+    // Exact ends at 0 and n successes (the formula's rounding would give 1e-17 or 1 - 1e-16).
+    let lo = if k == 0.0 {
+        0.0
+    } else {
+        (centre - half).max(0.0)
+    };
+    let hi = if k == n {
+        1.0
+    } else {
+        (centre + half).min(1.0)
+    };
+    (lo, hi)
 }
 
 /// The 97.5 % quantile of Student's t with `df` degrees of freedom: a table to 30, then the
@@ -389,9 +402,9 @@ impl SweepRequest {
                 ))
             }
             (Some(n), None) => SweepTarget::Table(TableSpec::get(n)?),
-            (None, Some(g)) => SweepTarget::Game(
-                PaperGame::from_number(g).map_err(ExperimentError::from)?,
-            ),
+            (None, Some(g)) => {
+                SweepTarget::Game(PaperGame::from_number(g).map_err(ExperimentError::from)?)
+            }
             (None, None) => {
                 return Err(grid_err(
                     &location,
@@ -415,9 +428,9 @@ impl SweepRequest {
                 let mut seen = BTreeSet::new();
                 let mut out = Vec::new();
                 for n in names {
-                    let a: Algorithm = n.parse().map_err(|e| {
-                        grid_err(&location, format!("[sweep] algorithms: {e}"))
-                    })?;
+                    let a: Algorithm = n
+                        .parse()
+                        .map_err(|e| grid_err(&location, format!("[sweep] algorithms: {e}")))?;
                     if !seen.insert(a.name()) {
                         return Err(grid_err(
                             &location,
@@ -504,7 +517,10 @@ impl SweepRequest {
                     .try_fold(1usize, |n, (_, a)| n.checked_mul(a.len()))
                     .filter(|&n| n <= MAX_POINTS)
                     .ok_or_else(|| {
-                        grid_err(&location, format!("[grid] has more than {MAX_POINTS} points"))
+                        grid_err(
+                            &location,
+                            format!("[grid] has more than {MAX_POINTS} points"),
+                        )
                     })?;
                 (0..total)
                     .map(|mut i| {
@@ -650,9 +666,7 @@ impl SweepPlan {
         let points: Vec<toml::Value> = self
             .points
             .iter()
-            .map(|p| {
-                toml::Value::Table(p.overrides.iter().cloned().collect::<toml::Table>())
-            })
+            .map(|p| toml::Value::Table(p.overrides.iter().cloned().collect::<toml::Table>()))
             .collect();
         if !self.points.iter().all(|p| p.overrides.is_empty()) {
             doc.insert("points".into(), toml::Value::Array(points));
@@ -861,7 +875,11 @@ fn summary(algorithm: &str, starts: StartSet, per_trial: &[Vec<Outcome>]) -> Swe
     let captures = per_trial.iter().flatten().filter(|o| o.captured).count();
     let (lo, hi) = wilson95(captures, games);
     let (mean, sd, ci) = mean_interval(&times);
-    let min_d = per_trial.iter().flatten().map(|o| o.min_distance).sum::<f64>();
+    let min_d = per_trial
+        .iter()
+        .flatten()
+        .map(|o| o.min_distance)
+        .sum::<f64>();
     SweepRow {
         algorithm: algorithm.to_string(),
         starts,
@@ -932,7 +950,10 @@ pub fn run_point(
     let game = plan.game();
     let eval = plan.eval_starts();
     let val = validation_starts(cfg, plan.validation_starts);
-    let sets = [(StartSet::Evaluation, eval), (StartSet::Validation, &val[..])];
+    let sets = [
+        (StartSet::Evaluation, eval),
+        (StartSet::Validation, &val[..]),
+    ];
     let play_all = |p: &Policy, e: &Policy, starts: &[(f64, f64)]| -> Vec<Outcome> {
         starts
             .iter()
@@ -944,28 +965,28 @@ pub fn run_point(
         .iter()
         .flat_map(|&a| (0..plan.trials).map(move |t| (a, t)))
         .collect();
-    let trained: Vec<[Vec<Outcome>; 2]> = jobs
-        .par_iter()
-        .map(|&(a, trial)| {
-            let spec = TrainSpec::new(a, game, plan.episodes, plan.steps, cfg.clone())
-                .map_err(|source| SweepError::Trial {
-                    index,
-                    algorithm: a,
-                    trial,
-                    source,
+    let trained: Vec<[Vec<Outcome>; 2]> =
+        jobs.par_iter()
+            .map(|&(a, trial)| {
+                let spec = TrainSpec::new(a, game, plan.episodes, plan.steps, cfg.clone())
+                    .map_err(|source| SweepError::Trial {
+                        index,
+                        algorithm: a,
+                        trial,
+                        source,
+                    })?;
+                let r = train_trial(&spec, plan.seed, trial, on_episode).map_err(|source| {
+                    SweepError::Trial {
+                        index,
+                        algorithm: a,
+                        trial,
+                        source,
+                    }
                 })?;
-            let r = train_trial(&spec, plan.seed, trial, on_episode).map_err(|source| {
-                SweepError::Trial {
-                    index,
-                    algorithm: a,
-                    trial,
-                    source,
-                }
-            })?;
-            let (p, e) = r.policies(game);
-            Ok([play_all(&p, &e, eval), play_all(&p, &e, &val)])
-        })
-        .collect::<Result<_, SweepError>>()?;
+                let (p, e) = r.policies(game);
+                Ok([play_all(&p, &e, eval), play_all(&p, &e, &val)])
+            })
+            .collect::<Result<_, SweepError>>()?;
 
     let mut rows = Vec::new();
     let mut games = Vec::new();
@@ -974,7 +995,15 @@ pub fn run_point(
     for (set, starts) in sets {
         let per_trial = [play_all(&cp, &ce, starts)];
         rows.push(summary("classical", set, &per_trial));
-        push_games(&mut games, index, "classical", set, starts, &per_trial, true);
+        push_games(
+            &mut games,
+            index,
+            "classical",
+            set,
+            starts,
+            &per_trial,
+            true,
+        );
     }
     for (ai, a) in plan.algorithms.iter().enumerate() {
         let mine = &trained[ai * plan.trials..(ai + 1) * plan.trials];
@@ -1064,11 +1093,17 @@ fn write_text(path: &Path, text: &str) -> Result<(), SweepError> {
 /// Prepare `out` for the plan: write `grid.toml` (the resolved grid) and `points/`. A folder
 /// that already holds a sweep is an error unless `resume`, and then only if its `grid.toml` is
 /// this plan's. Returns the indices of the points still to run.
-pub fn prepare_folder(plan: &SweepPlan, out: &Path, resume: bool) -> Result<Vec<usize>, SweepError> {
+pub fn prepare_folder(
+    plan: &SweepPlan,
+    out: &Path,
+    resume: bool,
+) -> Result<Vec<usize>, SweepError> {
     let grid = out.join("grid.toml");
     let text = plan.resolved_toml();
-    if grid.exists() {
-        if !resume {
+    let points = out.join("points");
+    let has_points = std::fs::read_dir(&points).is_ok_and(|mut d| d.next().is_some());
+    if grid.exists() || has_points {
+        if !resume || !grid.exists() {
             return Err(SweepError::Folder {
                 path: out.to_path_buf(),
                 why: "already holds a sweep: pass --resume (resume=True) to continue it, or choose another output folder".into(),
@@ -1082,7 +1117,6 @@ pub fn prepare_folder(plan: &SweepPlan, out: &Path, resume: bool) -> Result<Vec<
             });
         }
     }
-    let points = out.join("points");
     std::fs::create_dir_all(&points).map_err(io(&points))?;
     if !grid.exists() {
         write_text(&grid, &text)?;
@@ -1223,7 +1257,10 @@ mod tests {
     fn wilson_matches_known_values() {
         // 8 of 10: (0.4902, 0.9433) (Wilson 1927; any textbook table).
         let (lo, hi) = wilson95(8, 10);
-        assert!((lo - 0.4902).abs() < 1e-4 && (hi - 0.9433).abs() < 1e-4, "{lo} {hi}");
+        assert!(
+            (lo - 0.4902).abs() < 1e-4 && (hi - 0.9433).abs() < 1e-4,
+            "{lo} {hi}"
+        );
         let (lo, hi) = wilson95(0, 20);
         assert!(lo == 0.0 && (hi - 0.1611).abs() < 1e-4, "{lo} {hi}");
         assert_eq!(wilson95(0, 0), (0.0, 1.0));
@@ -1237,7 +1274,9 @@ mod tests {
         let (m, sd, ci) = mean_interval(&[1.0, 2.0, 3.0]);
         assert_eq!((m, sd), (Some(2.0), Some(1.0)));
         let (lo, hi) = ci.unwrap();
-        assert!((hi - 2.0 - 4.303 / 3f64.sqrt()).abs() < 1e-9 && (2.0 - lo - (hi - 2.0)).abs() < 1e-12);
+        assert!(
+            (hi - 2.0 - 4.303 / 3f64.sqrt()).abs() < 1e-9 && (2.0 - lo - (hi - 2.0)).abs() < 1e-12
+        );
     }
 
     #[test]
@@ -1259,17 +1298,32 @@ mod tests {
     #[test]
     fn unknown_keys_and_bad_values_fail_before_running() {
         for (text, needle) in [
-            ("[sweep]\ngame = 2\n[grid]\n\"learner.gama\" = [0.8]\n", "gama"),
-            ("[sweep]\ngame = 2\n[grid]\n\"learner.gamma\" = [0.8, 1.5]\n", "point 1"),
-            ("[sweep]\ngame = 2\n[grid]\n\"game.capture_test\" = [\"sometimes\"]\n", "sometimes"),
-            ("[sweep]\ngame = 2\n[grid]\n\"learner.gamma\" = []\n", "non-empty"),
+            (
+                "[sweep]\ngame = 2\n[grid]\n\"learner.gama\" = [0.8]\n",
+                "gama",
+            ),
+            (
+                "[sweep]\ngame = 2\n[grid]\n\"learner.gamma\" = [0.8, 1.5]\n",
+                "point 1",
+            ),
+            (
+                "[sweep]\ngame = 2\n[grid]\n\"game.capture_test\" = [\"sometimes\"]\n",
+                "sometimes",
+            ),
+            (
+                "[sweep]\ngame = 2\n[grid]\n\"learner.gamma\" = []\n",
+                "non-empty",
+            ),
             ("[sweep]\ngame = 2\nepisodes = 0\n", "episodes"),
             ("[sweep]\ngame = 7\n", "7"),
             ("[sweep]\ntable = 5\n", "5"),
             ("[sweep]\ngame = 2\nalgorithms = [\"sarsa\"]\n", "sarsa"),
             ("[sweep]\ngame = 2\nepisode = 3\n", "episode"),
             ("[sweep]\n", "table"),
-            ("[sweep]\ngame = 2\n[grid]\n\"learner.gamma.x\" = [1]\n", "not a section"),
+            (
+                "[sweep]\ngame = 2\n[grid]\n\"learner.gamma.x\" = [1]\n",
+                "not a section",
+            ),
         ] {
             let msg = req(text).resolve().unwrap_err().to_string();
             assert!(msg.contains(needle), "{text:?}: {msg}");
@@ -1294,7 +1348,10 @@ mod tests {
         let plan = req("[sweep]\ngame = 1\nalgorithms = [\"qlfis\", \"rgfacl\"]\nepisodes = 2\nsteps = 40\ntrials = 3\nvalidation_starts = 2\n[grid]\n\"learner.gamma\" = [0.8, 0.9]\n")
             .resolve()
             .unwrap();
-        let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+        let one = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .unwrap();
         let a = one.install(|| run_point(&plan, 1, &|| {})).unwrap();
         let b = run_point(&plan, 1, &|| {}).unwrap();
         assert_eq!(point_json(&a), point_json(&b));
@@ -1305,6 +1362,9 @@ mod tests {
         assert_eq!(a.games.len(), per_set + 2 * 3 * per_set);
         let back = plan.parse_point(&point_json(&a), "test").unwrap();
         assert_eq!(back, a);
-        assert!(matches!(run_point(&plan, 2, &|| {}), Err(SweepError::NoSuchPoint { .. })));
+        assert!(matches!(
+            run_point(&plan, 2, &|| {}),
+            Err(SweepError::NoSuchPoint { .. })
+        ));
     }
 }
