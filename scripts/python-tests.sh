@@ -18,6 +18,7 @@ step() { printf '\n==> %s\n' "$*"; }
 PYTHON=${PYTHON:-python3}
 VENV=.venv
 FLL_VENV=.venv-fll
+RAY_VENV=.venv-ray
 WHEELS=target/wheels/rgfacl-python-tests
 PIP_FLAGS=(--quiet --disable-pip-version-check --no-input)
 export PIP_NO_PYTHON_VERSION_WARNING=1 MPLBACKEND=Agg
@@ -64,6 +65,22 @@ case "${RGFACL_FLL_CHECK:-auto}" in
       exit 1
     else
       echo "note: pyfuzzylite could not be installed; fuzzylite cross-check skipped"
+    fi
+    ;;
+esac
+case "${RGFACL_RAY_CHECK:-auto}" in
+  0) step "Ray backend check skipped (RGFACL_RAY_CHECK=0)" ;;
+  *)
+    step "Ray backend check ($RAY_VENV: ray, the wheel, test_sweep_ray.py)"
+    make_venv "$RAY_VENV"
+    if "$RAY_VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" -r python/requirements-ray.txt; then
+      "$RAY_VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" --force-reinstall "$WHEEL"
+      RGFACL_REQUIRE_RAY=1 RAY_ADDRESS= "$RAY_VENV/bin/python" -m pytest python/tests/test_sweep_ray.py -q -p no:cacheprovider
+    elif [ "${RGFACL_RAY_CHECK:-auto}" = 1 ]; then
+      echo "error: could not install Ray into $RAY_VENV (RGFACL_RAY_CHECK=1)" >&2
+      exit 1
+    else
+      echo "note: Ray could not be installed; Ray backend check skipped"
     fi
     ;;
 esac

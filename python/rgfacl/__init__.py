@@ -15,6 +15,9 @@ environments and plots.
   numpy arrays, the trained controllers as :class:`Fis`, and the paths of a figure;
   :func:`load_checkpoint` reads a trained trial back from a run folder; :class:`RunConfig` is
   ``--config``.
+- :func:`sweep` -- ``rgfacl sweep``: a grid of run configurations, locally or on a Ray cluster
+  (``backend="ray"``, ``pip install 'rgfacl[ray]'``); the rows as a list of dicts
+  (``pandas.DataFrame(rows)``), :func:`rgfacl.plot.heatmap` draws one metric over two axes.
 - ``rgfacl/PursuitEvasion-v0`` -- the Gymnasium environment (registered on import),
   :class:`rgfacl.envs.PursuitEvasionEnv`; :class:`rgfacl.envs.PursuitEvasionParallelEnv` is the
   PettingZoo version of game 3 (needs ``pettingzoo``).
@@ -26,6 +29,7 @@ from __future__ import annotations
 
 from rgfacl._core import Fis, Game, GameConfig, PaperGame, RunConfig, Strategy, __version__
 from rgfacl._play import game_config, play
+from rgfacl._sweep import sweep
 from rgfacl._train import load_checkpoint, reproduce, run_config, train
 
 __all__ = [
@@ -42,6 +46,7 @@ __all__ = [
     "play",
     "reproduce",
     "run_config",
+    "sweep",
     "train",
 ]
 

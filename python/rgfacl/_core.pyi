@@ -242,3 +242,28 @@ def reproduce(
     """``rgfacl reproduce --table N``, ``--figure N`` or ``--all``."""
 
 def load_checkpoint(path: str | PathLike[str]) -> dict[str, Any]: ...
+
+def sweep_plan(
+    text: str,
+    origin: str | PathLike[str] | None = None,
+    trials: int | None = None,
+    seed: int | None = None,
+) -> tuple[str, int, list[str]]:
+    """Resolve a grid: (resolved grid text, number of points, axes)."""
+
+def sweep_prepare(resolved: str, out: str | PathLike[str], resume: bool) -> list[int]:
+    """Write (or, resuming, check) ``out/grid.toml``; the points still to run."""
+
+def sweep_point(resolved: str, index: int, threads: int | None = None) -> str:
+    """Run one point; its ``points/NNNN.json`` text."""
+
+def sweep_save(resolved: str, out: str | PathLike[str], point: str) -> int:
+    """Check a point's JSON and write it under ``out/points``; its index."""
+
+def sweep_assemble(resolved: str, out: str | PathLike[str]) -> str:
+    """Write rows.json, rows.csv, games.csv from the point files; rows.json's text."""
+
+def sweep_run(
+    resolved: str, out: str | PathLike[str], resume: bool = False, progress: bool = False
+) -> str:
+    """The local backend: every point still to run; rows.json's text."""

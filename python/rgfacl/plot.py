@@ -192,3 +192,82 @@ def membership_functions(
     axes[0, -1].legend(loc="upper right", fontsize="small")
     fig.tight_layout()
     return fig
+
+
+def _rows_of(rows: Any) -> list[Mapping[str, Any]]:
+    """Rows as a list of mappings: a list of dicts (:func:`rgfacl.sweep`), or a pandas
+    ``DataFrame`` of them."""
+    if hasattr(rows, "to_dict") and not isinstance(rows, Mapping):
+        return list(rows.to_dict("records"))
+    if isinstance(rows, Mapping) or not isinstance(rows, Sequence):
+        raise TypeError("rows must be a list of row dicts (rgfacl.sweep) or a pandas DataFrame")
+    return list(rows)
+
+
+def _axis_values(values: list[Any]) -> list[Any]:
+    uniq: list[Any] = []
+    for v in values:
+        if v not in uniq:
+            uniq.append(v)
+    if all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in uniq):
+        uniq.sort()
+    return uniq
+
+
+def heatmap(
+    rows: Any,
+    x: str,
+    y: str,
+    metric: str = "capture_rate",
+    *,
+    algorithm: str | None = "rgfacl",
+    starts: str | None = "validation",
+    ax: Axes | None = None,
+    annotate: bool = True,
+    cmap: str = "viridis",
+) -> Figure:
+    """A heatmap of ``metric`` over two grid axes of a sweep's rows (:func:`rgfacl.sweep`, or
+    ``rows.json`` read back), for one ``algorithm`` and one start set (``"evaluation"`` or
+    ``"validation"``; ``None`` keeps every row). Each (x, y) cell must hold one row: filter rows
+    that vary along other axes first. Empty metric values (no capture) are blank cells."""
+    kept = _rows_of(rows)
+    if not kept:
+        raise ValueError("rows is empty")
+    for name, key in (("x", x), ("y", y), ("metric", metric)):
+        if key not in kept[0]:
+            raise ValueError(f"{name}: the rows have no column {key!r}; columns: {sorted(kept[0])}")
+    if algorithm is not None:
+        kept = [r for r in kept if r.get("algorithm") == algorithm]
+    if starts is not None:
+        kept = [r for r in kept if r.get("starts") == starts]
+    if not kept:
+        raise ValueError(f"no rows with algorithm={algorithm!r} and starts={starts!r}")
+    xs = _axis_values([r[x] for r in kept])
+    ys = _axis_values([r[y] for r in kept])
+    grid = np.full((len(ys), len(xs)), np.nan)
+    filled = np.zeros_like(grid, dtype=bool)
+    for r in kept:
+        i, j = ys.index(r[y]), xs.index(r[x])
+        if filled[i, j]:
+            raise ValueError(
+                f"several rows for {x}={r[x]!r}, {y}={r[y]!r}: the rows vary along another axis; "
+                "keep one value of it first"
+            )
+        filled[i, j] = True
+        v = r[metric]
+        grid[i, j] = np.nan if v is None else float(v)
+    fig, ax = _axes(ax, figsize=(1.2 * len(xs) + 2.5, 0.8 * len(ys) + 1.8))
+    im = ax.imshow(grid, origin="lower", aspect="auto", cmap=cmap)
+    ax.set_xticks(range(len(xs)), [str(v) for v in xs])
+    ax.set_yticks(range(len(ys)), [str(v) for v in ys])
+    ax.set_xlabel(x)
+    ax.set_ylabel(y)
+    title = metric if algorithm is None else f"{algorithm}: {metric}"
+    ax.set_title(title if starts is None else f"{title} ({starts} starts)")
+    fig.colorbar(im, ax=ax)
+    if annotate:
+        for i in range(len(ys)):
+            for j in range(len(xs)):
+                if not np.isnan(grid[i, j]):
+                    ax.text(j, i, f"{grid[i, j]:.3g}", ha="center", va="center", color="w")
+    return fig

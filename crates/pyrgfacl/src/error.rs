@@ -29,6 +29,9 @@ pub enum Error {
     /// A pe-sim experiment that cannot be set up, run or written (bad run settings, unknown
     /// table or figure, bad TOML, an unreadable checkpoint, an unwritable output folder).
     Experiment(pe_sim::experiment::ExperimentError),
+    /// A sweep that cannot be set up, run or written (a bad grid or point, a folder holding
+    /// another sweep).
+    Sweep(pe_sim::experiment::sweep::SweepError),
     /// A bad argument caught by the bindings (shape, name, range), with its message.
     Arg(String),
     /// Already a Python exception; passed through as is.
@@ -79,6 +82,12 @@ impl From<pe_sim::experiment::ExperimentError> for Error {
     }
 }
 
+impl From<pe_sim::experiment::sweep::SweepError> for Error {
+    fn from(e: pe_sim::experiment::sweep::SweepError) -> Self {
+        Error::Sweep(e)
+    }
+}
+
 impl From<PyErr> for Error {
     fn from(e: PyErr) -> Self {
         Error::Py(e)
@@ -99,6 +108,7 @@ impl From<Error> for PyErr {
             Error::Strategy(e) => PyValueError::new_err(e.to_string()),
             Error::Train(e) => PyValueError::new_err(e.to_string()),
             Error::Experiment(e) => PyValueError::new_err(e.to_string()),
+            Error::Sweep(e) => PyValueError::new_err(e.to_string()),
             Error::Arg(msg) => PyValueError::new_err(msg),
             Error::Py(e) => e,
         }

@@ -13,6 +13,7 @@
 //! | `_core.RunConfig` | [`pe_sim::run_config::RunConfig`] |
 //! | `_core.train` | [`pe_sim::experiment::TrainRequest`], [`pe_sim::experiment::run_train`] |
 //! | `_core.reproduce` | [`pe_sim::experiment::ReproduceRequest`], [`pe_sim::experiment::run_reproduce`] |
+//! | `_core.sweep_*` | [`pe_sim::experiment::sweep`] (see [`sweep`]) |
 //! | `_core.load_checkpoint` | [`pe_sim::experiment::Checkpoint::load`] |
 //!
 //! Errors are mapped to Python exceptions in one place, [`error`].
@@ -31,6 +32,7 @@ pub mod game;
 pub mod paper;
 pub mod play;
 pub mod strategy;
+pub mod sweep;
 pub mod train;
 
 #[pymodule]
@@ -46,5 +48,11 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(experiment::train, m)?)?;
     m.add_function(wrap_pyfunction!(experiment::reproduce, m)?)?;
     m.add_function(wrap_pyfunction!(experiment::load_checkpoint, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_plan, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_prepare, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_point, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_save, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_assemble, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_run, m)?)?;
     Ok(())
 }

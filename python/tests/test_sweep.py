@@ -1,0 +1,155 @@
+"""rgfacl.sweep (local backend): the binary's files byte for byte, resume, bad input, the Ray
+backend's install hint, and rgfacl.plot.heatmap."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+import rgfacl
+from rgfacl import plot
+
+ROOT = Path(__file__).resolve().parents[2]
+GRID = ROOT / "configs" / "sweeps" / "test-2x2.toml"
+FILES = ("grid.toml", "rows.json", "rows.csv", "games.csv")
+
+
+def binary() -> Path:
+    """The rgfacl binary (RGFACL_BIN, else target/release, else target/debug), or skip."""
+    candidates = [os.environ.get("RGFACL_BIN")] + [
+        str(ROOT / "target" / p / "rgfacl") for p in ("release", "debug")
+    ]
+    for c in candidates:
+        if c and Path(c).is_file():
+            return Path(c)
+    pytest.skip("the rgfacl binary is not built (cargo build --release -p pe-sim)")
+
+
+def cli_sweep(out: Path, *extra: str) -> None:
+    r = subprocess.run([str(binary()), "sweep", "--grid", str(GRID), "--out", str(out), "--quiet",
+                        *extra], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+
+
+def same_files(a: Path, b: Path) -> None:
+    for f in FILES:
+        assert (a / f).read_bytes() == (b / f).read_bytes(), f
+    pa = sorted(p.name for p in (a / "points").iterdir())
+    assert pa == sorted(p.name for p in (b / "points").iterdir())
+    for name in pa:
+        assert (a / "points" / name).read_bytes() == (b / "points" / name).read_bytes(), name
+
+
+@pytest.fixture(scope="module")
+def local(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, list[dict[str, Any]]]:
+    out = tmp_path_factory.mktemp("sweep") / "py"
+    return out, rgfacl.sweep(GRID, out)
+
+
+def test_local_backend_writes_the_binarys_bytes(local: tuple[Path, list[dict[str, Any]]],
+                                                tmp_path: Path) -> None:
+    out, rows = local
+    cli_sweep(tmp_path / "cli")
+    same_files(out, tmp_path / "cli")
+    assert rows == json.loads((tmp_path / "cli" / "rows.json").read_text())
+
+
+def test_rows_are_a_table(local: tuple[Path, list[dict[str, Any]]]) -> None:
+    _, rows = local
+    # 4 points x (classical + 2 learners) x (evaluation, validation).
+    assert len(rows) == 24
+    keys = list(rows[0])
+    assert keys[:3] == ["point", "learner.gamma", "game.capture_test"]
+    assert all(list(r) == keys for r in rows), "every row has the same columns in the same order"
+    assert {(r["learner.gamma"], r["game.capture_test"]) for r in rows} == {
+        (0.8, "after_step"), (0.8, "sequential"), (0.9, "after_step"), (0.9, "sequential")}
+    for r in rows:
+        assert r["capture_rate_lo"] <= r["capture_rate"] <= r["capture_rate_hi"]
+        assert sum(r["trial_captures"]) == r["captures"]
+    # Text and the file give the same rows; out=None leaves nothing behind.
+    again = rgfacl.sweep(GRID.read_text(), None)
+    assert again == rows
+
+
+def test_resume_completes_a_partial_folder(local: tuple[Path, list[dict[str, Any]]],
+                                           tmp_path: Path) -> None:
+    out, rows = local
+    part = tmp_path / "part"
+    rgfacl.sweep(GRID, part)
+    for f in ("rows.json", "rows.csv", "games.csv", "points/0001.json", "points/0003.json"):
+        (part / f).unlink()
+    with pytest.raises(ValueError, match="resume"):
+        rgfacl.sweep(GRID, part)
+    assert rgfacl.sweep(GRID, part, resume=True) == rows
+    same_files(out, part)
+    with pytest.raises(ValueError, match="different sweep"):
+        rgfacl.sweep(GRID, part, resume=True, seed=2)
+
+
+def test_trials_and_seed_override_the_grid() -> None:
+    rows = rgfacl.sweep(GRID, trials=1, seed=3)
+    learners = [r for r in rows if r["algorithm"] != "classical"]
+    assert all(r["trials"] == 1 and len(r["trial_captures"]) == 1 for r in learners)
+    text, n, axes = rgfacl._sweep.plan(GRID, trials=1, seed=3)
+    assert n == 4 and axes == ["learner.gamma", "game.capture_test"]
+    assert "trials = 1" in text and "seed = 3" in text
+
+
+@pytest.mark.parametrize("grid,needle", [
+    ('[sweep]\ngame = 2\n[grid]\n"learner.gama" = [0.8]\n', "gama"),
+    ('[sweep]\ngame = 2\n[grid]\n"learner.gamma" = [0.8, 2.0]\n', "point 1"),
+    ('[sweep]\ngame = 9\n', "9"),
+    ("/no/such/grid.toml", "/no/such/grid.toml"),
+])
+def test_bad_grids_are_value_errors(grid: str, needle: str, tmp_path: Path) -> None:
+    with pytest.raises(ValueError, match=needle):
+        rgfacl.sweep(grid, tmp_path / "o")
+    assert not (tmp_path / "o").exists()
+
+
+def test_bad_arguments(tmp_path: Path) -> None:
+    with pytest.raises(ValueError, match="backend"):
+        rgfacl.sweep(GRID, backend="spark")  # type: ignore[arg-type]
+    with pytest.raises(ValueError, match="resume"):
+        rgfacl.sweep(GRID, resume=True)
+    with pytest.raises(ValueError, match="trials"):
+        rgfacl.sweep(GRID, trials=0)
+    with pytest.raises(ValueError, match="address"):
+        rgfacl.sweep(GRID, address="ray://x:10001")
+    with pytest.raises(ValueError, match="index"):
+        rgfacl._core.sweep_point(rgfacl._sweep.plan(GRID)[0], -1)
+    with pytest.raises(ValueError, match="out of range"):
+        rgfacl._core.sweep_point(rgfacl._sweep.plan(GRID)[0], 4)
+    with pytest.raises(ValueError, match="invalid point result"):
+        rgfacl._core.sweep_save(rgfacl._sweep.plan(GRID)[0], str(tmp_path), "{}")
+
+
+def test_ray_backend_without_ray_says_how_to_install(monkeypatch: pytest.MonkeyPatch,
+                                                      tmp_path: Path) -> None:
+    monkeypatch.setitem(sys.modules, "ray", None)  # import ray raises ImportError
+    with pytest.raises(ImportError, match=r"pip install 'rgfacl\[ray\]'"):
+        rgfacl.sweep(GRID, tmp_path / "o", backend="ray")
+    assert not (tmp_path / "o").exists()
+
+
+def test_heatmap(local: tuple[Path, list[dict[str, Any]]]) -> None:
+    _, rows = local
+    fig = plot.heatmap(rows, x="learner.gamma", y="game.capture_test", metric="mean_min_distance")
+    img = fig.axes[0].images[0].get_array()
+    assert img.shape == (2, 2)
+    want = {(r["game.capture_test"], r["learner.gamma"]): r["mean_min_distance"] for r in rows
+            if r["algorithm"] == "rgfacl" and r["starts"] == "validation"}
+    assert img[1, 0] == pytest.approx(want[("sequential", 0.8)])
+    assert img[0, 1] == pytest.approx(want[("after_step", 0.9)])
+    with pytest.raises(ValueError, match="no column"):
+        plot.heatmap(rows, x="learner.alpha", y="game.capture_test")
+    with pytest.raises(ValueError, match="several rows"):
+        plot.heatmap(rows, x="learner.gamma", y="game.capture_test", starts=None)
+    with pytest.raises(ValueError, match="no rows"):
+        plot.heatmap(rows, x="learner.gamma", y="game.capture_test", algorithm="facl")
