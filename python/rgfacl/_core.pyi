@@ -17,6 +17,12 @@ __all__ = [
     "load_checkpoint",
     "play",
     "reproduce",
+    "sweep_assemble",
+    "sweep_plan",
+    "sweep_point",
+    "sweep_prepare",
+    "sweep_run",
+    "sweep_save",
     "train",
 ]
 

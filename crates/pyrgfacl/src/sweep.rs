@@ -19,8 +19,7 @@ use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use pe_sim::experiment::sweep::{
-    assemble, point_json, prepare_folder, run_point, run_sweep, save_point, SweepPlan,
-    SweepRequest,
+    assemble, point_json, prepare_folder, run_point, run_sweep, save_point, SweepPlan, SweepRequest,
 };
 use pyo3::prelude::*;
 

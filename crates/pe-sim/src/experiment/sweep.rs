@@ -1367,4 +1367,19 @@ mod tests {
             Err(SweepError::NoSuchPoint { .. })
         ));
     }
+
+    #[test]
+    fn every_grid_under_configs_sweeps_resolves() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/sweeps");
+        let mut n = 0;
+        for e in std::fs::read_dir(&dir).unwrap() {
+            let path = e.unwrap().path();
+            if path.extension().is_some_and(|x| x == "toml") {
+                let plan = SweepRequest::from_file(&path).unwrap().resolve();
+                assert!(plan.is_ok(), "{}: {}", path.display(), plan.unwrap_err());
+                n += 1;
+            }
+        }
+        assert!(n >= 2, "grids found: {n}");
+    }
 }
