@@ -63,10 +63,10 @@ def ray_run(grid: Path, out: Path) -> float:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--repeats", type=int, default=2)
+    ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--points", type=int, default=6)
-    ap.add_argument("--episodes", type=int, default=20)
-    ap.add_argument("--trials", type=int, default=2)
+    ap.add_argument("--episodes", type=int, default=200)
+    ap.add_argument("--trials", type=int, default=16)
     ap.add_argument("--no-ray", action="store_true")
     a = ap.parse_args()
     tmp = Path(tempfile.mkdtemp(prefix="rgfacl-bench-sweep-"))

@@ -1,0 +1,74 @@
+#!/usr/bin/env python3
+"""Markdown tables of sweep rows (rgfacl sweep's DIR/rows.json), for docs/hyperparameters.md.
+
+    python3 scripts/sweep-table.py DIR [--starts validation] [--algorithm NAME ...]
+    python3 scripts/sweep-table.py DIR1 DIR2 ... --by-seed [--starts validation] [--algorithm NAME]
+
+One DIR: one line per row kept (the grid's axes, the method, the capture rate with its 95 %
+Wilson interval, the mean capture time). Several DIRs of the same grid run with other seeds
+(--by-seed): one line per point and method, one capture-rate column per seed (read from each
+DIR/grid.toml), then their range. Standard library only.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import tomllib
+from pathlib import Path
+from typing import Any
+
+FIXED = {"point", "algorithm", "starts", "trials", "games", "captures", "capture_rate",
+         "capture_rate_lo", "capture_rate_hi", "mean_capture_time", "std_capture_time",
+         "capture_time_lo", "capture_time_hi", "mean_min_distance", "trial_captures"}
+
+
+def load(d: Path, starts: str, algorithms: list[str] | None) -> list[dict[str, Any]]:
+    rows = json.loads((d / "rows.json").read_text())
+    return [r for r in rows if r["starts"] == starts
+            and (algorithms is None or r["algorithm"] in algorithms)]
+
+
+def axes(rows: list[dict[str, Any]]) -> list[str]:
+    return [k for k in rows[0] if k not in FIXED] if rows else []
+
+
+def time_of(r: dict[str, Any]) -> str:
+    t = r["mean_capture_time"]
+    return "-" if t is None else f"{t:.2f} s"
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("dirs", nargs="+", type=Path)
+    ap.add_argument("--starts", default="validation", choices=["validation", "evaluation"])
+    ap.add_argument("--algorithm", action="append")
+    ap.add_argument("--by-seed", action="store_true")
+    a = ap.parse_args()
+    if not a.by_seed:
+        if len(a.dirs) != 1:
+            ap.error("one DIR, or several with --by-seed")
+        rows = load(a.dirs[0], a.starts, a.algorithm)
+        ks = axes(rows)
+        print("| " + " | ".join(ks + ["method", "capture rate [95 % CI]", "mean capture time"]) + " |")
+        print("|" + " --- |" * (len(ks) + 3))
+        for r in rows:
+            rate = f"{r['capture_rate']:.2f} [{r['capture_rate_lo']:.2f}, {r['capture_rate_hi']:.2f}]"
+            print("| " + " | ".join([str(r[k]) for k in ks] + [r["algorithm"], rate, time_of(r)]) + " |")
+        return
+    runs = []
+    for d in a.dirs:
+        seed = tomllib.loads((d / "grid.toml").read_text())["sweep"]["seed"]
+        runs.append((seed, load(d, a.starts, a.algorithm)))
+    ks = axes(runs[0][1])
+    seeds = [f"seed {s}" for s, _ in runs]
+    print("| " + " | ".join(ks + ["method"] + seeds + ["range"]) + " |")
+    print("|" + " --- |" * (len(ks) + 2 + len(seeds)))
+    for i, r in enumerate(runs[0][1]):
+        rates = [rows[i]["capture_rate"] for _, rows in runs]
+        cells = [str(r[k]) for k in ks] + [r["algorithm"]] + [f"{x:.2f}" for x in rates]
+        print("| " + " | ".join(cells + [f"{min(rates):.2f}-{max(rates):.2f}"]) + " |")
+
+
+if __name__ == "__main__":
+    main()
