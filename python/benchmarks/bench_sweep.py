@@ -21,6 +21,8 @@ from __future__ import annotations
 
 import argparse
 import os
+import resource
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -48,11 +50,21 @@ print(time.perf_counter() - t0)
 """
 
 
+CPU: dict[str, float] = {}
+
+
 def local_in_child(grid: Path, out: Path, threads: int) -> float:
     env = dict(os.environ, RAYON_NUM_THREADS=str(threads))
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     r = subprocess.run([sys.executable, "-c", CHILD, str(grid), str(out)], env=env,
                        capture_output=True, text=True, check=True)
-    return float(r.stdout.strip().splitlines()[-1])
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    wall = float(r.stdout.strip().splitlines()[-1])
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    # CPU seconds per wall second of the child (its Python start-up included in the CPU): near
+    # the thread count on an idle machine, lower when other work shares the cores.
+    CPU[f"{threads}"] = max(CPU.get(f"{threads}", 0.0), cpu / wall)
+    return wall
 
 
 def ray_run(grid: Path, out: Path) -> float:
@@ -107,12 +119,16 @@ def main() -> None:
           f"(3000 steps); best of {a.repeats}; all rows identical")
     best = {k: min(v) for k, v in times.items() if v}
     for k, t in best.items():
-        print(f"  {k:>13}: {t:7.2f} s  {n / t:6.3f} points/s  ({t / n:.2f} s per point)")
+        busy = CPU.get(k.split()[0])
+        note = "" if busy is None else f"  (best CPU use {busy:.2f} cores)"
+        print(f"  {k:>13}: {t:7.2f} s  {n / t:6.3f} points/s  ({t / n:.2f} s per point){note}")
     print(f"  speed-up 2 threads / 1 thread: {best['1 thread'] / best['2 threads']:.2f}x (goal >= 1.8x)")
     if "ray (2 CPUs)" in best:
         over = 100 * (best["ray (2 CPUs)"] / best["2 threads"] - 1)
         print(f"  Ray overhead against local on 2 threads: {over:+.1f} % (goal within 15 %)")
+    if ray is not None:
         ray.shutdown()
+    shutil.rmtree(tmp, ignore_errors=True)
 
 
 if __name__ == "__main__":
