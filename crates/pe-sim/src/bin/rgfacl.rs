@@ -55,8 +55,8 @@ enum Command {
 
 #[derive(Debug, Args)]
 struct SweepArgs {
-    /// The grid file: [sweep] (what each point runs), [grid] (full product of dotted config
-    /// keys) or [[points]] (listed points), optional [base] or `base = FILE`.
+    /// The grid file: `[sweep]` (what each point runs), `[grid]` (full product of dotted config
+    /// keys) or `[[points]]` (listed points), optional `[base]` or `base = FILE`.
     #[arg(long, value_name = "GRID.toml")]
     grid: PathBuf,
 
