@@ -74,7 +74,9 @@ case "${RGFACL_RAY_CHECK:-auto}" in
     step "Ray backend check ($RAY_VENV: ray, the wheel, test_sweep_ray.py)"
     make_venv "$RAY_VENV"
     if "$RAY_VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" -r python/requirements-ray.txt; then
-      "$RAY_VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" --force-reinstall "$WHEEL"
+      # The wheel's dependencies (numpy, gymnasium) first, then the wheel itself afresh.
+      "$RAY_VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" "$WHEEL"
+      "$RAY_VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" --force-reinstall --no-deps "$WHEEL"
       RGFACL_REQUIRE_RAY=1 RAY_ADDRESS= "$RAY_VENV/bin/python" -m pytest python/tests/test_sweep_ray.py -q -p no:cacheprovider
     elif [ "${RGFACL_RAY_CHECK:-auto}" = 1 ]; then
       echo "error: could not install Ray into $RAY_VENV (RGFACL_RAY_CHECK=1)" >&2
