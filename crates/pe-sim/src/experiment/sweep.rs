@@ -1382,4 +1382,27 @@ mod tests {
         }
         assert!(n >= 2, "grids found: {n}");
     }
+
+    #[test]
+    fn a_base_file_is_read_relative_to_the_grid_and_points_override_it() {
+        let dir = std::env::temp_dir().join(format!("pe-sim-sweep-base-{}", std::process::id()));
+        std::fs::create_dir_all(dir.join("sub")).unwrap();
+        std::fs::write(dir.join("base.toml"), "[learner]\ngamma = 0.9\n").unwrap();
+        let grid = dir.join("sub/grid.toml");
+        std::fs::write(
+            &grid,
+            "[sweep]\ngame = 2\nbase = \"../base.toml\"\n[[points]]\n\"fis.sigma_floor\" = 0.3\n[[points]]\nlearner.gamma = 0.7\n",
+        )
+        .unwrap();
+        let plan = SweepRequest::from_file(&grid).unwrap().resolve().unwrap();
+        assert_eq!(plan.axes, ["fis.sigma_floor", "learner.gamma"]);
+        assert_eq!(plan.points[0].config.learner.gamma, 0.9);
+        assert_eq!(plan.points[0].config.fis.sigma_floor, 0.3);
+        assert_eq!(plan.points[1].config.learner.gamma, 0.7);
+        assert_eq!(plan.points[1].params[0].value, serde_json::json!(0.2));
+        // The resolved grid carries the base in full: no file needed to read it back.
+        let again = req(&plan.resolved_toml()).resolve().unwrap();
+        assert_eq!(again.points, plan.points);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }
