@@ -131,7 +131,7 @@ fn resume_after_sigkill_gives_the_same_bytes() {
         r#"[sweep]
 game = 2
 algorithms = ["rgfacl"]
-episodes = 4
+episodes = 12
 steps = 1500
 trials = 2
 validation_starts = 2

@@ -412,10 +412,9 @@ impl SweepRequest {
                 ))
             }
         };
-        let (game, d_episodes, d_steps, d_trials, d_algos) = match target {
-            SweepTarget::Table(t) => (t.game, t.episodes, t.steps, t.trials, t.learners.to_vec()),
+        let (d_episodes, d_steps, d_trials, d_algos) = match target {
+            SweepTarget::Table(t) => (t.episodes, t.steps, t.trials, t.learners.to_vec()),
             SweepTarget::Game(g) => (
-                g,
                 DEFAULT_EPISODES,
                 g.episode_steps(),
                 DEFAULT_TRIALS,
@@ -458,7 +457,6 @@ impl SweepRequest {
             .into());
         }
         let validation_starts = s.validation_starts.unwrap_or(DEFAULT_VALIDATION_STARTS);
-        let _ = game;
 
         // The base configuration.
         let base_cfg = match (s.base, file.base) {
