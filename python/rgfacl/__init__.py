@@ -18,6 +18,9 @@ environments and plots.
 - :func:`baird` -- Baird's counterexample through the learners' critic: the direct update's
   weights diverge, the residual gradient's converge (``rgfacl baird``).
 - :mod:`rgfacl.stats` -- Wilson and t intervals, exact McNemar and paired t tests, Holm.
+- :func:`sweep` -- ``rgfacl sweep``: a grid of run configurations, locally or on a Ray cluster
+  (``backend="ray"``, ``pip install 'rgfacl[ray]'``); the rows as a list of dicts
+  (``pandas.DataFrame(rows)``), :func:`rgfacl.plot.heatmap` draws one metric over two axes.
 - ``rgfacl/PursuitEvasion-v0`` -- the Gymnasium environment (registered on import),
   :class:`rgfacl.envs.PursuitEvasionEnv`; ``gymnasium.make_vec`` on it gives the native vector
   environment :class:`rgfacl.envs.PursuitEvasionVectorEnv` (``num_envs`` games stepped in one
@@ -43,6 +46,7 @@ from rgfacl._core import (
 )
 from rgfacl._core import baird
 from rgfacl._play import game_config, play
+from rgfacl._sweep import sweep
 from rgfacl._train import load_checkpoint, reproduce, run_config, train
 from rgfacl.agent import FuzzyActorCritic
 
@@ -63,6 +67,7 @@ __all__ = [
     "play",
     "reproduce",
     "run_config",
+    "sweep",
     "train",
 ]
 

@@ -31,6 +31,12 @@ __all__ = [
     "stats_t_quantile",
     "stats_t_sf",
     "stats_wilson",
+    "sweep_assemble",
+    "sweep_plan",
+    "sweep_point",
+    "sweep_prepare",
+    "sweep_run",
+    "sweep_save",
     "train",
 ]
 
@@ -378,3 +384,27 @@ def stats_holm(p_values: ArrayLike) -> _F64: ...
 def stats_t_cdf(t: float, df: float) -> float: ...
 def stats_t_sf(t: float, df: float) -> float: ...
 def stats_t_quantile(q: float, df: float) -> float: ...
+def sweep_plan(
+    text: str,
+    origin: str | PathLike[str] | None = None,
+    trials: int | None = None,
+    seed: int | None = None,
+) -> tuple[str, int, list[str]]:
+    """Resolve a grid: (resolved grid text, number of points, axes)."""
+
+def sweep_prepare(resolved: str, out: str | PathLike[str], resume: bool) -> list[int]:
+    """Write (or, resuming, check) ``out/grid.toml``; the points still to run."""
+
+def sweep_point(resolved: str, index: int, threads: int | None = None) -> str:
+    """Run one point; its ``points/NNNN.json`` text."""
+
+def sweep_save(resolved: str, out: str | PathLike[str], point: str) -> int:
+    """Check a point's JSON and write it under ``out/points``; its index."""
+
+def sweep_assemble(resolved: str, out: str | PathLike[str]) -> str:
+    """Write rows.json, rows.csv, games.csv from the point files; rows.json's text."""
+
+def sweep_run(
+    resolved: str, out: str | PathLike[str], resume: bool = False, progress: bool = False
+) -> str:
+    """The local backend: every point still to run; rows.json's text."""

@@ -38,6 +38,9 @@ pub enum Error {
     Batch(pe_sim::batch::BatchError),
     /// A fuzzy-core agent error: bad spaces or settings, a bad observation, a diverging step.
     Agent(fuzzy_core::AgentError),
+    /// A sweep that cannot be set up, run or written (a bad grid or point, a folder holding
+    /// another sweep).
+    Sweep(pe_sim::experiment::sweep::SweepError),
     /// A bad argument caught by the bindings (shape, name, range), with its message.
     Arg(String),
     /// Already a Python exception; passed through as is.
@@ -112,6 +115,12 @@ impl From<pe_sim::batch::BatchError> for Error {
     }
 }
 
+impl From<pe_sim::experiment::sweep::SweepError> for Error {
+    fn from(e: pe_sim::experiment::sweep::SweepError) -> Self {
+        Error::Sweep(e)
+    }
+}
+
 impl From<PyErr> for Error {
     fn from(e: PyErr) -> Self {
         Error::Py(e)
@@ -136,6 +145,7 @@ impl From<Error> for PyErr {
             Error::Experiment(e) => PyValueError::new_err(e.to_string()),
             Error::Batch(e) => PyValueError::new_err(e.to_string()),
             Error::Agent(e) => PyValueError::new_err(e.to_string()),
+            Error::Sweep(e) => PyValueError::new_err(e.to_string()),
             Error::Arg(msg) => PyValueError::new_err(msg),
             Error::Py(e) => e,
         }

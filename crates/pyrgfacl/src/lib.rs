@@ -15,6 +15,7 @@
 //! | `_core.RunConfig` | [`pe_sim::run_config::RunConfig`] |
 //! | `_core.train` | [`pe_sim::experiment::TrainRequest`], [`pe_sim::experiment::run_train`] |
 //! | `_core.reproduce` | [`pe_sim::experiment::ReproduceRequest`], [`pe_sim::experiment::run_reproduce`] |
+//! | `_core.sweep_*` | [`pe_sim::experiment::sweep`] (see [`sweep`]) |
 //! | `_core.load_checkpoint` | [`pe_sim::experiment::Checkpoint::load`] |
 //! | `_core.baird` | [`fuzzy_core::baird::run`] |
 //! | `_core.stats_*` | [`pe_sim::stats`] |
@@ -38,6 +39,7 @@ pub mod paper;
 pub mod play;
 pub mod stats;
 pub mod strategy;
+pub mod sweep;
 pub mod train;
 pub mod vector;
 
@@ -58,5 +60,11 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(experiment::load_checkpoint, m)?)?;
     m.add_function(wrap_pyfunction!(baird::baird, m)?)?;
     stats::register(m)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_plan, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_prepare, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_point, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_save, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_assemble, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_run, m)?)?;
     Ok(())
 }
