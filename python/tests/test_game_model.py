@@ -12,7 +12,7 @@ TABLE2 = {(-5.0, 9.0): 10.70, (-10.0, -6.0): 12.40, (7.0, 4.0): 8.05, (5.0, -10.
 
 
 def test_exact_arc_with_steps_plus_one_gives_table2() -> None:
-    model = {"integrator": "exact_arc", "capture_time": "steps_plus_one"}
+    model = {"game": {"integrator": "exact_arc", "capture_time": "steps_plus_one"}}
     for start, want in TABLE2.items():
         r = rgfacl.play(1, evader_start=start, config=model)
         assert r["captured"]
@@ -24,11 +24,14 @@ def test_exact_arc_with_steps_plus_one_gives_table2() -> None:
 
 def test_default_model_is_unchanged_and_bad_names_are_errors() -> None:
     default = rgfacl.play(1, evader_start=(7.0, 4.0))
-    explicit = rgfacl.play(1, evader_start=(7.0, 4.0), config={"integrator": "euler", "capture_time": "steps"})
+    explicit = rgfacl.play(1, evader_start=(7.0, 4.0), config={"game": {"integrator": "euler", "capture_time": "steps"}})
     assert default["capture_time"] == explicit["capture_time"]
     np.testing.assert_array_equal(default["path"]["x_p"], explicit["path"]["x_p"])
     assert "integrator" not in rgfacl.GameConfig().to_toml()
-    arc = rgfacl.play(1, evader_start=(7.0, 4.0), config={"integrator": "exact_arc"})
+    arc = rgfacl.play(1, evader_start=(7.0, 4.0), config={"game": {"integrator": "exact_arc"}})
+    # A GameConfig of the same model plays the same game.
+    same = rgfacl.play(1, evader_start=(7.0, 4.0), config=rgfacl.game_config({"integrator": "exact_arc"}))
+    np.testing.assert_array_equal(arc["path"]["x_p"], same["path"]["x_p"])
     assert not np.array_equal(default["path"]["x_p"][:50], arc["path"]["x_p"][:50])
     with pytest.raises(ValueError, match="integrator|exact_arc"):
         rgfacl.game_config({"integrator": "rk4"})

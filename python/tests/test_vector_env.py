@@ -247,7 +247,7 @@ def test_bad_actions_change_nothing() -> None:
         ({"num_envs": True}, "num_envs"),
         ({"num_envs": 2.5}, "num_envs"),
         ({"max_steps": 0}, "max_steps must be a whole number >= 1"),
-        ({"game": 4}, "game must be 1, 2 or 3"),
+        ({"game": 4}, "the paper has no game 4"),
         ({"evader": "fast"}, "unknown strategy"),
         ({"start_range": -1.0}, "start_range"),
         ({"min_start_distance": 20.0}, "min_start_distance"),

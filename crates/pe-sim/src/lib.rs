@@ -25,7 +25,7 @@
 //!           Game::step(&mut self, u_p, u_e) -> StepOutcome { captured, distance, reward_pursuer }
 //!           Game::observe(&self, Side) -> [f64; 2]                   // [delta, delta_dot]
 //!           Game::distance(), time(), capture_time(), steps(), is_captured(), pursuer(), evader(), car(Side), ...
-//! strategy  Strategy { Classical, SimpleEvader, IntelligentEvader }  // clap ValueEnum + serde
+//! strategy  Strategy { Classical, SimpleEvader, IntelligentEvader }  // FromStr + serde
 //!           Strategy::steer(self, &Game, Side) -> f64                // Eqs. 28-32
 //!           trait Controller { fn steer(&mut self, obs: [f64; 2], &Game, Side) -> f64; fn reset() }
 //!           FnController(closure)
@@ -44,16 +44,19 @@
 //!           binom_test(k, n, p), mcnemar_exact(a, b), mcnemar_exact_counts(b, c), holm(ps),
 //!           student_t_cdf / student_t_sf / student_t_quantile, reg_inc_beta, ln_gamma
 //! output    write_csv_atomic, write_json_atomic, write_atomic        // temp file + rename
-//! experiment TABLES: [TableSpec; 3], FIGURES: [FigureSpec; 6]        // the paper's numbers as data
-//!           Experiment { Table, Figure }: all(), name(), total_episodes(&RunOptions), run(..)
-//!           RunOptions { seed, trials, episodes, steps, config }     // overrides are Option
-//!           TrainRequest::new(Algorithm, PaperGame) { episodes, steps, trials, seed, eval_starts, config }
-//!           run_train(&TrainRequest, out: Option<&Path>, progress: &(dyn Fn() + Sync)) -> Result<TableRun, ExperimentError>
-//!           run_table(&TableSpec, &RunOptions, out, progress) -> Result<TableRun, ExperimentError>
-//!           run_figure(&FigureSpec, &RunOptions, out, progress) -> Result<FigureRun, ExperimentError>
-//!           run_all(&RunOptions, out, progress) -> Result<AllResult, ExperimentError>  // + REPORT.md
-//!           TableResult { table, game, episodes, steps, trials, seed, rows: Vec<EvalRow> }, render_text()
-//!           load_run_config(&Path), parse_run_config(&str, origin), Checkpoint::load(&Path)
+//! run_config RunConfig { game, learner, evader_learner, fis, starts } // the one TOML layout
+//!           RunConfig::from_toml_str(&str, origin) / from_toml_file(&Path) -> Result<_, TrainError>
+//! train     TrainSpec::new(Algorithm, PaperGame, episodes, steps, RunConfig) -> Result<_, TrainError>
+//!           train_trial(&TrainSpec, seed, trial, on_episode) -> Result<TrialResult, TrainError>
+//!           evaluate(&GameConfig, &Policy, &Policy, start, steps, record_path) -> PlayResult
+//!           validation_starts(&RunConfig, n)                        // for choosing settings
+//! experiment (one module per concept; see its docs)
+//!           catalogue  TABLES, FIGURES, Experiment                   // the paper's numbers as data
+//!           request    PlayRequest, TrainRequest, ReproduceRequest   // defaults; resolve() -> plan
+//!           runner     run_play, run_train, run_table, run_figure, run_all, run_reproduce
+//!           results    TableResult, FigureResult, AllResult; records: Checkpoint, curve_grids
+//!           folder     the run folder; report: text, markdown, REPORT.md
+//!           sweep      SweepRequest -> SweepPlan, run points, rows (rgfacl sweep)
 //! ```
 //!
 //! # Driving the game from a training loop
