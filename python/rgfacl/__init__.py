@@ -15,33 +15,59 @@ environments and plots.
   numpy arrays, the trained controllers as :class:`Fis`, and the paths of a figure;
   :func:`load_checkpoint` reads a trained trial back from a run folder; :class:`RunConfig` is
   ``--config``.
+- :func:`baird` -- Baird's counterexample through the learners' critic: the direct update's
+  weights diverge, the residual gradient's converge (``rgfacl baird``).
+- :mod:`rgfacl.stats` -- Wilson and t intervals, exact McNemar and paired t tests, Holm.
+- :func:`sweep` -- ``rgfacl sweep``: a grid of run configurations, locally or on a Ray cluster
+  (``backend="ray"``, ``pip install 'rgfacl[ray]'``); the rows as a list of dicts
+  (``pandas.DataFrame(rows)``), :func:`rgfacl.plot.heatmap` draws one metric over two axes.
 - ``rgfacl/PursuitEvasion-v0`` -- the Gymnasium environment (registered on import),
-  :class:`rgfacl.envs.PursuitEvasionEnv`; :class:`rgfacl.envs.PursuitEvasionParallelEnv` is the
-  PettingZoo version of game 3 (needs ``pettingzoo``).
+  :class:`rgfacl.envs.PursuitEvasionEnv`; ``gymnasium.make_vec`` on it gives the native vector
+  environment :class:`rgfacl.envs.PursuitEvasionVectorEnv` (``num_envs`` games stepped in one
+  Rust call); :class:`rgfacl.envs.PursuitEvasionParallelEnv` is the PettingZoo version of game 3
+  (needs ``pettingzoo``).
+- :class:`FuzzyActorCritic` -- RGFACL / QLFIS / FACL on any Gymnasium environment with ``Box``
+  spaces (:mod:`rgfacl.agent`; SB3-like ``learn`` / ``predict`` / ``save`` / ``load``).
 - :mod:`rgfacl.plot` -- the paper's path figures, learning curves, membership functions (needs
   ``matplotlib``: ``pip install .[plot]``).
 """
 
 from __future__ import annotations
 
-from rgfacl._core import Fis, Game, GameConfig, PaperGame, RunConfig, Strategy, __version__
+from rgfacl._core import (
+    Fis,
+    Game,
+    GameConfig,
+    PaperGame,
+    RunConfig,
+    Strategy,
+    VecGame,
+    __version__,
+)
+from rgfacl._core import baird
 from rgfacl._play import game_config, play
+from rgfacl._sweep import sweep
 from rgfacl._train import load_checkpoint, reproduce, run_config, train
+from rgfacl.agent import FuzzyActorCritic
 
 __all__ = [
     "ENV_ID",
     "Fis",
+    "FuzzyActorCritic",
     "Game",
     "GameConfig",
     "PaperGame",
     "RunConfig",
     "Strategy",
+    "VecGame",
     "__version__",
+    "baird",
     "game_config",
     "load_checkpoint",
     "play",
     "reproduce",
     "run_config",
+    "sweep",
     "train",
 ]
 
@@ -54,7 +80,11 @@ def _register() -> None:
     except ImportError:  # the Fis and the game work without gymnasium
         return
     if ENV_ID not in gymnasium.registry:
-        gymnasium.register(id=ENV_ID, entry_point="rgfacl.envs.pursuit_evasion:PursuitEvasionEnv")
+        gymnasium.register(
+            id=ENV_ID,
+            entry_point="rgfacl.envs.pursuit_evasion:PursuitEvasionEnv",
+            vector_entry_point="rgfacl.envs.vector:PursuitEvasionVectorEnv",
+        )
 
 
 _register()

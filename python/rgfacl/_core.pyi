@@ -8,21 +8,42 @@ from numpy.typing import ArrayLike, NDArray
 
 __all__ = [
     "Fis",
+    "FuzzyAgent",
     "Game",
     "GameConfig",
     "PaperGame",
     "RunConfig",
     "Strategy",
+    "VecGame",
     "__version__",
+    "baird",
     "load_checkpoint",
     "play",
     "reproduce",
+    "stats_Z95",
+    "stats_binom_test",
+    "stats_holm",
+    "stats_mcnemar_exact",
+    "stats_mcnemar_exact_counts",
+    "stats_mean_interval",
+    "stats_paired_t_test",
+    "stats_t_cdf",
+    "stats_t_quantile",
+    "stats_t_sf",
+    "stats_wilson",
+    "sweep_assemble",
+    "sweep_plan",
+    "sweep_point",
+    "sweep_prepare",
+    "sweep_run",
+    "sweep_save",
     "train",
 ]
 
 __version__: str
 
 _F64 = NDArray[np.float64]
+_Bool = NDArray[np.bool_]
 
 @final
 class Fis:
@@ -76,6 +97,62 @@ class Fis:
     def __eq__(self, other: object, /) -> bool: ...
     def __ne__(self, other: object, /) -> bool: ...
     __hash__: None  # type: ignore[assignment]
+
+@final
+class FuzzyAgent:
+    """Fuzzy actor-critic agent for box spaces (Rust ``fuzzy_core::agent::Agent``) with the
+    library's episode loop; :class:`rgfacl.FuzzyActorCritic` wraps it."""
+
+    def __new__(
+        cls,
+        algorithm: str,
+        obs_low: ArrayLike,
+        obs_high: ArrayLike,
+        act_low: ArrayLike,
+        act_high: ArrayLike,
+        config: str | None = None,
+        seed: int | None = None,
+    ) -> FuzzyAgent: ...
+    def spec_json(self) -> str: ...
+    @property
+    def n_obs(self) -> int: ...
+    @property
+    def n_actions(self) -> int: ...
+    @property
+    def episodes(self) -> int: ...
+    @property
+    def critic(self) -> Fis: ...
+    @property
+    def actors(self) -> list[Fis]: ...
+    def params(self) -> _F64: ...
+    def begin_episode(self) -> None: ...
+    def act(self, obs: ArrayLike) -> _F64: ...
+    def explored(self) -> _F64: ...
+    def observe(
+        self, reward: float, next_obs: ArrayLike, terminated: bool, truncated: bool
+    ) -> _F64 | None: ...
+    def learn_step(self, reward: float, next_obs: ArrayLike, terminated: bool) -> float: ...
+    def predict(self, obs: ArrayLike) -> _F64: ...
+    def value(self, obs: ArrayLike) -> float: ...
+    def learn(
+        self,
+        env: Any,
+        episodes: int,
+        seed: int | None = None,
+        callback: Any = None,
+        eval_every: int = 0,
+        eval_seeds: Any = None,
+        keep_best: bool = False,
+        max_steps: int | None = None,
+        obs_transform: Any = None,
+    ) -> dict[str, Any]: ...
+    def evaluate(
+        self, env: Any, seeds: Any, max_steps: int | None = None, obs_transform: Any = None
+    ) -> _F64: ...
+    def to_json(self) -> str: ...
+    @classmethod
+    def from_json(cls, text: str) -> FuzzyAgent: ...
+    def __reduce__(self) -> tuple[Any, tuple[str]]: ...
 
 @final
 class GameConfig:
@@ -183,6 +260,47 @@ class PaperGame:
     def __ne__(self, other: object, /) -> bool: ...
     __hash__: None  # type: ignore[assignment]
 
+@final
+class VecGame:
+    """``num_envs`` games stepped together with the evader's fixed strategy, per-game seeds and
+    autoreset on the next step: ``VecGame(num_envs, config=None, evader="intelligent",
+    max_steps=None, start_range=10.0, min_start_distance=2.0)`` (``max_steps`` default 3000)."""
+
+    def __new__(
+        cls,
+        num_envs: int,
+        config: GameConfig | None = None,
+        evader: _StrategyName | str = "intelligent",
+        max_steps: int | None = None,
+        start_range: float = 10.0,
+        min_start_distance: float = 2.0,
+    ) -> VecGame: ...
+    @property
+    def num_envs(self) -> int: ...
+    @property
+    def max_steps(self) -> int: ...
+    @property
+    def evader(self) -> str: ...
+    @property
+    def config(self) -> GameConfig: ...
+    def reset(
+        self,
+        seeds: Sequence[int | None] | None = None,
+        evader_start: tuple[float, float] | None = None,
+        mask: Sequence[bool] | None = None,
+    ) -> tuple[_F64, _F64, _F64]:
+        """``(obs (N, 2), distance (N,), starts (N, 2))``; starts are NaN for games not reset."""
+    def step(
+        self, actions: ArrayLike
+    ) -> tuple[
+        _F64, _F64, _Bool, _Bool, _F64, _F64, _F64, _Bool, _F64 | None
+    ]:
+        """``(obs, reward, terminated, truncated, distance, time, evader_action, reset, starts)``."""
+    def observe(self) -> _F64: ...
+    def poses(self) -> _F64: ...
+    def steps(self) -> NDArray[np.int64]: ...
+    def pending_reset(self) -> _Bool: ...
+
 def play(
     game: int | None = None,
     pursuer: _StrategyName | str | Fis | None = None,
@@ -251,3 +369,51 @@ def reproduce(
     """``rgfacl reproduce --table N``, ``--figure N`` or ``--all``."""
 
 def load_checkpoint(path: str | PathLike[str]) -> dict[str, Any]: ...
+
+def baird(
+    sweeps: int | None = None,
+    alpha: float = 0.01,
+    gamma: float = 0.99,
+    initial_weights: ArrayLike | None = None,
+    record_every: int | None = None,
+) -> dict[str, Any]:
+    """Baird's counterexample through the critic, direct and residual updates (``rgfacl baird``):
+    ``settings``, ``direct`` and ``residual`` (``sweep``, ``weight_norm``, ``value_rms``,
+    ``bellman_rms``, ``weights`` arrays and ``overflowed_at``) and ``text``."""
+
+stats_Z95: float
+
+def stats_wilson(successes: int, trials: int, z: float = ...) -> dict[str, float]: ...
+def stats_mean_interval(sample: ArrayLike, confidence: float = 0.95) -> dict[str, float]: ...
+def stats_paired_t_test(first: ArrayLike, second: ArrayLike) -> dict[str, float]: ...
+def stats_binom_test(successes: int, trials: int, p: float = 0.5) -> float: ...
+def stats_mcnemar_exact(first: ArrayLike, second: ArrayLike) -> dict[str, float]: ...
+def stats_mcnemar_exact_counts(first_only: int, second_only: int) -> dict[str, float]: ...
+def stats_holm(p_values: ArrayLike) -> _F64: ...
+def stats_t_cdf(t: float, df: float) -> float: ...
+def stats_t_sf(t: float, df: float) -> float: ...
+def stats_t_quantile(q: float, df: float) -> float: ...
+def sweep_plan(
+    text: str,
+    origin: str | PathLike[str] | None = None,
+    trials: int | None = None,
+    seed: int | None = None,
+) -> tuple[str, int, list[str]]:
+    """Resolve a grid: (resolved grid text, number of points, axes)."""
+
+def sweep_prepare(resolved: str, out: str | PathLike[str], resume: bool) -> list[int]:
+    """Write (or, resuming, check) ``out/grid.toml``; the points still to run."""
+
+def sweep_point(resolved: str, index: int, threads: int | None = None) -> str:
+    """Run one point; its ``points/NNNN.json`` text."""
+
+def sweep_save(resolved: str, out: str | PathLike[str], point: str) -> int:
+    """Check a point's JSON and write it under ``out/points``; its index."""
+
+def sweep_assemble(resolved: str, out: str | PathLike[str]) -> str:
+    """Write rows.json, rows.csv, games.csv from the point files; rows.json's text."""
+
+def sweep_run(
+    resolved: str, out: str | PathLike[str], resume: bool = False, progress: bool = False
+) -> str:
+    """The local backend: every point still to run; rows.json's text."""

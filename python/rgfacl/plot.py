@@ -1,5 +1,6 @@
-"""Figures: the paper's path plots (Figs. 4-9), learning curves across trials, and the membership
-functions of a :class:`rgfacl.Fis` before and after training.
+"""Figures: the paper's path plots (Figs. 4-9), learning curves across trials, the membership
+functions of a :class:`rgfacl.Fis` before and after training, and Baird's counterexample
+(:func:`baird`).
 
 matplotlib is optional (``pip install .[plot]``); it is imported when a function here is called.
 Every function returns the matplotlib ``Figure`` (drawn into ``ax`` when one is given).
@@ -191,4 +192,123 @@ def membership_functions(
                 ax.set_ylabel(r"$\mu$")
     axes[0, -1].legend(loc="upper right", fontsize="small")
     fig.tight_layout()
+    return fig
+
+
+#: Colours of the two critic updates in :func:`baird`.
+BAIRD_COLOURS = {"direct": "tab:red", "residual": "tab:blue"}
+
+
+def baird(
+    result: Mapping[str, Any],
+    ax: Axes | None = None,
+    logx: bool = False,
+    title: str | None = None,
+) -> Figure:
+    """A result of :func:`rgfacl.baird` against sweeps on a log scale: for the direct (red) and
+    the residual gradient (blue) update, the weight norm ``|w|`` (solid) and the RMS value error
+    (dashed; the true values are all zero). A run whose weights overflowed ends with a cross.
+    ``logx`` puts the sweeps on a log scale too (sweep 0 is then left out)."""
+    missing = {"direct", "residual"} - set(result)
+    if missing:
+        raise ValueError(f"result must be a result of rgfacl.baird; missing {sorted(missing)}")
+    fig, ax = _axes(ax, figsize=(7, 4))
+    for kind in ("direct", "residual"):
+        run = result[kind]
+        sweep = np.asarray(run["sweep"], dtype=np.float64)
+        keep = sweep > 0 if logx else np.ones(sweep.shape, dtype=bool)
+        colour = BAIRD_COLOURS[kind]
+        for key, style, label in (("weight_norm", "-", "|w|"), ("value_rms", "--", "rms value error")):
+            y = np.asarray(run[key], dtype=np.float64)
+            y = np.where(y > 0, y, np.nan)
+            ax.plot(sweep[keep], y[keep], style, color=colour, lw=1.5, label=f"{kind}: {label}")
+            if run["overflowed_at"] is not None and keep.any():
+                ax.plot(sweep[keep][-1], y[keep][-1], "x", color=colour, ms=8)
+    ax.set_yscale("log")
+    if logx:
+        ax.set_xscale("log")
+    ax.set_xlabel("sweep")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(loc="best", fontsize="small")
+    if title:
+        ax.set_title(title)
+    return fig
+
+
+def _rows_of(rows: Any) -> list[Mapping[str, Any]]:
+    """Rows as a list of mappings: a list of dicts (:func:`rgfacl.sweep`), or a pandas
+    ``DataFrame`` of them."""
+    if hasattr(rows, "to_dict") and not isinstance(rows, Mapping):
+        return list(rows.to_dict("records"))
+    if isinstance(rows, Mapping) or not isinstance(rows, Sequence):
+        raise TypeError("rows must be a list of row dicts (rgfacl.sweep) or a pandas DataFrame")
+    return list(rows)
+
+
+def _axis_values(values: list[Any]) -> list[Any]:
+    uniq: list[Any] = []
+    for v in values:
+        if v not in uniq:
+            uniq.append(v)
+    if all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in uniq):
+        uniq.sort()
+    return uniq
+
+
+def heatmap(
+    rows: Any,
+    x: str,
+    y: str,
+    metric: str = "capture_rate",
+    *,
+    algorithm: str | None = "rgfacl",
+    starts: str | None = "validation",
+    ax: Axes | None = None,
+    annotate: bool = True,
+    cmap: str = "viridis",
+) -> Figure:
+    """A heatmap of ``metric`` over two grid axes of a sweep's rows (:func:`rgfacl.sweep`, or
+    ``rows.json`` read back), for one ``algorithm`` and one start set (``"evaluation"`` or
+    ``"validation"``; ``None`` keeps every row). Each (x, y) cell must hold one row: filter rows
+    that vary along other axes first. Empty metric values (no capture) are blank cells."""
+    kept = _rows_of(rows)
+    if not kept:
+        raise ValueError("rows is empty")
+    for name, key in (("x", x), ("y", y), ("metric", metric)):
+        if key not in kept[0]:
+            raise ValueError(f"{name}: the rows have no column {key!r}; columns: {sorted(kept[0])}")
+    if algorithm is not None:
+        kept = [r for r in kept if r.get("algorithm") == algorithm]
+    if starts is not None:
+        kept = [r for r in kept if r.get("starts") == starts]
+    if not kept:
+        raise ValueError(f"no rows with algorithm={algorithm!r} and starts={starts!r}")
+    xs = _axis_values([r[x] for r in kept])
+    ys = _axis_values([r[y] for r in kept])
+    grid = np.full((len(ys), len(xs)), np.nan)
+    filled = np.zeros_like(grid, dtype=bool)
+    for r in kept:
+        i, j = ys.index(r[y]), xs.index(r[x])
+        if filled[i, j]:
+            raise ValueError(
+                f"several rows for {x}={r[x]!r}, {y}={r[y]!r}: the rows vary along another axis; "
+                "keep one value of it first"
+            )
+        filled[i, j] = True
+        v = r[metric]
+        grid[i, j] = np.nan if v is None else float(v)
+    fig, ax = _axes(ax, figsize=(1.2 * len(xs) + 2.5, 0.8 * len(ys) + 1.8))
+    im = ax.imshow(grid, origin="lower", aspect="auto", cmap=cmap)
+    ax.set_xticks(range(len(xs)), [str(v) for v in xs])
+    ax.set_yticks(range(len(ys)), [str(v) for v in ys])
+    ax.set_xlabel(x)
+    ax.set_ylabel(y)
+    title = metric if algorithm is None else f"{algorithm}: {metric}"
+    ax.set_title(title if starts is None else f"{title} ({starts} starts)")
+    fig.colorbar(im, ax=ax)
+    if annotate:
+        for i in range(len(ys)):
+            for j in range(len(xs)):
+                if not np.isnan(grid[i, j]):
+                    ax.text(j, i, f"{grid[i, j]:.3g}", ha="center", va="center", color="w")
     return fig

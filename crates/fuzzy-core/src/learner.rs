@@ -120,13 +120,16 @@ impl<C: ValueApproximator> Critic<C> {
         terminal: bool,
         alpha: f64,
     ) -> Result<CriticStep, LearnerError> {
-        let v = self.approx.value_grad(s, &mut self.g_now)?;
-        let v_next = if terminal {
-            0.0
-        } else {
-            match self.gradient {
-                CriticGradient::Residual => self.approx.value_grad(s_next, &mut self.g_next)?,
-                CriticGradient::Direct => self.approx.value(s_next)?,
+        let (v, v_next) = match (terminal, self.gradient) {
+            (true, _) => (self.approx.value_grad(s, &mut self.g_now)?, 0.0),
+            // Both gradients at once (the same results as two calls, s first).
+            (false, CriticGradient::Residual) => {
+                self.approx
+                    .value_grad_pair(s, s_next, &mut self.g_now, &mut self.g_next)?
+            }
+            (false, CriticGradient::Direct) => {
+                let v = self.approx.value_grad(s, &mut self.g_now)?;
+                (v, self.approx.value(s_next)?)
             }
         };
         let td = r + self.gamma * v_next - v;
@@ -169,6 +172,24 @@ impl<C: ValueApproximator> Critic<C> {
             td_error: td,
             value: v,
         })
+    }
+}
+
+/// The factor an actor's gradient $\partial u_t/\partial\psi^A$ is multiplied by in one actor
+/// update: $\beta\,\Delta_t\,(u_c - u_t)/\sigma_n$ (Eq. 82) for [`ActorRule::Gradient`], or
+/// $\beta\,\mathrm{sign}(\Delta_t (u_c - u_t))$ for [`ActorRule::Sign`]. `explore` is
+/// $u_c - u_t$. Every actor update in this crate goes through here.
+pub fn actor_scale(rule: ActorRule, beta: f64, td_error: f64, explore: f64, sigma_n: f64) -> f64 {
+    match rule {
+        ActorRule::Gradient => beta * td_error * explore / sigma_n,
+        ActorRule::Sign => {
+            let p = td_error * explore;
+            if p == 0.0 {
+                0.0
+            } else {
+                beta * p.signum()
+            }
+        }
     }
 }
 
@@ -308,18 +329,13 @@ impl<C: ValueApproximator> ActorCritic<C> {
         let step = self
             .critic
             .update(s, r, s_next, terminal, self.rates.alpha)?;
-        let explore = action.u_c - action.u;
-        let scale = match self.config.actor_rule {
-            ActorRule::Gradient => self.rates.beta * step.td_error * explore / self.rates.sigma_n,
-            ActorRule::Sign => {
-                let p = step.td_error * explore;
-                if p == 0.0 {
-                    0.0
-                } else {
-                    self.rates.beta * p.signum()
-                }
-            }
-        };
+        let scale = actor_scale(
+            self.config.actor_rule,
+            self.rates.beta,
+            step.td_error,
+            action.u_c - action.u,
+            self.rates.sigma_n,
+        );
         self.actor
             .apply_step(scale, &self.g_actor, self.algorithm.tuned())?;
         Ok(step)

@@ -33,8 +33,10 @@
 //! ## Dynamics
 //!
 //! Both cars follow Eq. (27), integrated by one explicit Euler step each from the same instant
-//! ([`crate::dynamics::step_car`]): actions are computed from the state at $t$, then both cars
-//! move to $t + T$.
+//! ([`crate::dynamics::step_car`], run through its cached form
+//! [`crate::dynamics::CarStepper`]): actions are computed from the state at $t$, then both cars
+//! move to $t + T$. With `integrator = "exact_arc"` each car instead follows the exact arc of its
+//! constant steering over the sample ([`crate::dynamics::step_car_exact_arc`]).
 //!
 //! ## Reward
 //!
@@ -52,7 +54,8 @@
 //!
 //! $$ d = \sqrt{(x_e - x_p)^2 + (y_e - y_p)^2} < d_c \tag{33} $$
 //!
-//! The capture time is (steps taken) $\times T$. Truncation at the episode length (600 steps in
+//! The capture time is (steps taken) $\times T$, or (steps taken $+ 1$) $\times T$ with
+//! `capture_time = "steps_plus_one"` ([`Game::capture_time`]). Truncation at the episode length (600 steps in
 //! game 1, 3000 in games 2 and 3) is the caller's. The paper does not say when within a sample
 //! the test is applied: by default ([`CaptureTest::AfterStep`]) after both robots have moved;
 //! with [`CaptureTest::Sequential`] also after the pursuer's move and before the evader's,
@@ -76,8 +79,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::config::{CaptureTest, GameConfig, RewardKind, RobotConfig};
-use crate::dynamics::{step_car, wrap_angle, CarState};
+use crate::config::{CaptureTest, CaptureTime, GameConfig, Integrator, RewardKind, RobotConfig};
+use crate::dynamics::{step_car_exact_arc, wrap_angle, CarState, CarStepper};
 
 /// Which robot.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -183,6 +186,8 @@ pub struct Game {
     d_bar: f64,
     /// $1 / ((V_p + V_e) T)$.
     reward_scale: f64,
+    /// Eq. (27) for the pursuer and the evader with `cfg.dt`, constants worked out once.
+    steppers: [CarStepper; 2],
     pursuer: CarState,
     evader: CarState,
     steps: usize,
@@ -210,6 +215,10 @@ impl Game {
             cfg: cfg.clone(),
             d_bar: cfg.d_bar(),
             reward_scale: 1.0 / ((cfg.pursuer.speed + cfg.evader.speed) * cfg.dt),
+            steppers: [
+                CarStepper::new(&cfg.pursuer, cfg.dt),
+                CarStepper::new(&cfg.evader, cfg.dt),
+            ],
             pursuer,
             evader,
             steps: 0,
@@ -248,6 +257,13 @@ impl Game {
     /// configuration and finite state.
     pub fn check(&self) -> Result<(), String> {
         self.cfg.validate().map_err(|e| e.to_string())?;
+        let steppers = [
+            CarStepper::new(&self.cfg.pursuer, self.cfg.dt),
+            CarStepper::new(&self.cfg.evader, self.cfg.dt),
+        ];
+        if self.steppers != steppers {
+            return Err("the game's stepping constants do not match its configuration".into());
+        }
         let nums = [
             self.d_bar,
             self.reward_scale,
@@ -291,7 +307,10 @@ impl Game {
         debug_assert!(u_p.is_finite() && u_e.is_finite(), "non-finite steering");
         let before = self.distance;
         let dt = self.cfg.dt;
-        self.pursuer = step_car(&self.pursuer, u_p, &self.cfg.pursuer, dt);
+        self.pursuer = match self.cfg.integrator {
+            Integrator::Euler => self.steppers[0].step(&self.pursuer, u_p),
+            Integrator::ExactArc => step_car_exact_arc(&self.pursuer, u_p, &self.cfg.pursuer, dt),
+        };
         let captured_midway = self.cfg.capture_test == CaptureTest::Sequential && {
             let (dx, dy) = (
                 self.evader.x - self.pursuer.x,
@@ -299,7 +318,10 @@ impl Game {
             );
             (dx * dx + dy * dy).sqrt() < self.cfg.capture_radius
         };
-        self.evader = step_car(&self.evader, u_e, &self.cfg.evader, dt);
+        self.evader = match self.cfg.integrator {
+            Integrator::Euler => self.steppers[1].step(&self.evader, u_e),
+            Integrator::ExactArc => step_car_exact_arc(&self.evader, u_e, &self.cfg.evader, dt),
+        };
         self.steps += 1;
         let old_delta = self.delta;
         self.update_geometry();
@@ -382,6 +404,18 @@ impl Game {
     #[inline]
     pub fn time(&self) -> f64 {
         self.steps as f64 * self.cfg.dt
+    }
+
+    /// The time to report for a capture now, by the config's `capture_time` count: steps
+    /// $\times T$ (the default, the same as [`Game::time`]) or (steps $+ 1$) $\times T$ (0 when
+    /// no step has been taken).
+    #[inline]
+    pub fn capture_time(&self) -> f64 {
+        match self.cfg.capture_time {
+            CaptureTime::Steps => self.time(),
+            CaptureTime::StepsPlusOne if self.steps == 0 => 0.0,
+            CaptureTime::StepsPlusOne => (self.steps + 1) as f64 * self.cfg.dt,
+        }
     }
 
     /// The pursuer's pose.

@@ -6,7 +6,9 @@
 //!
 //! ```text
 //! config    GameConfig { pursuer: RobotConfig, evader: RobotConfig, dt, capture_radius,
-//!                        reward: RewardKind, d_bar: Option<f64> }   // Default = Section 6
+//!                        reward: RewardKind, capture_test: CaptureTest,
+//!                        integrator: Integrator, capture_time: CaptureTime,
+//!                        d_bar: Option<f64> }                       // Default = Section 6
 //!           GameConfig::validate(&self) -> Result<(), ConfigError>
 //!           GameConfig::from_toml_str(&str) / from_toml_file(path) -> Result<GameConfig, ConfigError>
 //!           GameConfig::d_bar(&self) -> f64                          // Eq. 32 unless overridden
@@ -14,6 +16,7 @@
 //!           RewardKind { ClosingDistance (default), Sparse }
 //! dynamics  CarState { x, y, theta }
 //!           step_car(&CarState, steer, &RobotConfig, dt) -> CarState // Eq. 27, explicit Euler
+//!           step_car_exact_arc(..), step_car_with(Integrator, ..)   // exact arc of constant steer
 //!           wrap_angle(f64) -> f64                                   // into (-pi, pi]
 //! game      Side { Pursuer, Evader }
 //!           Game::new(&GameConfig, evader_start: (f64, f64)) -> Game
@@ -21,8 +24,8 @@
 //!           Game::reset(&mut self, evader_start), reset_states(&mut self, p, e)
 //!           Game::step(&mut self, u_p, u_e) -> StepOutcome { captured, distance, reward_pursuer }
 //!           Game::observe(&self, Side) -> [f64; 2]                   // [delta, delta_dot]
-//!           Game::distance(), time(), steps(), is_captured(), pursuer(), evader(), car(Side), ...
-//! strategy  Strategy { Classical, SimpleEvader, IntelligentEvader }  // clap ValueEnum + serde
+//!           Game::distance(), time(), capture_time(), steps(), is_captured(), pursuer(), evader(), car(Side), ...
+//! strategy  Strategy { Classical, SimpleEvader, IntelligentEvader }  // FromStr + serde
 //!           Strategy::steer(self, &Game, Side) -> f64                // Eqs. 28-32
 //!           trait Controller { fn steer(&mut self, obs: [f64; 2], &Game, Side) -> f64; fn reset() }
 //!           FnController(closure)
@@ -34,19 +37,28 @@
 //!                        final_distance, path: Vec<PathRow> }
 //!           PathRow { t, x_p, y_p, theta_p, x_e, y_e, theta_e, d }  // the CSV columns
 //! paper     PaperGame { One, Two, Three }, TABLE2_STARTS, TABLE3_STARTS, GAME3_START, ...
+//! batch     BatchGame::new(BatchSpec { game, evader, max_steps, start_range, min_start_distance }, n)
+//!           BatchGame::reset(seeds, start, mask), step(&actions, &mut StepOut)  // N games, autoreset
+//! np_random NpRandom::from_seed(u128), uniform(low, high)             // numpy's PCG64 stream
+//! stats     wilson(k, n, z), mean_interval(xs, confidence), paired_t_test(a, b),
+//!           binom_test(k, n, p), mcnemar_exact(a, b), mcnemar_exact_counts(b, c), holm(ps),
+//!           student_t_cdf / student_t_sf / student_t_quantile, reg_inc_beta, ln_gamma
 //! output    write_csv_atomic, write_json_atomic, write_atomic        // temp file + rename
-//! experiment TABLES: [TableSpec; 3], FIGURES: [FigureSpec; 6]        // the paper's numbers as data
-//!           Experiment { Table, Figure }: all(), name(), total_episodes(&RunOptions), run(..)
-//!           RunOptions { seed, trials, episodes, steps, config }     // overrides are Option
-//!           TrainRequest::new(Algorithm, PaperGame) { episodes, steps, trials, seed, eval_starts, config }
-//!           run_train(&TrainPlan, out: Option<&Path>, control: &dyn RunControl) -> Result<TableRun, ExperimentError>
+//! run_config RunConfig { game, learner, evader_learner, fis, starts } // the one TOML layout
+//!           RunConfig::from_toml_str(&str, origin) / from_toml_file(&Path) -> Result<_, TrainError>
+//! train     TrainSpec::new(Algorithm, PaperGame, episodes, steps, RunConfig) -> Result<_, TrainError>
+//!           train_trial(&TrainSpec, seed, trial, &dyn RunControl) -> Result<TrialResult, TrainError>
+//!           evaluate(&GameConfig, &Policy, &Policy, start, steps, record_path) -> PlayResult
+//!           validation_starts(&RunConfig, n)                        // for choosing settings
 //! control   trait RunControl { episode_done, cancelled, folder_mode }  // any `Fn() + Sync` is one
 //!           Control::new(&progress).with_cancel(&AtomicBool).with_folder(FolderMode::{New, Force, Resume})
-//!           run_table(&TableSpec, &RunOptions, out, progress) -> Result<TableRun, ExperimentError>
-//!           run_figure(&FigureSpec, &RunOptions, out, progress) -> Result<FigureRun, ExperimentError>
-//!           run_all(&RunOptions, out, progress) -> Result<AllResult, ExperimentError>  // + REPORT.md
-//!           TableResult { table, game, episodes, steps, trials, seed, rows: Vec<EvalRow> }, render_text()
-//!           load_run_config(&Path), parse_run_config(&str, origin), Checkpoint::load(&Path)
+//! experiment (one module per concept; see its docs)
+//!           catalogue  TABLES, FIGURES, Experiment                   // the paper's numbers as data
+//!           request    PlayRequest, TrainRequest, ReproduceRequest   // defaults; resolve() -> plan
+//!           runner     run_play, run_train, run_table, run_figure, run_all, run_reproduce
+//!           results    TableResult, FigureResult, AllResult; records: Checkpoint, curve_grids
+//!           folder     the run folder; report: text, markdown, REPORT.md
+//!           sweep      SweepRequest -> SweepPlan, run points, rows (rgfacl sweep)
 //! ```
 //!
 //! # Driving the game from a training loop
@@ -79,20 +91,25 @@
 
 #![warn(missing_docs)]
 
+pub mod batch;
 pub mod config;
 pub mod control;
 pub mod dynamics;
 pub mod experiment;
 pub mod game;
+pub mod np_random;
 pub mod output;
 pub mod paper;
 pub mod play;
 pub mod run_config;
+pub mod stats;
 pub mod strategy;
 pub mod toml_text;
 pub mod train;
 
-pub use config::{CaptureTest, ConfigError, GameConfig, RewardKind, RobotConfig};
+pub use config::{
+    CaptureTest, CaptureTime, ConfigError, GameConfig, Integrator, RewardKind, RobotConfig,
+};
 pub use dynamics::{step_car, wrap_angle, CarState};
 pub use game::{Game, Side, StepOutcome};
 pub use play::{play_controllers, play_game, PathRow, PlayError, PlayResult};

@@ -21,6 +21,10 @@ use pyo3::PyErr;
 pub enum Error {
     /// A fuzzy-core error: bad FIS parameters or inputs.
     Fis(fuzzy_core::FisError),
+    /// A fuzzy-core learner error (e.g. bad settings of the Baird run).
+    Learner(fuzzy_core::LearnerError),
+    /// A pe-sim statistics error (a bad count, sample or p-value).
+    Stats(pe_sim::stats::StatsError),
     /// A pe-sim configuration error: a bad field, bad TOML or JSON, an unreadable file.
     Config(pe_sim::ConfigError),
     /// A pe-sim game that cannot be set up (bad config, start or strategy).
@@ -32,6 +36,14 @@ pub enum Error {
     /// A pe-sim experiment that cannot be set up, run or written (bad run settings, unknown
     /// table or figure, bad TOML, an unreadable checkpoint, an unwritable output folder).
     Experiment(pe_sim::experiment::ExperimentError),
+    /// A pe-sim batch of games that cannot be built, reset or stepped (bad settings, wrong
+    /// lengths, non-finite actions or starts).
+    Batch(pe_sim::batch::BatchError),
+    /// A fuzzy-core agent error: bad spaces or settings, a bad observation, a diverging step.
+    Agent(fuzzy_core::AgentError),
+    /// A sweep that cannot be set up, run or written (a bad grid or point, a folder holding
+    /// another sweep).
+    Sweep(pe_sim::experiment::sweep::SweepError),
     /// A bad argument caught by the bindings (shape, name, range), with its message.
     Arg(String),
     /// Already a Python exception; passed through as is.
@@ -49,6 +61,24 @@ pub fn arg(msg: impl Into<String>) -> Error {
 impl From<fuzzy_core::FisError> for Error {
     fn from(e: fuzzy_core::FisError) -> Self {
         Error::Fis(e)
+    }
+}
+
+impl From<fuzzy_core::LearnerError> for Error {
+    fn from(e: fuzzy_core::LearnerError) -> Self {
+        Error::Learner(e)
+    }
+}
+
+impl From<pe_sim::stats::StatsError> for Error {
+    fn from(e: pe_sim::stats::StatsError) -> Self {
+        Error::Stats(e)
+    }
+}
+
+impl From<fuzzy_core::AgentError> for Error {
+    fn from(e: fuzzy_core::AgentError) -> Self {
+        Error::Agent(e)
     }
 }
 
@@ -82,6 +112,18 @@ impl From<pe_sim::experiment::ExperimentError> for Error {
     }
 }
 
+impl From<pe_sim::batch::BatchError> for Error {
+    fn from(e: pe_sim::batch::BatchError) -> Self {
+        Error::Batch(e)
+    }
+}
+
+impl From<pe_sim::experiment::sweep::SweepError> for Error {
+    fn from(e: pe_sim::experiment::sweep::SweepError) -> Self {
+        Error::Sweep(e)
+    }
+}
+
 impl From<PyErr> for Error {
     fn from(e: PyErr) -> Self {
         Error::Py(e)
@@ -97,6 +139,8 @@ impl From<Error> for PyErr {
     fn from(e: Error) -> PyErr {
         match e {
             Error::Fis(e) => PyValueError::new_err(e.to_string()),
+            Error::Learner(e) => PyValueError::new_err(e.to_string()),
+            Error::Stats(e) => PyValueError::new_err(e.to_string()),
             Error::Config(e) => match &e {
                 pe_sim::ConfigError::Io { source, .. } if source.kind() == NotFound => {
                     PyFileNotFoundError::new_err(e.to_string())
@@ -107,6 +151,9 @@ impl From<Error> for PyErr {
             Error::Strategy(e) => PyValueError::new_err(e.to_string()),
             Error::Train(e) => experiment_error(ExperimentError::Train(e)),
             Error::Experiment(e) => experiment_error(e),
+            Error::Batch(e) => PyValueError::new_err(e.to_string()),
+            Error::Agent(e) => PyValueError::new_err(e.to_string()),
+            Error::Sweep(e) => PyValueError::new_err(e.to_string()),
             Error::Arg(msg) => PyValueError::new_err(msg),
             Error::Py(e) => e,
         }

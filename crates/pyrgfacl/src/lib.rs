@@ -5,15 +5,20 @@
 //! | Python | Rust |
 //! |---|---|
 //! | `_core.Fis` | [`fuzzy_core::Fis`] |
+//! | `_core.FuzzyAgent` | [`fuzzy_core::agent::Agent`], [`fuzzy_core::episode`] |
 //! | `_core.GameConfig` | [`pe_sim::config::GameConfig`] |
 //! | `_core.Game` | [`pe_sim::game::Game`] |
 //! | `_core.Strategy` | [`pe_sim::strategy::Strategy`] |
+//! | `_core.VecGame` | [`pe_sim::batch::BatchGame`] |
 //! | `_core.PaperGame` | [`pe_sim::paper::PaperGame`] |
 //! | `_core.play` | [`pe_sim::experiment::PlayRequest`], [`pe_sim::experiment::run_play`] |
 //! | `_core.RunConfig` | [`pe_sim::run_config::RunConfig`] |
 //! | `_core.train` | [`pe_sim::experiment::TrainRequest`], [`pe_sim::experiment::run_train`] |
 //! | `_core.reproduce` | [`pe_sim::experiment::ReproduceRequest`], [`pe_sim::experiment::run_reproduce`] |
+//! | `_core.sweep_*` | [`pe_sim::experiment::sweep`] (see [`sweep`]) |
 //! | `_core.load_checkpoint` | [`pe_sim::experiment::Checkpoint::load`] |
+//! | `_core.baird` | [`fuzzy_core::baird::run`] |
+//! | `_core.stats_*` | [`pe_sim::stats`] |
 //!
 //! Errors are mapped to Python exceptions in one place, [`error`].
 //!
@@ -22,6 +27,8 @@
 
 use pyo3::prelude::*;
 
+pub mod agent;
+pub mod baird;
 pub mod config;
 pub mod convert;
 pub mod error;
@@ -30,21 +37,34 @@ pub mod fis;
 pub mod game;
 pub mod paper;
 pub mod play;
+pub mod stats;
 pub mod strategy;
+pub mod sweep;
 pub mod train;
+pub mod vector;
 
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_class::<fis::Fis>()?;
+    m.add_class::<agent::FuzzyAgent>()?;
     m.add_class::<config::GameConfig>()?;
     m.add_class::<game::Game>()?;
     m.add_class::<strategy::Strategy>()?;
     m.add_class::<paper::PaperGame>()?;
     m.add_class::<train::RunConfig>()?;
+    m.add_class::<vector::VecGame>()?;
     m.add_function(wrap_pyfunction!(play::play, m)?)?;
     m.add_function(wrap_pyfunction!(experiment::train, m)?)?;
     m.add_function(wrap_pyfunction!(experiment::reproduce, m)?)?;
     m.add_function(wrap_pyfunction!(experiment::load_checkpoint, m)?)?;
+    m.add_function(wrap_pyfunction!(baird::baird, m)?)?;
+    stats::register(m)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_plan, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_prepare, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_point, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_save, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_assemble, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_run, m)?)?;
     Ok(())
 }

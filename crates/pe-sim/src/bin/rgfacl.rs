@@ -50,6 +50,12 @@ enum Command {
     /// Run one of the paper's Tables 2-4 or Figures 4-9, or all of them, and print ours beside
     /// the paper's numbers.
     Reproduce(ReproduceArgs),
+    /// Baird's counterexample (the 7-state star) through the learners' critic with a linear
+    /// approximator: the weight norm after each sweep, direct against residual gradient.
+    Baird(BairdArgs),
+    /// Train and score every point of a grid of run configurations (docs/sweep.md): rows per
+    /// point, learner and start set in DIR/rows.csv and DIR/rows.json.
+    Sweep(SweepArgs),
     /// Play one noise-free game with a saved controller (`controllers/<algo>_trial<NN>.json`
     /// of a run folder) as the pursuer (and, game 3, its learned evader).
     Eval(EvalArgs),
@@ -127,6 +133,66 @@ fn stopped(e: ExperimentError, dir: &Path) -> anyhow::Error {
     }
 }
 
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+struct BairdArgs {
+    /// Synchronous sweeps (each updates every state once toward its transition).
+    #[arg(long, value_name = "N", default_value_t = fuzzy_core::baird::BairdSettings::default().sweeps, value_parser = parse_count)]
+    sweeps: usize,
+
+    /// Step size per sweep (0.01, the textbook's, shows the direct update diverge; the residual
+    /// update needs a larger one, e.g. 0.8, to reach zero value error quickly).
+    #[arg(long, value_name = "A", default_value_t = fuzzy_core::baird::BairdSettings::default().alpha)]
+    alpha: f64,
+
+    /// Print every k-th sweep (the first and the last are always printed).
+    #[arg(long, value_name = "K", default_value_t = 1, value_parser = parse_count)]
+    record_every: usize,
+
+    /// Print one JSON object instead of the table.
+    #[arg(long)]
+    json: bool,
+}
+
+fn run_baird_cmd(args: BairdArgs) -> Result<()> {
+    let settings = fuzzy_core::baird::BairdSettings {
+        sweeps: args.sweeps,
+        alpha: args.alpha,
+        record_every: args.record_every,
+        ..Default::default()
+    };
+    let run = fuzzy_core::baird::run(&settings)?;
+    print_out(args.json, &run, || run.render_text())
+}
+
+#[derive(Debug, Args)]
+struct SweepArgs {
+    /// The grid file: `[sweep]` (what each point runs), `[grid]` (full product of dotted config
+    /// keys) or `[[points]]` (listed points), optional `[base]` or `base = FILE`.
+    #[arg(long, value_name = "GRID.toml")]
+    grid: PathBuf,
+
+    /// Output folder: grid.toml, points/NNNN.json, then rows.json, rows.csv, games.csv.
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
+
+    /// Trials per learner and point instead of the grid's.
+    #[arg(long, value_name = "N", value_parser = parse_count)]
+    trials: Option<usize>,
+
+    /// Run seed instead of the grid's; trial k is seeded from (seed, k) at every point.
+    #[arg(long, value_name = "S")]
+    seed: Option<u64>,
+
+    /// Continue the sweep already in DIR: skip the points whose files are there.
+    #[arg(long)]
+    resume: bool,
+
+    /// No progress bar and no notes on stderr.
+    #[arg(long)]
+    quiet: bool,
+}
+
 /// Flags every command shares.
 #[derive(Debug, Args)]
 struct Common {
@@ -138,6 +204,10 @@ struct Common {
     /// Print one JSON object instead of text.
     #[arg(long)]
     json: bool,
+
+    /// No progress bar and no notes on stderr.
+    #[arg(long)]
+    quiet: bool,
 }
 
 impl Common {
@@ -190,10 +260,6 @@ struct TrainArgs {
 
     #[command(flatten)]
     common: Common,
-
-    /// No progress bar and no notes on stderr.
-    #[arg(long)]
-    quiet: bool,
 }
 
 #[derive(Debug, Args)]
@@ -230,10 +296,6 @@ struct ReproduceArgs {
 
     #[command(flatten)]
     common: Common,
-
-    /// No progress bar and no notes on stderr.
-    #[arg(long)]
-    quiet: bool,
 
     /// Episodes instead of the paper's (quick checks and tests only).
     #[arg(long, value_name = "N", value_parser = parse_count, hide = true)]
@@ -405,13 +467,13 @@ fn run_train_cmd(args: TrainArgs) -> Result<()> {
     };
     let plan = req.resolve()?;
     let (dir, mode) = args.out.resolve(|| plan.default_out());
-    let bar = progress_bar(plan.total_episodes(), args.quiet);
+    let bar = progress_bar(plan.total_episodes(), args.common.quiet);
     let tick = || bar.inc(1);
     let control = Control::new(&tick).with_cancel(&CANCEL).with_folder(mode);
     let run = run_train(&plan, Some(&dir), &control);
     bar.finish_and_clear();
     let run = run.map_err(|e| stopped(e, &dir))?;
-    note(args.quiet, &dir);
+    note(args.common.quiet, &dir);
     print_out(args.common.json, &run.result, || run.result.render_text())
 }
 
@@ -431,13 +493,13 @@ fn run_reproduce_cmd(args: ReproduceArgs) -> Result<()> {
     };
     let plan = req.resolve()?;
     let (dir, mode) = args.out.resolve(|| plan.default_out());
-    let bar = progress_bar(plan.total_episodes(), args.quiet);
+    let bar = progress_bar(plan.total_episodes(), args.common.quiet);
     let tick = || bar.inc(1);
     let control = Control::new(&tick).with_cancel(&CANCEL).with_folder(mode);
     let run = run_reproduce(&plan, Some(&dir), &control);
     bar.finish_and_clear();
     let run = run.map_err(|e| stopped(e, &dir))?;
-    note(args.quiet, &dir);
+    note(args.common.quiet, &dir);
     match run {
         ReproduceRun::All(all) => print_out(args.common.json, &all, || {
             all.experiments
@@ -559,6 +621,42 @@ fn run_export_cmd(args: ExportArgs) -> Result<()> {
     Ok(())
 }
 
+fn run_sweep_cmd(args: SweepArgs) -> Result<()> {
+    use pe_sim::experiment::sweep::{prepare_folder, run_sweep, SweepRequest};
+    let mut req = SweepRequest::from_file(&args.grid)?;
+    req.trials = args.trials;
+    req.seed = args.seed;
+    let plan = req.resolve()?;
+    let todo = prepare_folder(&plan, &args.out, args.resume)?;
+    let bar = if args.quiet || !std::io::stderr().is_terminal() {
+        ProgressBar::hidden()
+    } else {
+        let bar =
+            ProgressBar::with_draw_target(Some(plan.len() as u64), ProgressDrawTarget::stderr());
+        let style = ProgressStyle::with_template(
+            "{elapsed_precise} [{wide_bar}] {pos}/{len} points, eta {eta}",
+        )
+        .unwrap_or_else(|_| ProgressStyle::default_bar())
+        .progress_chars("=> ");
+        bar.set_style(style);
+        bar.set_position((plan.len() - todo.len()) as u64);
+        bar
+    };
+    let run = run_sweep(&plan, &args.out, true, &|| bar.inc(1), &|| {});
+    bar.finish_and_clear();
+    let run = run?;
+    if !args.quiet {
+        eprintln!(
+            "{} points ({} run now), {} rows: wrote {}",
+            plan.len(),
+            todo.len(),
+            run.points.iter().map(|p| p.rows.len()).sum::<usize>(),
+            args.out.display()
+        );
+    }
+    Ok(())
+}
+
 /// clap's message on one line, without its usage and help hints.
 fn clap_one_line(e: &clap::Error) -> String {
     let rendered = e.render().to_string();
@@ -597,6 +695,8 @@ fn main() -> ExitCode {
         Command::Reproduce(args) => run_reproduce_cmd(args),
         Command::Eval(args) => run_eval_cmd(args),
         Command::Export(args) => run_export_cmd(args),
+        Command::Baird(args) => run_baird_cmd(args),
+        Command::Sweep(args) => run_sweep_cmd(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
