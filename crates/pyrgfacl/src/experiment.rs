@@ -69,7 +69,7 @@ const PROGRESS_EVERY: u32 = 3;
 /// stops before its next episode) and returns the signal's exception. With `show`, it also
 /// writes `label: done/total episodes (p%)` to Python's `sys.stderr` about every 0.3 s, and a
 /// last line with a newline at the end.
-fn detached<T, F>(
+pub(crate) fn detached<T, F>(
     py: Python<'_>,
     label: &str,
     total: u64,

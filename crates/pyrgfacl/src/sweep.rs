@@ -18,10 +18,13 @@
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
+use pe_sim::control::FolderMode;
 use pe_sim::experiment::sweep::{
     assemble, point_json, prepare_folder, run_point, run_sweep, save_point, SweepPlan, SweepRequest,
 };
 use pyo3::prelude::*;
+
+use crate::experiment::detached;
 
 use crate::convert::{count, seed as seed_arg};
 use crate::error::{arg, Result};
@@ -75,14 +78,22 @@ pub fn sweep_point(
     let index = usize::try_from(crate::convert::whole(index, "index")?)
         .map_err(|_| arg(format!("index must be a whole number >= 0, got {index}")))?;
     let threads = threads.map(|t| count(t, "threads")).transpose()?;
-    let work = || run_point(&plan, index, &|| {}).map(|r| point_json(&r));
-    let r = py.detach(|| match threads {
-        None => Ok(work()),
-        Some(n) => rayon::ThreadPoolBuilder::new()
-            .num_threads(n)
-            .build()
-            .map(|pool| pool.install(work))
-            .map_err(|e| arg(format!("cannot start {n} threads: {e}"))),
+    let pool = match threads {
+        None => None,
+        Some(n) => Some(
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .map_err(|e| arg(format!("cannot start {n} threads: {e}")))?,
+        ),
+    };
+    // Detached with signal checks: Ctrl-C stops the point between episodes.
+    let r = detached(py, "", 0, false, FolderMode::New, |control| {
+        let work = || run_point(&plan, index, control).map(|r| point_json(&r));
+        match &pool {
+            None => work(),
+            Some(pool) => pool.install(work),
+        }
     })?;
     Ok(r?)
 }
@@ -135,6 +146,9 @@ pub fn sweep_run(
             write_stderr(&format!("rgfacl sweep: {k}/{total} points run\n"));
         }
     };
-    let run = py.detach(|| run_sweep(&plan, &out, resume, &on_point, &|| {}))?;
+    // Detached with signal checks: Ctrl-C stops the sweep; the finished points stay on disk.
+    let run = detached(py, "", 0, false, FolderMode::New, |control| {
+        run_sweep(&plan, &out, resume, &on_point, control)
+    })??;
     Ok(run.rows_json())
 }

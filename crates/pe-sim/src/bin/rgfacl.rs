@@ -642,9 +642,21 @@ fn run_sweep_cmd(args: SweepArgs) -> Result<()> {
         bar.set_position((plan.len() - todo.len()) as u64);
         bar
     };
-    let run = run_sweep(&plan, &args.out, true, &|| bar.inc(1), &|| {});
+    let nothing = || {};
+    let control = Control::new(&nothing).with_cancel(&CANCEL);
+    let run = run_sweep(&plan, &args.out, true, &|| bar.inc(1), &control);
     bar.finish_and_clear();
-    let run = run?;
+    let run = match run {
+        Err(pe_sim::experiment::sweep::SweepError::Interrupted) => {
+            return Err(Stopped(format!(
+                "interrupted: the finished points are kept in `{}`; rerun the same command \
+                 with --resume to continue",
+                args.out.display()
+            ))
+            .into())
+        }
+        run => run?,
+    };
     if !args.quiet {
         eprintln!(
             "{} points ({} run now), {} rows: wrote {}",

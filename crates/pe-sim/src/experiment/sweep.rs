@@ -28,6 +28,7 @@ use serde::{Deserialize, Serialize, Serializer};
 use super::catalogue::TableSpec;
 use super::error::ExperimentError;
 use super::request::{DEFAULT_EPISODES, DEFAULT_SEED, DEFAULT_TRIALS};
+use crate::control::RunControl;
 use crate::output::{write_atomic, write_csv_atomic, write_json_atomic, OutputError};
 use crate::paper::PaperGame;
 use crate::play::PlayResult;
@@ -79,6 +80,9 @@ pub enum SweepError {
         /// What went wrong.
         source: TrainError,
     },
+    /// The run was stopped (Ctrl-C, SIGTERM) through its control.
+    #[error("interrupted: the points that had finished are kept; rerun with --resume (Python: resume=True) to continue")]
+    Interrupted,
     /// A point index past the end of the grid.
     #[error("point index {index} is out of range: the grid has {points} points")]
     NoSuchPoint {
@@ -900,12 +904,13 @@ fn push_games(
 
 /// Train and score point `index`: the classical pursuer once, then `trials` trials of every
 /// learner (in parallel on rayon's pool, collected in order), each trained pursuer evaluated
-/// noise-free from the evaluation and the validation starts. `on_episode` is called after
-/// every training episode.
+/// noise-free from the evaluation and the validation starts. `control` is told of every
+/// training episode and can stop the point between episodes ([`SweepError::Interrupted`]);
+/// any `Fn() + Sync` closure is a control.
 pub fn run_point(
     plan: &SweepPlan,
     index: usize,
-    on_episode: &(dyn Fn() + Sync),
+    control: &dyn RunControl,
 ) -> Result<PointResult, SweepError> {
     let point = plan.points.get(index).ok_or(SweepError::NoSuchPoint {
         index,
@@ -930,28 +935,31 @@ pub fn run_point(
         .iter()
         .flat_map(|&a| (0..plan.trials).map(move |t| (a, t)))
         .collect();
-    let trained: Vec<[Vec<Outcome>; 2]> =
-        jobs.par_iter()
-            .map(|&(a, trial)| {
-                let spec = TrainSpec::new(a, game, plan.episodes, plan.steps, cfg.clone())
-                    .map_err(|source| SweepError::Trial {
+    let trained: Vec<[Vec<Outcome>; 2]> = jobs
+        .par_iter()
+        .map(|&(a, trial)| {
+            let spec = TrainSpec::new(a, game, plan.episodes, plan.steps, cfg.clone()).map_err(
+                |source| SweepError::Trial {
+                    index,
+                    algorithm: a,
+                    trial,
+                    source,
+                },
+            )?;
+            let r =
+                train_trial(&spec, plan.seed, trial, control).map_err(|source| match source {
+                    TrainError::Interrupted => SweepError::Interrupted,
+                    source => SweepError::Trial {
                         index,
                         algorithm: a,
                         trial,
                         source,
-                    })?;
-                let r = train_trial(&spec, plan.seed, trial, &on_episode).map_err(|source| {
-                    SweepError::Trial {
-                        index,
-                        algorithm: a,
-                        trial,
-                        source,
-                    }
+                    },
                 })?;
-                let (p, e) = r.policies(game);
-                Ok([play_all(&p, &e, eval), play_all(&p, &e, &val)])
-            })
-            .collect::<Result<_, SweepError>>()?;
+            let (p, e) = r.policies(game);
+            Ok([play_all(&p, &e, eval), play_all(&p, &e, &val)])
+        })
+        .collect::<Result<_, SweepError>>()?;
 
     let mut rows = Vec::new();
     let mut games = Vec::new();
@@ -1187,18 +1195,22 @@ pub fn assemble(plan: &SweepPlan, out: &Path) -> Result<SweepRun, SweepError> {
 /// Run the sweep into `out`: prepare the folder ([`prepare_folder`]), run every point still to
 /// run (points and their trials in one rayon pool, so every core is busy; each point's file is
 /// written when it is done), then [`assemble`]. `on_point` is called after each point finishes
-/// (for a progress bar over points); `on_episode` after every training episode.
+/// (for a progress bar over points); `control` after every training episode, and it can stop
+/// the sweep: the finished points' files stay, `--resume` continues ([`SweepError::Interrupted`]).
 pub fn run_sweep(
     plan: &SweepPlan,
     out: &Path,
     resume: bool,
     on_point: &(dyn Fn() + Sync),
-    on_episode: &(dyn Fn() + Sync),
+    control: &dyn RunControl,
 ) -> Result<SweepRun, SweepError> {
     let todo = prepare_folder(plan, out, resume)?;
     todo.par_iter()
         .map(|&i| {
-            let r = run_point(plan, i, on_episode)?;
+            if control.cancelled() {
+                return Err(SweepError::Interrupted);
+            }
+            let r = run_point(plan, i, control)?;
             save_point(out, &r)?;
             on_point();
             Ok(())
@@ -1333,6 +1345,31 @@ mod tests {
             run_point(&plan, 2, &|| {}),
             Err(SweepError::NoSuchPoint { .. })
         ));
+    }
+
+    #[test]
+    fn a_cancelled_control_stops_the_sweep_and_keeps_finished_points() {
+        let plan = req("[sweep]\ngame = 1\nalgorithms = [\"facl\"]\nepisodes = 3\nsteps = 40\ntrials = 2\nvalidation_starts = 1\n[grid]\n\"learner.gamma\" = [0.8, 0.9]\n")
+            .resolve()
+            .unwrap();
+        let out = std::env::temp_dir().join(format!("pe-sim-sweep-cancel-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&out);
+        let flag = std::sync::atomic::AtomicBool::new(true);
+        let nothing = || {};
+        let stop = crate::control::Control::new(&nothing).with_cancel(&flag);
+        assert!(matches!(
+            run_sweep(&plan, &out, false, &|| {}, &stop),
+            Err(SweepError::Interrupted)
+        ));
+        assert!(!out.join("rows.json").exists());
+        assert!(matches!(
+            run_point(&plan, 0, &stop),
+            Err(SweepError::Interrupted)
+        ));
+        // Resuming without the stop finishes it.
+        let done = run_sweep(&plan, &out, true, &|| {}, &|| {}).unwrap();
+        assert_eq!(done.points.len(), 2);
+        std::fs::remove_dir_all(&out).unwrap();
     }
 
     #[test]
