@@ -70,7 +70,7 @@ def small_train(**kw: Any) -> dict[str, Any]:
 # --- against the binary ------------------------------------------------------------------------
 
 
-def test_the_defaults_are_the_binarys() -> None:
+def test_the_defaults_are_the_binarys(tmp_path: Path) -> None:
     """`rgfacl play`, `train` and `reproduce` with only their required arguments, and the Python
     functions with the same: the defaults exist once (the library's requests), so the JSON is
     equal key for key and value for value."""
@@ -78,10 +78,10 @@ def test_the_defaults_are_the_binarys() -> None:
     del play["path"]
     assert json.loads(json.dumps(play)) == run_binary("play")
     train = rgfacl.train()
-    assert {k: v for k, v in train.items() if k not in EXTRA_KEYS} == run_binary("train", "--out", str(ROOT / "target" / "defaults-train"))
+    assert {k: v for k, v in train.items() if k not in EXTRA_KEYS} == run_binary("train", "--out", str(tmp_path / "train"))
     table = rgfacl.reproduce(table=2)
     assert {k: v for k, v in table.items() if k not in EXTRA_KEYS} == run_binary(
-        "reproduce", "--table", "2", "--out", str(ROOT / "target" / "defaults-table2"))
+        "reproduce", "--table", "2", "--out", str(tmp_path / "table2"))
     assert (play["game"], play["evader"], play["evader_start"]) == (1, "simple", [-10.0, -10.0])
     assert (train["game"], train["episodes"], train["steps"], train["trials"], train["seed"]) == (
         2, 200, 3000, 20, 1)
@@ -124,9 +124,9 @@ def test_train_equals_the_binary_json_and_files(tmp_path: Path) -> None:
         assert (int(row["trial"]), float(row["start_x"])) == (mine["trial"], mine["start_x"])
 
 
-def test_reproduce_table_equals_the_binary_json() -> None:
+def test_reproduce_table_equals_the_binary_json(tmp_path: Path) -> None:
     expected = run_binary("reproduce", "--table", "2", "--trials", "2", "--seed", "5",
-                          "--episodes", "2", "--steps", "150")
+                          "--episodes", "2", "--steps", "150", "--out", str(tmp_path / "t2"))
     got = rgfacl.reproduce(table=2, trials=2, seed=5, _episodes=2, _steps=150)
     assert set(got) == set(expected) | EXTRA_KEYS
     assert {k: got[k] for k in expected} == expected
