@@ -1,0 +1,136 @@
+"""The map's analysis (docs/claim.md): RGFACL against QLFIS at every point of a sweep.
+
+    python scripts/claim_map.py SWEEP_DIR OUT_PREFIX
+
+reads `SWEEP_DIR/rows.json` and `SWEEP_DIR/games.csv` (written by `rgfacl sweep`) and writes
+`OUT_PREFIX.md` (one table per start set, and a summary) and `OUT_PREFIX-<capture test>.png`
+heatmaps (needs matplotlib).
+
+Per point and start set, a trial's outcome is whether its trained pursuer captured from every
+start of the set. RGFACL's trial k and QLFIS's trial k are trained from the same training
+starts (common random numbers), so the outcomes are paired: the exact McNemar test compares
+them, and Holm's correction adjusts the p-values for the number of points. "Better" and
+"worse" mean an adjusted p below 0.05, in the direction of the difference.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import sys
+from collections import defaultdict
+from pathlib import Path
+from typing import Any
+
+import rgfacl.stats as stats
+
+ALPHA = 0.05
+
+
+def load(folder: Path) -> tuple[list[dict[str, Any]], dict[tuple[int, str, str], dict[int, bool]]]:
+    rows = json.loads((folder / "rows.json").read_text())
+    every: dict[tuple[int, str, str], dict[int, bool]] = defaultdict(dict)
+    with open(folder / "games.csv", newline="") as f:
+        for g in csv.DictReader(f):
+            if g["trial"] == "":
+                continue
+            key = (int(g["point"]), g["algorithm"], g["starts"])
+            t = int(g["trial"])
+            every[key][t] = every[key].get(t, True) and g["captured"] == "true"
+    return rows, every
+
+
+def axes_of(rows: list[dict[str, Any]]) -> list[str]:
+    fixed = {"point", "algorithm", "starts", "trials", "games", "captures", "capture_rate",
+             "capture_rate_lo", "capture_rate_hi", "mean_capture_time", "capture_time_sd",
+             "capture_time_lo", "capture_time_hi", "mean_min_distance", "trial_captures"}
+    return [k for k in rows[0] if k not in fixed and "." in k]
+
+
+def rate(r: dict[str, Any]) -> str:
+    return f"{100 * r['capture_rate']:.0f}% ({100 * r['capture_rate_lo']:.0f}-{100 * r['capture_rate_hi']:.0f})"
+
+
+def main(folder: Path, prefix: Path) -> None:
+    rows, every = load(folder)
+    axes = axes_of(rows)
+    by = {(r["point"], r["algorithm"], r["starts"]): r for r in rows}
+    points = sorted({r["point"] for r in rows})
+    out = [f"<!-- written by: python scripts/claim_map.py {folder} {prefix} -->", ""]
+    summary = []
+    for starts in ("evaluation", "validation"):
+        tests = []
+        for p in points:
+            a = every[(p, "rgfacl", starts)]
+            b = every[(p, "qlfis", starts)]
+            trials = sorted(a)
+            m = stats.mcnemar_exact([a[t] for t in trials], [b[t] for t in trials])
+            tests.append((p, m))
+        adjusted = stats.holm([m["p_value"] for _, m in tests])
+        out += [f"### {starts.capitalize()} starts", "",
+                "Capture rate over games (95 % Wilson interval); McNemar on trials that captured "
+                "from every start: RGFACL only / QLFIS only, exact p, Holm-adjusted p.", "",
+                "| " + " | ".join(axes) + " | RGFACL | QLFIS | FACL | RG only / QL only | p | p (Holm) | verdict |",
+                "|" + "---|" * (len(axes) + 7)]
+        verdicts = defaultdict(int)
+        pattern = []
+        for (p, m), q in zip(tests, adjusted):
+            r, ql = by[(p, "rgfacl", starts)], by[(p, "qlfis", starts)]
+            fa = by.get((p, "facl", starts))
+            if q < ALPHA:
+                v = "RGFACL better" if m["first_only"] > m["second_only"] else "RGFACL worse"
+            else:
+                v = "not distinguishable"
+            verdicts[v] += 1
+            if (r["capture_rate"] == 1.0 and 0.2 <= ql["capture_rate"] <= 0.5
+                    and fa is not None and fa["capture_rate"] == 0.0):
+                pattern.append(p)
+            values = [str(r[k]) for k in axes]
+            out.append("| " + " | ".join(values) + f" | {rate(r)} | {rate(ql)} | {rate(fa) if fa else '-'} | "
+                       f"{m['first_only']} / {m['second_only']} | {m['p_value']:.3g} | {q:.3g} | {v} |")
+        n = len(points)
+        summary.append(f"- {starts} starts: RGFACL significantly better at {verdicts['RGFACL better']} "
+                       f"of {n} points, significantly worse at {verdicts['RGFACL worse']}, not "
+                       f"distinguishable at {verdicts['not distinguishable']}; the paper's pattern "
+                       f"(RGFACL 100 %, QLFIS 20-50 %, FACL 0 %) at "
+                       f"{', '.join(map(str, pattern)) if pattern else 'no point'}.")
+        out.append("")
+    out += ["### Summary", ""] + summary + [""]
+    Path(f"{prefix}.md").write_text("\n".join(out))
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        from rgfacl.plot import heatmap
+    except ImportError:
+        print("matplotlib not installed: no heatmaps")
+        return
+    if len(axes) >= 2:
+        x, y = axes[0], axes[1]
+        rest = axes[2:]
+        groups = defaultdict(list)
+        for r in rows:
+            groups[tuple(r[k] for k in rest)].append(r)
+        for key, group in groups.items():
+            fig, axs = plt.subplots(1, 2, figsize=(9, 3.5))
+            for ax, algo in zip(axs, ("rgfacl", "qlfis")):
+                heatmap(group, x, y, "capture_rate", algorithm=algo, starts="evaluation", ax=ax)
+            # One colour scale for both panels, so equal colours are equal rates.
+            images = [im for ax in axs for im in ax.images]
+            lo = min(float(im.get_array().min()) for im in images)
+            hi = max(float(im.get_array().max()) for im in images)
+            for im in images:
+                im.set_clim(lo, hi)
+            name = "-".join(str(k) for k in key) or "all"
+            fig.suptitle(", ".join(f"{k} = {v}" for k, v in zip(rest, key)))
+            fig.tight_layout()
+            fig.savefig(f"{prefix}-{name}.png", dpi=110)
+            plt.close(fig)
+            print(f"drew {prefix}-{name}.png")
+    print(f"wrote {prefix}.md")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        sys.exit("usage: python scripts/claim_map.py SWEEP_DIR OUT_PREFIX")
+    main(Path(sys.argv[1]), Path(sys.argv[2]))
