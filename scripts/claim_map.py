@@ -74,6 +74,7 @@ def main(folder: Path, prefix: Path) -> None:
                 "|" + "---|" * (len(axes) + 7)]
         verdicts = defaultdict(int)
         pattern = []
+        per_axis: dict[tuple[str, str], list[tuple[float, float]]] = defaultdict(list)
         for (p, m), q in zip(tests, adjusted):
             r, ql = by[(p, "rgfacl", starts)], by[(p, "qlfis", starts)]
             fa = by.get((p, "facl", starts))
@@ -82,6 +83,9 @@ def main(folder: Path, prefix: Path) -> None:
             else:
                 v = "not distinguishable"
             verdicts[v] += 1
+            for k in axes:
+                per_axis[(k, json.dumps(r[k], sort_keys=True))].append(
+                    (r["capture_rate"] - ql["capture_rate"], m["p_value"]))
             if (r["capture_rate"] == 1.0 and 0.2 <= ql["capture_rate"] <= 0.5
                     and fa is not None and fa["capture_rate"] == 0.0):
                 pattern.append(p)
@@ -94,6 +98,16 @@ def main(folder: Path, prefix: Path) -> None:
                        f"distinguishable at {verdicts['not distinguishable']}; the paper's pattern "
                        f"(RGFACL 100 %, QLFIS 20-50 %, FACL 0 %) at "
                        f"{', '.join(map(str, pattern)) if pattern else 'no point'}.")
+        out += ["", f"Where RGFACL and QLFIS differ ({starts} starts), by the value of each axis: the mean "
+                "over those points of RGFACL's capture rate minus QLFIS's, and the points where the "
+                "unadjusted McNemar p is below 0.05 (RGFACL ahead / behind).", "",
+                "| axis | value | points | mean rate difference | raw p < 0.05 (ahead / behind) |",
+                "|---|---|---|---|---|"]
+        for (k, val), ds in sorted(per_axis.items(), key=lambda kv: axes.index(kv[0][0])):
+            ahead = sum(1 for d, q in ds if q < ALPHA and d > 0)
+            behind = sum(1 for d, q in ds if q < ALPHA and d < 0)
+            mean = sum(d for d, _ in ds) / len(ds)
+            out.append(f"| {k} | `{val}` | {len(ds)} | {100 * mean:+.1f} pp | {ahead} / {behind} |")
         out.append("")
     out += ["### Summary", ""] + summary + [""]
     Path(f"{prefix}.md").write_text("\n".join(out))
@@ -111,6 +125,9 @@ def main(folder: Path, prefix: Path) -> None:
         groups = defaultdict(list)
         for r in rows:
             groups[tuple(r[k] for k in rest)].append(r)
+        if len(groups) > 4:
+            print(f"{len(groups)} combinations of the other axes: no heatmaps (at most 4)")
+            groups = {}
         for key, group in groups.items():
             fig, axs = plt.subplots(1, 2, figsize=(9, 3.5))
             for ax, algo in zip(axs, ("rgfacl", "qlfis")):
