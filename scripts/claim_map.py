@@ -47,6 +47,13 @@ def axes_of(rows: list[dict[str, Any]]) -> list[str]:
     return [k for k in rows[0] if k not in fixed and "." in k]
 
 
+def short(v: Any) -> Any:
+    """A schedule table as `constant 0.8` or `exponential 1.5`; other values as they are."""
+    if isinstance(v, dict) and "kind" in v:
+        return f"{v['kind']} {v.get('value', v.get('start'))}"
+    return json.dumps(v) if isinstance(v, (dict, list)) else v
+
+
 def rate(r: dict[str, Any]) -> str:
     return f"{100 * r['capture_rate']:.0f}% ({100 * r['capture_rate_lo']:.0f}-{100 * r['capture_rate_hi']:.0f})"
 
@@ -84,12 +91,12 @@ def main(folder: Path, prefix: Path) -> None:
                 v = "not distinguishable"
             verdicts[v] += 1
             for k in axes:
-                per_axis[(k, json.dumps(r[k], sort_keys=True))].append(
+                per_axis[(k, str(short(r[k])))].append(
                     (r["capture_rate"] - ql["capture_rate"], m["p_value"]))
             if (r["capture_rate"] == 1.0 and 0.2 <= ql["capture_rate"] <= 0.5
                     and fa is not None and fa["capture_rate"] == 0.0):
                 pattern.append(p)
-            values = [str(r[k]) for k in axes]
+            values = [str(short(r[k])) for k in axes]
             out.append("| " + " | ".join(values) + f" | {rate(r)} | {rate(ql)} | {rate(fa) if fa else '-'} | "
                        f"{m['first_only']} / {m['second_only']} | {m['p_value']:.3g} | {q:.3g} | {v} |")
         n = len(points)
@@ -119,6 +126,7 @@ def main(folder: Path, prefix: Path) -> None:
     except ImportError:
         print("matplotlib not installed: no heatmaps")
         return
+    rows = [{k: short(v) if k in axes else v for k, v in r.items()} for r in rows]
     if len(axes) >= 2:
         x, y = axes[0], axes[1]
         rest = axes[2:]
