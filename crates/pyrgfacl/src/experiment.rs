@@ -43,7 +43,8 @@ use crate::train::RunConfig;
 // Running with the GIL released, with an optional progress line
 // ---------------------------------------------------------------------------------------------
 
-fn write_stderr(text: &str) {
+/// Writes `text` to Python's `sys.stderr` (so notebooks show it), re-attaching to do so.
+pub(crate) fn write_stderr(text: &str) {
     Python::attach(|py| {
         if let Ok(err) = py.import("sys").and_then(|s| s.getattr("stderr")) {
             let _ = err.call_method1("write", (text,));

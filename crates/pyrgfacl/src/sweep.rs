@@ -24,7 +24,7 @@ use pe_sim::experiment::sweep::{
 };
 use pyo3::prelude::*;
 
-use crate::experiment::detached;
+use crate::experiment::{detached, write_stderr};
 
 use crate::convert::{count, seed as seed_arg};
 use crate::error::{arg, Result};
@@ -114,15 +114,6 @@ pub fn sweep_assemble(py: Python<'_>, resolved: &str, out: PathBuf) -> Result<St
     let plan = plan_of(resolved)?;
     let run = py.detach(|| assemble(&plan, &out))?;
     Ok(run.rows_json())
-}
-
-fn write_stderr(text: &str) {
-    Python::attach(|py| {
-        if let Ok(err) = py.import("sys").and_then(|s| s.getattr("stderr")) {
-            let _ = err.call_method1("write", (text,));
-            let _ = err.call_method0("flush");
-        }
-    });
 }
 
 /// The local backend: every point still to run, points and trials in one rayon pool; returns

@@ -322,6 +322,16 @@ struct PlayArgs {
     #[arg(long, value_parser = strategy_parser())]
     evader: Option<Strategy>,
 
+    #[command(flatten)]
+    game_run: GameRunArgs,
+
+    #[command(flatten)]
+    common: Common,
+}
+
+/// The flags of one noise-free game that `play` and `eval` share.
+#[derive(Debug, Args)]
+struct GameRunArgs {
     /// The evader's start, e.g. `--evader-start=-5,9` [default: the config's game.evader x, y,
     /// (-10, -10) unless changed].
     #[arg(long, value_name = "X,Y", value_parser = parse_point, allow_hyphen_values = true)]
@@ -330,9 +340,6 @@ struct PlayArgs {
     /// Maximum number of steps [default: the game's episode length, 600 or 3000].
     #[arg(long, value_name = "N", value_parser = parse_count)]
     steps: Option<usize>,
-
-    #[command(flatten)]
-    common: Common,
 
     /// Write the trajectory (t, x_p, y_p, theta_p, x_e, y_e, theta_e, d) to this CSV file.
     #[arg(long, value_name = "FILE.csv")]
@@ -344,12 +351,12 @@ fn run_play_cmd(args: PlayArgs) -> Result<()> {
         game: args.game,
         pursuer: args.pursuer.map(Policy::Strategy),
         evader: args.evader.map(Policy::Strategy),
-        evader_start: args.evader_start,
-        steps: args.steps,
+        evader_start: args.game_run.evader_start,
+        steps: args.game_run.steps,
         config: args.common.run_config()?,
-        record_path: args.path.is_some(),
+        record_path: args.game_run.path.is_some(),
     };
-    let report = play_to(&req.resolve()?, args.path.as_deref())?;
+    let report = play_to(&req.resolve()?, args.game_run.path.as_deref())?;
     print_out(args.common.json, &report, || report.render_text())
 }
 
@@ -419,16 +426,16 @@ fn game_parser() -> impl clap::builder::TypedValueParser<Value = PaperGame> {
     clap::builder::PossibleValuesParser::new(["1", "2", "3"]).try_map(|s| s.parse::<PaperGame>())
 }
 
-/// A progress bar over `total` episodes on stderr; hidden with `--quiet` or when stderr is not
-/// a terminal.
-fn progress_bar(total: u64, quiet: bool) -> ProgressBar {
+/// A progress bar over `total` units (`episodes`, `points`) on stderr; hidden with `--quiet` or
+/// when stderr is not a terminal.
+fn progress_bar(total: u64, unit: &str, quiet: bool) -> ProgressBar {
     if quiet || !std::io::stderr().is_terminal() {
         return ProgressBar::hidden();
     }
     let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr());
-    let style = ProgressStyle::with_template(
-        "{elapsed_precise} [{wide_bar}] {pos}/{len} episodes, eta {eta}",
-    )
+    let style = ProgressStyle::with_template(&format!(
+        "{{elapsed_precise}} [{{wide_bar}}] {{pos}}/{{len}} {unit}, eta {{eta}}"
+    ))
     .unwrap_or_else(|_| ProgressStyle::default_bar())
     .progress_chars("=> ");
     bar.set_style(style);
@@ -467,7 +474,7 @@ fn run_train_cmd(args: TrainArgs) -> Result<()> {
     };
     let plan = req.resolve()?;
     let (dir, mode) = args.out.resolve(|| plan.default_out());
-    let bar = progress_bar(plan.total_episodes(), args.common.quiet);
+    let bar = progress_bar(plan.total_episodes(), "episodes", args.common.quiet);
     let tick = || bar.inc(1);
     let control = Control::new(&tick).with_cancel(&CANCEL).with_folder(mode);
     let run = run_train(&plan, Some(&dir), &control);
@@ -493,7 +500,7 @@ fn run_reproduce_cmd(args: ReproduceArgs) -> Result<()> {
     };
     let plan = req.resolve()?;
     let (dir, mode) = args.out.resolve(|| plan.default_out());
-    let bar = progress_bar(plan.total_episodes(), args.common.quiet);
+    let bar = progress_bar(plan.total_episodes(), "episodes", args.common.quiet);
     let tick = || bar.inc(1);
     let control = Control::new(&tick).with_cancel(&CANCEL).with_folder(mode);
     let run = run_reproduce(&plan, Some(&dir), &control);
@@ -527,20 +534,11 @@ struct EvalArgs {
     #[arg(long, value_parser = game_parser())]
     game: Option<PaperGame>,
 
-    /// The evader's start, e.g. `--evader-start=-5,9` [default: the config's game.evader x, y].
-    #[arg(long, value_name = "X,Y", value_parser = parse_point, allow_hyphen_values = true)]
-    evader_start: Option<(f64, f64)>,
-
-    /// Maximum number of steps [default: the game's episode length, 600 or 3000].
-    #[arg(long, value_name = "N", value_parser = parse_count)]
-    steps: Option<usize>,
+    #[command(flatten)]
+    game_run: GameRunArgs,
 
     #[command(flatten)]
     common: Common,
-
-    /// Write the trajectory to this CSV file.
-    #[arg(long, value_name = "FILE.csv")]
-    path: Option<PathBuf>,
 }
 
 fn run_eval_cmd(args: EvalArgs) -> Result<()> {
@@ -561,12 +559,12 @@ fn run_eval_cmd(args: EvalArgs) -> Result<()> {
         game: Some(game),
         pursuer: Some(Policy::Learned(c.pursuer.actor.clone())),
         evader: Some(evader),
-        evader_start: args.evader_start,
-        steps: args.steps,
+        evader_start: args.game_run.evader_start,
+        steps: args.game_run.steps,
         config: args.common.run_config()?,
-        record_path: args.path.is_some(),
+        record_path: args.game_run.path.is_some(),
     };
-    let report = play_to(&req.resolve()?, args.path.as_deref())?;
+    let report = play_to(&req.resolve()?, args.game_run.path.as_deref())?;
     print_out(args.common.json, &report, || report.render_text())
 }
 
@@ -628,20 +626,8 @@ fn run_sweep_cmd(args: SweepArgs) -> Result<()> {
     req.seed = args.seed;
     let plan = req.resolve()?;
     let todo = prepare_folder(&plan, &args.out, args.resume)?;
-    let bar = if args.quiet || !std::io::stderr().is_terminal() {
-        ProgressBar::hidden()
-    } else {
-        let bar =
-            ProgressBar::with_draw_target(Some(plan.len() as u64), ProgressDrawTarget::stderr());
-        let style = ProgressStyle::with_template(
-            "{elapsed_precise} [{wide_bar}] {pos}/{len} points, eta {eta}",
-        )
-        .unwrap_or_else(|_| ProgressStyle::default_bar())
-        .progress_chars("=> ");
-        bar.set_style(style);
-        bar.set_position((plan.len() - todo.len()) as u64);
-        bar
-    };
+    let bar = progress_bar(plan.len() as u64, "points", args.quiet);
+    bar.set_position((plan.len() - todo.len()) as u64);
     let nothing = || {};
     let control = Control::new(&nothing).with_cancel(&CANCEL);
     let run = run_sweep(&plan, &args.out, true, &|| bar.inc(1), &control);
