@@ -3,7 +3,7 @@
 //!
 //! `cargo run --release -p fuzzy-core --example pendulum_port -- <algo> <episodes> <seed> '<AgentConfig JSON>'`
 use fuzzy_core::agent::{Agent, AgentConfig, AgentSpec};
-use fuzzy_core::episode::{self, Environment, LearnOptions, Transition};
+use fuzzy_core::episode::{self, Environment, LearnOptions, Outcome};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::f64::consts::PI;
@@ -20,14 +20,15 @@ fn wrap(x: f64) -> f64 {
 
 impl Environment for Pendulum {
     type Error = String;
-    fn reset(&mut self, seed: u64) -> Result<Vec<f64>, String> {
+    fn reset(&mut self, seed: u64, obs: &mut [f64]) -> Result<(), String> {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         self.th = rng.random_range(-PI..PI);
         self.thdot = rng.random_range(-1.0..1.0);
         self.t = 0;
-        Ok(vec![self.th, self.thdot])
+        obs.copy_from_slice(&[self.th, self.thdot]);
+        Ok(())
     }
-    fn step(&mut self, a: &[f64]) -> Result<Transition, String> {
+    fn step(&mut self, a: &[f64], obs: &mut [f64]) -> Result<Outcome, String> {
         let u = a[0].clamp(-2.0, 2.0);
         let cost = wrap(self.th).powi(2) + 0.1 * self.thdot.powi(2) + 0.001 * u * u;
         let thdot =
@@ -35,8 +36,8 @@ impl Environment for Pendulum {
         self.th += thdot * 0.05;
         self.thdot = thdot;
         self.t += 1;
-        Ok(Transition {
-            obs: vec![wrap(self.th), self.thdot],
+        obs.copy_from_slice(&[wrap(self.th), self.thdot]);
+        Ok(Outcome {
             reward: -cost,
             terminated: false,
             truncated: self.t >= 200,
@@ -52,14 +53,15 @@ struct MountainCar {
 
 impl Environment for MountainCar {
     type Error = String;
-    fn reset(&mut self, seed: u64) -> Result<Vec<f64>, String> {
+    fn reset(&mut self, seed: u64, obs: &mut [f64]) -> Result<(), String> {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         self.pos = rng.random_range(-0.6..-0.4);
         self.vel = 0.0;
         self.t = 0;
-        Ok(vec![self.pos, self.vel])
+        obs.copy_from_slice(&[self.pos, self.vel]);
+        Ok(())
     }
-    fn step(&mut self, a: &[f64]) -> Result<Transition, String> {
+    fn step(&mut self, a: &[f64], obs: &mut [f64]) -> Result<Outcome, String> {
         let f = a[0].clamp(-1.0, 1.0);
         self.vel = (self.vel + f * 0.0015 - 0.0025 * (3.0 * self.pos).cos()).clamp(-0.07, 0.07);
         self.pos = (self.pos + self.vel).clamp(-1.2, 0.6);
@@ -68,8 +70,8 @@ impl Environment for MountainCar {
         }
         self.t += 1;
         let done = self.pos >= 0.45 && self.vel >= 0.0;
-        Ok(Transition {
-            obs: vec![self.pos, self.vel],
+        obs.copy_from_slice(&[self.pos, self.vel]);
+        Ok(Outcome {
             reward: if done { 100.0 } else { 0.0 } - 0.1 * f * f,
             terminated: done,
             truncated: self.t >= 999,

@@ -1,35 +1,44 @@
 //! The episode loop, written once: an [`Environment`] trait (reset with a seed, step with an
-//! action) and the act → step → learn driver around an [`Agent`], with periodic noise-free
-//! evaluation and best-snapshot keeping.
+//! action), a [`Learner`] trait (act, learn, predict), and the act → step → learn driver
+//! between them ([`run_episode`], [`run_episode_from`]), with [`learn`] on top for an
+//! [`Agent`]: periodic noise-free evaluation and best-snapshot keeping.
 //!
 //! One training episode (Algorithm 1, steps 3–13, with Gymnasium's end-of-episode flags):
 //!
-//! 1. [`Agent::begin_episode`] (rates from the schedules), $\mathbf s_0$ = `env.reset(seed)`;
-//! 2. repeat: $\mathbf a_t$ = [`Agent::act`]$(\mathbf s_t)$ (explored, clipped to the action
-//!    space); $(\mathbf s_{t+1}, r_t, \text{terminated}, \text{truncated})$ = `env.step`$(\mathbf a_t)$;
-//!    [`Agent::learn`]$(r_t, \mathbf s_{t+1}, \text{terminated})$ (truncation bootstraps);
+//! 1. [`Learner::begin_episode`] (rates from the schedules), $\mathbf s_0$ from `env.reset(seed)`;
+//! 2. repeat: $\mathbf a_t$ = [`Learner::act`]$(\mathbf s_t)$ (explored);
+//!    $(\mathbf s_{t+1}, r_t, \text{terminated}, \text{truncated})$ = `env.step`$(\mathbf a_t)$;
+//!    [`Learner::learn`]$(r_t, \mathbf s_{t+1}, \text{terminated})$ (truncation bootstraps);
 //! 3. until terminated or truncated (or `max_steps`, which counts as a truncation).
 //!
-//! An evaluation episode runs [`Agent::predict`] instead and learns nothing.
+//! An evaluation episode runs [`Learner::predict`] instead and learns nothing.
+//!
+//! Two learners implement [`Learner`]: the general [`Agent`] (observation ranges, several
+//! actions, clipping; see [`crate::agent`]) and [`ActorCriticLearner`], the paper's
+//! [`ActorCritic`] as the pursuit–evasion games train it (one action, states in their own
+//! units). The loop passes observations through two buffers it allocates once per episode, so a
+//! step allocates nothing.
 //!
 //! ```
 //! use fuzzy_core::agent::{Agent, AgentConfig, AgentSpec};
-//! use fuzzy_core::episode::{self, Environment, LearnOptions, Transition};
+//! use fuzzy_core::episode::{self, Environment, LearnOptions, Outcome};
 //! use fuzzy_core::Algorithm;
 //!
 //! /// x' = x + a; reward -|x'|; 20 steps.
 //! struct Line { x: f64, t: usize }
 //! impl Environment for Line {
 //!     type Error = std::convert::Infallible;
-//!     fn reset(&mut self, seed: u64) -> Result<Vec<f64>, Self::Error> {
+//!     fn reset(&mut self, seed: u64, obs: &mut [f64]) -> Result<(), Self::Error> {
 //!         self.x = (seed % 7) as f64 / 3.5 - 1.0;
 //!         self.t = 0;
-//!         Ok(vec![self.x])
+//!         obs[0] = self.x;
+//!         Ok(())
 //!     }
-//!     fn step(&mut self, a: &[f64]) -> Result<Transition, Self::Error> {
+//!     fn step(&mut self, a: &[f64], obs: &mut [f64]) -> Result<Outcome, Self::Error> {
 //!         self.x += a[0];
 //!         self.t += 1;
-//!         Ok(Transition { obs: vec![self.x], reward: -self.x.abs(), terminated: false, truncated: self.t == 20 })
+//!         obs[0] = self.x;
+//!         Ok(Outcome { reward: -self.x.abs(), terminated: false, truncated: self.t == 20 })
 //!     }
 //! }
 //! let spec = AgentSpec {
@@ -46,40 +55,198 @@
 use thiserror::Error;
 
 use crate::agent::{Agent, AgentError};
+use crate::approx::ValueApproximator;
+use crate::error::{FisError, LearnerError};
 use crate::fis::Fis;
+use crate::learner::{Action, ActorCritic, CriticStep};
 
-/// What an environment returns from one step.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Transition {
-    /// The next observation $\mathbf s_{t+1}$.
-    pub obs: Vec<f64>,
+/// What an environment reports from one step, besides the next observation (which it writes
+/// into the buffer it is handed).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Outcome {
     /// The reward $r_t$ (unscaled).
     pub reward: f64,
-    /// The task ended (a goal reached, a failure): nothing is bootstrapped from `obs`.
+    /// The task ended (a goal reached, a failure, a capture): nothing is bootstrapped from the
+    /// next observation.
     pub terminated: bool,
-    /// The episode was cut short (a time limit): the value of `obs` is bootstrapped.
+    /// The episode was cut short (a time limit): the next observation's value is bootstrapped.
     pub truncated: bool,
 }
 
-/// A task with box observations and actions, Gymnasium-style.
+/// A task with box observations and actions, Gymnasium-style. Observations are written into
+/// a buffer of the learner's [`Learner::n_obs`] values, every component each time.
 pub trait Environment {
     /// What can go wrong inside the environment.
     type Error;
-    /// Start an episode from a state drawn with `seed`; return the first observation.
-    fn reset(&mut self, seed: u64) -> Result<Vec<f64>, Self::Error>;
-    /// Apply `action` (already within the action bounds).
-    fn step(&mut self, action: &[f64]) -> Result<Transition, Self::Error>;
+    /// Start an episode from a state drawn with `seed`; write the first observation to `obs`.
+    fn reset(&mut self, seed: u64, obs: &mut [f64]) -> Result<(), Self::Error>;
+    /// Apply `action` (as the learner chose it); write the next observation to `obs`.
+    fn step(&mut self, action: &[f64], obs: &mut [f64]) -> Result<Outcome, Self::Error>;
 }
 
-/// An error from the environment or from the agent.
+/// What the episode loop needs of a learner.
+pub trait Learner {
+    /// What can go wrong (a bad observation, a diverging step).
+    type Error;
+    /// Observation components.
+    fn n_obs(&self) -> usize;
+    /// Action components.
+    fn n_actions(&self) -> usize;
+    /// Start a training episode (rates and exploration from the schedules).
+    fn begin_episode(&mut self);
+    /// The explored action at `obs`, to send to the environment. Must be followed by
+    /// [`Learner::learn`] for this transition.
+    fn act(&mut self, obs: &[f64]) -> Result<&[f64], Self::Error>;
+    /// Learn from the transition after the last [`Learner::act`]: reward, next observation,
+    /// and whether the task terminated (no bootstrap). Returns the critic's step.
+    fn learn(
+        &mut self,
+        reward: f64,
+        next_obs: &[f64],
+        terminated: bool,
+    ) -> Result<CriticStep, Self::Error>;
+    /// The noise-free action at `obs`, written to `action`; learns nothing.
+    fn predict(&mut self, obs: &[f64], action: &mut [f64]) -> Result<(), Self::Error>;
+}
+
+impl Learner for Agent {
+    type Error = AgentError;
+    fn n_obs(&self) -> usize {
+        Agent::n_obs(self)
+    }
+    fn n_actions(&self) -> usize {
+        Agent::n_actions(self)
+    }
+    fn begin_episode(&mut self) {
+        Agent::begin_episode(self)
+    }
+    fn act(&mut self, obs: &[f64]) -> Result<&[f64], AgentError> {
+        Agent::act(self, obs)
+    }
+    fn learn(
+        &mut self,
+        reward: f64,
+        next_obs: &[f64],
+        terminated: bool,
+    ) -> Result<CriticStep, AgentError> {
+        Agent::learn(self, reward, next_obs, terminated)
+    }
+    fn predict(&mut self, obs: &[f64], action: &mut [f64]) -> Result<(), AgentError> {
+        Agent::predict(self, obs, action)
+    }
+}
+
+/// The paper's [`ActorCritic`] as an episode [`Learner`]: one action (the explored $u_c$),
+/// states in the task's own units. It keeps $\mathbf s_t$ and the [`Action`] between
+/// [`Learner::act`] and [`Learner::learn`], and counts episodes for the schedules (the first
+/// [`Learner::begin_episode`] is episode 0).
+#[derive(Debug, Clone)]
+pub struct ActorCriticLearner<C = Fis> {
+    inner: ActorCritic<C>,
+    episodes: usize,
+    s: Vec<f64>,
+    action: Option<Action>,
+    out: [f64; 1],
+}
+
+impl<C: ValueApproximator> ActorCriticLearner<C> {
+    /// Wrap `inner`, which has begun no episode yet.
+    pub fn new(inner: ActorCritic<C>) -> Self {
+        let n = inner.actor.n_inputs();
+        ActorCriticLearner {
+            inner,
+            episodes: 0,
+            s: vec![0.0; n],
+            action: None,
+            out: [0.0],
+        }
+    }
+    /// The learner.
+    pub fn inner(&self) -> &ActorCritic<C> {
+        &self.inner
+    }
+    /// The learner, unwrapped.
+    pub fn into_inner(self) -> ActorCritic<C> {
+        self.inner
+    }
+    /// Training episodes begun.
+    pub fn episodes(&self) -> usize {
+        self.episodes
+    }
+    fn check_len(&self, field: &'static str, obs: &[f64]) -> Result<(), LearnerError> {
+        if obs.len() == self.s.len() {
+            return Ok(());
+        }
+        Err(FisError::Length {
+            field,
+            expected: self.s.len(),
+            found: obs.len(),
+        }
+        .into())
+    }
+}
+
+impl<C: ValueApproximator> Learner for ActorCriticLearner<C> {
+    type Error = LearnerError;
+    fn n_obs(&self) -> usize {
+        self.s.len()
+    }
+    fn n_actions(&self) -> usize {
+        1
+    }
+    fn begin_episode(&mut self) {
+        self.inner.begin_episode(self.episodes);
+        self.episodes += 1;
+        self.action = None;
+    }
+    fn act(&mut self, obs: &[f64]) -> Result<&[f64], LearnerError> {
+        self.check_len("observation", obs)?;
+        let a = self.inner.act(obs)?;
+        self.s.copy_from_slice(obs);
+        self.action = Some(a);
+        self.out[0] = a.u_c;
+        Ok(&self.out)
+    }
+    fn learn(
+        &mut self,
+        reward: f64,
+        next_obs: &[f64],
+        terminated: bool,
+    ) -> Result<CriticStep, LearnerError> {
+        let a = self.action.take().ok_or(LearnerError::NoAction)?;
+        self.check_len("next observation", next_obs)?;
+        self.inner.learn(&self.s, a, reward, next_obs, terminated)
+    }
+    fn predict(&mut self, obs: &[f64], action: &mut [f64]) -> Result<(), LearnerError> {
+        self.check_len("observation", obs)?;
+        if action.len() != 1 {
+            return Err(FisError::Length {
+                field: "action",
+                expected: 1,
+                found: action.len(),
+            }
+            .into());
+        }
+        action[0] = self.inner.greedy(obs)?;
+        Ok(())
+    }
+}
+
+/// An error from the environment or from the learner.
 #[derive(Debug, Clone, PartialEq, Error)]
-pub enum RunError<E> {
+pub enum RunError<E, L = AgentError> {
     /// The environment (or a callback) failed.
     #[error("environment error: {0:?}")]
     Env(E),
-    /// The agent rejected something (a bad observation, a diverging step).
-    #[error(transparent)]
-    Agent(#[from] AgentError),
+    /// The learner rejected something (a bad observation, a diverging step).
+    #[error("{0}")]
+    Learner(L),
+}
+
+impl<E> From<AgentError> for RunError<E, AgentError> {
+    fn from(e: AgentError) -> Self {
+        RunError::Learner(e)
+    }
 }
 
 /// How one episode ended, and what it earned.
@@ -91,6 +258,8 @@ pub struct EpisodeStats {
     pub steps: usize,
     /// Whether it ended by termination (rather than truncation).
     pub terminated: bool,
+    /// Mean $|\Delta_t|$ of the critic over the episode's steps (0 when evaluating).
+    pub mean_abs_td: f64,
 }
 
 /// Whether an episode learns (explored actions) or evaluates (noise-free actions).
@@ -104,53 +273,85 @@ pub enum Mode {
 
 /// Run one episode from `env.reset(seed)`. `max_steps` truncates it if the environment has no
 /// time limit of its own.
-pub fn run_episode<E: Environment>(
-    agent: &mut Agent,
+pub fn run_episode<L: Learner, E: Environment>(
+    learner: &mut L,
     env: &mut E,
     seed: u64,
     mode: Mode,
     max_steps: Option<usize>,
-) -> Result<EpisodeStats, RunError<E::Error>> {
+) -> Result<EpisodeStats, RunError<E::Error, L::Error>> {
+    run_episode_from(
+        learner,
+        env,
+        |env, obs| env.reset(seed, obs),
+        mode,
+        max_steps,
+    )
+}
+
+/// Run one episode that `start` begins: it puts `env` in its first state and writes the first
+/// observation (for a caller that draws starts its own way; [`run_episode`] resets with a
+/// seed). This is the loop every episode in the crate, and the pursuit–evasion training, runs.
+pub fn run_episode_from<L: Learner, E: Environment>(
+    learner: &mut L,
+    env: &mut E,
+    start: impl FnOnce(&mut E, &mut [f64]) -> Result<(), E::Error>,
+    mode: Mode,
+    max_steps: Option<usize>,
+) -> Result<EpisodeStats, RunError<E::Error, L::Error>> {
     if mode == Mode::Learn {
-        agent.begin_episode();
+        learner.begin_episode();
     }
-    let mut obs = env.reset(seed).map_err(RunError::Env)?;
-    let mut action = vec![0.0; agent.n_actions()];
-    let mut ret = 0.0;
-    let mut steps = 0;
+    let mut obs = vec![0.0; learner.n_obs()];
+    let mut next = vec![0.0; learner.n_obs()];
+    let mut action = vec![0.0; learner.n_actions()];
+    start(env, &mut obs).map_err(RunError::Env)?;
+    let (mut ret, mut td_sum, mut steps) = (0.0, 0.0, 0usize);
     loop {
-        match mode {
-            Mode::Learn => action.copy_from_slice(agent.act(&obs)?),
-            Mode::Evaluate => agent.predict(&obs, &mut action)?,
+        let out = match mode {
+            Mode::Learn => {
+                let a = learner.act(&obs).map_err(RunError::Learner)?;
+                env.step(a, &mut next)
+            }
+            Mode::Evaluate => {
+                learner
+                    .predict(&obs, &mut action)
+                    .map_err(RunError::Learner)?;
+                env.step(&action, &mut next)
+            }
         }
-        let tr = env.step(&action).map_err(RunError::Env)?;
+        .map_err(RunError::Env)?;
         steps += 1;
-        ret += tr.reward;
+        ret += out.reward;
         if mode == Mode::Learn {
-            agent.learn(tr.reward, &tr.obs, tr.terminated)?;
+            let step = learner
+                .learn(out.reward, &next, out.terminated)
+                .map_err(RunError::Learner)?;
+            td_sum += step.td_error.abs();
         }
         let limit = max_steps.is_some_and(|m| steps >= m);
-        if tr.terminated || tr.truncated || limit {
+        if out.terminated || out.truncated || limit {
             return Ok(EpisodeStats {
                 ret,
                 steps,
-                terminated: tr.terminated,
+                terminated: out.terminated,
+                mean_abs_td: td_sum / steps as f64,
             });
         }
-        obs = tr.obs;
+        std::mem::swap(&mut obs, &mut next);
     }
 }
 
 /// The noise-free return from each of `seeds`.
-pub fn evaluate<E: Environment>(
-    agent: &mut Agent,
+pub fn evaluate<L: Learner, E: Environment>(
+    learner: &mut L,
     env: &mut E,
     seeds: &[u64],
     max_steps: Option<usize>,
-) -> Result<Vec<f64>, RunError<E::Error>> {
+) -> Result<Vec<f64>, RunError<E::Error, L::Error>> {
     seeds
         .iter()
-        .map(|&s| run_episode(agent, env, s, Mode::Evaluate, max_steps).map(|e| e.ret))
+        .map(|&s| run_episode(learner, env, s, Mode::Evaluate, max_steps).map(|e| e.ret))
         .collect()
 }
 
@@ -312,13 +513,14 @@ mod tests {
     }
     impl Environment for Point {
         type Error = String;
-        fn reset(&mut self, seed: u64) -> Result<Vec<f64>, String> {
+        fn reset(&mut self, seed: u64, obs: &mut [f64]) -> Result<(), String> {
             let mut rng = ChaCha8Rng::seed_from_u64(seed);
             self.p = [rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0)];
             self.t = 0;
-            Ok(self.p.to_vec())
+            obs.copy_from_slice(&self.p);
+            Ok(())
         }
-        fn step(&mut self, a: &[f64]) -> Result<Transition, String> {
+        fn step(&mut self, a: &[f64], obs: &mut [f64]) -> Result<Outcome, String> {
             if a.len() != 2 || a.iter().any(|v| v.abs() > 0.1) {
                 return Err(format!("bad action {a:?}"));
             }
@@ -326,8 +528,8 @@ mod tests {
             self.p[1] += a[1];
             self.t += 1;
             let d2 = self.p[0] * self.p[0] + self.p[1] * self.p[1];
-            Ok(Transition {
-                obs: self.p.to_vec(),
+            obs.copy_from_slice(&self.p);
+            Ok(Outcome {
                 reward: -d2,
                 terminated: d2 < 0.01,
                 truncated: self.t >= 50,
@@ -436,12 +638,13 @@ mod tests {
         struct Forever;
         impl Environment for Forever {
             type Error = String;
-            fn reset(&mut self, _: u64) -> Result<Vec<f64>, String> {
-                Ok(vec![0.0, 0.0])
+            fn reset(&mut self, _: u64, obs: &mut [f64]) -> Result<(), String> {
+                obs.fill(0.0);
+                Ok(())
             }
-            fn step(&mut self, _: &[f64]) -> Result<Transition, String> {
-                Ok(Transition {
-                    obs: vec![0.0, 0.0],
+            fn step(&mut self, _: &[f64], obs: &mut [f64]) -> Result<Outcome, String> {
+                obs.fill(0.0);
+                Ok(Outcome {
                     reward: 1.0,
                     terminated: false,
                     truncated: false,
@@ -454,17 +657,15 @@ mod tests {
         struct Broken;
         impl Environment for Broken {
             type Error = String;
-            fn reset(&mut self, _: u64) -> Result<Vec<f64>, String> {
-                Ok(vec![0.0])
+            fn reset(&mut self, _: u64, obs: &mut [f64]) -> Result<(), String> {
+                obs.fill(0.0);
+                Ok(())
             }
-            fn step(&mut self, _: &[f64]) -> Result<Transition, String> {
+            fn step(&mut self, _: &[f64], _: &mut [f64]) -> Result<Outcome, String> {
                 Err("never".into())
             }
         }
         let e = run_episode(&mut a, &mut Broken, 0, Mode::Learn, None).unwrap_err();
-        assert!(
-            matches!(e, RunError::Agent(AgentError::Length { .. })),
-            "{e:?}"
-        );
+        assert!(matches!(&e, RunError::Env(m) if m == "never"), "{e:?}");
     }
 }

@@ -133,6 +133,9 @@ pub enum LearnerError {
         /// what a later step asked to tune
         then: crate::fis::Tuned,
     },
+    /// A learning step without the action it learns from.
+    #[error("learn() needs a preceding act() on the current state")]
+    NoAction,
     /// The TD error or a value became non-finite (the learner diverged).
     #[error("learning diverged: {what} = {value} is not finite")]
     Diverged {

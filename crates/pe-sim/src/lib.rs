@@ -48,6 +48,7 @@
 //!           RunConfig::from_toml_str(&str, origin) / from_toml_file(&Path) -> Result<_, TrainError>
 //! train     TrainSpec::new(Algorithm, PaperGame, episodes, steps, RunConfig) -> Result<_, TrainError>
 //!           train_trial(&TrainSpec, seed, trial, &dyn RunControl) -> Result<TrialResult, TrainError>
+//!           PursuitEnv::new(&RunConfig, evader: Strategy)  // the game as a fuzzy_core::episode::Environment
 //!           evaluate(&GameConfig, &Policy, &Policy, start, steps, record_path) -> PlayResult
 //!           validation_starts(&RunConfig, n)                        // for choosing settings
 //! control   trait RunControl { episode_done, cancelled, folder_mode }  // any `Fn() + Sync` is one

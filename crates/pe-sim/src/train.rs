@@ -8,11 +8,21 @@
 //! Game 3: both learn at once; the evader's state is its own $(\delta_e, \dot\delta_e)$ and its
 //! reward the pursuer's negated.
 //!
+//! **One episode loop.** Every training episode, of all three games, is one call of the
+//! crate-wide episode driver [`fuzzy_core::episode::run_episode_from`] (the same loop that
+//! trains [`fuzzy_core::Agent`] on Gymnasium environments): the pursuer is an
+//! [`ActorCriticLearner`] and the game a [`PursuitEnv`], whose evader is a fixed strategy
+//! (games 1 and 2) or, in game 3, a second learner stepped inside [`Environment::step`]. Capture
+//! terminates (no bootstrap); the step limit truncates.
+//!
 //! **Determinism.** Every trial derives its seeds from `(run seed, trial index)` alone, with
 //! separate ChaCha8 streams for the training starts, the pursuer's exploration noise and the
 //! evader's exploration noise; results do not depend on thread count or scheduling.
 
-use fuzzy_core::{Action, ActorCritic, Algorithm, Fis, FisError, LearnerConfig, LearnerError};
+use fuzzy_core::episode::{
+    self, ActorCriticLearner, Environment, Learner, Mode, Outcome, RunError,
+};
+use fuzzy_core::{ActorCritic, Algorithm, Fis, FisError, LearnerConfig, LearnerError};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
@@ -194,17 +204,17 @@ fn new_learner(
 /// A random training start: uniform angle, uniform distance in the configured band, around
 /// the pursuer's start.
 pub fn sample_start(rng: &mut ChaCha8Rng, cfg: &RunConfig) -> (f64, f64) {
-    let s = &cfg.starts;
+    sample_around(rng, &cfg.starts, (cfg.game.pursuer.x, cfg.game.pursuer.y))
+}
+
+fn sample_around(rng: &mut ChaCha8Rng, s: &StartConfig, (x, y): (f64, f64)) -> (f64, f64) {
     let r = if s.max_distance > s.min_distance {
         rng.random_range(s.min_distance..s.max_distance)
     } else {
         s.min_distance
     };
     let a = rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
-    (
-        cfg.game.pursuer.x + r * a.cos(),
-        cfg.game.pursuer.y + r * a.sin(),
-    )
+    (x + r * a.cos(), y + r * a.sin())
 }
 
 /// The seed of the validation starts ([`validation_starts`]).
@@ -226,15 +236,121 @@ pub fn validation_starts(cfg: &RunConfig, n: usize) -> Vec<(f64, f64)> {
     (0..n).map(|_| sample_start(&mut rng, &band)).collect()
 }
 
+/// Who plays the evader in a [`PursuitEnv`].
+#[derive(Debug, Clone)]
+#[allow(clippy::large_enum_variant)] // one per trial, never moved in the loop
+enum Evader {
+    /// A fixed strategy (games 1 and 2).
+    Strategy(Strategy),
+    /// A learner of its own (game 3), acting on and learning from the evader's observation.
+    Learner(ActorCriticLearner<Fis>),
+}
+
+/// The pursuit–evasion game as an episode environment ([`Environment`]) for the pursuer: the
+/// observation is the pursuer's $(\delta_p, \dot\delta_p)$, the action its steering angle, the
+/// reward its reward, and capture terminates (nothing bootstrapped). The evader plays a fixed
+/// strategy (games 1 and 2) or, in game 3's training, learns on its own observation inside
+/// [`Environment::step`]. `reset(seed)` draws a training start ([`sample_start`]) from a ChaCha8
+/// stream seeded with `seed`; training trials draw theirs from the trial's own stream
+/// ([`PursuitEnv::start_at`]).
+///
+/// ```
+/// use fuzzy_core::episode::Environment;
+/// use pe_sim::strategy::Strategy;
+/// use pe_sim::train::{PursuitEnv, RunConfig};
+/// let mut env = PursuitEnv::new(&RunConfig::default(), Strategy::SimpleEvader);
+/// let mut obs = [0.0; 2];
+/// env.reset(3, &mut obs).unwrap();
+/// // Steering along the line of sight (the classical pursuer, Eq. 28) catches the simple evader.
+/// let caught = (0..600).any(|_| env.step(&[obs[0].clamp(-0.5, 0.5)], &mut obs).unwrap().terminated);
+/// assert!(caught && env.game().distance() < 0.1);
+/// ```
+#[derive(Debug, Clone)]
+pub struct PursuitEnv {
+    game: Game,
+    evader: Evader,
+    starts: StartConfig,
+}
+
+impl PursuitEnv {
+    /// The game of `cfg` against a fixed evader `strategy`, with `cfg`'s training starts.
+    pub fn new(cfg: &RunConfig, strategy: Strategy) -> Self {
+        Self::with_evader(cfg, Evader::Strategy(strategy))
+    }
+
+    fn with_evader(cfg: &RunConfig, evader: Evader) -> Self {
+        PursuitEnv {
+            game: Game::new(&cfg.game, (1.0, 0.0)),
+            evader,
+            starts: cfg.starts.clone(),
+        }
+    }
+
+    /// Start an episode with the evader at `evader` (the pursuer at its configured pose) and
+    /// write the pursuer's first observation to `obs`.
+    pub fn start_at(&mut self, evader: (f64, f64), obs: &mut [f64]) {
+        self.game.reset(evader);
+        if let Evader::Learner(l) = &mut self.evader {
+            l.begin_episode();
+        }
+        obs.copy_from_slice(&self.game.observe(Side::Pursuer));
+    }
+
+    /// The game in its current state.
+    pub fn game(&self) -> &Game {
+        &self.game
+    }
+
+    fn into_evader(self) -> Option<ActorCritic<Fis>> {
+        match self.evader {
+            Evader::Learner(l) => Some(l.into_inner()),
+            Evader::Strategy(_) => None,
+        }
+    }
+}
+
+impl Environment for PursuitEnv {
+    type Error = LearnerError;
+
+    fn reset(&mut self, seed: u64, obs: &mut [f64]) -> Result<(), LearnerError> {
+        let p = &self.game.config().pursuer;
+        let start = sample_around(
+            &mut ChaCha8Rng::seed_from_u64(seed),
+            &self.starts,
+            (p.x, p.y),
+        );
+        self.start_at(start, obs);
+        Ok(())
+    }
+
+    fn step(&mut self, action: &[f64], obs: &mut [f64]) -> Result<Outcome, LearnerError> {
+        let game = &mut self.game;
+        let u_e = match &mut self.evader {
+            Evader::Strategy(s) => Strategy::steer(*s, game, Side::Evader),
+            Evader::Learner(l) => l.act(&game.observe(Side::Evader))?[0],
+        };
+        let out = game.step(action[0], u_e);
+        if let Evader::Learner(l) = &mut self.evader {
+            l.learn(
+                out.reward(Side::Evader),
+                &game.observe(Side::Evader),
+                out.captured,
+            )?;
+        }
+        obs.copy_from_slice(&game.observe(Side::Pursuer));
+        Ok(Outcome {
+            reward: out.reward_pursuer,
+            terminated: out.captured,
+            truncated: false,
+        })
+    }
+}
+
 /// The learners and generators of one trial, seeded from `(run seed, trial)`.
 struct Trial {
     starts: ChaCha8Rng,
-    pursuer: ActorCritic<Fis>,
-    /// The evader's learner (game 3 only).
-    evader: Option<ActorCritic<Fis>>,
-    /// The evader's fixed strategy (games 1 and 2).
-    evader_strategy: Strategy,
-    game: Game,
+    pursuer: ActorCriticLearner<Fis>,
+    env: PursuitEnv,
 }
 
 impl Trial {
@@ -252,75 +368,45 @@ impl Trial {
                     .evader_learner
                     .as_ref()
                     .unwrap_or(&spec.config.learner);
-                Some(new_learner(
+                Evader::Learner(ActorCriticLearner::new(new_learner(
                     spec,
                     l,
                     derive_seed(seed, t, STREAM_EVADER_NOISE),
-                )?)
+                )?))
             }
-            PaperGame::One | PaperGame::Two => None,
+            PaperGame::One | PaperGame::Two => Evader::Strategy(spec.game.evader_strategy()),
         };
         Ok(Trial {
             starts: ChaCha8Rng::seed_from_u64(derive_seed(seed, t, STREAM_STARTS)),
-            pursuer,
-            evader,
-            evader_strategy: spec.game.evader_strategy(),
-            game: Game::new(&spec.config.game, (1.0, 0.0)),
+            pursuer: ActorCriticLearner::new(pursuer),
+            env: PursuitEnv::with_evader(&spec.config, evader),
         })
     }
 
-    /// One training episode from a fresh random start: at most `steps` steps of act, step,
-    /// learn (Algorithm 1), stopping at capture.
+    /// One training episode of the episode driver from a fresh random start: at most `steps`
+    /// steps of act, step, learn (Algorithm 1), stopping at capture.
     fn episode(&mut self, spec: &TrainSpec, episode: usize) -> Result<EpisodeStats, TrainError> {
-        self.pursuer.begin_episode(episode);
-        if let Some(e) = self.evader.as_mut() {
-            e.begin_episode(episode);
-        }
-        let game = &mut self.game;
-        game.reset(sample_start(&mut self.starts, &spec.config));
-        let mut s_p = game.observe(Side::Pursuer);
-        let mut s_e = game.observe(Side::Evader);
-        let (mut ret, mut td_sum, mut captured, mut steps) = (0.0, 0.0, false, 0);
-        for _ in 0..spec.steps {
-            let a_p = self.pursuer.act(&s_p)?;
-            let a_e: Option<Action> = match self.evader.as_mut() {
-                Some(e) => Some(e.act(&s_e)?),
-                None => None,
-            };
-            let u_e = match a_e {
-                Some(a) => a.u_c,
-                None => self.evader_strategy.steer(game, Side::Evader),
-            };
-            let out = game.step(a_p.u_c, u_e);
-            let s_p_next = game.observe(Side::Pursuer);
-            let step =
-                self.pursuer
-                    .learn(&s_p, a_p, out.reward_pursuer, &s_p_next, out.captured)?;
-            if let (Some(e), Some(a)) = (self.evader.as_mut(), a_e) {
-                let s_e_next = game.observe(Side::Evader);
-                e.learn(&s_e, a, out.reward(Side::Evader), &s_e_next, out.captured)?;
-                s_e = s_e_next;
-            }
-            s_p = s_p_next;
-            ret += out.reward_pursuer;
-            td_sum += step.td_error.abs();
-            steps += 1;
-            if out.captured {
-                captured = true;
-                break;
-            }
-        }
+        let (starts, cfg) = (&mut self.starts, &spec.config);
+        let e = episode::run_episode_from(
+            &mut self.pursuer,
+            &mut self.env,
+            |env, obs| {
+                env.start_at(sample_start(starts, cfg), obs);
+                Ok(())
+            },
+            Mode::Learn,
+            Some(spec.steps),
+        )
+        .map_err(|e| match e {
+            RunError::Env(e) | RunError::Learner(e) => TrainError::Learner(e),
+        })?;
         Ok(EpisodeStats {
             episode,
-            captured,
-            capture_time: captured.then(|| game.capture_time()),
-            steps,
-            return_pursuer: ret,
-            mean_abs_td: if steps > 0 {
-                td_sum / steps as f64
-            } else {
-                0.0
-            },
+            captured: e.terminated,
+            capture_time: e.terminated.then(|| self.env.game.capture_time()),
+            steps: e.steps,
+            return_pursuer: e.ret,
+            mean_abs_td: e.mean_abs_td,
         })
     }
 }
@@ -346,8 +432,8 @@ pub fn train_trial(
     }
     Ok(TrialResult {
         trial,
-        pursuer: run.pursuer,
-        evader: run.evader,
+        pursuer: run.pursuer.into_inner(),
+        evader: run.env.into_evader(),
         curve,
     })
 }
@@ -397,5 +483,157 @@ impl TrialResult {
             None => Policy::Strategy(game.evader_strategy()),
         };
         (p, e)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The training loop as it was written before training went through the episode driver
+    /// (both learners stepped by hand), kept as the reference the driver must reproduce.
+    fn hand_loop(
+        spec: &TrainSpec,
+        seed: u64,
+    ) -> (Vec<EpisodeStats>, ActorCritic, Option<ActorCritic>) {
+        let mut starts = ChaCha8Rng::seed_from_u64(derive_seed(seed, 0, STREAM_STARTS));
+        let mut p = new_learner(
+            spec,
+            &spec.config.learner,
+            derive_seed(seed, 0, STREAM_PURSUER_NOISE),
+        )
+        .unwrap();
+        let mut ev = (spec.game == PaperGame::Three).then(|| {
+            new_learner(
+                spec,
+                &spec.config.learner,
+                derive_seed(seed, 0, STREAM_EVADER_NOISE),
+            )
+            .unwrap()
+        });
+        let strategy = spec.game.evader_strategy();
+        let mut game = Game::new(&spec.config.game, (1.0, 0.0));
+        let mut curve = Vec::new();
+        for episode in 0..spec.episodes {
+            p.begin_episode(episode);
+            if let Some(e) = ev.as_mut() {
+                e.begin_episode(episode);
+            }
+            game.reset(sample_start(&mut starts, &spec.config));
+            let (mut s_p, mut s_e) = (game.observe(Side::Pursuer), game.observe(Side::Evader));
+            let (mut ret, mut td, mut captured, mut steps) = (0.0, 0.0, false, 0);
+            for _ in 0..spec.steps {
+                let a_p = p.act(&s_p).unwrap();
+                let a_e = ev.as_mut().map(|e| e.act(&s_e).unwrap());
+                let u_e = a_e.map_or_else(|| strategy.steer(&game, Side::Evader), |a| a.u_c);
+                let out = game.step(a_p.u_c, u_e);
+                let s_p_next = game.observe(Side::Pursuer);
+                let st = p
+                    .learn(&s_p, a_p, out.reward_pursuer, &s_p_next, out.captured)
+                    .unwrap();
+                if let (Some(e), Some(a)) = (ev.as_mut(), a_e) {
+                    let s_e_next = game.observe(Side::Evader);
+                    e.learn(&s_e, a, out.reward(Side::Evader), &s_e_next, out.captured)
+                        .unwrap();
+                    s_e = s_e_next;
+                }
+                s_p = s_p_next;
+                ret += out.reward_pursuer;
+                td += st.td_error.abs();
+                steps += 1;
+                if out.captured {
+                    captured = true;
+                    break;
+                }
+            }
+            curve.push(EpisodeStats {
+                episode,
+                captured,
+                capture_time: captured.then(|| game.capture_time()),
+                steps,
+                return_pursuer: ret,
+                mean_abs_td: td / steps as f64,
+            });
+        }
+        (curve, p, ev)
+    }
+
+    fn params(ac: &ActorCritic) -> Vec<u64> {
+        let (a, c) = (&ac.actor, &ac.critic.approx);
+        [
+            a.means(),
+            a.sigmas(),
+            a.consequents(),
+            c.means(),
+            c.sigmas(),
+            c.consequents(),
+        ]
+        .concat()
+        .iter()
+        .map(|v| v.to_bits())
+        .collect()
+    }
+
+    #[test]
+    fn the_driver_trains_exactly_as_the_hand_written_loop() {
+        let mut ends = Vec::new();
+        for game in [PaperGame::One, PaperGame::Two, PaperGame::Three] {
+            for algorithm in Algorithm::ALL {
+                // Short episodes, so some end by capture and some by the step limit.
+                let spec = TrainSpec::new(algorithm, game, 40, 300, RunConfig::default()).unwrap();
+                let (curve, p, e) = hand_loop(&spec, 5);
+                let r = train_trial(&spec, 5, 0, &|| {}).unwrap();
+                assert_eq!(r.curve, curve, "{algorithm} game {}", game.number());
+                ends.extend(curve.iter().map(|s| s.captured));
+                assert_eq!(
+                    params(&r.pursuer),
+                    params(&p),
+                    "{algorithm} game {}",
+                    game.number()
+                );
+                assert_eq!(r.evader.as_ref().map(params), e.as_ref().map(params));
+            }
+        }
+        let caught = ends.iter().filter(|&&c| c).count();
+        assert!(
+            caught > 0 && caught < ends.len(),
+            "{caught} of {}",
+            ends.len()
+        );
+    }
+
+    #[test]
+    fn the_game_is_an_environment_for_any_learner() {
+        let cfg = RunConfig::default();
+        let fis = &cfg.fis;
+        let ac = ActorCritic::new(
+            Algorithm::Qlfis,
+            cfg.learner.clone(),
+            fis.build(fis.actor_consequent).unwrap(),
+            fis.build(fis.critic_consequent).unwrap(),
+            1,
+        )
+        .unwrap();
+        let mut learner = ActorCriticLearner::new(ac);
+        let mut env = PursuitEnv::new(&cfg, Strategy::SimpleEvader);
+        // Seeded resets: the same seed, the same start.
+        let (mut a, mut b) = ([0.0; 2], [0.0; 2]);
+        env.reset(9, &mut a).unwrap();
+        let first = (env.game().evader().x, env.game().evader().y);
+        env.reset(9, &mut b).unwrap();
+        assert_eq!(
+            (a, first),
+            (b, (env.game().evader().x, env.game().evader().y))
+        );
+        let d = env.game().distance();
+        assert!(
+            (cfg.starts.min_distance..cfg.starts.max_distance).contains(&d),
+            "{d}"
+        );
+        let s = episode::run_episode(&mut learner, &mut env, 9, Mode::Learn, Some(600)).unwrap();
+        assert!(s.steps >= 1 && s.steps <= 600 && s.mean_abs_td > 0.0);
+        let e = episode::run_episode(&mut learner, &mut env, 9, Mode::Evaluate, Some(600)).unwrap();
+        assert_eq!(e.mean_abs_td, 0.0);
+        assert_eq!(learner.episodes(), 1);
     }
 }

@@ -8,7 +8,7 @@
 //! one by one (and, inside `"learner"`, key by key).
 
 use fuzzy_core::agent::{Agent, AgentConfig, AgentSpec, AgentState};
-use fuzzy_core::episode::{self, Environment, LearnOptions, Mode, RunError, Transition};
+use fuzzy_core::episode::{self, Environment, LearnOptions, Mode, Outcome, RunError};
 use fuzzy_core::Algorithm;
 use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
@@ -116,7 +116,7 @@ impl<'py> PyEnv<'py> {
 
 impl<'py> Environment for PyEnv<'py> {
     type Error = PyErr;
-    fn reset(&mut self, seed: u64) -> PyResult<Vec<f64>> {
+    fn reset(&mut self, seed: u64, obs: &mut [f64]) -> PyResult<()> {
         let py = self.env.py();
         let kwargs = PyDict::new(py);
         kwargs.set_item("seed", seed)?;
@@ -129,9 +129,10 @@ impl<'py> Environment for PyEnv<'py> {
                 ))
             }
         };
-        self.obs(raw, "the observation from env.reset")
+        obs.copy_from_slice(&self.obs(raw, "the observation from env.reset")?);
+        Ok(())
     }
-    fn step(&mut self, action: &[f64]) -> PyResult<Transition> {
+    fn step(&mut self, action: &[f64], obs: &mut [f64]) -> PyResult<Outcome> {
         let py = self.env.py();
         let a = PyArray1::from_slice(py, action);
         let out = self.env.call_method1("step", (a,))?;
@@ -141,12 +142,11 @@ impl<'py> Environment for PyEnv<'py> {
                 "env.step(action) must return (observation, reward, terminated, truncated, info)",
             )),
         };
-        let obs = self.obs(t.get_item(0)?, "the observation from env.step")?;
+        obs.copy_from_slice(&self.obs(t.get_item(0)?, "the observation from env.step")?);
         let reward: f64 = t.get_item(1)?.extract().map_err(|_| {
             pyo3::exceptions::PyValueError::new_err("the reward from env.step must be a number")
         })?;
-        Ok(Transition {
-            obs,
+        Ok(Outcome {
             reward,
             terminated: t.get_item(2)?.is_truthy()?,
             truncated: t.get_item(3)?.is_truthy()?,
@@ -157,7 +157,7 @@ impl<'py> Environment for PyEnv<'py> {
 fn run_err(e: RunError<PyErr>) -> Error {
     match e {
         RunError::Env(e) => Error::Py(e),
-        RunError::Agent(e) => Error::Agent(e),
+        RunError::Learner(e) => Error::Agent(e),
     }
 }
 
