@@ -138,7 +138,7 @@ def test_bad_actions_and_options_raise_value_error() -> None:
     env = PursuitEvasionEnv()
     with pytest.raises(ValueError, match="must be two numbers"):
         env.reset(options={"evader_start": (1.0,)})
-    with pytest.raises(ValueError, match="the evader start must be two finite numbers"):
+    with pytest.raises(ValueError, match=r"evader_start must be two finite numbers within \+-10000 m"):
         env.reset(options={"evader_start": (1.0, float("nan"))})
     env.reset(seed=0)
     with pytest.raises(ValueError, match="u_p must be a finite steering angle"):

@@ -141,12 +141,15 @@ def test_config_from_dict_toml_file_and_pickle(tmp_path) -> None:
         (lambda: rgfacl.play(1, config="[game]\ndt = 'fast'"), "invalid config"),
         (lambda: rgfacl.play(1, config={"dt": 0.05}), "unknown field `dt`"),
         (lambda: rgfacl.game_config({"evader": {"max_steer": 2.0}}), "must be below pi/2"),
-        (lambda: rgfacl.Game(None, (float("inf"), 0.0)), "the evader start must be two finite numbers"),
+        (lambda: rgfacl.Game(None, (float("inf"), 0.0)), "evader_start must be two finite numbers within +-10000 m"),
+        (lambda: rgfacl.Game(None, (2e4, 0.0)), "evader_start must be two finite numbers within +-10000 m"),
         (lambda: rgfacl.Game().step(float("nan"), 0.0), "u_p must be a finite steering angle, got NaN"),
         (lambda: rgfacl.Game().step(0.0, float("inf")), "u_e must be a finite steering angle"),
         (lambda: rgfacl.Game().observe("referee"), 'side must be "pursuer" or "evader", got "referee"'),
-        (lambda: rgfacl.Game().reset((1.0, float("nan"))), "the evader start must be two finite numbers"),
+        (lambda: rgfacl.Game().reset((1.0, float("nan"))), "evader_start must be two finite numbers within +-10000 m"),
+        (lambda: rgfacl.Game().reset((1.0, -1e300)), "evader_start must be two finite numbers within +-10000 m"),
         (lambda: rgfacl.Game().reset_states((0.0, 0.0, float("nan")), (1.0, 1.0, 0.0)), "pursuer pose must be three finite numbers"),
+        (lambda: rgfacl.Game().reset_states((0.0, 0.0, 0.0), (1e5, 1.0, 0.0)), "evader pose must be three finite numbers (x, y, theta) with |x|, |y| <= 10000 m"),
         (lambda: rgfacl.Strategy("fast"), 'unknown strategy "fast"'),
         (lambda: rgfacl.PaperGame(-1), "the paper has no game -1"),
     ],
@@ -169,8 +172,8 @@ def test_wrong_types_raise_type_error() -> None:
 
 
 def test_no_panic_exception_for_extreme_inputs() -> None:
-    # Far-away starts, huge steering values: the game stays finite and raises nothing.
-    game = rgfacl.Game(None, (1e300, -1e300))
+    # The farthest start allowed, huge steering values: the game stays finite and raises nothing.
+    game = rgfacl.Game(None, (1e4, -1e4))
     for _ in range(3):
         game.step(1e300, -1e300)
     assert math.isfinite(game.pursuer[0])

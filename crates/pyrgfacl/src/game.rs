@@ -5,35 +5,36 @@
 use numpy::{IntoPyArray, PyArray1};
 use pe_sim::dynamics::CarState;
 use pe_sim::game::{Game as RGame, Side};
-use pe_sim::play::PlayError;
 use pyo3::prelude::*;
 
 use crate::config::GameConfig;
-use crate::error::{arg, Error, Result};
+use crate::error::{arg, Result};
 
 /// `"pursuer"` or `"evader"` ([`Side`]'s `FromStr`).
 pub fn parse_side(side: &str) -> Result<Side> {
     side.parse().map_err(arg)
 }
 
-/// A finite start, or the library's error for it.
+/// A start the library accepts (two finite numbers within +-10 km), or its error.
 pub fn check_start(start: (f64, f64)) -> Result<(f64, f64)> {
-    if start.0.is_finite() && start.1.is_finite() {
-        Ok(start)
-    } else {
-        Err(Error::Play(PlayError::BadStart {
-            x: start.0,
-            y: start.1,
-        }))
-    }
+    Ok(pe_sim::experiment::request::check_start(
+        "evader_start",
+        start,
+    )?)
 }
 
 fn check_pose(what: &str, p: (f64, f64, f64)) -> Result<CarState> {
-    if p.0.is_finite() && p.1.is_finite() && p.2.is_finite() {
+    let bound = pe_sim::experiment::request::MAX_START_COORD;
+    if p.0.is_finite()
+        && p.1.is_finite()
+        && p.2.is_finite()
+        && p.0.abs() <= bound
+        && p.1.abs() <= bound
+    {
         Ok(CarState::new(p.0, p.1, p.2))
     } else {
         Err(arg(format!(
-            "the {what} pose must be three finite numbers (x, y, theta), found ({}, {}, {})",
+            "the {what} pose must be three finite numbers (x, y, theta) with |x|, |y| <= 10000 m, found ({}, {}, {})",
             p.0, p.1, p.2
         )))
     }
