@@ -173,17 +173,6 @@ impl<C: ValueApproximator> ActorCriticLearner<C> {
     pub fn episodes(&self) -> usize {
         self.episodes
     }
-    fn check_len(&self, field: &'static str, obs: &[f64]) -> Result<(), LearnerError> {
-        if obs.len() == self.s.len() {
-            return Ok(());
-        }
-        Err(FisError::Length {
-            field,
-            expected: self.s.len(),
-            found: obs.len(),
-        }
-        .into())
-    }
 }
 
 impl<C: ValueApproximator> Learner for ActorCriticLearner<C> {
@@ -200,7 +189,7 @@ impl<C: ValueApproximator> Learner for ActorCriticLearner<C> {
         self.action = None;
     }
     fn act(&mut self, obs: &[f64]) -> Result<&[f64], LearnerError> {
-        self.check_len("observation", obs)?;
+        // The actor checks the length (the FIS's input count, which `s` has).
         let a = self.inner.act(obs)?;
         self.s.copy_from_slice(obs);
         self.action = Some(a);
@@ -214,11 +203,10 @@ impl<C: ValueApproximator> Learner for ActorCriticLearner<C> {
         terminated: bool,
     ) -> Result<CriticStep, LearnerError> {
         let a = self.action.take().ok_or(LearnerError::NoAction)?;
-        self.check_len("next observation", next_obs)?;
+        // The critic checks the length of `next_obs`.
         self.inner.learn(&self.s, a, reward, next_obs, terminated)
     }
     fn predict(&mut self, obs: &[f64], action: &mut [f64]) -> Result<(), LearnerError> {
-        self.check_len("observation", obs)?;
         if action.len() != 1 {
             return Err(FisError::Length {
                 field: "action",
@@ -667,5 +655,42 @@ mod tests {
         }
         let e = run_episode(&mut a, &mut Broken, 0, Mode::Learn, None).unwrap_err();
         assert!(matches!(&e, RunError::Env(m) if m == "never"), "{e:?}");
+    }
+
+    #[test]
+    fn the_paper_learner_checks_its_inputs_and_its_order() {
+        let fis = Fis::grid(&[(-1.0, 1.0), (-1.0, 1.0)], 3, 0.0).unwrap();
+        let ac = ActorCritic::new(
+            Algorithm::Rgfacl,
+            crate::LearnerConfig::default(),
+            fis.clone(),
+            fis,
+            3,
+        )
+        .unwrap();
+        let mut l = ActorCriticLearner::new(ac);
+        l.begin_episode();
+        assert!(matches!(
+            l.learn(0.0, &[0.0, 0.0], false),
+            Err(LearnerError::NoAction)
+        ));
+        assert!(l.act(&[0.1]).is_err());
+        assert!(l.act(&[0.1, f64::NAN]).is_err());
+        let u = l.act(&[0.1, 0.2]).unwrap()[0];
+        assert!(u.is_finite());
+        assert!(l.learn(1.0, &[0.1, 0.2, 0.3], false).is_err());
+        // The failed learn used up the action: the next learn needs a new act.
+        assert!(matches!(
+            l.learn(1.0, &[0.1, 0.2], false),
+            Err(LearnerError::NoAction)
+        ));
+        l.act(&[0.1, 0.2]).unwrap();
+        assert!(l.learn(1.0, &[0.1, 0.2], false).is_ok());
+        let mut a = [0.0; 2];
+        assert!(l.predict(&[0.1, 0.2], &mut a).is_err());
+        let mut a = [0.0];
+        l.predict(&[0.1, 0.2], &mut a).unwrap();
+        assert_eq!(a[0], l.inner().actor.clone().eval(&[0.1, 0.2]).unwrap());
+        assert_eq!((l.n_obs(), l.n_actions(), l.episodes()), (2, 1, 1));
     }
 }
