@@ -14,7 +14,7 @@
 //! | [`hyperparams`] | the learners' settings, checked once |
 //! | [`schedule`] | per-episode learning-rate and exploration schedules |
 //! | [`agent`] | an actor–critic agent for box observation and action spaces (any control task) |
-//! | [`episode`] | the environment trait and the one act / step / learn / evaluate loop |
+//! | [`episode`] | the environment and learner traits and the one act / step / learn / evaluate loop (Gymnasium tasks and the pursuit–evasion training both run it) |
 #![warn(missing_docs)]
 // Index loops mirror the paper's subscripts (i, j, l); iterator chains would hide them.
 #![allow(clippy::needless_range_loop)]
