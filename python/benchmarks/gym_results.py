@@ -6,9 +6,10 @@
 
 For every (environment, learner) pair: train once per training seed (100, 101, ...), time the
 training, then run the noise-free policy from the 100 evaluation reset seeds 0..99. The settings
-below were chosen before this script ran, on validation reset seeds (20000..20019) with a Rust
-port of the two environments (crates/fuzzy-core/examples/pendulum_port.rs); the evaluation seeds
-played no part in choosing them.
+below were chosen before this script ran, on validation reset seeds with Rust ports of the two
+environments (crates/fuzzy-core/examples/pendulum_port.rs for MountainCar, seeds 20000..20019;
+crates/fuzzy-core/examples/pendulum_scan.rs for Pendulum, seeds 20000..20199, log in
+docs/gymnasium/pendulum_scan.txt); the evaluation seeds played no part in choosing them.
 """
 
 from __future__ import annotations
@@ -33,7 +34,7 @@ TRAIN_SEED0 = 100
 # One setting per environment, shared by the three learners.
 SETTINGS: dict[str, dict[str, Any]] = {
     "Pendulum-v1": {
-        "episodes": 1000,
+        "episodes": 1200,
         "agent": dict(
             n_mfs=9,
             obs_transform="pendulum_angle",
@@ -41,8 +42,12 @@ SETTINGS: dict[str, dict[str, Any]] = {
             obs_high=[np.pi, 8.0],
             reward_scale=1 / 16,
             premise_ratio=0.0003,
-            config={"gamma": 0.9, "alpha": 0.5, "beta": 0.1, "sigma_n": 0.3},
+            config={"gamma": 0.94, "alpha": 1.0, "beta": 0.1, "sigma_n": 0.45},
         ),
+        # Every 100 episodes, the noise-free policy runs from the validation reset seeds
+        # 10000..10009 (apart from the evaluation seeds 0..99); the best parameters are kept.
+        # These evaluations are part of the timed training.
+        "learn": dict(eval_every=100, eval_episodes=10, eval_seed=10_000, keep_best=True),
     },
     "MountainCarContinuous-v0": {
         "episodes": 100,
@@ -66,15 +71,60 @@ ZOO = {
 }
 
 
+# How the Pendulum-v1 settings were chosen (measured before the runs of this script; the whole
+# log, in the order run, is docs/gymnasium/pendulum_scan.txt).
+PENDULUM_SCAN = [
+    "## Choosing the Pendulum-v1 settings",
+    "",
+    "Scored on the Rust port (`cargo run --release -p fuzzy-core --example pendulum_scan -- <learner>",
+    "<episodes> <training seeds> '<AgentConfig JSON>' [eval_every] [keep_best starts]`): the mean noise-free",
+    "return over the port's validation reset seeds 20000..20199, averaged over training seeds (worst training",
+    "seed in brackets). Each step keeps the best of the one before. The whole log is",
+    "[`gymnasium/pendulum_scan.txt`](gymnasium/pendulum_scan.txt).",
+    "",
+    "| step | tried | training seeds | QLFIS | FACL | RGFACL |",
+    "| --- | --- | --- | --- | --- | --- |",
+    "| 0 | previous settings: gamma 0.9, alpha 0.5, beta 0.1, sigma_n 0.3, 1000 episodes | 0..3 | -167.4 | -172.8 | -194.5 |",
+    "| 1 | gamma 0.95 / 0.97 / 0.98 / 0.99 | 0..3 | -153.6 / -177.6 / -208.3 / -818.7 | | |",
+    "| 2 | at gamma 0.93: alpha 0.25 / 0.8 (0..3); alpha 1.0, the largest allowed (0..7) | 0..3, 0..7 | -188.5 / -143.0; -142.7 | | |",
+    "| 3 | 1500 episodes (gamma 0.93, alpha 1.0) | 0..7 | -140.9 (-144.0) | -144.2 (-162.4) | -150.7 (-173.6) |",
+    "| 4 | gamma 0.93 / 0.94 / 0.95 x reward_scale 1/16, 1/24, 1/32 (9 cells); gamma 0.94, 1/16 shown | 0..7 | -138.7 (-141.7) | -140.9 (-144.2) | -147.7 (-187.0) |",
+    "| 5 | the three best cells of step 4 on 16 training seeds: gamma 0.94, 1/24 | 0..15 | -139.3 (-142.2) | -144.0 (-183.2) | -146.1 (-162.8) |",
+    "| | gamma 0.95, 1/24 | 0..15 | -138.2 (-143.9) | -141.4 (-165.6) | -143.7 (-155.4) |",
+    "| | gamma 0.94, 1/16 (kept: best worst seed for QLFIS and FACL) | 0..15 | -138.6 (-141.7) | -139.9 (-144.2) | -145.5 (-187.0) |",
+    "| 6 | + keep_best, every 100 episodes on 20 other starts | 0..15 | -139.0 (-142.5) | -139.7 (-144.3) | -143.3 (-148.2) |",
+    "| 7 | sigma_n 0.2 / 0.45 / 0.6 (was 0.3) | 0..15 | -141.3 / -139.1 / -139.5 | - / -139.2 / -139.7 | -154.0 / -142.2 / -142.0 |",
+    "| 8 | keep_best on 10 starts; 1000 / 1200 / 1500 episodes | 0..15 | -140.0 / -139.5 / -139.3 | -139.1 / -138.7 / -138.5 | -148.6 (-180.4) / -144.4 (-154.7) / -142.2 (-145.8) |",
+    "",
+    "No gain (QLFIS at step 3 unless said): 7 or 11 MFs per input (-148.0, -140.3; 11 MFs with step 6:",
+    "-139.6), eligibility traces `trace_lambda` 0.3 / 0.6 (-142.3 / -142.0), `premise_ratio` 0 or 1e-3",
+    "(-144.2 / -152.8), linear decays of beta, sigma_n or alpha over the second half of training",
+    "(QLFIS -141.6 .. -142.3, RGFACL -151.5 .. -157.0), beta 0.07 / 0.14 or alpha 0.7 with step 6 (all worse).",
+    "Chosen: step 8 at 1200 episodes (gamma 0.94, alpha 1.0, beta 0.1, sigma_n 0.45, reward_scale 1/16,",
+    "keep_best every 100 episodes on 10 starts), the budget set by time: 1500 episodes with keep_best on",
+    "20 starts took 6.6 to 7.8 s of CPU per training seed in Gymnasium on the loaded machine.",
+    "",
+    "On Gymnasium's own Pendulum-v1 (training seeds 0..3, Gymnasium's validation reset seeds 20000..20199)",
+    "the chosen settings scored QLFIS -148.7, FACL -150.9, RGFACL -151.4, and the previous ones QLFIS",
+    "-166.8. The port scored the chosen settings about 9 higher (QLFIS -139.5) and the previous ones about",
+    "the same (-167.4): its starts come from another random stream, so its figures rank settings but are",
+    "not Gymnasium's. The previous scan's 20 validation starts (20000..20019) were too few: with the",
+    "previous settings 4 to 10 % of the port's starts ended far from upright (return below -400; QLFIS 29,",
+    "FACL 44, RGFACL 80 of 800 at step 0), which 200 starts show and 20 often miss.",
+    "",
+]
+
+
 def run_one(env_id: str, algo: str, seed: int) -> dict[str, Any]:
     s = SETTINGS[env_id]
     env = gym.make(env_id)
     agent = FuzzyActorCritic(env, algo=algo, seed=seed, **s["agent"])
     t0, c0 = time.perf_counter(), time.process_time()
-    agent.learn(total_episodes=s["episodes"], seed=seed)
+    agent.learn(total_episodes=s["episodes"], seed=seed, **s.get("learn", {}))
     wall = time.perf_counter() - t0
     cpu = time.process_time() - c0
     returns = np.asarray(agent.history["returns"])
+    best = agent.history.get("best") if agent.history.get("restored_best") else None
     evals = agent.evaluate(EVAL_SEEDS, seed=0)
     return {
         "env": env_id,
@@ -86,6 +136,9 @@ def run_one(env_id: str, algo: str, seed: int) -> dict[str, Any]:
         "train_returns": returns.tolist(),
         "eval_mean": float(np.mean(evals)),
         "eval_std": float(np.std(evals)),
+        "eval_below_400": int(np.sum(evals < -400)),
+        "kept_episode": None if best is None else int(best[0]),
+        "kept_validation_mean": None if best is None else float(best[1]),
         "agent": agent,
     }
 
@@ -152,7 +205,10 @@ def fmt_settings(env_id: str) -> str:
             a[k] = [round(float(v), 4) for v in a[k]]
     if "reward_scale" in a:
         a["reward_scale"] = round(a["reward_scale"], 6)
-    return f"`episodes={s['episodes']}`, `{json.dumps(a)}`, `config={json.dumps(cfg)}`"
+    out = f"`episodes={s['episodes']}`, `{json.dumps(a)}`, `config={json.dumps(cfg)}`"
+    if "learn" in s:
+        out += f", `learn(..., {', '.join(f'{k}={v!r}' for k, v in s['learn'].items())})`"
+    return out
 
 
 def main() -> None:
@@ -203,8 +259,9 @@ def main() -> None:
         'agent = FuzzyActorCritic(env, algo="qlfis", n_mfs=9, obs_transform="pendulum_angle",',
         "                         obs_low=[-3.1416, -8.0], obs_high=[3.1416, 8.0], reward_scale=1 / 16,",
         "                         premise_ratio=0.0003,",
-        '                         config={"gamma": 0.9, "alpha": 0.5, "beta": 0.1, "sigma_n": 0.3})',
-        "agent.learn(total_episodes=1000, seed=0)          # returns self; curves in agent.history",
+        '                         config={"gamma": 0.94, "alpha": 1.0, "beta": 0.1, "sigma_n": 0.45})',
+        "agent.learn(total_episodes=1200, seed=0,          # returns self; curves in agent.history",
+        "            eval_every=100, eval_episodes=10, keep_best=True)  # best on seeds 10000..10009",
         "action, _ = agent.predict(obs)                     # noise-free, SB3's (action, state) pair",
         "returns = agent.evaluate(100, seed=0)              # noise-free returns from reset seeds 0..99",
         'agent.save("pendulum.json")                        # FuzzyActorCritic.load(path, env=env)',
@@ -226,16 +283,20 @@ def main() -> None:
         f"  reset seeds 0..{EVAL_SEEDS - 1}; the score of a training seed is the mean return over them.",
         "- Reported: the mean over training seeds of that score, its spread (standard deviation, minimum and",
         "  maximum over training seeds), the training episodes and the training wall time (median and range).",
-        "- Settings were chosen before these runs by a small manual scan (discount, critic and actor rates,",
-        "  exploration, premise rate ratio) on the Rust port of the two environments",
-        "  (`crates/fuzzy-core/examples/pendulum_port.rs`), scored on validation reset seeds 20000..20019 with",
-        "  training seeds 0..3, never on the evaluation seeds. One setting per environment serves all three learners.",
+        "- Settings were chosen before these runs by manual scans on Rust ports of the two environments, never",
+        "  on the evaluation seeds: MountainCar's with `crates/fuzzy-core/examples/pendulum_port.rs` (validation",
+        "  reset seeds 20000..20019, training seeds 0..3), Pendulum's with",
+        "  `crates/fuzzy-core/examples/pendulum_scan.rs` (validation reset seeds 20000..20199, training seeds",
+        "  0..15; see the next section), then checked on Gymnasium's own Pendulum-v1 with training seeds 0..3 and",
+        "  its validation reset seeds 20000..20199. One setting per environment serves all three learners.",
+        "- On Pendulum-v1 training keeps the best parameters of 12 noise-free evaluations on the validation",
+        "  reset seeds 10000..10009 (every 100 episodes); those evaluations count in the training time.",
         "- What mattered most: premise (mean and width) steps must be much smaller than consequent steps",
         "  (`premise_ratio` 3e-4; at 0.05 every learner drove the pendulum to bang-bang torque and never learned),",
         "  and MountainCar needs exploration as wide as the action range (`sigma_n = 1`, noise std 1) to find",
         "  the goal at all (with `sigma_n = 0.3` no episode reached it in 100).",
         "",
-    ]
+    ] + PENDULUM_SCAN
     for env_id, runs in results.items():
         lines += [f"## {env_id}", "", f"Settings: {fmt_settings(env_id)}.", ""]
         lines += [
@@ -287,26 +348,64 @@ def main() -> None:
             f"  {env_id}: best learner {best_algo.upper()}, {bm:.1f} mean return, median training time "
             f"{bw:.2f} s wall ({bc:.2f} s CPU)."
         )
-    for env_id, runs in results.items():
-        bar = -200.0 if env_id.startswith("Pendulum") else 90.0
-        worse = {a: sum(r["eval_mean"] < bar for r in runs if r["algo"] == a) for a in ALGOS}
+    if "Pendulum-v1" in results:
+        runs = results["Pendulum-v1"]
+        means = {a: np.mean([r["eval_mean"] for r in runs if r["algo"] == a]) for a in ALGOS}
+        met = [a.upper() for a in ALGOS if means[a] >= -160.0]
         lines.append(
-            f"- {env_id}: training seeds scoring below {bar:g}: "
-            + ", ".join(f"{a.upper()} {worse[a]} of {args.seeds}" for a in ALGOS)
-            + "."
+            "  The Pendulum-v1 goal of -160 is "
+            + (f"met by {', '.join(met)}." if met else f"not met (best {max(means.values()):.1f}).")
         )
+    for env_id, runs in results.items():
+        bars = (-160.0, -200.0) if env_id.startswith("Pendulum") else (90.0,)
+        for bar in bars:
+            worse = {a: sum(r["eval_mean"] < bar for r in runs if r["algo"] == a) for a in ALGOS}
+            lines.append(
+                f"- {env_id}: training seeds scoring below {bar:g}: "
+                + ", ".join(f"{a.upper()} {worse[a]} of {args.seeds}" for a in ALGOS)
+                + "."
+            )
+    if "Pendulum-v1" in results:
+        runs = results["Pendulum-v1"]
+        n_eval = EVAL_SEEDS
+        fails = {a: sum(r["eval_below_400"] for r in runs if r["algo"] == a) for a in ALGOS}
+        kept = {a: [r["kept_episode"] for r in runs if r["algo"] == a and r["kept_episode"] is not None] for a in ALGOS}
+        lines += [
+            "- Pendulum-v1: evaluation episodes with a return below -400 (the pendulum not brought up and held),",
+            "  of " + f"{args.seeds * n_eval} per learner: "
+            + ", ".join(f"{a.upper()} {fails[a]}" for a in ALGOS)
+            + ".",
+            "- Pendulum-v1: the training seeds below -160: "
+            + (
+                "; ".join(
+                    f"{r['algo'].upper()} seed {r['seed']} ({r['eval_mean']:.1f}; {r['eval_below_400']} of its {n_eval} "
+                    "evaluation episodes below -400"
+                    + (
+                        f"; the mean of the validation evaluation it kept was {r['kept_validation_mean']:.1f}"
+                        if r["kept_validation_mean"] is not None
+                        else ""
+                    )
+                    + ")"
+                    for r in runs
+                    if r["eval_mean"] < -160.0
+                )
+                or "none"
+            )
+            + ".",
+            "- Pendulum-v1: `keep_best` restored the parameters after episode (median and range over training seeds) "
+            + ", ".join(f"{a.upper()} {np.median(kept[a]):.0f} ({min(kept[a])} .. {max(kept[a])})" for a in ALGOS if kept[a])
+            + ".",
+        ]
     lines += [
-        "- On Pendulum-v1 a few training seeds end with a controller that fails from some of the evaluation",
-        "  starts (their mean is far below the others'); evaluating on 10 validation starts during training",
-        "  and keeping the best parameters (`learn(eval_every=..., keep_best=True)`) did not catch them in a",
-        "  spot check, since those validation starts all succeeded.",
         "- Wall times include the Gymnasium environment's own `step` (most of each step's cost) and",
         "  depend on the load of the (shared, 2-core) machine; CPU time, the process's own, is the steadier figure.",
         "  `python/benchmarks/bench_agent.py` measures the agent's share.",
         "- The comparison with RL-Zoo is loose: each of their rows is one trained agent and its spread is over",
         "  evaluation episodes, while the spread here is over training seeds; and their budgets are counted in",
-        "  environment steps (on Pendulum the fuzzy learners use 200k steps, ten times SAC's and TD3's 20k, but",
-        "  each step costs microseconds of CPU instead of a neural-network update).",
+        f"  environment steps (on Pendulum the fuzzy learners use {SETTINGS['Pendulum-v1']['episodes'] * 200 // 1000}k training steps, "
+        f"{SETTINGS['Pendulum-v1']['episodes'] * 200 // 20000} times SAC's and TD3's 20k,",
+        "  plus the validation episodes of `keep_best`, but each step costs microseconds of CPU instead of a",
+        "  neural-network update).",
         "- With `premise_ratio` this small the premises barely move, so QLFIS and FACL differ only by small",
         "  premise steps, and RGFACL differs from QLFIS only by its residual-gradient critic.",
         "",
