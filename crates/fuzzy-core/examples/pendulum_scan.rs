@@ -12,56 +12,33 @@
 //!   (apart from the validation seeds) and keep the best parameters (`keep_best`).
 //!
 //! Prints one line per training seed and a summary line (mean over training seeds).
-use fuzzy_core::agent::{Agent, AgentConfig, AgentSpec};
-use fuzzy_core::episode::{self, Environment, LearnOptions, Transition};
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+#[path = "ports/mod.rs"]
+mod ports;
+
+use fuzzy_core::agent::{Agent, AgentSpec};
+use fuzzy_core::episode::{self, LearnOptions};
+use ports::{arg, config_arg, opt_arg, Pendulum};
 use std::f64::consts::PI;
 
-struct Pendulum {
-    th: f64,
-    thdot: f64,
-    t: usize,
-}
-
-fn wrap(x: f64) -> f64 {
-    (x + PI).rem_euclid(2.0 * PI) - PI
-}
-
-impl Environment for Pendulum {
-    type Error = String;
-    fn reset(&mut self, seed: u64) -> Result<Vec<f64>, String> {
-        let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        self.th = rng.random_range(-PI..PI);
-        self.thdot = rng.random_range(-1.0..1.0);
-        self.t = 0;
-        Ok(vec![self.th, self.thdot])
-    }
-    fn step(&mut self, a: &[f64]) -> Result<Transition, String> {
-        let u = a[0].clamp(-2.0, 2.0);
-        let cost = wrap(self.th).powi(2) + 0.1 * self.thdot.powi(2) + 0.001 * u * u;
-        let thdot =
-            (self.thdot + (3.0 * 10.0 / 2.0 * self.th.sin() + 3.0 * u) * 0.05).clamp(-8.0, 8.0);
-        self.th += thdot * 0.05;
-        self.thdot = thdot;
-        self.t += 1;
-        Ok(Transition {
-            obs: vec![wrap(self.th), self.thdot],
-            reward: -cost,
-            terminated: false,
-            truncated: self.t >= 200,
-        })
-    }
-}
+const USAGE: &str =
+    "pendulum_scan <rgfacl|qlfis|facl> <episodes> <seed,seed,...> '<AgentConfig JSON>' [eval_every] [kb_seeds]";
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let algorithm = args[1].parse().unwrap();
-    let episodes: usize = args[2].parse().unwrap();
-    let seeds: Vec<u64> = args[3].split(',').map(|s| s.parse().unwrap()).collect();
-    let config: AgentConfig = serde_json::from_str(&args[4]).unwrap();
-    let eval_every: usize = args.get(5).map_or(0, |a| a.parse().unwrap());
-    let kb_seeds: u64 = args.get(6).map_or(20, |a| a.parse().unwrap());
+    let algorithm: fuzzy_core::Algorithm = arg(&args, 1, "algorithm", USAGE);
+    let episodes: usize = arg(&args, 2, "episodes", USAGE);
+    let seeds: Vec<u64> = arg::<String>(&args, 3, "seeds", USAGE)
+        .split(',')
+        .map(|s| {
+            s.parse().unwrap_or_else(|_| {
+                eprintln!("error: bad seed `{s}`\nusage: {USAGE}");
+                std::process::exit(2)
+            })
+        })
+        .collect();
+    let config = config_arg(&args, 4, USAGE);
+    let eval_every: usize = opt_arg(&args, 5, "eval_every", USAGE, 0);
+    let kb_seeds: u64 = opt_arg(&args, 6, "kb_seeds", USAGE, 20);
     let val: Vec<u64> = (20_000..20_200).collect();
     let mut scores = Vec::new();
     let mut fails = 0;
@@ -75,12 +52,11 @@ fn main() {
             act_high: vec![2.0],
             config: config.clone(),
         };
-        let mut agent = Agent::new(spec, seed).unwrap();
-        let mut env = Pendulum {
-            th: 0.0,
-            thdot: 0.0,
-            t: 0,
-        };
+        let mut agent = Agent::new(spec, seed).unwrap_or_else(|e| {
+            eprintln!("error: {e}");
+            std::process::exit(2)
+        });
+        let mut env = Pendulum::new();
         let opts = LearnOptions {
             episodes,
             seed: Some(seed),
