@@ -652,24 +652,25 @@ impl Agent {
         self.pending = false;
     }
 
-    /// Map an observation into the normalised input space.
+    /// Map an observation into the normalised input space: `out` = `x` of the module docs.
     fn normalise(
-        &self,
+        spec: &AgentSpec,
+        obs_gain: &[f64],
         field: &'static str,
         obs: &[f64],
         out: &mut [f64],
     ) -> Result<(), AgentError> {
-        if obs.len() != self.obs_gain.len() {
+        if obs.len() != obs_gain.len() {
             return Err(AgentError::Length {
                 field,
-                expected: self.obs_gain.len(),
+                expected: obs_gain.len(),
                 found: obs.len(),
             });
         }
         check_finite(field, obs)?;
-        let c = self.spec.config.input_scale;
+        let c = spec.config.input_scale;
         for i in 0..obs.len() {
-            out[i] = (obs[i] - self.spec.obs_low[i]) * self.obs_gain[i] - c;
+            out[i] = (obs[i] - spec.obs_low[i]) * obs_gain[i] - c;
         }
         Ok(())
     }
@@ -678,10 +679,7 @@ impl Agent {
     /// environment). Must be followed by [`Agent::learn`] for this transition; the unclipped
     /// explored action is [`Agent::explored`].
     pub fn act(&mut self, obs: &[f64]) -> Result<&[f64], AgentError> {
-        let mut x = std::mem::take(&mut self.x);
-        let r = self.normalise("observation", obs, &mut x);
-        self.x = x;
-        r?;
+        Self::normalise(&self.spec, &self.obs_gain, "observation", obs, &mut self.x)?;
         for d in 0..self.actors.len() {
             let u = self.actors[d]
                 .eval_grad(&self.x, &mut self.actor_grads[d])
@@ -724,10 +722,13 @@ impl Agent {
                 value: reward,
             });
         }
-        let mut xn = std::mem::take(&mut self.x_next);
-        let r = self.normalise("next observation", next_obs, &mut xn);
-        self.x_next = xn;
-        r?;
+        Self::normalise(
+            &self.spec,
+            &self.obs_gain,
+            "next observation",
+            next_obs,
+            &mut self.x_next,
+        )?;
         self.pending = false;
         let step = self.critic.update(
             &self.x,
@@ -769,10 +770,19 @@ impl Agent {
                 found: out.len(),
             });
         }
-        let mut x = vec![0.0; self.obs_gain.len()];
-        self.normalise("observation", obs, &mut x)?;
+        // `x_next` as scratch: `learn` writes it before reading it, so this is safe even
+        // between `act` and `learn`, and allocates nothing.
+        Self::normalise(
+            &self.spec,
+            &self.obs_gain,
+            "observation",
+            obs,
+            &mut self.x_next,
+        )?;
         for d in 0..self.actors.len() {
-            let u = self.actors[d].eval(&x).map_err(LearnerError::from)?;
+            let u = self.actors[d]
+                .eval(&self.x_next)
+                .map_err(LearnerError::from)?;
             out[d] = u.clamp(self.spec.act_low[d], self.spec.act_high[d]);
         }
         Ok(())
@@ -780,13 +790,19 @@ impl Agent {
 
     /// The critic's value $V(\mathbf s)$ at `obs` (in scaled-reward units).
     pub fn value(&mut self, obs: &[f64]) -> Result<f64, AgentError> {
-        let mut x = vec![0.0; self.obs_gain.len()];
-        self.normalise("observation", obs, &mut x)?;
+        // `x_next` as scratch, as in `predict`.
+        Self::normalise(
+            &self.spec,
+            &self.obs_gain,
+            "observation",
+            obs,
+            &mut self.x_next,
+        )?;
         Ok(self
             .critic
             .approx
             .fis
-            .eval(&x)
+            .eval(&self.x_next)
             .map_err(LearnerError::from)?)
     }
 }
@@ -804,6 +820,24 @@ mod tests {
             act_high: vec![1.0; n_act],
             config: AgentConfig::default(),
         }
+    }
+
+    #[test]
+    fn predict_and_value_between_act_and_learn_change_nothing() {
+        let run = |peek: bool| {
+            let mut a = Agent::new(spec(2, 2), 5).unwrap();
+            a.begin_episode();
+            a.act(&[0.3, -0.4]).unwrap();
+            if peek {
+                let mut out = [0.0; 2];
+                a.predict(&[1.7, 1.1], &mut out).unwrap();
+                a.value(&[-1.2, 0.9]).unwrap();
+                assert!(a.predict(&[f64::NAN, 0.0], &mut out).is_err());
+            }
+            a.learn(0.5, &[0.2, -0.3], false).unwrap();
+            a.state()
+        };
+        assert_eq!(run(true), run(false));
     }
 
     #[test]
