@@ -123,7 +123,8 @@ pub fn play_game(
 
 /// [`play_controllers`] handing each path row to `on_row` as it is made (the start, then one
 /// row per step) instead of keeping the path: memory stays constant however many steps are
-/// played. The returned result's `path` is empty.
+/// played. The returned result's `path` is empty. This is the one loop of a game between two
+/// controllers; [`play_controllers`] is it with a collecting `on_row`.
 pub fn play_controllers_streaming<P, E, F>(
     game: &mut Game,
     pursuer: &mut P,
@@ -153,7 +154,7 @@ where
     }
     PlayResult {
         captured,
-        capture_time: captured.then(|| game.time()),
+        capture_time: captured.then(|| game.capture_time()),
         steps: game.steps(),
         min_distance,
         final_distance: game.distance(),
@@ -172,35 +173,17 @@ pub fn play_controllers<P: Controller + ?Sized, E: Controller + ?Sized>(
     max_steps: usize,
     record_path: bool,
 ) -> PlayResult {
-    pursuer.reset();
-    evader.reset();
     let mut path = Vec::new();
     if record_path {
         path.reserve_exact(max_steps + 1);
-        path.push(PathRow::from_game(game));
     }
-    let mut min_distance = game.distance();
-    let mut captured = game.is_captured();
-    let mut taken = 0;
-    while !captured && taken < max_steps {
-        let u_p = pursuer.steer(game.observe(Side::Pursuer), game, Side::Pursuer);
-        let u_e = evader.steer(game.observe(Side::Evader), game, Side::Evader);
-        let out = game.step(u_p, u_e);
-        taken += 1;
-        min_distance = min_distance.min(out.distance);
-        captured = out.captured;
+    let mut result = play_controllers_streaming(game, pursuer, evader, max_steps, |row| {
         if record_path {
-            path.push(PathRow::from_game(game));
+            path.push(*row);
         }
-    }
-    PlayResult {
-        captured,
-        capture_time: captured.then(|| game.capture_time()),
-        steps: game.steps(),
-        min_distance,
-        final_distance: game.distance(),
-        path,
-    }
+    });
+    result.path = path;
+    result
 }
 
 /// Parses an `X,Y` point such as `-5,9` or `7.5, -4` (two finite numbers, one comma).

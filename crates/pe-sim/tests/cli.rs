@@ -129,6 +129,30 @@ fn path_csv_has_the_columns_and_every_step_and_no_leftovers() {
 }
 
 #[test]
+fn writing_the_path_changes_no_result() {
+    // Under every capture-time convention, `--path` only adds the file.
+    for convention in ["steps", "steps_plus_one"] {
+        let cfg = write_config(
+            &format!("ct-{convention}"),
+            &format!("[game]\ncapture_time = \"{convention}\"\n"),
+        );
+        let path = scratch(&format!("path-{convention}")).join("game.csv");
+        let args = [
+            "play",
+            "--game",
+            "1",
+            "--json",
+            "--config",
+            cfg.to_str().unwrap(),
+        ];
+        let plain = json(&args);
+        let with_path = json(&[&args[..], &["--path", path.to_str().unwrap()]].concat());
+        assert_eq!(plain, with_path, "{convention}");
+        assert!(plain["captured"].as_bool().unwrap());
+    }
+}
+
+#[test]
 fn failed_run_leaves_an_existing_path_file_alone() {
     let dir = scratch("keep");
     let path = dir.join("game.csv");
