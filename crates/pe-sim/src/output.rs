@@ -103,6 +103,17 @@ where
     })
 }
 
+/// Writes `text` to `path`, atomically.
+pub fn write_text_atomic(path: &Path, text: &str) -> Result<(), OutputError> {
+    write_atomic(path, |w| {
+        w.write_all(text.as_bytes())
+            .map_err(|source| OutputError::Io {
+                path: path.to_path_buf(),
+                source,
+            })
+    })
+}
+
 /// Writes `value` as pretty JSON (with a final newline) to `path`, atomically.
 pub fn write_json_atomic<T: Serialize + ?Sized>(path: &Path, value: &T) -> Result<(), OutputError> {
     write_atomic(path, |w| {

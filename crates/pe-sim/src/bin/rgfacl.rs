@@ -608,13 +608,7 @@ fn run_export_cmd(args: ExportArgs) -> Result<()> {
     let inputs = ["delta".to_string(), "delta_dot".to_string()];
     let text =
         fuzzy_core::fll::to_fll(fis, &engine, &inputs, output).map_err(anyhow::Error::msg)?;
-    pe_sim::output::write_atomic(&args.fll, |w| {
-        w.write_all(text.as_bytes())
-            .map_err(|source| pe_sim::output::OutputError::Io {
-                path: args.fll.clone(),
-                source,
-            })
-    })?;
+    pe_sim::output::write_text_atomic(&args.fll, &text)?;
     eprintln!("wrote {}", args.fll.display());
     Ok(())
 }

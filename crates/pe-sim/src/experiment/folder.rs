@@ -26,7 +26,7 @@ use super::records::Records;
 use super::report::report_markdown;
 use super::request::{RunOptions, TrainPlan};
 use super::results::{AllResult, FigureRun, TableRun};
-use crate::output::{write_atomic, write_csv_atomic, write_json_atomic, OutputError};
+use crate::output::{write_csv_atomic, write_json_atomic, write_text_atomic};
 use crate::paper::PaperGame;
 use crate::train::RunConfig;
 
@@ -101,18 +101,6 @@ fn create_dir(dir: &Path) -> Result<(), ExperimentError> {
     })
 }
 
-fn write_text(path: &Path, text: &str) -> Result<(), ExperimentError> {
-    write_atomic(path, |w| {
-        use std::io::Write as _;
-        w.write_all(text.as_bytes())
-            .map_err(|source| OutputError::Io {
-                path: path.to_path_buf(),
-                source,
-            })
-    })?;
-    Ok(())
-}
-
 /// `config.toml`: a comment header (how to rerun, command, algorithms, game, episodes, steps,
 /// trials, seed), then the full resolved configuration, which `--config` reads back.
 pub(crate) fn write_config(dir: &Path, h: &Header, cfg: &RunConfig) -> Result<(), ExperimentError> {
@@ -146,7 +134,7 @@ pub(crate) fn write_config(dir: &Path, h: &Header, cfg: &RunConfig) -> Result<()
     if !text.ends_with('\n') {
         text.push('\n');
     }
-    write_text(&dir.join("config.toml"), &text)
+    Ok(write_text_atomic(&dir.join("config.toml"), &text)?)
 }
 
 fn write_records(dir: &Path, rec: &Records) -> Result<(), ExperimentError> {
@@ -184,7 +172,10 @@ pub(crate) fn write_report(
     all: &AllResult,
     opts: &RunOptions,
 ) -> Result<(), ExperimentError> {
-    write_text(&dir.join("REPORT.md"), &report_markdown(all, opts)?)
+    Ok(write_text_atomic(
+        &dir.join("REPORT.md"),
+        &report_markdown(all, opts)?,
+    )?)
 }
 
 /// What `timings.json` holds.

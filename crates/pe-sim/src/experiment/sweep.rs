@@ -29,7 +29,7 @@ use super::catalogue::TableSpec;
 use super::error::ExperimentError;
 use super::request::{DEFAULT_EPISODES, DEFAULT_SEED, DEFAULT_TRIALS};
 use crate::control::RunControl;
-use crate::output::{write_atomic, write_csv_atomic, write_json_atomic, OutputError};
+use crate::output::{write_csv_atomic, write_json_atomic, write_text_atomic, OutputError};
 use crate::paper::PaperGame;
 use crate::play::PlayResult;
 use crate::toml_text::describe_error;
@@ -1051,18 +1051,6 @@ fn io(path: &Path) -> impl FnOnce(std::io::Error) -> SweepError + '_ {
     }
 }
 
-fn write_text(path: &Path, text: &str) -> Result<(), SweepError> {
-    write_atomic(path, |w| {
-        use std::io::Write as _;
-        w.write_all(text.as_bytes())
-            .map_err(|source| OutputError::Io {
-                path: path.to_path_buf(),
-                source,
-            })
-    })?;
-    Ok(())
-}
-
 /// Prepare `out` for the plan: write `grid.toml` (the resolved grid) and `points/`. A folder
 /// that already holds a sweep is an error unless `resume`, and then only if its `grid.toml` is
 /// this plan's. Returns the indices of the points still to run.
@@ -1092,7 +1080,7 @@ pub fn prepare_folder(
     }
     std::fs::create_dir_all(&points).map_err(io(&points))?;
     if !grid.exists() {
-        write_text(&grid, &text)?;
+        write_text_atomic(&grid, &text)?;
     }
     Ok((0..plan.len())
         .filter(|&i| !(resume && point_path(out, i).is_file()))
@@ -1183,8 +1171,8 @@ pub fn assemble(plan: &SweepPlan, out: &Path) -> Result<SweepRun, SweepError> {
         points.push(r);
     }
     let run = SweepRun { points };
-    write_text(&out.join("rows.json"), &run.rows_json())?;
-    write_text(&out.join("rows.csv"), &run.rows_csv(&plan.axes))?;
+    write_text_atomic(&out.join("rows.json"), &run.rows_json())?;
+    write_text_atomic(&out.join("rows.csv"), &run.rows_csv(&plan.axes))?;
     write_csv_atomic(
         &out.join("games.csv"),
         run.points.iter().flat_map(|p| p.games.iter()),
