@@ -455,10 +455,24 @@ fn print_out(json: bool, value: &impl Serialize, text: impl FnOnce() -> String) 
     Ok(())
 }
 
-fn note(quiet: bool, dir: &Path) {
+/// Run `work` into the run folder `dir` under a progress bar over `episodes`, Ctrl-C and the
+/// folder policy `mode`; an interruption becomes the message on how to resume `dir`.
+fn run_in_folder<T>(
+    episodes: u64,
+    quiet: bool,
+    (dir, mode): (PathBuf, FolderMode),
+    work: impl FnOnce(&Path, &Control) -> Result<T, ExperimentError>,
+) -> Result<T> {
+    let bar = progress_bar(episodes, "episodes", quiet);
+    let tick = || bar.inc(1);
+    let control = Control::new(&tick).with_cancel(&CANCEL).with_folder(mode);
+    let run = work(&dir, &control);
+    bar.finish_and_clear();
+    let run = run.map_err(|e| stopped(e, &dir))?;
     if !quiet {
         eprintln!("wrote {}", dir.display());
     }
+    Ok(run)
 }
 
 fn run_train_cmd(args: TrainArgs) -> Result<()> {
@@ -473,14 +487,12 @@ fn run_train_cmd(args: TrainArgs) -> Result<()> {
         config: args.common.run_config()?,
     };
     let plan = req.resolve()?;
-    let (dir, mode) = args.out.resolve(|| plan.default_out());
-    let bar = progress_bar(plan.total_episodes(), "episodes", args.common.quiet);
-    let tick = || bar.inc(1);
-    let control = Control::new(&tick).with_cancel(&CANCEL).with_folder(mode);
-    let run = run_train(&plan, Some(&dir), &control);
-    bar.finish_and_clear();
-    let run = run.map_err(|e| stopped(e, &dir))?;
-    note(args.common.quiet, &dir);
+    let run = run_in_folder(
+        plan.total_episodes(),
+        args.common.quiet,
+        args.out.resolve(|| plan.default_out()),
+        |dir, control| run_train(&plan, Some(dir), control),
+    )?;
     print_out(args.common.json, &run.result, || run.result.render_text())
 }
 
@@ -499,14 +511,12 @@ fn run_reproduce_cmd(args: ReproduceArgs) -> Result<()> {
         config: args.common.run_config()?,
     };
     let plan = req.resolve()?;
-    let (dir, mode) = args.out.resolve(|| plan.default_out());
-    let bar = progress_bar(plan.total_episodes(), "episodes", args.common.quiet);
-    let tick = || bar.inc(1);
-    let control = Control::new(&tick).with_cancel(&CANCEL).with_folder(mode);
-    let run = run_reproduce(&plan, Some(&dir), &control);
-    bar.finish_and_clear();
-    let run = run.map_err(|e| stopped(e, &dir))?;
-    note(args.common.quiet, &dir);
+    let run = run_in_folder(
+        plan.total_episodes(),
+        args.common.quiet,
+        args.out.resolve(|| plan.default_out()),
+        |dir, control| run_reproduce(&plan, Some(dir), control),
+    )?;
     match run {
         ReproduceRun::All(all) => print_out(args.common.json, &all, || {
             all.experiments
