@@ -313,6 +313,7 @@ impl Environment for PursuitEnv {
     type Error = LearnerError;
 
     fn reset(&mut self, seed: u64, obs: &mut [f64]) -> Result<(), LearnerError> {
+        check_len("observation buffer", obs, 2)?;
         let p = &self.game.config().pursuer;
         let start = sample_around(
             &mut ChaCha8Rng::seed_from_u64(seed),
@@ -324,6 +325,16 @@ impl Environment for PursuitEnv {
     }
 
     fn step(&mut self, action: &[f64], obs: &mut [f64]) -> Result<Outcome, LearnerError> {
+        check_len("action", action, 1)?;
+        check_len("observation buffer", obs, 2)?;
+        if !action[0].is_finite() {
+            return Err(FisError::NonFinite {
+                field: "action",
+                index: 0,
+                value: action[0],
+            }
+            .into());
+        }
         let game = &mut self.game;
         let u_e = match &mut self.evader {
             Evader::Strategy(s) => Strategy::steer(*s, game, Side::Evader),
@@ -343,6 +354,20 @@ impl Environment for PursuitEnv {
             terminated: out.captured,
             truncated: false,
         })
+    }
+}
+
+/// `v` has `n` values, or the error naming `field`.
+fn check_len(field: &'static str, v: &[f64], n: usize) -> Result<(), LearnerError> {
+    if v.len() == n {
+        Ok(())
+    } else {
+        Err(FisError::Length {
+            field,
+            expected: n,
+            found: v.len(),
+        }
+        .into())
     }
 }
 
@@ -635,5 +660,25 @@ mod tests {
         let e = episode::run_episode(&mut learner, &mut env, 9, Mode::Evaluate, Some(600)).unwrap();
         assert_eq!(e.mean_abs_td, 0.0);
         assert_eq!(learner.episodes(), 1);
+        // Bad actions and buffers are errors, not panics or NaN states.
+        let mut obs = [0.0; 2];
+        env.reset(1, &mut obs).unwrap();
+        for (action, n_obs) in [
+            (&[][..], 2),
+            (&[0.1, 0.2][..], 2),
+            (&[f64::NAN][..], 2),
+            (&[0.1][..], 3),
+        ] {
+            let e = env
+                .step(action, &mut vec![0.0; n_obs])
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.contains("action") || e.contains("observation buffer"),
+                "{e}"
+            );
+        }
+        assert!(env.reset(1, &mut [0.0; 1]).is_err());
+        assert!(env.game().distance().is_finite());
     }
 }
