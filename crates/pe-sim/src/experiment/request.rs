@@ -63,7 +63,11 @@ pub const MAX_CURVE_ROWS: u64 = 10_000_000;
 /// The most path rows a figure run keeps (`(steps + 1) x trials`; about 70 bytes each).
 pub const MAX_PATH_ROWS: u64 = 10_000_000;
 
-fn at_most(what: &'static str, v: usize, limit: usize) -> Result<usize, ExperimentError> {
+pub(crate) fn at_most(
+    what: &'static str,
+    v: usize,
+    limit: usize,
+) -> Result<usize, ExperimentError> {
     if v > limit {
         return Err(ExperimentError::TooLarge {
             what,
@@ -75,7 +79,11 @@ fn at_most(what: &'static str, v: usize, limit: usize) -> Result<usize, Experime
 }
 
 /// A count: at least 1, at most `limit`.
-fn count_in(what: &'static str, v: usize, limit: usize) -> Result<usize, ExperimentError> {
+pub(crate) fn count_in(
+    what: &'static str,
+    v: usize,
+    limit: usize,
+) -> Result<usize, ExperimentError> {
     at_most(what, at_least_one(what, v)?, limit)
 }
 

@@ -27,7 +27,10 @@ use serde::{Deserialize, Serialize, Serializer};
 
 use super::catalogue::TableSpec;
 use super::error::ExperimentError;
-use super::request::{DEFAULT_EPISODES, DEFAULT_SEED, DEFAULT_TRIALS};
+use super::request::{
+    at_most, count_in, DEFAULT_EPISODES, DEFAULT_SEED, DEFAULT_TRIALS, MAX_EPISODES,
+    MAX_EVAL_STARTS, MAX_STEPS, MAX_TRIALS,
+};
 use crate::control::RunControl;
 use crate::output::{write_csv_atomic, write_json_atomic, write_text_atomic, OutputError};
 use crate::paper::PaperGame;
@@ -338,18 +341,6 @@ fn to_json(v: &toml::Value) -> serde_json::Value {
     serde_json::to_value(v).unwrap_or(serde_json::Value::Null)
 }
 
-fn count_at_least_one(what: &'static str, v: usize) -> Result<usize, SweepError> {
-    if v == 0 {
-        return Err(ExperimentError::Invalid {
-            what,
-            expected: "a whole number >= 1",
-            found: "0".into(),
-        }
-        .into());
-    }
-    Ok(v)
-}
-
 impl SweepRequest {
     /// Check everything once: the `[sweep]` settings, the base configuration, and every
     /// point's configuration.
@@ -415,9 +406,13 @@ impl SweepRequest {
                 out
             }
         };
-        let episodes = count_at_least_one("episodes", s.episodes.unwrap_or(d_episodes))?;
-        let steps = count_at_least_one("steps", s.steps.unwrap_or(d_steps))?;
-        let trials = count_at_least_one("trials", self.trials.or(s.trials).unwrap_or(d_trials))?;
+        let episodes = count_in("episodes", s.episodes.unwrap_or(d_episodes), MAX_EPISODES)?;
+        let steps = count_in("steps", s.steps.unwrap_or(d_steps), MAX_STEPS)?;
+        let trials = count_in(
+            "trials",
+            self.trials.or(s.trials).unwrap_or(d_trials),
+            MAX_TRIALS,
+        )?;
         let seed = self.seed.or(s.seed).unwrap_or(DEFAULT_SEED);
         if i64::try_from(seed).is_err() {
             return Err(ExperimentError::Invalid {
@@ -427,7 +422,11 @@ impl SweepRequest {
             }
             .into());
         }
-        let validation_starts = s.validation_starts.unwrap_or(DEFAULT_VALIDATION_STARTS);
+        let validation_starts = at_most(
+            "validation_starts",
+            s.validation_starts.unwrap_or(DEFAULT_VALIDATION_STARTS),
+            MAX_EVAL_STARTS,
+        )?;
 
         // The base configuration.
         let base_cfg = match (s.base, file.base) {
@@ -1282,6 +1281,23 @@ mod tests {
                 "non-empty",
             ),
             ("[sweep]\ngame = 2\nepisodes = 0\n", "episodes"),
+            // The limits train and reproduce have (these used to overflow an allocation).
+            (
+                "[sweep]\ngame = 2\nepisodes = 4611686018427387904\n",
+                "episodes must be at most 1000000",
+            ),
+            (
+                "[sweep]\ngame = 2\nvalidation_starts = 4611686018427387904\n",
+                "validation_starts must be at most 1000",
+            ),
+            (
+                "[sweep]\ngame = 2\ntrials = 10001\n",
+                "trials must be at most 10000",
+            ),
+            (
+                "[sweep]\ngame = 2\nsteps = 1000001\n",
+                "steps must be at most 1000000",
+            ),
             ("[sweep]\ngame = 7\n", "7"),
             ("[sweep]\ntable = 5\n", "5"),
             ("[sweep]\ngame = 2\nalgorithms = [\"sarsa\"]\n", "sarsa"),
