@@ -123,8 +123,7 @@ pub fn play_game(
 
 /// [`play_controllers`] handing each path row to `on_row` as it is made (the start, then one
 /// row per step) instead of keeping the path: memory stays constant however many steps are
-/// played. The returned result's `path` is empty. This is the one loop of a game between two
-/// controllers; [`play_controllers`] is it with a collecting `on_row`.
+/// played. The returned result's `path` is empty.
 pub fn play_controllers_streaming<P, E, F>(
     game: &mut Game,
     pursuer: &mut P,
@@ -137,29 +136,9 @@ where
     E: Controller + ?Sized,
     F: FnMut(&PathRow),
 {
-    pursuer.reset();
-    evader.reset();
-    on_row(&PathRow::from_game(game));
-    let mut min_distance = game.distance();
-    let mut captured = game.is_captured();
-    let mut taken = 0;
-    while !captured && taken < max_steps {
-        let u_p = pursuer.steer(game.observe(Side::Pursuer), game, Side::Pursuer);
-        let u_e = evader.steer(game.observe(Side::Evader), game, Side::Evader);
-        let out = game.step(u_p, u_e);
-        taken += 1;
-        min_distance = min_distance.min(out.distance);
-        captured = out.captured;
-        on_row(&PathRow::from_game(game));
-    }
-    PlayResult {
-        captured,
-        capture_time: captured.then(|| game.capture_time()),
-        steps: game.steps(),
-        min_distance,
-        final_distance: game.distance(),
-        path: Vec::new(),
-    }
+    play_loop(game, pursuer, evader, max_steps, |g| {
+        on_row(&PathRow::from_game(g))
+    })
 }
 
 /// Plays `game` from its current state (normally fresh) with any two controllers until capture
@@ -177,13 +156,52 @@ pub fn play_controllers<P: Controller + ?Sized, E: Controller + ?Sized>(
     if record_path {
         path.reserve_exact(max_steps + 1);
     }
-    let mut result = play_controllers_streaming(game, pursuer, evader, max_steps, |row| {
+    let mut result = play_loop(game, pursuer, evader, max_steps, |g| {
         if record_path {
-            path.push(*row);
+            path.push(PathRow::from_game(g));
         }
     });
     result.path = path;
     result
+}
+
+/// The one loop of a game between two controllers, showing `at` the game at the start and
+/// after every step.
+fn play_loop<P, E, F>(
+    game: &mut Game,
+    pursuer: &mut P,
+    evader: &mut E,
+    max_steps: usize,
+    mut at: F,
+) -> PlayResult
+where
+    P: Controller + ?Sized,
+    E: Controller + ?Sized,
+    F: FnMut(&Game),
+{
+    pursuer.reset();
+    evader.reset();
+    at(game);
+    let mut min_distance = game.distance();
+    let mut captured = game.is_captured();
+    let mut taken = 0;
+    while !captured && taken < max_steps {
+        let u_p = pursuer.steer(game.observe(Side::Pursuer), game, Side::Pursuer);
+        let u_e = evader.steer(game.observe(Side::Evader), game, Side::Evader);
+        let out = game.step(u_p, u_e);
+        taken += 1;
+        min_distance = min_distance.min(out.distance);
+        captured = out.captured;
+        at(game);
+    }
+    PlayResult {
+        captured,
+        capture_time: captured.then(|| game.capture_time()),
+        steps: game.steps(),
+        min_distance,
+        final_distance: game.distance(),
+        path: Vec::new(),
+    }
 }
 
 /// Parses an `X,Y` point such as `-5,9` or `7.5, -4` (two finite numbers, one comma).

@@ -252,7 +252,7 @@ enum Evader {
 /// strategy (games 1 and 2) or, in game 3's training, learns on its own observation inside
 /// [`Environment::step`]. `reset(seed)` draws a training start ([`sample_start`]) from a ChaCha8
 /// stream seeded with `seed`; training trials draw theirs from the trial's own stream
-/// ([`PursuitEnv::start_at`]).
+/// (`start_at`).
 ///
 /// ```
 /// use fuzzy_core::episode::Environment;
@@ -287,8 +287,9 @@ impl PursuitEnv {
     }
 
     /// Start an episode with the evader at `evader` (the pursuer at its configured pose) and
-    /// write the pursuer's first observation to `obs`.
-    pub fn start_at(&mut self, evader: (f64, f64), obs: &mut [f64]) {
+    /// write the pursuer's first observation to `obs`: for training, whose starts are drawn
+    /// checked and `obs` is the loop's own two-value buffer.
+    fn start_at(&mut self, evader: (f64, f64), obs: &mut [f64]) {
         self.game.reset(evader);
         if let Evader::Learner(l) = &mut self.evader {
             l.begin_episode();
@@ -327,20 +328,21 @@ impl Environment for PursuitEnv {
     fn step(&mut self, action: &[f64], obs: &mut [f64]) -> Result<Outcome, LearnerError> {
         check_len("action", action, 1)?;
         check_len("observation buffer", obs, 2)?;
-        if !action[0].is_finite() {
-            return Err(FisError::NonFinite {
-                field: "action",
-                index: 0,
-                value: action[0],
-            }
-            .into());
-        }
         let game = &mut self.game;
         let u_e = match &mut self.evader {
             Evader::Strategy(s) => Strategy::steer(*s, game, Side::Evader),
             Evader::Learner(l) => l.act(&game.observe(Side::Evader))?[0],
         };
-        let out = game.step(action[0], u_e);
+        let out = game
+            .checked_step(action[0], u_e)
+            .map_err(|e| FisError::NonFinite {
+                field: match e.side {
+                    Side::Pursuer => "action",
+                    Side::Evader => "evader steering",
+                },
+                index: 0,
+                value: e.value,
+            })?;
         if let Evader::Learner(l) = &mut self.evader {
             l.learn(
                 out.reward(Side::Evader),
