@@ -128,9 +128,6 @@ pub enum AgentError {
         /// the value found
         value: f64,
     },
-    /// [`Agent::learn`] without an [`Agent::act`] before it.
-    #[error("learn() needs a preceding act() on the current observation")]
-    NoAction,
     /// A saved state that does not fit together.
     #[error("inconsistent agent state: {0}")]
     State(String),
@@ -628,6 +625,10 @@ impl Agent {
     pub fn rates(&self) -> Rates {
         self.rates
     }
+    /// Seed of the noise stream.
+    pub fn noise_seed(&self) -> u64 {
+        self.noise_seed
+    }
     /// Restart the noise stream from `seed`.
     pub fn reseed(&mut self, seed: u64) {
         self.noise_seed = seed;
@@ -713,7 +714,7 @@ impl Agent {
         terminated: bool,
     ) -> Result<CriticStep, AgentError> {
         if !self.pending {
-            return Err(AgentError::NoAction);
+            return Err(LearnerError::NoAction.into());
         }
         if !reward.is_finite() {
             return Err(AgentError::NonFinite {
@@ -898,7 +899,10 @@ mod tests {
     fn nan_observation_and_learn_without_act_are_errors() {
         let mut a = Agent::new(spec(2, 1), 0).unwrap();
         a.begin_episode();
-        assert_eq!(a.learn(0.0, &[0.0, 0.0], false), Err(AgentError::NoAction));
+        assert_eq!(
+            a.learn(0.0, &[0.0, 0.0], false),
+            Err(AgentError::Learner(LearnerError::NoAction))
+        );
         let e = a.act(&[0.0, f64::NAN]).unwrap_err();
         assert!(e.to_string().starts_with("observation[1] = NaN"), "{e}");
         assert!(a

@@ -436,7 +436,7 @@ pub fn learn<E: Environment>(
             agent.reseed(s);
             s
         }
-        None => agent.state().noise_seed,
+        None => agent.noise_seed(),
     };
     let first = agent.episodes();
     let mut report = LearnReport {

@@ -134,7 +134,7 @@ pub enum LearnerError {
         then: crate::fis::Tuned,
     },
     /// A learning step without the action it learns from.
-    #[error("learn() needs a preceding act() on the current state")]
+    #[error("learn() needs a preceding act() on the current observation")]
     NoAction,
     /// The TD error or a value became non-finite (the learner diverged).
     #[error("learning diverged: {what} = {value} is not finite")]

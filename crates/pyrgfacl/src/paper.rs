@@ -7,13 +7,13 @@ use pyo3::prelude::*;
 use crate::convert::whole;
 use crate::error::{arg, Result};
 
-/// One of the paper's three games: 1 (simple evader, 600 steps), 2 (intelligent evader, 3000
-/// steps), 3 (both learn; classical baseline, 3000 steps).
 /// A game number argument (`game`) as the library's [`RPaperGame`].
 pub fn paper_game(number: &Bound<'_, PyAny>) -> Result<RPaperGame> {
     RPaperGame::from_number(whole(number, "game")?).map_err(|e| arg(e.to_string()))
 }
 
+/// One of the paper's three games: 1 (simple evader, 600 steps), 2 (intelligent evader, 3000
+/// steps), 3 (both learn; classical baseline, 3000 steps).
 #[pyclass(module = "rgfacl._core", name = "PaperGame", eq, frozen)]
 #[derive(Clone, Copy, PartialEq)]
 pub struct PaperGame {
