@@ -426,7 +426,7 @@ impl Fis {
     #[inline]
     pub fn eval(&mut self, x: &[f64]) -> Result<f64, FisError> {
         self.with_firing(x, |w, s, k| {
-            // The same expression, in the same order, as in `eval_grad_impl`, so that `eval`
+            // The same expression, in the same order, as in `grad_impl`, so that `eval`
             // and `eval_grad` agree to the bit.
             let inv_s = 1.0 / s;
             let mut z = 0.0;
@@ -608,15 +608,15 @@ impl Fis {
         consequent: f64,
         grad: &[f64],
     ) -> Result<(), FisError> {
-        match premise {
+        let prem_scale = match premise {
             None => return self.apply_step(consequent, grad, Tuned::Consequents),
             Some(p) if p.to_bits() == consequent.to_bits() => {
                 return self.apply_step(consequent, grad, Tuned::All)
             }
-            Some(_) => {}
-        }
+            Some(p) => p,
+        };
         check_len("grad", self.params.len(), grad.len())?;
-        for scale in [premise.unwrap_or(0.0), consequent] {
+        for scale in [prem_scale, consequent] {
             if !scale.is_finite() {
                 return Err(FisError::NonFiniteStep {
                     index: 0,
@@ -625,23 +625,20 @@ impl Fis {
             }
         }
         let ht = self.h_total();
-        let prem_scale = premise.unwrap_or(0.0);
-        let start = if premise.is_some() { 0 } else { 2 * ht };
-        let scale_at = |i: usize| if i < 2 * ht { prem_scale } else { consequent };
         {
-            let (params, grad) = (&self.params[start..], &grad[start..]);
             // A branch-free check first (it vectorises); the index is looked for only on failure.
-            let (p_prem, p_cons) = params.split_at(2 * ht - start);
-            let (g_prem, g_cons) = grad.split_at(2 * ht - start);
+            let (p_prem, p_cons) = self.params.split_at(2 * ht);
+            let (g_prem, g_cons) = grad.split_at(2 * ht);
             let ok = |ps: &[f64], gs: &[f64], scale: f64| {
                 ps.iter()
                     .zip(gs)
                     .fold(true, |ok, (p, g)| ok & (p + scale * g).is_finite())
             };
             if !(ok(p_prem, g_prem, prem_scale) && ok(p_cons, g_cons, consequent)) {
-                let i = (start..self.params.len())
+                let scale_at = |i: usize| if i < 2 * ht { prem_scale } else { consequent };
+                let i = (0..self.params.len())
                     .find(|&i| !(self.params[i] + scale_at(i) * grad[i]).is_finite())
-                    .unwrap_or(start);
+                    .unwrap_or(0);
                 return Err(FisError::NonFiniteStep {
                     index: i,
                     value: grad[i],
@@ -650,26 +647,22 @@ impl Fis {
         }
         let (prem, cons) = self.params.split_at_mut(2 * ht);
         let (g_prem, g_cons) = grad.split_at(2 * ht);
-        if premise.is_some() {
-            for (p, g) in prem.iter_mut().zip(g_prem) {
-                *p += prem_scale * g;
-            }
+        for (p, g) in prem.iter_mut().zip(g_prem) {
+            *p += prem_scale * g;
         }
         for (p, g) in cons.iter_mut().zip(g_cons) {
             *p += consequent * g;
         }
-        if premise.is_some() {
-            self.scratch.memo_valid = false;
-            self.scratch.remember = false;
-            let (floor, inv) = (self.sigma_floor, &mut self.scratch.inv_sigma[..]);
-            floor_and_refresh(&mut self.params[ht..2 * ht], inv, floor);
-        }
+        self.scratch.memo_valid = false;
+        self.scratch.remember = false;
+        let (floor, inv) = (self.sigma_floor, &mut self.scratch.inv_sigma[..]);
+        floor_and_refresh(&mut self.params[ht..2 * ht], inv, floor);
         Ok(())
     }
 }
 
 /// Two evaluations of the 2-input, 3-MF FIS side by side (lane `k` is input `x[k]`), each
-/// with exactly the operations, in exactly the order, of `eval_grad_impl` for that shape (the
+/// with exactly the operations, in exactly the order, of `fire_impl` and `grad_impl` for that shape (the
 /// shift by the maximum exponent, `exp(0) = 1`, the outer product, the sums and Eqs. 39, 61,
 /// 77). Storing the lanes next to each other lets the compiler pair the arithmetic in SIMD
 /// registers. Returns `None`, having written nothing, when an input is non-finite or too far
