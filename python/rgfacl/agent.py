@@ -124,7 +124,22 @@ def _config_json(
     for key in ("input_scale", "reward_scale", "premise_ratio"):
         if not math.isfinite(out[key]):
             raise ValueError(f"{key} = {out[key]} is not finite")
-    return json.dumps(out)
+    for key, value in [*((f"config[{k!r}]", v) for k, v in learner.items()),
+                       ("noise_scale", out.get("noise_scale"))]:
+        _check_finite(key, value)
+    return json.dumps(out, allow_nan=False)
+
+
+def _check_finite(name: str, value: Any) -> None:
+    """Raise ValueError naming ``name`` if ``value`` holds a NaN or infinite number."""
+    if isinstance(value, Mapping):
+        for k, v in value.items():
+            _check_finite(f"{name}[{k!r}]", v)
+    elif isinstance(value, (list, tuple)):
+        for i, v in enumerate(value):
+            _check_finite(f"{name}[{i}]", v)
+    elif isinstance(value, (float, np.floating)) and not math.isfinite(value):
+        raise ValueError(f"{name} = {value} is not finite")
 
 
 class FuzzyActorCritic:
@@ -407,13 +422,25 @@ class FuzzyActorCritic:
     def save(self, path: str | os.PathLike[str]) -> None:
         """Write the agent (spec, parameters, episode count, noise position) as JSON."""
         text = json.dumps(self._state())
-        with open(path, "w", encoding="utf-8") as f:
-            f.write(text)
+        # Atomically: a temporary file next to `path`, then a rename, so a failed save never
+        # leaves a half-written file in place of an earlier one.
+        path = os.fspath(path)
+        tmp = f"{path}.tmp-{os.getpid()}"
+        try:
+            with open(tmp, "w", encoding="utf-8") as f:
+                f.write(text)
+            os.replace(tmp, path)
+        finally:
+            if os.path.exists(tmp):
+                os.remove(tmp)
 
     @classmethod
     def _from_state(cls, state: Mapping[str, Any], env: Any) -> FuzzyActorCritic:
         if not isinstance(state, Mapping) or state.get("format") != "rgfacl.FuzzyActorCritic/1":
             raise ValueError("not a saved rgfacl.FuzzyActorCritic (missing or unknown format)")
+        for key in ("algo", "agent"):
+            if key not in state:
+                raise ValueError(f"saved agent has no {key!r} entry")
         self = cls.__new__(cls)
         self.env = env
         self.algo = str(state["algo"])

@@ -3,6 +3,7 @@ input, persistence."""
 
 from __future__ import annotations
 
+import json
 import pickle
 from typing import Any
 
@@ -152,6 +153,22 @@ def test_save_load_and_pickle_round_trip_exactly(tmp_path: Any) -> None:
     np.testing.assert_array_equal(loaded.predict(obs)[0], agent.predict(obs)[0])
 
 
+def test_save_is_atomic_and_bad_files_are_value_errors(tmp_path: Any) -> None:
+    agent = pendulum_agent(algo="facl")
+    path = tmp_path / "agent.json"
+    path.write_text("earlier\n")
+    with pytest.raises(OSError):
+        agent.save(tmp_path / "no-such-dir" / "agent.json")
+    agent.save(path)
+    assert [p.name for p in tmp_path.iterdir()] == ["agent.json"]  # no temporary file left
+    state = json.loads(path.read_text())
+    for key in ("agent", "algo"):
+        broken = tmp_path / f"no-{key}.json"
+        broken.write_text(json.dumps({k: v for k, v in state.items() if k != key}))
+        with pytest.raises(ValueError, match=f"saved agent has no '{key}' entry"):
+            FuzzyActorCritic.load(broken)
+
+
 def test_unnamed_transform_cannot_be_saved(tmp_path: Any) -> None:
     agent = pendulum_agent(obs_transform=lambda o: pendulum_angle(o))
     with pytest.raises(ValueError, match="unnamed callable"):
@@ -205,6 +222,9 @@ def test_hand_written_loop_matches_act_and_observe() -> None:
         (lambda: pendulum_agent(reward_scale=0.0), "reward_scale"),
         (lambda: pendulum_agent(obs_transform="nope"), "obs_transform"),
         (lambda: pendulum_agent(obs_low=None, obs_high=None), "obs_transform"),
+        (lambda: pendulum_agent(config={"gamma": float("nan")}), r"config\['gamma'\] = nan is not finite"),
+        (lambda: pendulum_agent(config={"alpha": float("inf")}), r"config\['alpha'\].* = inf is not finite"),
+        (lambda: pendulum_agent(noise_scale=[float("nan")]), r"noise_scale\[0\] = nan is not finite"),
     ],
 )
 def test_bad_construction_is_a_value_error(make: Any, match: str) -> None:
