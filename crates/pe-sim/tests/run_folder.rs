@@ -184,6 +184,24 @@ fn sigint_stops_a_train_run_and_says_what_it_kept() {
     assert_eq!(again.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&again.stderr).contains("unfinished attempt"));
     assert_eq!(units(&dir), kept);
+    // A rerun of a complete run that is stopped part-way keeps the complete run's files.
+    let done = base.join("done");
+    let first = rgfacl_env(
+        &[&args[..], &["--out", done.to_str().unwrap()]].concat(),
+        None,
+    );
+    assert!(
+        first.status.success(),
+        "{}",
+        String::from_utf8_lossy(&first.stderr)
+    );
+    let complete = tree(&done);
+    let stopped = interrupt_after(&args, &done, 1, "-INT");
+    assert_eq!(stopped.status.code(), Some(130));
+    let after = tree(&done);
+    for name in ["result.json", "trials.csv", "curves.csv"] {
+        assert_eq!(after[Path::new(name)], complete[Path::new(name)], "{name}");
+    }
     // A folder written by another version is not resumed.
     let manifest = dir.join("manifest.json");
     let text = std::fs::read_to_string(&manifest).unwrap();

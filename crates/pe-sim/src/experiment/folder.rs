@@ -440,8 +440,15 @@ impl RunFolder {
                                   continue it, or --force to start again",
                         });
                     }
-                    // The same run again: start it afresh.
-                    clear_dir(dir)?;
+                    if unfinished {
+                        // An attempt with no finished trial: nothing to keep.
+                        clear_dir(dir)?;
+                    } else {
+                        // The same complete run again: rerun it in place. Every file is
+                        // replaced atomically as it is rewritten (with the same bytes), so a
+                        // rerun that is stopped part-way loses nothing of the complete one.
+                        remove_temporaries(dir)?;
+                    }
                 }
             }
         }
