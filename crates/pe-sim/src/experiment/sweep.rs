@@ -929,24 +929,24 @@ pub fn run_point(
             .map(|&s| evaluate(&cfg.game, p, e, s, plan.steps, false).into())
             .collect()
     };
-    let jobs: Vec<(Algorithm, usize)> = plan
+    // One spec per learner; the plan's values and the point's configuration were checked by
+    // `resolve`.
+    let specs: Vec<TrainSpec> = plan
         .algorithms
         .iter()
-        .flat_map(|&a| (0..plan.trials).map(move |t| (a, t)))
+        .map(|&a| TrainSpec::checked(a, game, plan.episodes, plan.steps, cfg.clone()))
         .collect();
+    let jobs: Vec<(&TrainSpec, usize)> = specs
+        .iter()
+        .flat_map(|s| (0..plan.trials).map(move |t| (s, t)))
+        .collect();
+    crate::control::cap_threads();
     let trained: Vec<[Vec<Outcome>; 2]> = jobs
         .par_iter()
-        .map(|&(a, trial)| {
-            let spec = TrainSpec::new(a, game, plan.episodes, plan.steps, cfg.clone()).map_err(
-                |source| SweepError::Trial {
-                    index,
-                    algorithm: a,
-                    trial,
-                    source,
-                },
-            )?;
+        .map(|&(spec, trial)| {
+            let a = spec.algorithm();
             let r =
-                train_trial(&spec, plan.seed, trial, control).map_err(|source| match source {
+                train_trial(spec, plan.seed, trial, control).map_err(|source| match source {
                     TrainError::Interrupted => SweepError::Interrupted,
                     source => SweepError::Trial {
                         index,
@@ -1192,6 +1192,7 @@ pub fn run_sweep(
     control: &dyn RunControl,
 ) -> Result<SweepRun, SweepError> {
     let todo = prepare_folder(plan, out, resume)?;
+    crate::control::cap_threads();
     todo.par_iter()
         .map(|&i| {
             if control.cancelled() {
