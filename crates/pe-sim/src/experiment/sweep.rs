@@ -137,27 +137,22 @@ fn wilson95(k: usize, n: usize) -> (f64, f64) {
     }
 }
 
-/// The 97.5 % quantile of Student's t with `df >= 1` degrees of freedom
-/// ([`crate::stats::student_t_quantile`]).
-fn t975(df: usize) -> f64 {
-    crate::stats::student_t_quantile(0.975, df as f64).unwrap_or(f64::NAN)
-}
-
-/// Mean, sample standard deviation and 95 % t interval of `xs`: `None`s where undefined
-/// (no values; one value for the deviation and the interval).
+/// Mean, sample standard deviation and 95 % t interval of `xs` ([`crate::stats::mean_interval`]):
+/// `None`s where undefined (no values; one value for the deviation and the interval).
 fn mean_interval(xs: &[f64]) -> (Option<f64>, Option<f64>, Option<(f64, f64)>) {
-    let n = xs.len();
-    if n == 0 {
-        return (None, None, None);
+    match xs {
+        [] => (None, None, None),
+        [x] => (Some(*x), None, None),
+        _ => match crate::stats::mean_interval(xs, 0.95) {
+            Ok(m) => (
+                Some(m.mean),
+                Some(m.sd),
+                Some((m.interval.lo, m.interval.hi)),
+            ),
+            // Only for non-finite values, which capture times never are.
+            Err(_) => (None, None, None),
+        },
     }
-    let mean = xs.iter().sum::<f64>() / n as f64;
-    if n == 1 {
-        return (Some(mean), None, None);
-    }
-    let var = xs.iter().map(|x| (x - mean) * (x - mean)).sum::<f64>() / (n - 1) as f64;
-    let sd = var.sqrt();
-    let half = t975(n - 1) * sd / (n as f64).sqrt();
-    (Some(mean), Some(sd), Some((mean - half, mean + half)))
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1229,6 +1224,11 @@ mod tests {
         let (lo, hi) = wilson95(0, 20);
         assert!(lo == 0.0 && (hi - 0.1611).abs() < 1e-4, "{lo} {hi}");
         assert_eq!(wilson95(0, 0), (0.0, 1.0));
+    }
+
+    /// The 97.5 % quantile of Student's t with `df` degrees of freedom.
+    fn t975(df: usize) -> f64 {
+        crate::stats::student_t_quantile(0.975, df as f64).unwrap()
     }
 
     #[test]
