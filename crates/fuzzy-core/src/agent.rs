@@ -138,8 +138,10 @@ pub enum AgentError {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct AgentConfig {
-    /// Discount, rates, exploration schedule, trace decay and actor rule. `action_clip` must
-    /// stay unset: the agent clips to the action space itself (see the module docs).
+    /// Discount, rates, exploration schedule, trace decay and actor rule; fields left out are
+    /// the agent's defaults (below), not the game's. `action_clip` must stay unset: the agent
+    /// clips to the action space itself (see the module docs).
+    #[serde(deserialize_with = "agent_learner")]
     pub learner: LearnerConfig,
     /// Membership functions per observation component $h$ (the FIS have $h^n$ rules).
     pub n_mfs: usize,
@@ -153,6 +155,11 @@ pub struct AgentConfig {
     /// Exploration noise per action component, as a multiple $\nu_d$ of the schedule
     /// $\sigma_n$. `None`: half the width of each action range.
     pub noise_scale: Option<Vec<f64>>,
+}
+
+/// An [`AgentConfig`]'s `learner`, its missing fields from the agent's defaults.
+fn agent_learner<'de, D: serde::Deserializer<'de>>(d: D) -> Result<LearnerConfig, D::Error> {
+    crate::hyperparams::deserialize_over(d, AgentConfig::default().learner)
 }
 
 impl Default for AgentConfig {
@@ -821,6 +828,28 @@ mod tests {
             act_high: vec![1.0; n_act],
             config: AgentConfig::default(),
         }
+    }
+
+    #[test]
+    fn learner_keys_left_out_are_the_agents_defaults() {
+        let d = AgentConfig::default();
+        let c: AgentConfig =
+            serde_json::from_str(r#"{"learner": {"gamma": 0.9, "alpha": {"value": 0.3}}}"#)
+                .unwrap();
+        assert_eq!(c.learner.gamma, 0.9);
+        assert_eq!(c.learner.alpha, Schedule::constant(0.3));
+        assert_eq!(
+            (c.learner.beta, c.learner.sigma_n),
+            (d.learner.beta, d.learner.sigma_n)
+        );
+        assert_eq!(c.n_mfs, d.n_mfs);
+        // A learner outside an agent keeps the game's defaults.
+        let l: LearnerConfig = serde_json::from_str(r#"{"gamma": 0.9}"#).unwrap();
+        assert_eq!(l.alpha, LearnerConfig::default().alpha);
+        let e = serde_json::from_str::<AgentConfig>(r#"{"learner": {"alpha": {"start": 1}}}"#)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("alpha") && e.contains("start"), "{e}");
     }
 
     #[test]

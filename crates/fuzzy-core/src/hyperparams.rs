@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::LearnerError;
 use crate::fis::Tuned;
-use crate::schedule::Schedule;
+use crate::schedule::{Schedule, SchedulePatch};
 
 /// Which gradient the critic follows (the paper's Section 2.1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -103,19 +103,19 @@ pub const MAX_SIGMA_N: f64 = 100.0;
 
 /// The learning settings the paper leaves out. Every field has a default; in TOML, set any
 /// subset under `[learner]`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+///
+/// Reading one fills the fields left out from a base: [`LearnerConfig::default`] here, the
+/// agent's own defaults inside an [`crate::AgentConfig`]; a schedule given in part keeps the
+/// base schedule's other fields when its kind is the base's.
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct LearnerConfig {
     /// Discount factor $\gamma \in [0, 1)$.
     pub gamma: f64,
     /// Critic learning rate $\alpha$ per episode.
-    #[serde(deserialize_with = "crate::schedule::patch_alpha")]
     pub alpha: Schedule,
     /// Actor learning rate $\beta$ per episode.
-    #[serde(deserialize_with = "crate::schedule::patch_beta")]
     pub beta: Schedule,
     /// Exploration noise $\sigma_n$ per episode: $u_c = u_t + \mathcal N(0, \sigma_n)$.
-    #[serde(deserialize_with = "crate::schedule::patch_sigma_n")]
     pub sigma_n: Schedule,
     /// If set, the executed action $u_c$ is clipped to `[lo, hi]` (and the clipped value is
     /// what the actor update sees). `None`: the action is used as drawn (the paper's form; the
@@ -156,6 +156,53 @@ impl Default for LearnerConfig {
             trace_lambda: 0.0,
             actor_rule: ActorRule::Gradient,
         }
+    }
+}
+
+/// Any subset of a [`LearnerConfig`]'s fields, as a configuration file or JSON gives it.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LearnerPatch {
+    gamma: Option<f64>,
+    alpha: Option<SchedulePatch>,
+    beta: Option<SchedulePatch>,
+    sigma_n: Option<SchedulePatch>,
+    action_clip: Option<[f64; 2]>,
+    trace_lambda: Option<f64>,
+    actor_rule: Option<ActorRule>,
+}
+
+impl LearnerPatch {
+    fn apply(self, base: LearnerConfig) -> Result<LearnerConfig, String> {
+        let schedule = |name: &str, patch: Option<SchedulePatch>, base: Schedule| match patch {
+            Some(p) => p.apply(base).map_err(|e| format!("{name}: {e}")),
+            None => Ok(base),
+        };
+        Ok(LearnerConfig {
+            gamma: self.gamma.unwrap_or(base.gamma),
+            alpha: schedule("alpha", self.alpha, base.alpha)?,
+            beta: schedule("beta", self.beta, base.beta)?,
+            sigma_n: schedule("sigma_n", self.sigma_n, base.sigma_n)?,
+            action_clip: self.action_clip.or(base.action_clip),
+            trace_lambda: self.trace_lambda.unwrap_or(base.trace_lambda),
+            actor_rule: self.actor_rule.unwrap_or(base.actor_rule),
+        })
+    }
+}
+
+/// Read a [`LearnerConfig`] whose missing fields come from `base`.
+pub(crate) fn deserialize_over<'de, D: serde::Deserializer<'de>>(
+    d: D,
+    base: LearnerConfig,
+) -> Result<LearnerConfig, D::Error> {
+    LearnerPatch::deserialize(d)?
+        .apply(base)
+        .map_err(serde::de::Error::custom)
+}
+
+impl<'de> Deserialize<'de> for LearnerConfig {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        deserialize_over(d, LearnerConfig::default())
     }
 }
 

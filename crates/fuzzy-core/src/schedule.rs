@@ -152,7 +152,7 @@ impl Schedule {
 /// `start = 0.01` keeps the default decay); a different `kind` needs its own fields.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct SchedulePatch {
+pub(crate) struct SchedulePatch {
     kind: Option<String>,
     value: Option<f64>,
     start: Option<f64>,
@@ -164,7 +164,7 @@ struct SchedulePatch {
 }
 
 impl SchedulePatch {
-    fn apply(self, base: Schedule) -> Result<Schedule, String> {
+    pub(crate) fn apply(self, base: Schedule) -> Result<Schedule, String> {
         let base_kind = match base {
             Schedule::Constant { .. } => "constant",
             Schedule::Exponential { .. } => "exponential",
@@ -263,24 +263,6 @@ impl SchedulePatch {
             )),
         }
     }
-}
-
-fn patch<'de, D: serde::Deserializer<'de>>(d: D, base: Schedule) -> Result<Schedule, D::Error> {
-    SchedulePatch::deserialize(d)?
-        .apply(base)
-        .map_err(serde::de::Error::custom)
-}
-
-pub(crate) fn patch_alpha<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Schedule, D::Error> {
-    patch(d, crate::LearnerConfig::default().alpha)
-}
-
-pub(crate) fn patch_beta<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Schedule, D::Error> {
-    patch(d, crate::LearnerConfig::default().beta)
-}
-
-pub(crate) fn patch_sigma_n<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Schedule, D::Error> {
-    patch(d, crate::LearnerConfig::default().sigma_n)
 }
 
 #[cfg(test)]

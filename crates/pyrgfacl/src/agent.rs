@@ -36,33 +36,17 @@ fn vec1(a: &ArrayIn<'_>, name: &str) -> Result<Vec<f64>> {
     Ok(v)
 }
 
-/// The agent defaults, overridden key by key by `user` (a JSON object).
+/// The agent defaults, overridden key by key by `user` (a JSON object; learner keys and
+/// schedule fields left out keep the agent's defaults, which reading [`AgentConfig`] does).
 fn merged_config(user: Option<&str>) -> Result<AgentConfig> {
-    let mut base =
-        serde_json::to_value(AgentConfig::default()).map_err(|e| json("agent config", e))?;
     let Some(text) = user else {
-        return serde_json::from_value(base).map_err(|e| json("agent config", e));
+        return Ok(AgentConfig::default());
     };
     let user: serde_json::Value = serde_json::from_str(text).map_err(|e| json("config", e))?;
-    let serde_json::Value::Object(user) = user else {
+    if !user.is_object() {
         return Err(arg("config must be a JSON object (a dict)"));
-    };
-    let serde_json::Value::Object(base_map) = &mut base else {
-        return Err(arg("internal error: default config is not an object"));
-    };
-    for (k, v) in user {
-        match (k.as_str(), base_map.get_mut(&k), v) {
-            ("learner", Some(serde_json::Value::Object(b)), serde_json::Value::Object(u)) => {
-                for (lk, lv) in u {
-                    b.insert(lk, lv);
-                }
-            }
-            (_, _, v) => {
-                base_map.insert(k, v);
-            }
-        }
     }
-    serde_json::from_value(base).map_err(|e| json("config", e))
+    serde_json::from_value(user).map_err(|e| json("config", e))
 }
 
 /// A Python environment seen through [`Environment`]; `transform` (optional) maps each raw
