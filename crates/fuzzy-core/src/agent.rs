@@ -225,14 +225,20 @@ impl ValueApproximator for ScaledPremises {
         Ok(self.fis.eval_grad(x, grad)?)
     }
     fn step(&mut self, scale: f64, direction: &[f64], tuned: Tuned) -> Result<(), LearnerError> {
-        let premise = match tuned {
-            Tuned::All => Some(self.premise_ratio * scale),
-            Tuned::Consequents => None,
-        };
+        let premise = premise_step(tuned, self.premise_ratio, scale);
         Ok(self.fis.apply_split_step(premise, scale, direction)?)
     }
     fn value(&mut self, x: &[f64]) -> Result<f64, LearnerError> {
         Ok(self.fis.eval(x)?)
+    }
+}
+
+/// The premise scale of a step of consequent scale `scale`: none when the premises are not
+/// tuned, or frozen by a zero ratio (which then leaves the FIS's caches alone).
+fn premise_step(tuned: Tuned, ratio: f64, scale: f64) -> Option<f64> {
+    match tuned {
+        Tuned::All if ratio != 0.0 => Some(ratio * scale),
+        _ => None,
     }
 }
 
@@ -467,6 +473,13 @@ impl Agent {
                 return Err(AgentError::State(format!(
                     "{name} has {} inputs, the observation has {n} components",
                     f.n_inputs()
+                )));
+            }
+            if f.n_mfs() != spec.config.n_mfs {
+                return Err(AgentError::State(format!(
+                    "{name} has {} membership functions per input, the config says n_mfs = {}",
+                    f.n_mfs(),
+                    spec.config.n_mfs
                 )));
             }
         }
@@ -757,10 +770,7 @@ impl Agent {
                 self.u_c[d] - self.u[d],
                 self.rates.sigma_n,
             );
-            let premise = match tuned {
-                Tuned::All => Some(self.spec.config.premise_ratio * scale),
-                Tuned::Consequents => None,
-            };
+            let premise = premise_step(tuned, self.spec.config.premise_ratio, scale);
             self.actors[d]
                 .apply_split_step(premise, scale, &self.actor_grads[d])
                 .map_err(LearnerError::from)?;
@@ -1061,5 +1071,13 @@ mod tests {
             b.learn(0.5, &[0.2, 0.0], false).unwrap();
         }
         assert_eq!(a.state(), b.state());
+        // A state whose FIS do not fit its spec is refused.
+        let mut bad = a.state();
+        bad.spec.config.n_mfs = 5;
+        let e = Agent::from_state(bad).unwrap_err().to_string();
+        assert!(
+            e.contains("membership functions") && e.contains("n_mfs = 5"),
+            "{e}"
+        );
     }
 }

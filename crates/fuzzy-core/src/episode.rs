@@ -260,7 +260,8 @@ pub enum Mode {
 }
 
 /// Run one episode from `env.reset(seed)`. `max_steps` truncates it if the environment has no
-/// time limit of its own.
+/// time limit of its own; every episode takes at least one step, so `Some(0)` acts as
+/// `Some(1)` (the Python and CLI entry points refuse 0).
 pub fn run_episode<L: Learner, E: Environment>(
     learner: &mut L,
     env: &mut E,

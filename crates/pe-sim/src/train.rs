@@ -225,15 +225,15 @@ pub const VALIDATION_SEED: u64 = 0xBAD_C0FFEE;
 /// paper's evaluation starts, 8.6-13.0 m, rounded out), drawn from [`VALIDATION_SEED`]. Every
 /// sweep of the hyperparameter search scored configurations on these.
 pub fn validation_starts(cfg: &RunConfig, n: usize) -> Vec<(f64, f64)> {
-    let band = RunConfig {
-        starts: StartConfig {
-            min_distance: 8.0,
-            max_distance: 14.0,
-        },
-        ..cfg.clone()
+    let band = StartConfig {
+        min_distance: 8.0,
+        max_distance: 14.0,
     };
+    let around = (cfg.game.pursuer.x, cfg.game.pursuer.y);
     let mut rng = ChaCha8Rng::seed_from_u64(VALIDATION_SEED);
-    (0..n).map(|_| sample_start(&mut rng, &band)).collect()
+    (0..n)
+        .map(|_| sample_around(&mut rng, &band, around))
+        .collect()
 }
 
 /// Who plays the evader in a [`PursuitEnv`].

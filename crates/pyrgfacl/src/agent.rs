@@ -58,19 +58,36 @@ struct PyEnv<'py> {
 }
 
 impl<'py> PyEnv<'py> {
-    fn obs(&self, raw: Bound<'py, PyAny>, what: &str) -> PyResult<Vec<f64>> {
+    /// The observation `raw` (after the transform) written into `out`, checked: a 1-D array
+    /// of the agent's number of values.
+    fn obs(&self, raw: Bound<'py, PyAny>, what: &str, out: &mut [f64]) -> PyResult<()> {
         let obs = match &self.transform {
             Some(t) => t.call1((raw,))?,
             None => raw,
         };
+        let wrong_len = |n: usize| {
+            pyo3::exceptions::PyValueError::new_err(format!(
+                "{what} has {n} values, the agent expects {} (check obs_low/obs_high and obs_transform)",
+                self.n_obs
+            ))
+        };
         // Fast paths for the usual float32 / float64 vectors, then any array-like.
-        let v: Vec<f64> = if let Ok(a) = obs.cast::<PyArray1<f32>>() {
-            a.readonly()
-                .as_slice()
-                .map(|s| s.iter().map(|&x| x as f64).collect())
-                .unwrap_or_else(|_| a.readonly().as_array().iter().map(|&x| x as f64).collect())
+        if let Ok(a) = obs.cast::<PyArray1<f32>>() {
+            let a = a.readonly();
+            let a = a.as_array();
+            if a.len() != out.len() {
+                return Err(wrong_len(a.len()));
+            }
+            out.iter_mut()
+                .zip(a.iter())
+                .for_each(|(o, &x)| *o = x as f64);
         } else if let Ok(a) = obs.cast::<PyArray1<f64>>() {
-            a.readonly().as_array().to_vec()
+            let a = a.readonly();
+            let a = a.as_array();
+            if a.len() != out.len() {
+                return Err(wrong_len(a.len()));
+            }
+            out.iter_mut().zip(a.iter()).for_each(|(o, &x)| *o = x);
         } else {
             let a: ArrayIn<'py> = obs.extract().map_err(|_| {
                 pyo3::exceptions::PyValueError::new_err(format!(
@@ -85,16 +102,13 @@ impl<'py> PyEnv<'py> {
                     shape_str(a.shape())
                 )));
             }
-            a.as_array().iter().copied().collect()
-        };
-        if v.len() != self.n_obs {
-            return Err(pyo3::exceptions::PyValueError::new_err(format!(
-                "{what} has {} values, the agent expects {} (check obs_low/obs_high and obs_transform)",
-                v.len(),
-                self.n_obs
-            )));
+            let a = a.as_array();
+            if a.len() != out.len() {
+                return Err(wrong_len(a.len()));
+            }
+            out.iter_mut().zip(a.iter()).for_each(|(o, &x)| *o = x);
         }
-        Ok(v)
+        Ok(())
     }
 }
 
@@ -113,8 +127,7 @@ impl<'py> Environment for PyEnv<'py> {
                 ))
             }
         };
-        obs.copy_from_slice(&self.obs(raw, "the observation from env.reset")?);
-        Ok(())
+        self.obs(raw, "the observation from env.reset", obs)
     }
     fn step(&mut self, action: &[f64], obs: &mut [f64]) -> PyResult<Outcome> {
         let py = self.env.py();
@@ -126,7 +139,7 @@ impl<'py> Environment for PyEnv<'py> {
                 "env.step(action) must return (observation, reward, terminated, truncated, info)",
             )),
         };
-        obs.copy_from_slice(&self.obs(t.get_item(0)?, "the observation from env.step")?);
+        self.obs(t.get_item(0)?, "the observation from env.step", obs)?;
         let reward: f64 = t.get_item(1)?.extract().map_err(|_| {
             pyo3::exceptions::PyValueError::new_err("the reward from env.step must be a number")
         })?;

@@ -5,18 +5,10 @@ use fuzzy_core::baird::{run, BairdSettings, BairdTrace, INITIAL_WEIGHTS, N_WEIGH
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::convert::{array_out, shape_str, take, whole, ArrayIn};
+use crate::convert::{array_out, count, shape_str, take, ArrayIn};
 use crate::error::{arg, Result};
 
 /// A whole-number argument that must be >= 1, as `usize`.
-fn at_least_one(obj: &Bound<'_, PyAny>, name: &str) -> Result<usize> {
-    let v = whole(obj, name)?;
-    usize::try_from(v)
-        .ok()
-        .filter(|&v| v >= 1)
-        .ok_or_else(|| arg(format!("{name} must be a whole number >= 1, got {v}")))
-}
-
 /// One update's record: `sweep` (int64), `weight_norm`, `value_rms`, `bellman_rms` (float64,
 /// one entry per recorded sweep), `weights` (float64, `(entries, 8)`), `overflowed_at`.
 fn trace_dict<'py>(py: Python<'py>, t: &BairdTrace) -> Result<Bound<'py, PyDict>> {
@@ -51,11 +43,11 @@ pub fn baird<'py>(
 ) -> Result<Bound<'py, PyDict>> {
     let defaults = BairdSettings::default();
     let sweeps = match sweeps {
-        Some(s) => at_least_one(s, "sweeps")?,
+        Some(s) => count(s, "sweeps")?,
         None => defaults.sweeps,
     };
     let record_every = match record_every {
-        Some(r) => at_least_one(r, "record_every")?,
+        Some(r) => count(r, "record_every")?,
         None => defaults.record_every,
     };
     let initial_weights = match initial_weights {
