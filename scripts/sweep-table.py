@@ -64,8 +64,15 @@ def main() -> None:
     seeds = [f"seed {s}" for s, _ in runs]
     print("| " + " | ".join(ks + ["method"] + seeds + ["range"]) + " |")
     print("|" + " --- |" * (len(ks) + 2 + len(seeds)))
-    for i, r in enumerate(runs[0][1]):
-        rates = [rows[i]["capture_rate"] for _, rows in runs]
+    # Rows pair up by point, method and start set, never by position.
+    key = lambda r: (r["point"], r["algorithm"], r["starts"])  # noqa: E731
+    by_key = [{key(r): r for r in rows} for _, rows in runs]
+    for (s, _), keyed in zip(runs, by_key):
+        if keyed.keys() != by_key[0].keys():
+            ap.error(f"the sweep of seed {s} has other points or methods than the first; "
+                     "--by-seed compares runs of one grid")
+    for r in runs[0][1]:
+        rates = [keyed[key(r)]["capture_rate"] for keyed in by_key]
         cells = [str(r[k]) for k in ks] + [r["algorithm"]] + [f"{x:.2f}" for x in rates]
         print("| " + " | ".join(cells + [f"{min(rates):.2f}-{max(rates):.2f}"]) + " |")
 
