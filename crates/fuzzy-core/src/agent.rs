@@ -778,6 +778,19 @@ impl Agent {
         Ok(step)
     }
 
+    /// `obs` normalised into `x_next`, used as scratch by [`Agent::predict`] and
+    /// [`Agent::value`]: `learn` writes it before reading it, so this is safe even between
+    /// `act` and `learn`, and allocates nothing.
+    fn normalise_to_scratch(&mut self, obs: &[f64]) -> Result<(), AgentError> {
+        Self::normalise(
+            &self.spec,
+            &self.obs_gain,
+            "observation",
+            obs,
+            &mut self.x_next,
+        )
+    }
+
     /// The noise-free action at `obs`, clipped to the bounds, written into `out`. Touches
     /// neither the noise stream nor the parameters.
     pub fn predict(&mut self, obs: &[f64], out: &mut [f64]) -> Result<(), AgentError> {
@@ -788,15 +801,7 @@ impl Agent {
                 found: out.len(),
             });
         }
-        // `x_next` as scratch: `learn` writes it before reading it, so this is safe even
-        // between `act` and `learn`, and allocates nothing.
-        Self::normalise(
-            &self.spec,
-            &self.obs_gain,
-            "observation",
-            obs,
-            &mut self.x_next,
-        )?;
+        self.normalise_to_scratch(obs)?;
         for d in 0..self.actors.len() {
             let u = self.actors[d]
                 .eval(&self.x_next)
@@ -808,14 +813,7 @@ impl Agent {
 
     /// The critic's value $V(\mathbf s)$ at `obs` (in scaled-reward units).
     pub fn value(&mut self, obs: &[f64]) -> Result<f64, AgentError> {
-        // `x_next` as scratch, as in `predict`.
-        Self::normalise(
-            &self.spec,
-            &self.obs_gain,
-            "observation",
-            obs,
-            &mut self.x_next,
-        )?;
+        self.normalise_to_scratch(obs)?;
         Ok(self
             .critic
             .approx
