@@ -53,9 +53,9 @@
 //! agent.learn(-0.3f64.abs(), &[0.3 + 0.1 * a], false).unwrap();
 //! ```
 
+use crate::math;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use rand_distr::{Distribution, StandardNormal};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -353,7 +353,12 @@ fn rule_count_text(n: usize, h: usize) -> String {
     for _ in 0..n {
         match c.checked_mul(h as u128) {
             Some(v) => c = v,
-            None => return format!("{:.3e}", (h as f64).powf(n as f64)),
+            None => {
+                return format!(
+                    "{:.3e}",
+                    math::powi(h as f64, i32::try_from(n).unwrap_or(i32::MAX))
+                )
+            }
         }
     }
     c.to_string()
@@ -705,7 +710,7 @@ impl Agent {
             let u = self.actors[d]
                 .eval_grad(&self.x, &mut self.actor_grads[d])
                 .map_err(LearnerError::from)?;
-            let noise: f64 = StandardNormal.sample(&mut self.rng);
+            let noise: f64 = math::standard_normal(&mut self.rng);
             let u_c = u + self.rates.sigma_n * self.noise_scale[d] * noise;
             self.u[d] = u;
             self.u_c[d] = u_c;

@@ -293,7 +293,8 @@ fn measure(w: &Linear, gamma: f64) -> (f64, f64, f64) {
     for s in 0..N_STATES {
         let v = value(s);
         v2 += v * v;
-        be2 += (gamma * v_lower - v).powi(2);
+        let d = gamma * v_lower - v;
+        be2 += d * d;
     }
     (
         w.weights.norm(),

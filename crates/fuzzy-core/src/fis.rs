@@ -49,6 +49,7 @@
 //! ([`Fis::apply_step`]). [`Fis::eval_grad`] fills a caller-owned gradient slice in one pass; the
 //! FIS owns its scratch buffers, so nothing allocates per call.
 
+use crate::math;
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
@@ -696,15 +697,11 @@ fn pair_2x3(
         }
         for row in &mut mu[3 * i..3 * i + 3] {
             for l in 0..K {
-                let e = row[l];
-                row[l] = if e == emax[l] {
-                    1.0
-                } else {
-                    (e - emax[l]).exp()
-                };
+                row[l] -= emax[l];
             }
         }
     }
+    exp_all(mu.as_flattened_mut());
     // Firing strengths w[rule][lane] (first input slowest) and their sum, summed from -0.0
     // in rule order as `Iterator::sum` does.
     let mut w = [[0.0f64; K]; 9];
@@ -755,6 +752,21 @@ fn pair_2x3(
         }
     }
     Some((z[0], z[1]))
+}
+
+/// `exp` of every element in place, lane-wise (SIMD) for the 2x3 shape's 6 and 12
+/// exponents: each element gets exactly [`math::exp`]'s bits either way.
+#[inline(always)]
+fn exp_all(v: &mut [f64]) {
+    if let Ok(v) = <&mut [f64; 6]>::try_from(&mut *v) {
+        math::exp_lanes(v);
+    } else if let Ok(v) = <&mut [f64; 12]>::try_from(&mut *v) {
+        math::exp_lanes(v);
+    } else {
+        for m in v {
+            *m = math::exp(*m);
+        }
+    }
 }
 
 /// Raise every width to at least `floor`, then refresh the cached reciprocals.
@@ -922,10 +934,11 @@ fn fire_impl<S: Shape>(
             });
         }
         for m in &mut mu[base..base + h] {
-            // The largest exponent shifts to exactly 0 and exp(0) = 1 exactly: skip that call.
-            *m = if *m == emax { 1.0 } else { (*m - emax).exp() };
+            // The largest exponent shifts to exactly 0, and exp(0) = 1 exactly.
+            *m -= emax;
         }
     }
+    exp_all(mu);
     // Outer product, first input slowest: after input i, w[0..h^(i+1)] holds the partial
     // products, built in place from the back.
     w[0] = 1.0;

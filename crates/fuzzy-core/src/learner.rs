@@ -28,9 +28,9 @@
 //! update (11), actor update with the same $\Delta_t$ (12). Both gradients are taken at the
 //! parameters before either update.
 
+use crate::math;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use rand_distr::{Distribution, StandardNormal};
 
 use crate::approx::ValueApproximator;
 use crate::error::LearnerError;
@@ -303,7 +303,7 @@ impl<C: ValueApproximator> ActorCritic<C> {
     /// by [`ActorCritic::learn`] on the same `s` (the actor's gradient is kept from here).
     pub fn act(&mut self, s: &[f64]) -> Result<Action, LearnerError> {
         let u = self.actor.eval_grad(s, &mut self.g_actor)?;
-        let noise: f64 = StandardNormal.sample(&mut self.rng);
+        let noise: f64 = math::standard_normal(&mut self.rng);
         let mut u_c = u + self.rates.sigma_n * noise;
         if let Some([lo, hi]) = self.config.action_clip {
             u_c = u_c.clamp(lo, hi);

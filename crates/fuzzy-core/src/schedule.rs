@@ -1,6 +1,7 @@
 //! Per-episode schedules for learning rates and exploration (Algorithm 1, step 3: "update the
 //! learning rates α and β"). A schedule is plain data, evaluated at the start of each episode.
 
+use crate::math;
 use serde::{Deserialize, Serialize};
 
 use crate::error::LearnerError;
@@ -65,7 +66,7 @@ impl Schedule {
                 hold,
             } => {
                 let k = e.saturating_sub(hold).min(i32::MAX as usize) as i32;
-                (start * decay.powi(k)).max(min)
+                (start * math::powi(decay, k)).max(min)
             }
             Schedule::Linear {
                 start,

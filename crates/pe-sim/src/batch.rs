@@ -27,6 +27,7 @@ use crate::config::{ConfigError, GameConfig};
 use crate::game::{Game, Side};
 use crate::np_random::NpRandom;
 use crate::strategy::{Strategy, StrategyError};
+use fuzzy_core::math;
 
 /// Why a batch could not be built, reset or stepped.
 #[derive(Debug, thiserror::Error)]
@@ -249,7 +250,7 @@ impl BatchGame {
         loop {
             let x = rng.uniform(-r, r);
             let y = rng.uniform(-r, r);
-            if (x - px).hypot(y - py) >= m {
+            if math::hypot(x - px, y - py) >= m {
                 return (x, y);
             }
         }

@@ -27,6 +27,7 @@
 //! A partial `[pursuer]` or `[evader]` table is filled from *that robot's* paper defaults, not from
 //! a shared robot default.
 
+use fuzzy_core::math;
 use std::f64::consts::FRAC_PI_2;
 use std::path::{Path, PathBuf};
 
@@ -219,7 +220,7 @@ impl RobotConfig {
 
     /// The smallest turning radius $L / \tan(u_{\max})$ (m).
     pub fn min_turn_radius(&self) -> f64 {
-        self.wheelbase / self.max_steer.tan()
+        self.wheelbase / math::tan(self.max_steer)
     }
 }
 

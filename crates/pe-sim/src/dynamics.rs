@@ -36,6 +36,7 @@
 //!
 //! Headings are kept in $(-\pi, \pi]$ by [`wrap_angle`].
 
+use fuzzy_core::math;
 use std::f64::consts::{PI, TAU};
 
 use serde::{Deserialize, Serialize};
@@ -100,12 +101,12 @@ pub fn clamp_steer(steer: f64, max_steer: f64) -> f64 {
 #[inline]
 pub fn step_car(state: &CarState, steer: f64, robot: &RobotConfig, dt: f64) -> CarState {
     let u = clamp_steer(steer, robot.max_steer);
-    let (sin, cos) = state.theta.sin_cos();
+    let (sin, cos) = math::sin_cos(state.theta);
     let v = robot.speed;
     CarState {
         x: state.x + dt * v * cos,
         y: state.y + dt * v * sin,
-        theta: wrap_angle(state.theta + dt * v / robot.wheelbase * u.tan()),
+        theta: wrap_angle(state.theta + dt * v / robot.wheelbase * math::tan(u)),
     }
 }
 
@@ -138,10 +139,14 @@ pub fn step_car(state: &CarState, steer: f64, robot: &RobotConfig, dt: f64) -> C
 pub fn step_car_exact_arc(state: &CarState, steer: f64, robot: &RobotConfig, dt: f64) -> CarState {
     let u = clamp_steer(steer, robot.max_steer);
     let v = robot.speed;
-    let turn = dt * v / robot.wheelbase * u.tan();
+    let turn = dt * v / robot.wheelbase * math::tan(u);
     let half = 0.5 * turn;
-    let sinc = if half == 0.0 { 1.0 } else { half.sin() / half };
-    let (sin, cos) = (state.theta + half).sin_cos();
+    let sinc = if half == 0.0 {
+        1.0
+    } else {
+        math::sin(half) / half
+    };
+    let (sin, cos) = math::sin_cos(state.theta + half);
     let chord = dt * v * sinc;
     CarState {
         x: state.x + chord * cos,
@@ -200,7 +205,7 @@ impl CarStepper {
             max_steer: robot.max_steer,
             travel: dt * v,
             turn: dt * v / robot.wheelbase,
-            tan_max: [robot.max_steer.tan(), (-robot.max_steer).tan()],
+            tan_max: [math::tan(robot.max_steer), math::tan(-robot.max_steer)],
         }
     }
 
@@ -213,9 +218,9 @@ impl CarStepper {
         } else if u.to_bits() == (-self.max_steer).to_bits() {
             self.tan_max[1]
         } else {
-            u.tan()
+            math::tan(u)
         };
-        let (sin, cos) = state.theta.sin_cos();
+        let (sin, cos) = math::sin_cos(state.theta);
         CarState {
             x: state.x + self.travel * cos,
             y: state.y + self.travel * sin,

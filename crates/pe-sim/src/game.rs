@@ -77,6 +77,7 @@
 //! | $d_c$ | `capture_radius` | 0.1 | m |
 //! | $\bar d$ | `d_bar` (optional override) | $L_p/\tan u_{p\max} \approx 0.549$ | m |
 
+use fuzzy_core::math;
 use serde::{Deserialize, Serialize};
 
 use crate::config::{CaptureTest, CaptureTime, GameConfig, Integrator, RewardKind, RobotConfig};
@@ -356,7 +357,7 @@ impl Game {
         let dx = self.evader.x - self.pursuer.x;
         let dy = self.evader.y - self.pursuer.y;
         self.distance = (dx * dx + dy * dy).sqrt();
-        self.los = dy.atan2(dx);
+        self.los = math::atan2(dy, dx);
         self.delta = [
             wrap_angle(self.los - self.pursuer.theta),
             wrap_angle(self.los - self.evader.theta),

@@ -55,6 +55,7 @@
 //! assert_eq!(holm(&[0.01, 0.04]).unwrap(), vec![0.02, 0.04]);
 //! ```
 
+use fuzzy_core::math;
 use serde::Serialize;
 
 /// The standard normal 97.5 % quantile: $z$ for a two-sided 95 % interval.
@@ -280,7 +281,7 @@ fn mean_sd(xs: &[f64]) -> (f64, f64) {
     let n = xs.len() as f64;
     let mean = xs.iter().sum::<f64>() / n;
     // Two-pass variance: no cancellation for samples far from zero.
-    let ss: f64 = xs.iter().map(|x| (x - mean).powi(2)).sum();
+    let ss: f64 = xs.iter().map(|x| (x - mean) * (x - mean)).sum();
     (mean, (ss / (n - 1.0)).sqrt())
 }
 
@@ -360,7 +361,7 @@ fn ln_choose(n: u64, k: u64) -> f64 {
 
 /// The Binomial(`n`, `p`) pmf at `k`, for `0 < p < 1`.
 fn binom_pmf(k: u64, n: u64, p: f64) -> f64 {
-    (ln_choose(n, k) + k as f64 * p.ln() + (n - k) as f64 * (-p).ln_1p()).exp()
+    math::exp(ln_choose(n, k) + k as f64 * math::ln(p) + (n - k) as f64 * math::ln_1p(-p))
 }
 
 /// The exact two-sided binomial test of `successes` out of `trials` against success probability
@@ -518,7 +519,7 @@ pub fn ln_gamma(x: f64) -> f64 {
     if x < 0.5 {
         // Reflection: Gamma(x) Gamma(1 - x) = pi / sin(pi x).
         let pi = std::f64::consts::PI;
-        return (pi / (pi * x).sin()).abs().ln() - ln_gamma(1.0 - x);
+        return math::ln((pi / math::sin(pi * x)).abs()) - ln_gamma(1.0 - x);
     }
     let x = x - 1.0;
     let mut a = C[0];
@@ -526,7 +527,7 @@ pub fn ln_gamma(x: f64) -> f64 {
     for (i, &c) in C.iter().enumerate().skip(1) {
         a += c / (x + i as f64);
     }
-    0.5 * (2.0 * std::f64::consts::PI).ln() + (x + 0.5) * t.ln() - t + a.ln()
+    0.5 * math::ln(2.0 * std::f64::consts::PI) + (x + 0.5) * math::ln(t) - t + math::ln(a)
 }
 
 /// The continued fraction of the incomplete beta function (modified Lentz), for
@@ -599,7 +600,7 @@ fn ln_beta(a: f64, b: f64) -> f64 {
         return ln_gamma(a) + ln_gamma(b) - ln_gamma(a + b);
     }
     // ln Gamma(big) - ln Gamma(small + big) by Stirling, the large terms cancelled by hand.
-    let ratio = -(big - 0.5) * (small / big).ln_1p() - small * (small + big).ln()
+    let ratio = -(big - 0.5) * math::ln_1p(small / big) - small * math::ln(small + big)
         + small
         + stirling_correction(big)
         - stirling_correction(small + big);
@@ -615,9 +616,17 @@ fn inc_beta(a: f64, b: f64, x: f64, y: f64) -> f64 {
     if y <= 0.0 {
         return 1.0;
     }
-    let ln_x = if x < 0.5 { x.ln() } else { (-y).ln_1p() };
-    let ln_y = if y < 0.5 { y.ln() } else { (-x).ln_1p() };
-    let front = (a * ln_x + b * ln_y - ln_beta(a, b)).exp();
+    let ln_x = if x < 0.5 {
+        math::ln(x)
+    } else {
+        math::ln_1p(-y)
+    };
+    let ln_y = if y < 0.5 {
+        math::ln(y)
+    } else {
+        math::ln_1p(-x)
+    };
+    let front = math::exp(a * ln_x + b * ln_y - ln_beta(a, b));
     if x < (a + 1.0) / (a + b + 2.0) {
         front * beta_cf(a, b, x) / a
     } else {

@@ -22,6 +22,7 @@
 use fuzzy_core::episode::{
     self, ActorCriticLearner, Environment, Learner, Mode, Outcome, RunError,
 };
+use fuzzy_core::math;
 use fuzzy_core::{ActorCritic, Algorithm, Fis, FisError, LearnerConfig, LearnerError};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -214,7 +215,7 @@ fn sample_around(rng: &mut ChaCha8Rng, s: &StartConfig, (x, y): (f64, f64)) -> (
         s.min_distance
     };
     let a = rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
-    (x + r * a.cos(), y + r * a.sin())
+    (x + r * math::cos(a), y + r * math::sin(a))
 }
 
 /// The seed of the validation starts ([`validation_starts`]).
