@@ -459,7 +459,7 @@ pub fn learn<E: Environment>(
         if opts.eval_every > 0 && (episode + 1) % opts.eval_every == 0 {
             let m = mean(&evaluate(agent, env, &opts.eval_seeds, opts.max_steps)?);
             report.evals.push((episode + 1, m));
-            if report.best.map_or(true, |(_, b)| m > b) {
+            if report.best.is_none_or(|(_, b)| m > b) {
                 report.best = Some((episode + 1, m));
                 if opts.keep_best {
                     best_fis = Some((agent.critic().clone(), agent.actors().to_vec()));

@@ -9,7 +9,8 @@ use crate::convert::{array_out, shape_str, take, ArrayIn};
 use crate::error::{arg, Result};
 
 /// The unary functions, by their Python name.
-const UNARY: [(&str, fn(f64) -> f64); 7] = [
+type Unary = (&'static str, fn(f64) -> f64);
+const UNARY: [Unary; 7] = [
     ("exp", m::exp),
     ("log", m::ln),
     ("log1p", m::ln_1p),
@@ -52,11 +53,7 @@ pub fn math<'py>(
                     shape_str(&y_shape)
                 )));
             }
-            let f = if name == "atan2" {
-                m::atan2
-            } else {
-                m::hypot
-            };
+            let f = if name == "atan2" { m::atan2 } else { m::hypot };
             // atan2(y, x): the first argument given is y.
             xs.iter().zip(&ys).map(|(&a, &b)| f(a, b)).collect()
         }

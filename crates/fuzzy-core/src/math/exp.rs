@@ -17,14 +17,14 @@
 
 use super::scalbn;
 
-const LN2HI: f64 = 6.931_471_803_691_238_164_90e-1; // 0x3fe62e42 fee00000
-const LN2LO: f64 = 1.908_214_929_270_587_700_02e-10; // 0x3dea39ef 35793c76
-const INVLN2: f64 = 1.442_695_040_888_963_387_00e0; // 0x3ff71547 652b82fe
-const P1: f64 = 1.666_666_666_666_660_190_37e-1; // 0x3FC55555 5555553E
-const P2: f64 = -2.777_777_777_701_559_338_42e-3; // 0xBF66C16C 16BEBD93
-const P3: f64 = 6.613_756_321_437_934_361_17e-5; // 0x3F11566A AF25DE2C
-const P4: f64 = -1.653_390_220_546_525_153_90e-6; // 0xBEBBBD41 C5D26BF1
-const P5: f64 = 4.138_136_797_057_238_460_39e-8; // 0x3E663769 72BEA4D0
+const LN2HI: f64 = f64::from_bits(0x3fe62e42_fee00000); // 6.931_471_803_691_238_164_90e-1
+const LN2LO: f64 = f64::from_bits(0x3dea39ef_35793c76); // 1.908_214_929_270_587_700_02e-10
+const INVLN2: f64 = f64::from_bits(0x3ff71547_652b82fe); // 1.442_695_040_888_963_387_00e0
+const P1: f64 = f64::from_bits(0x3fc55555_5555553e); // 1.666_666_666_666_660_190_37e-1
+const P2: f64 = f64::from_bits(0xbf66c16c_16bebd93); // -2.777_777_777_701_559_338_42e-3
+const P3: f64 = f64::from_bits(0x3f11566a_af25de2c); // 6.613_756_321_437_934_361_17e-5
+const P4: f64 = f64::from_bits(0xbebbbd41_c5d26bf1); // -1.653_390_220_546_525_153_90e-6
+const P5: f64 = f64::from_bits(0x3e663769_72bea4d0); // 4.138_136_797_057_238_460_39e-8
 /// $1.5 \cdot 2^{52}$: adding it rounds a number of magnitude below $2^{51}$ to an integer.
 const SHIFT: f64 = 6_755_399_441_055_744.0;
 

@@ -34,10 +34,13 @@
 //! `i!`/`force_eval!` helper macros written out, tests dropped), is MIT-licensed, (c) the Rust
 //! project developers and musl's authors.
 
+// The published constants are kept digit for digit as their sources print them.
+#[allow(clippy::excessive_precision)]
 mod exp;
 #[allow(clippy::all)]
 mod fdlibm;
 mod normal;
+#[allow(clippy::excessive_precision)]
 mod ziggurat_tables;
 
 pub use exp::{exp, exp_lanes, FAST as EXP_FAST};

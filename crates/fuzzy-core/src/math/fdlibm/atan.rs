@@ -132,3 +132,40 @@ pub fn atan(x: f64) -> f64 {
         z
     }
 }
+
+/// $\arctan(x + x_{lo})$ for finite $0 \le x < 2^{66}$ and a small $x_{lo}$ (the rounding error
+/// of $x$), as an unevaluated sum `hi + lo` with `hi` = the sum rounded: `atan` above with
+/// $x_{lo}/(1 + x^2)$, the first-order effect of $x_{lo}$, subtracted into the low-order terms
+/// before the last addition, which is made exact (Dekker's fast two-sum). This addition to
+/// fdlibm is what keeps [`super::atan2`] within 1 ulp: without it the rounding of $y/x$ is
+/// carried into the result (up to 1.4 ulp measured).
+pub(crate) fn atan_dd(x: f64, xlo: f64) -> (f64, f64) {
+    let corr = xlo / (1.0 + x * x);
+    let ix = (x.to_bits() >> 32) as u32 & 0x7fff_ffff;
+    let (r, id) = if ix < 0x3fdc_0000 {
+        (x, -1)
+    } else if ix < 0x3ff3_0000 {
+        if ix < 0x3fe6_0000 {
+            ((2. * x - 1.) / (2. + x), 0)
+        } else {
+            ((x - 1.) / (x + 1.), 1)
+        }
+    } else if ix < 0x4003_8000 {
+        ((x - 1.5) / (1. + 1.5 * x), 2)
+    } else {
+        (-1. / x, 3)
+    };
+    let z = r * r;
+    let w = z * z;
+    let s1 = z * (AT[0] + w * (AT[2] + w * (AT[4] + w * (AT[6] + w * (AT[8] + w * AT[10])))));
+    let s2 = w * (AT[1] + w * (AT[3] + w * (AT[5] + w * (AT[7] + w * AT[9]))));
+    if id < 0 {
+        let s = r * (s1 + s2) - corr;
+        let hi = r - s;
+        return (hi, (r - hi) - s);
+    }
+    let a = ATANHI[id as usize];
+    let b = ((r * (s1 + s2) - ATANLO[id as usize]) - corr) - r;
+    let hi = a - b;
+    (hi, (a - hi) - b)
+}

@@ -37,6 +37,7 @@
  * to produce the hexadecimal values shown.
  */
 
+use super::atan::atan_dd;
 use super::{atan, fabs};
 
 const PI: f64 = 3.1415926535897931160E+00; /* 0x400921FB, 0x54442D18 */
@@ -98,17 +99,46 @@ pub fn atan2(y: f64, x: f64) -> f64 {
         return if m & 1 != 0 { -PI / 2.0 } else { PI / 2.0 };
     }
 
-    /* z = atan(|y/x|) without spurious underflow */
-    let z = if (m & 2 != 0) && iy.wrapping_add(64 << 20) < ix {
+    /* z = atan(|y/x|) without spurious underflow, as zh + zl */
+    let (zh, zl) = if (m & 2 != 0) && iy.wrapping_add(64 << 20) < ix {
         /* |y/x| < 0x1p-64, x<0 */
-        0.0
+        (0.0, 0.0)
     } else {
-        atan(fabs(y / x))
+        let (ay, ax) = (fabs(y), fabs(x));
+        let q = ay / ax;
+        // rgfacl's change: the division's rounding error, exactly (Dekker's product, no FMA)
+        // where no split can overflow or underflow, passed on to atan_dd.
+        if ix > 0x2000_0000 && ix < 0x5fe0_0000 && iy > 0x2000_0000 && iy < 0x5fe0_0000 {
+            let (p, e) = two_prod(q, ax);
+            atan_dd(q, ((ay - p) - e) / ax)
+        } else {
+            (atan(q), 0.0)
+        }
+    };
+    // pi - z with the subtraction exact (Knuth's two-sum) and one rounding at the end.
+    let pi_minus = || {
+        let s = PI - zh;
+        let bb = s - PI;
+        let e = (PI - (s - bb)) + (-zh - bb);
+        s + (e + (PI_LO - zl))
     };
     match m {
-        0 => z,                /* atan(+,+) */
-        1 => -z,               /* atan(-,+) */
-        2 => PI - (z - PI_LO), /* atan(+,-) */
-        _ => (z - PI_LO) - PI, /* atan(-,-) */
+        0 => zh + zl,     /* atan(+,+) */
+        1 => -(zh + zl),  /* atan(-,+) */
+        2 => pi_minus(),  /* atan(+,-) */
+        _ => -pi_minus(), /* atan(-,-) */
     }
+}
+
+/// `a * b` exactly as `p + e` (Dekker's product by Veltkamp's split), for `a * b` away from
+/// overflow and underflow.
+fn two_prod(a: f64, b: f64) -> (f64, f64) {
+    fn split(a: f64) -> (f64, f64) {
+        let c = 134_217_729.0 * a; // 2^27 + 1
+        let hi = c - (c - a);
+        (hi, a - hi)
+    }
+    let p = a * b;
+    let ((ah, al), (bh, bl)) = (split(a), split(b));
+    (p, ((ah * bh - p) + ah * bl + al * bh) + al * bl)
 }

@@ -1,7 +1,10 @@
 //! The fdlibm functions (and musl's `hypot`), one original file each, as the Rust `libm` crate
 //! 0.2.16 ports them, with its `i!`, `force_eval!` and `div!` helper macros written out, its
-//! architecture dispatch and its tests removed; no operation is changed. Each file keeps its
-//! original notice.
+//! architecture dispatch and its tests removed. One change of substance: `atan2` passes the
+//! rounding error of $y/x$ (computed exactly) to `atan_dd`, an `atan` that folds it in before
+//! its last addition, and forms $\pi - z$ with one rounding; fdlibm's `atan2` carries that
+//! error into the result (1.4 ulp measured, against the 1 ulp promised here). Every other
+//! operation is fdlibm's. Each file keeps its original notice.
 
 mod atan;
 mod atan2;
