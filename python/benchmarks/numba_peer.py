@@ -30,16 +30,21 @@ learner's own arithmetic between them (the TD error, the residual direction
 ``fuzzy_core::learner`` (the same IEEE operations, so it adds no rounding of its own). Both
 sides get the same noise: all zeros ("noise off": u_c = u, so the actor's step is zero and
 only the critic learns), then a fixed N(0, 1) sequence (so the actor's update is checked
-too), each from a far start (no capture) and from a near one (captures, resets and the
-per-episode schedules). The per-step TD errors, actions and poses and the final parameters
-must agree to ``--rtol`` (relative, against max(|rust|, 1e-3)).
+too), each from the far start (-9, 7) (no capture in 500 steps) and from the near start
+(0.2, 0) (captures, resets and the per-episode schedules: 251 episodes in 500 steps with the
+noise off). The per-step TD errors, actions and poses and the final parameters must agree to
+``--rtol`` (relative, against max(|rust|, 1e-3)); they are not bit-identical (the FIS divides
+by the widths where the library multiplies by cached reciprocals, and sums in another order).
+"Noise off" is zero draws at the schedule's sigma_n: the library refuses sigma_n = 0 (Eq. 82
+divides by it).
 
 **The timing.** After a warm-up call (compilation), the numba run of ``--steps`` steps
 (noise from numba's own ``np.random``) and the Rust example with the same step count are run
 alternately ``--rounds`` times; each prints ns/step. The machine may be shared and noisy, so
 the script reports min and median of each and the range of the per-round ratios.
 
-Usage, from the repository root, in a venv of its own (``python/benchmarks/requirements-numba.txt``)::
+Usage, from the repository root, in a venv of its own
+(``python/benchmarks/requirements-numba.txt``)::
 
     python3 -m venv .venv-numba
     .venv-numba/bin/pip install -r python/benchmarks/requirements-numba.txt
@@ -48,6 +53,14 @@ Usage, from the repository root, in a venv of its own (``python/benchmarks/requi
     .venv-numba/bin/python python/benchmarks/numba_peer.py [--steps N] [--rounds R]
 
 Exits non-zero, saying why, when numba or the module is missing or the check fails.
+
+Measured on 2026-12-16 at cfd1909 (numba 0.68.1, numpy 2.4.6, CPython 3.11.7; a shared
+2-core AMD EPYC at a load average of 5-7 from other builds, so absolute times are inflated;
+the issue quotes 265-330 ns/step for the Rust step): largest check difference 1.1e-13
+relative (6.7e-16 absolute) over 500 steps per case (1.6e-10 relative over 3000). Four runs
+of 5-11 alternating rounds (32 rounds of 2,000,000 steps): numba 698-1391 ns/step (medians
+960-1265), the Rust example 483-908 ns/step (medians 675-778), numba/Rust 1.25-2.02 per
+round (median/median 1.27-1.69): the goal of rgfacl >= 5x numba is not met.
 """
 
 from __future__ import annotations
@@ -65,7 +78,8 @@ from pathlib import Path
 try:
     import numpy as np
 except ImportError:  # pragma: no cover
-    sys.exit("numba_peer: numpy is not installed (pip install -r python/benchmarks/requirements-numba.txt)")
+    sys.exit("numba_peer: numpy is not installed "
+             "(pip install -r python/benchmarks/requirements-numba.txt)")
 try:
     import numba
     from numba import njit
