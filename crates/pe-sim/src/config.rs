@@ -9,8 +9,8 @@
 //! dt = 0.05                 # sampling time T (s)
 //! capture_radius = 0.1      # d_c (m)
 //! reward = "closing_distance"
-//! integrator = "euler"      # or "exact_arc": Eq. 27 solved exactly for constant steering
-//! capture_time = "steps"    # or "steps_plus_one": capture time (steps + 1) x T
+//! integrator = "exact_arc"  # Eq. 27 solved exactly for the steering held over a sample; or "euler"
+//! capture_time = "steps_plus_one"  # capture time (steps + 1) x T; or "steps": steps x T
 //!
 //! [pursuer]                 # a partial table keeps the pursuer's other defaults
 //! speed = 2.0               # V (m/s)
@@ -134,10 +134,12 @@ pub enum CaptureTest {
 pub enum Integrator {
     /// One explicit Euler step from the heading at the start of the sample
     /// ([`crate::dynamics::step_car`]).
-    #[default]
     Euler,
     /// The exact solution for constant steering: a circular arc of radius $L / \tan u$, or a
-    /// straight segment when $u = 0$ ([`crate::dynamics::step_car_exact_arc`]).
+    /// straight segment when $u = 0$ ([`crate::dynamics::step_car_exact_arc`]). The default:
+    /// the exact solution of Eq. 27 for the sampled steering, the one model under which all
+    /// four classical times of Table 2 come out as printed.
+    #[default]
     ExactArc,
 }
 
@@ -147,10 +149,10 @@ pub enum Integrator {
 #[serde(rename_all = "snake_case")]
 pub enum CaptureTime {
     /// (steps taken) $\times T$: the time at the end of the capturing sample.
-    #[default]
     Steps,
     /// (steps taken $+ 1$) $\times T$, as if the sample in which capture is detected were counted
-    /// too. A capture at the start (no step taken) still counts as time 0.
+    /// too. A capture at the start (no step taken) still counts as time 0. The default.
+    #[default]
     StepsPlusOne,
 }
 
@@ -255,10 +257,6 @@ impl RobotPatch {
     }
 }
 
-fn is_default<T: Default + PartialEq>(v: &T) -> bool {
-    *v == T::default()
-}
-
 fn de_pursuer<'de, D: Deserializer<'de>>(d: D) -> Result<RobotConfig, D::Error> {
     Ok(RobotPatch::deserialize(d)?.apply(RobotConfig::PAPER_PURSUER))
 }
@@ -285,13 +283,10 @@ pub struct GameConfig {
     pub reward: RewardKind,
     /// When the capture test is applied within a sample (default: after both robots moved).
     pub capture_test: CaptureTest,
-    /// How Eq. (27) is integrated over a sample (default: explicit Euler). Left out of the
-    /// serialised config when it is the default, so default configs print as before.
-    #[serde(skip_serializing_if = "is_default")]
+    /// How Eq. (27) is integrated over a sample (default: the exact arc for the steering held
+    /// over the sample; `configs/euler.toml` selects the earlier default, explicit Euler).
     pub integrator: Integrator,
-    /// How capture times are counted (default: steps $\times T$). Left out of the serialised
-    /// config when it is the default.
-    #[serde(skip_serializing_if = "is_default")]
+    /// How capture times are counted (default: (steps + 1) $\times T$).
     pub capture_time: CaptureTime,
     /// Added to the pursuer's reward on the step that captures (negated for the evader).
     /// 0 (the default) leaves the closing-distance reward as it is; a positive value makes capture
@@ -312,8 +307,8 @@ impl Default for GameConfig {
             capture_radius: 0.1,
             reward: RewardKind::ClosingDistance,
             capture_test: CaptureTest::AfterStep,
-            integrator: Integrator::Euler,
-            capture_time: CaptureTime::Steps,
+            integrator: Integrator::ExactArc,
+            capture_time: CaptureTime::StepsPlusOne,
             capture_reward: 0.0,
             d_bar: None,
         }

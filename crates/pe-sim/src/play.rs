@@ -249,7 +249,8 @@ mod tests {
         let last = r.path.last().unwrap();
         assert_eq!(last.d, r.final_distance);
         assert!(last.d < 0.1);
-        assert_eq!(Some(last.t), r.capture_time);
+        // The default counts the capture time as (steps + 1) x T; the path keeps sample times.
+        assert!((r.capture_time.unwrap() - (last.t + 0.05)).abs() < 1e-12);
         assert!(r.path.iter().all(|row| row.d >= r.min_distance));
     }
 

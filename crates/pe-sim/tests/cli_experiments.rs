@@ -505,3 +505,42 @@ fn help_lists_the_documented_flags_only() {
         }
     }
 }
+
+/// The default model (exact arc, capture after both moves, (steps + 1) x T) prints Table 2's
+/// classical row exactly as the paper does: 10.70, 12.40, 8.05 and 11.20 s, each captured.
+#[test]
+fn reproduce_table2_prints_the_papers_classical_row_by_default() {
+    let dir = scratch("table2-classical");
+    let out = rgfacl(&[
+        "reproduce",
+        "--table",
+        "2",
+        "--trials",
+        "1",
+        "--episodes",
+        "1",
+        "--json",
+        "--out",
+        s(&dir),
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&ok(&out)).unwrap();
+    let classical: Vec<(f64, f64)> = v["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|r| r["algorithm"] == "classical")
+        .map(|r| {
+            let t = r["mean_capture_time"].as_f64().unwrap();
+            (
+                format!("{t:.2}").parse().unwrap(),
+                r["capture_rate"].as_f64().unwrap(),
+            )
+        })
+        .collect();
+    assert_eq!(
+        classical,
+        [(10.70, 1.0), (12.40, 1.0), (8.05, 1.0), (11.20, 1.0)],
+        "{v}"
+    );
+    let _ = fs::remove_dir_all(&dir);
+}

@@ -76,7 +76,10 @@ fn each_option_alone_does_not_give_table2() {
 
 #[test]
 fn steps_plus_one_adds_one_sample_to_capture_times_only() {
-    let base = GameConfig::default();
+    let base = GameConfig {
+        capture_time: CaptureTime::Steps,
+        ..GameConfig::default()
+    };
     let plus = GameConfig {
         capture_time: CaptureTime::StepsPlusOne,
         ..GameConfig::default()
@@ -117,31 +120,50 @@ fn steps_plus_one_adds_one_sample_to_capture_times_only() {
 }
 
 #[test]
-fn defaults_are_unchanged_and_new_keys_are_checked() {
+fn defaults_are_the_exact_arc_model_and_new_keys_are_checked() {
     let d = GameConfig::default();
     assert_eq!(
-        (d.integrator, d.capture_time),
-        (Integrator::Euler, CaptureTime::Steps)
+        (d.integrator, d.capture_time, d.capture_test),
+        (
+            Integrator::ExactArc,
+            CaptureTime::StepsPlusOne,
+            CaptureTest::AfterStep
+        )
     );
-    // A default config serialises exactly as before the options existed.
+    // A config always names its model, so every run folder says which one it ran.
     let toml = d.to_toml_string().unwrap();
     assert!(
-        !toml.contains("integrator") && !toml.contains("capture_time"),
+        toml.contains("integrator = \"exact_arc\"")
+            && toml.contains("capture_time = \"steps_plus_one\""),
         "{toml}"
     );
     let json = serde_json::to_string(&d).unwrap();
-    assert!(
-        !json.contains("integrator") && !json.contains("capture_time"),
-        "{json}"
+    assert!(json.contains("\"integrator\":\"exact_arc\""), "{json}");
+    // configs/euler.toml is the earlier default model.
+    let euler = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../configs/euler.toml"
+    ))
+    .unwrap();
+    let e = pe_sim::run_config::RunConfig::from_toml_str(&euler, None)
+        .unwrap()
+        .game;
+    assert_eq!(
+        (e.integrator, e.capture_time, e.capture_test),
+        (
+            Integrator::Euler,
+            CaptureTime::Steps,
+            CaptureTest::AfterStep
+        )
     );
     // Non-default values round-trip.
     let c = GameConfig {
-        integrator: Integrator::ExactArc,
-        capture_time: CaptureTime::StepsPlusOne,
+        integrator: Integrator::Euler,
+        capture_time: CaptureTime::Steps,
         ..GameConfig::default()
     };
     let text = c.to_toml_string().unwrap();
-    assert!(text.contains("integrator = \"exact_arc\""), "{text}");
+    assert!(text.contains("integrator = \"euler\""), "{text}");
     assert_eq!(GameConfig::from_toml_str(&text).unwrap(), c);
     let e = GameConfig::from_toml_str("integrator = \"rk4\"")
         .unwrap_err()

@@ -4,6 +4,11 @@
 //! (`fuzzy_core::math`), so these bytes are the same on every platform; a change that moves a
 //! result byte fails here until the digests are rewritten, deliberately, with
 //! `RGFACL_BLESS=1 cargo test -p pe-sim --test golden` and a commit message that says why.
+//!
+//! The same three runs with `--config configs/euler.toml` (the earlier default model) are
+//! checked against `tests/golden/reproduce-euler.sha256`: the digests the earlier default wrote
+//! under the same maths (taken before the default changed; `manifest.json` is left out, since
+//! its command line names the config file). It is not rewritten by blessing.
 
 mod common;
 
@@ -36,12 +41,17 @@ fn walk(root: &Path, dir: &Path, out: &mut BTreeMap<String, String>) {
     }
 }
 
+const EULER: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../configs/euler.toml");
+
 /// `name/file digest` lines of one case, sorted.
-fn digests(name: &str, args: &[&str], scratch: &Path) -> Vec<String> {
+fn digests(name: &str, args: &[&str], scratch: &Path, config: Option<&str>) -> Vec<String> {
     let dir: PathBuf = scratch.join(name);
     let dir_s = dir.to_str().unwrap();
     let mut all = vec!["reproduce"];
     all.extend_from_slice(args);
+    if let Some(c) = config {
+        all.extend_from_slice(&["--config", c]);
+    }
     all.extend_from_slice(&["--trials", "2", "--seed", "7", "--out", dir_s]);
     let out = common::rgfacl(&all);
     assert!(
@@ -63,9 +73,37 @@ fn reproduce_writes_the_golden_bytes() {
     let _ = std::fs::remove_dir_all(&scratch);
     let mut lines = Vec::new();
     for (name, args) in CASES {
-        lines.extend(digests(name, args, &scratch));
+        lines.extend(digests(name, args, &scratch, None));
+    }
+    let mut euler = Vec::new();
+    for (name, args) in CASES {
+        euler.extend(digests(name, args, &scratch.join("euler"), Some(EULER)));
     }
     let _ = std::fs::remove_dir_all(&scratch);
+    let euler: Vec<String> = euler
+        .into_iter()
+        .filter(|l| !l.contains("/manifest.json "))
+        .collect();
+    let want_euler = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/golden/reproduce-euler.sha256"
+    ))
+    .expect("tests/golden/reproduce-euler.sha256");
+    assert_eq!(
+        euler.join("\n") + "\n",
+        want_euler,
+        "configs/euler.toml no longer writes the earlier default's bytes"
+    );
+    // The default model and the Euler model give different results.
+    let results = |v: &[String]| -> Vec<String> {
+        v.iter()
+            .filter(|l| l.contains("/result.json "))
+            .cloned()
+            .collect()
+    };
+    let (d, e) = (results(&lines), results(&euler));
+    assert_eq!(d.len(), 3);
+    assert!(d.iter().all(|l| !e.contains(l)), "{d:?} against {e:?}");
     let got = lines.join("\n") + "\n";
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/reproduce.sha256");
     if std::env::var_os("RGFACL_BLESS").is_some() {
