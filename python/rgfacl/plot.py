@@ -1,19 +1,23 @@
 """Figures: the paper's path plots (Figs. 4-9), learning curves across trials, the membership
 functions of a :class:`rgfacl.Fis` before and after training, and Baird's counterexample
-(:func:`baird`).
+(:func:`baird`); and :func:`animate`, a GIF or MP4 of one game.
 
 matplotlib is optional (``pip install .[plot]``); it is imported when a function here is called.
-Every function returns the matplotlib ``Figure`` (drawn into ``ax`` when one is given).
+Every function but :func:`animate` returns the matplotlib ``Figure`` (drawn into ``ax`` when one
+is given); :func:`animate` needs only Pillow (which matplotlib depends on).
 """
 
 from __future__ import annotations
 
+import os
 from collections.abc import Mapping, Sequence
+from pathlib import Path
 from typing import TYPE_CHECKING, Any, Union, cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from rgfacl import _core
 from rgfacl._core import Fis
 
 if TYPE_CHECKING:
@@ -312,3 +316,233 @@ def heatmap(
                 if not np.isnan(grid[i, j]):
                     ax.text(j, i, f"{grid[i, j]:.3g}", ha="center", va="center", color="w")
     return fig
+
+
+# -- animation -------------------------------------------------------------------------------
+
+#: The arrays :func:`animate` reads from a path: time (s), both poses (m, m, rad).
+ANIMATION_COLUMNS = ("t", "x_p", "y_p", "theta_p", "x_e", "y_e", "theta_e")
+ANIMATION_FORMATS = (".gif", ".mp4")
+
+
+def animation_frames(n_samples: int, every: int = 1) -> list[int]:
+    """The samples of a path :func:`animate` draws, one frame each: every ``every``-th sample
+    from the start, and always the last one. A game of ``steps`` steps has ``steps + 1``
+    samples, so it gives ``1 + ceil(steps / every)`` frames (``steps + 1`` for ``every = 1``)."""
+    if isinstance(every, bool) or not isinstance(every, (int, np.integer)) or every < 1:
+        raise ValueError(f"every must be a whole number >= 1, got {every!r}")
+    if n_samples < 1:
+        raise ValueError(f"a path needs at least one sample, got {n_samples}")
+    frames = list(range(0, n_samples, int(every)))
+    if frames[-1] != n_samples - 1:
+        frames.append(n_samples - 1)
+    return frames
+
+
+def _ffmpeg() -> str | None:
+    import shutil
+
+    exe = shutil.which("ffmpeg")
+    if exe is not None:
+        return exe
+    try:  # the ffmpeg binary that moviepy / imageio use, if installed
+        import imageio_ffmpeg
+    except ImportError:
+        return None
+    try:
+        return str(imageio_ffmpeg.get_ffmpeg_exe())
+    except RuntimeError:
+        return None
+
+
+def _animation_arrays(game: PathLike) -> dict[str, NDArray[np.float64]]:
+    if not isinstance(game, Mapping):
+        raise ValueError(
+            f"animate needs a played game (a result of rgfacl.play or its 'path'), got {type(game).__name__}"
+        )
+    path = game.get("path", game)
+    if not isinstance(path, Mapping):
+        raise ValueError("the game's 'path' must be a dict of arrays (a result of rgfacl.play)")
+    missing = [c for c in ANIMATION_COLUMNS if c not in path]
+    if missing:
+        raise ValueError(
+            f"a path to animate needs the arrays {', '.join(ANIMATION_COLUMNS)} "
+            f"(a result of rgfacl.play or its 'path'); missing {missing}"
+        )
+    arrays: dict[str, NDArray[np.float64]] = {}
+    for c in ANIMATION_COLUMNS:
+        try:
+            a = np.asarray(path[c], dtype=np.float64).reshape(-1)
+        except (TypeError, ValueError):
+            raise ValueError(f"path[{c!r}] must be an array of numbers") from None
+        if not np.isfinite(a).all():
+            raise ValueError(f"path[{c!r}] holds a value that is not finite")
+        arrays[c] = a
+    lengths = {len(a) for a in arrays.values()}
+    if len(lengths) != 1 or 0 in lengths:
+        raise ValueError(
+            "the path's arrays must be non-empty and of one length, got lengths "
+            + ", ".join(f"{c}: {len(a)}" for c, a in arrays.items())
+        )
+    return arrays
+
+
+def _positive(name: str, value: Any, default: float | None = None) -> float:
+    if value is None and default is not None:
+        return default
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a number > 0, got {value!r}") from None
+    if isinstance(value, bool) or not (np.isfinite(v) and v > 0):
+        raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
+    return v
+
+
+def animate(
+    game: PathLike,
+    out: str | os.PathLike[str] = "game.gif",
+    *,
+    every: int = 1,
+    fps: float | None = None,
+    size: int = 400,
+    capture_radius: float | None = None,
+    title: str | None = None,
+) -> Path:
+    """Write an animation of one played or evaluated game to ``out``: a GIF (through Pillow,
+    which matplotlib brings) or, for an ``.mp4`` name, an MP4 (H.264 through ``ffmpeg`` on the
+    PATH, or the one of the ``imageio-ffmpeg`` package; a ``ValueError`` says so when neither
+    is there). Returns the path written.
+
+    Each frame shows both trails so far, both cars with their headings (a tick in the direction
+    of travel), the capture circle (radius ``capture_radius``, default the paper's 0.1 m) around
+    the pursuer and the time and distance; the view is fixed and fits the whole game.
+
+    Parameters
+    ----------
+    game:
+        A result of :func:`rgfacl.play` (with its ``path``), its ``path`` dict, or a path read
+        from a CSV by :func:`rgfacl.figures.read_path` (``rgfacl play/eval --path``, a run
+        folder's ``learned_path_trial<NN>.csv``): arrays ``t, x_p, y_p, theta_p, x_e, y_e,
+        theta_e``.
+    out:
+        The file to write; its suffix, ``.gif`` or ``.mp4``, picks the format.
+    every:
+        Draw every ``every``-th sample (and always the last): the animation has
+        ``len(animation_frames(samples, every))`` = ``1 + ceil(steps / every)`` frames
+        (:func:`animation_frames`).
+    fps:
+        Frames per second; default real time, ``1 / (every * dt)`` with ``dt`` the path's time
+        step (20 frames/s for the paper's T = 0.05 s and ``every = 1``).
+    size:
+        The frames' width and height in pixels, an even number from 64 to 2000.
+    capture_radius:
+        The radius of the capture circle in m (default :attr:`GameConfig.capture_radius` of
+        the paper's game, 0.1 m).
+    title:
+        A line of text drawn at the top of every frame.
+    """
+    try:
+        target = Path(os.fspath(out))
+    except TypeError:
+        raise ValueError(f"out must be a file name ending in .gif or .mp4, got {out!r}") from None
+    suffix = target.suffix.lower()
+    if suffix not in ANIMATION_FORMATS:
+        raise ValueError(f"out must end in .gif or .mp4, got {str(target)!r}")
+    if isinstance(size, bool) or not isinstance(size, (int, np.integer)) or not 64 <= size <= 2000 or size % 2:
+        raise ValueError(f"size must be an even whole number of pixels from 64 to 2000, got {size!r}")
+    if title is not None and not isinstance(title, str):
+        raise ValueError(f"title must be a str, got {type(title).__name__}")
+    arrays = _animation_arrays(game)
+    frames = animation_frames(len(arrays["t"]), every)
+    t = arrays["t"]
+    steps = np.diff(t)
+    if len(t) > 1 and not (steps > 0).all():
+        raise ValueError("the path's times t must increase")
+    dt = float(np.median(steps)) if len(t) > 1 else 0.05
+    rate = _positive("fps", fps, default=1.0 / (every * dt))
+    radius = _positive(
+        "capture_radius", capture_radius, default=_core.GameConfig().capture_radius
+    )
+    ffmpeg = _ffmpeg() if suffix == ".mp4" else None
+    if suffix == ".mp4" and ffmpeg is None:
+        raise ValueError(
+            "writing an .mp4 needs ffmpeg, which is neither on the PATH nor installed as the "
+            "imageio-ffmpeg package; write a .gif instead (Pillow) or pip install imageio-ffmpeg"
+        )
+    if not target.parent.is_dir():
+        raise ValueError(f"cannot write {str(target)!r}: {str(target.parent)!r} is not a folder")
+    images = list(_animation_images(arrays, frames, int(size), radius, title))
+    if suffix == ".gif":
+        _write_gif(images, target, rate)
+    else:
+        _write_mp4(images, target, rate, str(ffmpeg))
+    return target
+
+
+def _animation_images(
+    arrays: Mapping[str, NDArray[np.float64]],
+    frames: Sequence[int],
+    size: int,
+    capture_radius: float,
+    title: str | None,
+) -> Any:
+    from PIL import Image, ImageDraw, ImageFont
+
+    from rgfacl.envs import _common
+
+    xy_p = np.stack([arrays["x_p"], arrays["y_p"]], axis=-1)
+    xy_e = np.stack([arrays["x_e"], arrays["y_e"]], axis=-1)
+    view = _common.fit_view(np.concatenate([xy_p, xy_e]))
+    font_size = max(size // 30, 10)
+    try:
+        font: Any = ImageFont.load_default(size=font_size)
+    except TypeError:  # Pillow < 10.1: a fixed bitmap font
+        font = ImageFont.load_default()
+    trail_p = [(float(x), float(y)) for x, y in xy_p]
+    trail_e = [(float(x), float(y)) for x, y in xy_e]
+    for i in frames:
+        pose_p = (float(xy_p[i, 0]), float(xy_p[i, 1]), float(arrays["theta_p"][i]))
+        pose_e = (float(xy_e[i, 0]), float(xy_e[i, 1]), float(arrays["theta_e"][i]))
+        rgb = _common.render_frame(
+            trail_p[: i + 1], trail_e[: i + 1], pose_p, pose_e, capture_radius, size=size, view=view
+        )
+        img = Image.fromarray(rgb)
+        draw = ImageDraw.Draw(img)
+        d = float(np.hypot(*(xy_e[i] - xy_p[i])))
+        pad = max(size // 80, 3)
+        y = pad
+        if title:
+            draw.text((pad, y), title, fill=(0, 0, 0), font=font)
+            y += font_size + pad
+        status = "  captured" if d < capture_radius else ""
+        draw.text((pad, y), f"t = {arrays['t'][i]:.2f} s   d = {d:.2f} m{status}", fill=(0, 0, 0), font=font)
+        y = size - font_size - 2 * pad
+        draw.text((pad, y), "pursuer", fill=_common.PURSUER_RGB, font=font)
+        draw.text((pad + 5 * font_size, y), "evader", fill=_common.EVADER_RGB, font=font)
+        yield img
+
+
+def _write_gif(images: list[Any], target: Path, fps: float) -> None:
+    duration = max(int(round(1000.0 / fps)), 10)  # GIF delays are in 10 ms steps
+    durations = [duration] * len(images)
+    durations[-1] = max(duration, 1500)  # hold the end before the loop restarts
+    # Each frame shows a new time, so no two are equal and Pillow keeps every one.
+    images[0].save(
+        target, save_all=True, append_images=images[1:], duration=durations, loop=0, optimize=False
+    )
+
+
+def _write_mp4(images: list[Any], target: Path, fps: float, ffmpeg: str) -> None:
+    import subprocess
+
+    w, h = images[0].size
+    cmd = [
+        ffmpeg, "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgb24",
+        "-s", f"{w}x{h}", "-r", f"{fps:.6g}", "-i", "-",
+        "-an", "-c:v", "libx264", "-pix_fmt", "yuv420p", str(target),
+    ]
+    data = b"".join(img.convert("RGB").tobytes() for img in images)
+    proc = subprocess.run(cmd, input=data, capture_output=True)
+    if proc.returncode != 0:
+        raise OSError(f"ffmpeg failed writing {target}: {proc.stderr.decode(errors='replace').strip()}")

@@ -104,14 +104,17 @@ def render_frame(
     evader: tuple[float, float, float],
     capture_radius: float,
     size: int = 400,
+    view: tuple[float, float, float] | None = None,
 ) -> NDArray[np.uint8]:
     """The arena as an RGB image ``(size, size, 3)``: both trails, both cars (discs with a
     heading tick), the capture radius around the pursuer, a 1 m grid when it is not too dense.
-    The view fits both trails with a margin, equal scale on both axes."""
-    pts = np.array(trail_p + trail_e + [pursuer[:2], evader[:2]], dtype=np.float64)
-    lo, hi = pts.min(axis=0), pts.max(axis=0)
-    centre = (lo + hi) / 2
-    half = max(float((hi - lo).max()) / 2 * 1.15, 2.0)
+    The view fits both trails with a margin, equal scale on both axes; ``view = (x, y, half)``
+    fixes it instead (centre and half-width in m, as :func:`fit_view` gives)."""
+    if view is None:
+        pts = np.array(trail_p + trail_e + [pursuer[:2], evader[:2]], dtype=np.float64)
+        view = fit_view(pts)
+    centre = np.array(view[:2], dtype=np.float64)
+    half = float(view[2])
     scale = size / (2 * half)  # pixels per metre
 
     def to_px(xy: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -146,6 +149,14 @@ def render_frame(
         _polyline(img, np.stack([centre_px, tip]), rgb, radius=1.5)
         _disc(img, centre_px, 5.0, rgb)
     return img
+
+
+def fit_view(points: NDArray[np.float64]) -> tuple[float, float, float]:
+    """The view ``(x, y, half)`` of :func:`render_frame` that fits ``points`` (shape ``(n, 2)``,
+    m) with a margin: their bounding box's centre and 1.15 x its larger half-side, at least 2 m."""
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    centre = (lo + hi) / 2
+    return float(centre[0]), float(centre[1]), max(float((hi - lo).max()) / 2 * 1.15, 2.0)
 
 
 def _disc(img: NDArray[np.uint8], rc: NDArray[np.float64], radius: float, rgb: tuple[int, int, int]) -> None:
