@@ -5,6 +5,9 @@
 #    python/requirements-test.txt;
 # 2. maturin builds the extension module from source into a wheel (release profile), which is
 #    installed into .venv;
+#    the wheel (tagged cp39-abi3: one for every CPython >= 3.9) is checked to hold every module
+#    file and the extension, then installed into a fresh .venv-wheel with no cargo or rustc on
+#    the PATH and smoke-tested there (scripts/wheel-test.sh);
 # 3. cargo builds the release `rgfacl` binary, which python/tests/test_train.py runs to check
 #    that rgfacl.train and rgfacl.reproduce give its JSON and files (RGFACL_BIN overrides it);
 # 4. pytest runs python/tests (the notebook in examples/ included), then mypy's stubtest checks
@@ -19,6 +22,7 @@ PYTHON=${PYTHON:-python3}
 VENV=.venv
 FLL_VENV=.venv-fll
 RAY_VENV=.venv-ray
+WHEEL_VENV=.venv-wheel
 WHEELS=target/wheels/rgfacl-python-tests
 PIP_FLAGS=(--quiet --disable-pip-version-check --no-input)
 export PIP_NO_PYTHON_VERSION_WARNING=1 MPLBACKEND=Agg
@@ -41,6 +45,9 @@ WHEEL=$(ls "$WHEELS"/rgfacl-*.whl)
 "$VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" --force-reinstall --no-deps "$WHEEL"
 # The wheel's own dependencies (numpy, gymnasium) are test dependencies already.
 "$VENV/bin/python" -m pip check >/dev/null || "$VENV/bin/python" -m pip check
+
+step "the wheel in a fresh venv without cargo or rustc ($WHEEL_VENV, scripts/wheel-test.sh)"
+bash scripts/wheel-test.sh "$WHEEL"
 
 step "building the rgfacl binary (cargo, release) for the comparisons in test_train.py"
 cargo build --release --quiet -p pe-sim --bin rgfacl

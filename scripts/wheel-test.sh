@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# The wheel as a new user without a Rust toolchain gets it (run by scripts/python-tests.sh):
+#   bash scripts/wheel-test.sh WHEEL
+# 1. the wheel holds every file of python/rgfacl and the abi3 extension (scripts/wheel_check.py
+#    contents); that check is first shown to fail on copies of the wheel without a module file
+#    and without the extension;
+# 2. a fresh venv, .venv-wheel (made anew each run), gets the wheel and its dependencies from
+#    PyPI with a PATH that has no cargo or rustc on it;
+# 3. with that PATH and from an empty folder (so the source tree is not importable), the smoke
+#    test: import, play, a 2-trial train, gym.make + check_env, FuzzyActorCritic.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+PYTHON=${PYTHON:-python3}
+WHEEL=${1:?usage: scripts/wheel-test.sh WHEEL}
+VENV=.venv-wheel
+PIP_FLAGS=(--quiet --disable-pip-version-check --no-input)
+CHECK="$PWD/scripts/wheel_check.py"
+
+"$PYTHON" "$CHECK" contents "$WHEEL"
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+"$PYTHON" - "$WHEEL" "$scratch" <<'PY'
+import sys, zipfile
+from pathlib import Path
+wheel, out = Path(sys.argv[1]), Path(sys.argv[2])
+for tag, drop in (("no-module", "rgfacl/envs/vector.py"), ("no-extension", "rgfacl/_core.abi3.so")):
+    (out / tag).mkdir()
+    with zipfile.ZipFile(wheel) as src, zipfile.ZipFile(out / tag / wheel.name, "w") as dst:
+        for item in src.infolist():
+            if item.filename != drop:
+                dst.writestr(item, src.read(item.filename))
+PY
+for tag in no-module no-extension; do
+  if "$PYTHON" "$CHECK" contents "$scratch/$tag/$(basename "$WHEEL")" 2>"$scratch/$tag.err"; then
+    echo "error: the contents check passed a wheel with a file taken out ($tag)" >&2
+    exit 1
+  fi
+  echo "  (as it should, the check refuses the $tag copy: $(head -n1 "$scratch/$tag.err"))"
+done
+
+# PATH without any folder that holds cargo or rustc.
+NO_RUST_PATH=
+IFS=: read -r -a dirs <<<"$PATH"
+for d in "${dirs[@]}"; do
+  [ -n "$d" ] && [ ! -e "$d/cargo" ] && [ ! -e "$d/rustc" ] && NO_RUST_PATH=${NO_RUST_PATH:+$NO_RUST_PATH:}$d
+done
+no_rust() { env -u CARGO_HOME -u RUSTUP_HOME -u CARGO -u RUSTC PATH="$NO_RUST_PATH" "$@"; }
+if no_rust sh -c 'command -v cargo || command -v rustc' >/dev/null; then
+  echo "error: could not take cargo and rustc off the PATH" >&2
+  exit 1
+fi
+
+rm -rf "$VENV"
+"$PYTHON" -m venv "$VENV"
+VENV_PY="$PWD/$VENV/bin/python"
+no_rust "$VENV_PY" -m pip install "${PIP_FLAGS[@]}" "$WHEEL"
+(cd "$scratch" && no_rust "$VENV_PY" "$CHECK" smoke)
