@@ -72,6 +72,7 @@ __all__ = [
 ]
 
 ENV_ID = "rgfacl/PursuitEvasion-v0"
+"""The Gymnasium id of :class:`rgfacl.envs.PursuitEvasionEnv`, registered on ``import rgfacl``."""
 
 
 def _register() -> None:

@@ -55,10 +55,10 @@ def pendulum_angle(obs: NDArray[Any]) -> NDArray[np.float64]:
     return np.array([math.atan2(float(obs[1]), float(obs[0])), float(obs[2])])
 
 
-#: Observation transforms that ``save`` can store by name.
 TRANSFORMS: dict[str, Callable[[NDArray[Any]], NDArray[np.float64]]] = {
     "pendulum_angle": pendulum_angle,
 }
+"""Observation transforms that ``save`` can store by name."""
 
 
 def _box(space: Any, name: str) -> tuple[NDArray[np.float64], NDArray[np.float64]]:

@@ -153,6 +153,8 @@ def _status(run_dir: Path) -> str | None:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """The command line, ``python -m rgfacl.figures DIR [--animate ...]``: 0 when it drew
+    something, 2 (after one ``error: ...`` line) on bad input."""
     parser = argparse.ArgumentParser(prog="python -m rgfacl.figures", description=__doc__.split("\n\n")[0])
     parser.add_argument(
         "run_dir", type=Path, help="a run folder: of `rgfacl train`, `reproduce --table N`, `--figure N` or `--all`"

@@ -25,7 +25,9 @@ if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
 PURSUER_COLOUR = "tab:red"
+"""The pursuer's colour in the path figures."""
 EVADER_COLOUR = "tab:blue"
+"""The evader's colour in the path figures."""
 
 #: A played game: a result of :func:`rgfacl.play` (with its ``path``) or the path dict itself.
 PathLike = Mapping[str, Any]
@@ -199,8 +201,8 @@ def membership_functions(
     return fig
 
 
-#: Colours of the two critic updates in :func:`baird`.
 BAIRD_COLOURS = {"direct": "tab:red", "residual": "tab:blue"}
+"""Colours of the two critic updates in :func:`baird`."""
 
 
 def baird(
@@ -320,9 +322,10 @@ def heatmap(
 
 # -- animation -------------------------------------------------------------------------------
 
-#: The arrays :func:`animate` reads from a path: time (s), both poses (m, m, rad).
 ANIMATION_COLUMNS = ("t", "x_p", "y_p", "theta_p", "x_e", "y_e", "theta_e")
+"""The arrays :func:`animate` reads from a path: time (s), both poses (m, m, rad)."""
 ANIMATION_FORMATS = (".gif", ".mp4")
+"""The file suffixes :func:`animate` writes: a GIF (Pillow) or an MP4 (ffmpeg)."""
 
 
 def animation_frames(n_samples: int, every: int = 1) -> list[int]:
@@ -437,7 +440,7 @@ def animate(
     size:
         The frames' width and height in pixels, an even number from 64 to 2000.
     capture_radius:
-        The radius of the capture circle in m (default :attr:`GameConfig.capture_radius` of
+        The radius of the capture circle in m (default :attr:`rgfacl.GameConfig.capture_radius` of
         the paper's game, 0.1 m).
     title:
         A line of text drawn at the top of every frame.

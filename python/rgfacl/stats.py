@@ -34,8 +34,8 @@ __all__ = [
     "wilson",
 ]
 
-#: The standard normal 97.5 % quantile: ``z`` of a two-sided 95 % interval.
 Z95: float = _core.stats_Z95
+"""The standard normal 97.5 % quantile: ``z`` of a two-sided 95 % interval."""
 
 #: ``wilson(successes, trials, z=Z95)`` -> ``{"estimate", "lo", "hi"}``.
 wilson = _core.stats_wilson

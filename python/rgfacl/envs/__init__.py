@@ -11,7 +11,14 @@ __all__ = ["PursuitEvasionEnv", "PursuitEvasionParallelEnv", "PursuitEvasionVect
 
 
 def __getattr__(name: str) -> Any:
-    # Lazy, so that `import rgfacl.envs` needs neither gymnasium nor pettingzoo until used.
+    # Lazy, so that `import rgfacl.envs` needs neither gymnasium nor pettingzoo until used;
+    # each class is kept in the module's namespace once imported.
+    value = _load(name)
+    globals()[name] = value
+    return value
+
+
+def _load(name: str) -> Any:
     if name == "PursuitEvasionEnv":
         from rgfacl.envs.pursuit_evasion import PursuitEvasionEnv
 

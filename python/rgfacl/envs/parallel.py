@@ -16,6 +16,7 @@ from rgfacl._play import ConfigLike, game_config
 from rgfacl.envs import _common
 
 AGENTS = ("pursuer", "evader")
+"""The agents of the parallel environment, in order."""
 
 
 class PursuitEvasionParallelEnv(ParallelEnv[str, NDArray[np.float64], NDArray[np.float64]]):
