@@ -418,8 +418,10 @@ def animate(
     is there). Returns the path written.
 
     Each frame shows both trails so far, both cars with their headings (a tick in the direction
-    of travel), the capture circle (radius ``capture_radius``, default the paper's 0.1 m) around
-    the pursuer and the time and distance; the view is fixed and fits the whole game.
+    of travel) and the capture circle (radius ``capture_radius``, default the paper's 0.1 m)
+    around the pursuer, to scale unless it would be under 9 px (then drawn at 9 px and the
+    legend says so); above the arena, the time, the distance and a legend. The view is fixed and
+    fits the whole game.
 
     Parameters
     ----------
@@ -438,7 +440,8 @@ def animate(
         Frames per second; default real time, ``1 / (every * dt)`` with ``dt`` the path's time
         step (20 frames/s for the paper's T = 0.05 s and ``every = 1``).
     size:
-        The frames' width and height in pixels, an even number from 64 to 2000.
+        The arena's width and height in pixels, an even number from 64 to 2000; the frames are
+        that wide and a text band (title, time, distance, legend) taller.
     capture_radius:
         The radius of the capture circle in m (default :attr:`rgfacl.GameConfig.capture_radius` of
         the paper's game, 0.1 m).
@@ -504,36 +507,57 @@ def _animation_images(
         font = ImageFont.load_default()
     trail_p = [(float(x), float(y)) for x, y in xy_p]
     trail_e = [(float(x), float(y)) for x, y in xy_e]
+    pad = max(size // 80, 3)
+    lines = 3 if title else 2
+    band = lines * (font_size + pad) + pad
+    band += band % 2  # even frame heights, which H.264 needs
+    scale = size / (2 * view[2])  # pixels per metre
+    ring = capture_radius * scale
+    ring_min = 9.0  # the car discs are 5 px: a smaller circle would hide under them
+    ring_note = "" if ring >= ring_min else " (enlarged)"
     for i in frames:
         pose_p = (float(xy_p[i, 0]), float(xy_p[i, 1]), float(arrays["theta_p"][i]))
         pose_e = (float(xy_e[i, 0]), float(xy_e[i, 1]), float(arrays["theta_e"][i]))
         rgb = _common.render_frame(
             trail_p[: i + 1], trail_e[: i + 1], pose_p, pose_e, capture_radius, size=size, view=view
         )
-        img = Image.fromarray(rgb)
+        img = Image.new("RGB", (size, size + band), (255, 255, 255))
+        img.paste(Image.fromarray(rgb), (0, band))
         draw = ImageDraw.Draw(img)
+        # The capture circle around the pursuer (to scale unless too small to see).
+        col = (pose_p[0] - view[0] + view[2]) * scale
+        row = band + (view[1] + view[2] - pose_p[1]) * scale
+        r = max(ring, ring_min)
+        draw.ellipse((col - r, row - r, col + r, row + r), outline=_common.PURSUER_RGB, width=1)
+        draw.line((0, band - 1, size, band - 1), fill=_common.AXIS_RGB)
         d = float(np.hypot(*(xy_e[i] - xy_p[i])))
-        pad = max(size // 80, 3)
         y = pad
         if title:
             draw.text((pad, y), title, fill=(0, 0, 0), font=font)
             y += font_size + pad
-        status = "  captured" if d < capture_radius else ""
-        draw.text((pad, y), f"t = {arrays['t'][i]:.2f} s   d = {d:.2f} m{status}", fill=(0, 0, 0), font=font)
-        y = size - font_size - 2 * pad
-        draw.text((pad, y), "pursuer", fill=_common.PURSUER_RGB, font=font)
-        draw.text((pad + 5 * font_size, y), "evader", fill=_common.EVADER_RGB, font=font)
+        status = "   captured" if d < capture_radius else ""
+        draw.text((pad, y), f"t = {arrays['t'][i]:.2f} s   distance {d:.2f} m{status}", fill=(0, 0, 0), font=font)
+        y += font_size + pad
+        x = pad
+        for text, colour in (("pursuer", _common.PURSUER_RGB), ("evader", _common.EVADER_RGB),
+                             (f"ring: capture radius {capture_radius:g} m{ring_note}", (0, 0, 0))):
+            draw.text((x, y), text, fill=colour, font=font)
+            x += int(draw.textlength(text, font=font)) + font_size
         yield img
 
 
 def _write_gif(images: list[Any], target: Path, fps: float) -> None:
+    from PIL import Image
+
     duration = max(int(round(1000.0 / fps)), 10)  # GIF delays are in 10 ms steps
     durations = [duration] * len(images)
     durations[-1] = max(duration, 1500)  # hold the end before the loop restarts
-    # Each frame shows a new time, so no two are equal and Pillow keeps every one.
-    images[0].save(
-        target, save_all=True, append_images=images[1:], duration=durations, loop=0, optimize=False
-    )
+    # One palette for every frame, from the last one (it holds every colour drawn): a third of
+    # the size of per-frame palettes. Each frame shows a new time, so no two are equal and
+    # Pillow keeps every one.
+    palette = images[-1].quantize(colors=32, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
+    frames = [im.quantize(palette=palette, dither=Image.Dither.NONE) for im in images]
+    frames[0].save(target, save_all=True, append_images=frames[1:], duration=durations, loop=0)
 
 
 def _write_mp4(images: list[Any], target: Path, fps: float, ffmpeg: str) -> None:

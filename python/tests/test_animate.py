@@ -55,7 +55,7 @@ def test_gif_has_a_frame_per_step(game: dict, tmp_path: Path) -> None:
     assert durations[:-1] == [50] * steps  # real time: T = 0.05 s a frame
     assert durations[-1] >= 1000  # the end is held
     with Image.open(out) as im:
-        assert im.size == (400, 400)
+        assert im.size[0] == 400 and 400 < im.size[1] < 480
 
 
 def test_gif_subsampled(game: dict, tmp_path: Path) -> None:
@@ -64,7 +64,7 @@ def test_gif_subsampled(game: dict, tmp_path: Path) -> None:
     assert n == 1 + math.ceil(game["steps"] / 7) == 10
     assert durations[0] == 100
     with Image.open(out) as im:
-        assert im.size == (200, 200)
+        assert im.size[0] == 200 and 200 < im.size[1] < 260
         im.seek(n - 1)
         last = np.asarray(im.convert("RGB"))
     # The last frame shows both cars: pursuer red and evader blue pixels are present.
