@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The wheel as a new user without a Rust toolchain gets it (run by scripts/python-tests.sh):
-#   bash scripts/wheel-test.sh WHEEL
+#   bash scripts/wheel-test.sh [WHEEL]      (without WHEEL: maturin build --release first)
 # 1. the wheel holds every file of python/rgfacl and the abi3 extension (scripts/wheel_check.py
 #    contents); that check is first shown to fail on copies of the wheel without a module file
-#    and without the extension;
+#    and without the extension; the sdist (maturin sdist) holds the crates and the package;
 # 2. a fresh venv, .venv-wheel (made anew each run), gets the wheel and its dependencies from
 #    PyPI with a PATH that has no cargo or rustc on it;
 # 3. with that PATH and from an empty folder (so the source tree is not importable), the smoke
@@ -11,14 +11,27 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PYTHON=${PYTHON:-python3}
-WHEEL=${1:?usage: scripts/wheel-test.sh WHEEL}
 VENV=.venv-wheel
 PIP_FLAGS=(--quiet --disable-pip-version-check --no-input)
 CHECK="$PWD/scripts/wheel_check.py"
+MATURIN=${MATURIN:-$(command -v .venv/bin/maturin || command -v maturin || true)}
+if [ $# -ge 1 ]; then
+  WHEEL=$1
+else  # no wheel given: build one (needs maturin: .venv's, or on the PATH)
+  [ -n "$MATURIN" ] || { echo "error: give a wheel, or install maturin to build one" >&2; exit 2; }
+  rm -rf target/wheels/wheel-test
+  "$MATURIN" build --release --quiet --out target/wheels/wheel-test
+  WHEEL=$(ls target/wheels/wheel-test/rgfacl-*.whl)
+fi
 
 "$PYTHON" "$CHECK" contents "$WHEEL"
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
+if [ -n "$MATURIN" ]; then  # the sdist too: maturin makes it in a second, no compiling
+  # (cargo package's notes that the crates name no homepage or repository are left out)
+  "$MATURIN" sdist --out "$scratch/sdist" >"$scratch/sdist.log" 2>&1 || { cat "$scratch/sdist.log" >&2; exit 1; }
+  "$PYTHON" "$CHECK" sdist "$scratch"/sdist/rgfacl-*.tar.gz
+fi
 "$PYTHON" - "$WHEEL" "$scratch" <<'PY'
 import sys, zipfile
 from pathlib import Path

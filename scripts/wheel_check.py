@@ -5,6 +5,10 @@
         .pyi and py.typed) and exactly one extension module rgfacl/_core.abi3.so (.pyd on
         Windows), listed in its RECORD, and is tagged cp39-abi3. Exit 1 with one line per
         problem otherwise.
+    python scripts/wheel_check.py sdist SDIST
+        The source archive (maturin sdist) holds what building the wheel from it needs: the
+        workspace's Cargo.toml and Cargo.lock, pyproject.toml, every crate's Cargo.toml and
+        src/**/*.rs, and the package files.
     python scripts/wheel_check.py smoke
         In a venv where only the wheel is installed: import every public module, play, a
         2-trial train, gym.make and check_env, FuzzyActorCritic for a few episodes.
@@ -55,6 +59,23 @@ def contents_problems(wheel: Path, package_dir: Path) -> list[str]:
     elif not extensions[0].endswith((".abi3.so", ".pyd")):
         problems.append(f"the extension {extensions[0]} is not an abi3 module")
     return problems
+
+
+def sdist_problems(sdist: Path, root: Path) -> list[str]:
+    """What the source archive lacks to build the wheel: the workspace manifests, the lock file,
+    pyproject.toml, README.md, every source file of the crates and every file of the package."""
+    import tarfile
+
+    with tarfile.open(sdist) as t:
+        names = {PurePosixPath(*PurePosixPath(n).parts[1:]).as_posix() for n in t.getnames()}
+    wanted = ["Cargo.toml", "Cargo.lock", "pyproject.toml", "README.md"]
+    for crate in sorted((root / "crates").iterdir()):
+        wanted.append(f"crates/{crate.name}/Cargo.toml")
+        wanted += [p.relative_to(root).as_posix() for p in sorted((crate / "src").rglob("*.rs"))]
+    package = root / "python" / "rgfacl"
+    wanted += [p.relative_to(root).as_posix() for pattern in PACKAGE_FILES for p in package.rglob(pattern)
+               if "__pycache__" not in p.parts]
+    return [f"missing {w}" for w in wanted if w not in names]
 
 
 def smoke() -> None:
@@ -110,6 +131,14 @@ def main(argv: list[str]) -> int:
             print(f"error: {wheel.name}: {p}", file=sys.stderr)
         if not problems:
             print(f"{wheel.name}: every module file of {package_dir.name}/ and the extension are there")
+        return 1 if problems else 0
+    if len(argv) == 2 and argv[0] == "sdist":
+        sdist = Path(argv[1])
+        problems = sdist_problems(sdist, Path(__file__).resolve().parents[1])
+        for p in problems:
+            print(f"error: {sdist.name}: {p}", file=sys.stderr)
+        if not problems:
+            print(f"{sdist.name}: the workspace, every crate source and the package are there")
         return 1 if problems else 0
     if argv == ["smoke"]:
         smoke()
