@@ -19,7 +19,7 @@
 #    pyfuzzylite an error (by default such a failure is reported and the check skipped).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-step() { printf '\n==> %s\n' "$*"; }
+step() { printf '\n==> %s   [%ss into the Python tests]\n' "$*" "$SECONDS"; }
 PYTHON=${PYTHON:-python3}
 VENV=.venv
 FLL_VENV=.venv-fll

@@ -478,6 +478,13 @@ def animate(
         )
     if not target.parent.is_dir():
         raise ValueError(f"cannot write {str(target)!r}: {str(target.parent)!r} is not a folder")
+    try:
+        import PIL  # noqa: F401
+    except ImportError as e:
+        raise ImportError(
+            "rgfacl.plot.animate needs Pillow, which is not installed: pip install pillow "
+            "(or pip install 'rgfacl[plot]')"
+        ) from e
     images = list(_animation_images(arrays, frames, int(size), radius, title))
     if suffix == ".gif":
         _write_gif(images, target, rate)
