@@ -5,20 +5,26 @@
 #    python/requirements-test.txt;
 # 2. maturin builds the extension module from source into a wheel (release profile), which is
 #    installed into .venv;
+#    the wheel (tagged cp39-abi3: one for every CPython >= 3.9) is checked to hold every module
+#    file and the extension, then installed into a fresh .venv-wheel with no cargo or rustc on
+#    the PATH and smoke-tested there (scripts/wheel-test.sh);
 # 3. cargo builds the release `rgfacl` binary, which python/tests/test_train.py runs to check
 #    that rgfacl.train and rgfacl.reproduce give its JSON and files (RGFACL_BIN overrides it);
 # 4. pytest runs python/tests (the notebook in examples/ included), then mypy's stubtest checks
 #    python/rgfacl/_core.pyi against the built module and mypy checks python/rgfacl;
+#    then scripts/api-docs.py builds the API reference into site/ (git-ignored), failing on a
+#    public name without a docstring, a broken cross-reference or any pdoc/nbconvert warning;
 # 5. the fuzzylite cross-check: .venv-fll gets pyfuzzylite with numpy<2 and the same wheel, and
 #    runs python/tests/test_fll.py. RGFACL_FLL_CHECK=0 skips it, =1 makes a failure to install
 #    pyfuzzylite an error (by default such a failure is reported and the check skipped).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-step() { printf '\n==> %s\n' "$*"; }
+step() { printf '\n==> %s   [%ss into the Python tests]\n' "$*" "$SECONDS"; }
 PYTHON=${PYTHON:-python3}
 VENV=.venv
 FLL_VENV=.venv-fll
 RAY_VENV=.venv-ray
+WHEEL_VENV=.venv-wheel
 WHEELS=target/wheels/rgfacl-python-tests
 PIP_FLAGS=(--quiet --disable-pip-version-check --no-input)
 export PIP_NO_PYTHON_VERSION_WARNING=1 MPLBACKEND=Agg
@@ -42,6 +48,9 @@ WHEEL=$(ls "$WHEELS"/rgfacl-*.whl)
 # The wheel's own dependencies (numpy, gymnasium) are test dependencies already.
 "$VENV/bin/python" -m pip check >/dev/null || "$VENV/bin/python" -m pip check
 
+step "the wheel in a fresh venv without cargo or rustc ($WHEEL_VENV, scripts/wheel-test.sh)"
+bash scripts/wheel-test.sh "$WHEEL"
+
 step "building the rgfacl binary (cargo, release) for the comparisons in test_train.py"
 cargo build --release --quiet -p pe-sim --bin rgfacl
 
@@ -51,6 +60,9 @@ step "pytest"
 step "stubtest (python/rgfacl/_core.pyi against the built module) and mypy (python/rgfacl)"
 "$VENV/bin/python" -m mypy.stubtest rgfacl._core
 "$VENV/bin/python" -m mypy --config-file pyproject.toml
+
+step "API reference (pdoc, notebooks by nbconvert) into site/, warnings as errors"
+"$VENV/bin/python" scripts/api-docs.py --out site
 
 case "${RGFACL_FLL_CHECK:-auto}" in
   0) step "fuzzylite cross-check skipped (RGFACL_FLL_CHECK=0)" ;;
