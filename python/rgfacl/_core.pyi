@@ -18,6 +18,7 @@ __all__ = [
     "__version__",
     "baird",
     "load_checkpoint",
+    "math",
     "play",
     "reproduce",
     "stats_Z95",
