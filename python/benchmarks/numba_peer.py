@@ -8,11 +8,15 @@ starting at (-9, 7) (Table 3's first start), episodes of at most 3000 steps rest
 capture, the library's defaults (``RunConfig::default()``): actor and critic are 2-input,
 3-MF grid FIS (delta in [-pi/2, pi/2], delta-dot in [-6, 6], consequents 0, width floor 0.2),
 gamma = 0.8, alpha = 0.02 * 0.997^e, beta = 0.005 * 0.997^e,
-sigma_n = max(1, 1.5 * 0.998^e), Euler integration, capture when d < 0.1 after both moves,
-closing-distance reward. One step: the actor's output and gradient at s_t, the explored
-action u_c = u + sigma_n * N(0, 1), the evader's steering, one game step, the critic's value
-and gradient at s_t and s_{t+1}, the TD error (Eq. 34), the residual-gradient critic step
-(Eq. 38) and the actor step (Eq. 82), every width floored.
+sigma_n = max(1, 1.5 * 0.998^e), the default game model (``integrator = "exact_arc"``: each
+car's steering is held over the sample and Eq. 27 is solved exactly over it, the chord of the
+arc, as ``pe_sim::dynamics::step_car_exact_arc``; ``configs/euler.toml`` keeps the earlier
+one-Euler-step model, which this peer no longer runs), capture when d < 0.1 tested after both moves (the capture
+time's ``steps_plus_one`` count only changes the reported time, not the run), closing-distance
+reward. One step: the actor's output and gradient at s_t, the explored action
+u_c = u + sigma_n * N(0, 1), the evader's steering, one game step, the critic's value and
+gradient at s_t and s_{t+1}, the TD error (Eq. 34), the residual-gradient critic step (Eq. 38)
+and the actor step (Eq. 82), every width floored.
 
 The numba version is ordinary numpy-array code: one ``@njit(fastmath=False, cache=False)``
 function runs the whole training run (all episodes) in one compiled call; the FIS is
@@ -34,7 +38,10 @@ too), each from the far start (-9, 7) (no capture in 500 steps) and from the nea
 (0.2, 0) (captures, resets and the per-episode schedules: 251 episodes in 500 steps with the
 noise off). The per-step TD errors, actions and poses and the final parameters must agree to
 ``--rtol`` (relative, against max(|rust|, 1e-3)); they are not bit-identical (the FIS divides
-by the widths where the library multiplies by cached reciprocals, and sums in another order).
+by the widths where the library multiplies by cached reciprocals, and sums in another order;
+the Rust side's exp, sin, cos, tan and atan2 are the crate's own ``fuzzy_core::math`` (fdlibm
+algorithms) where numba calls the platform's libm, so single results may differ in the last
+bit).
 "Noise off" is zero draws at the schedule's sigma_n: the library refuses sigma_n = 0 (Eq. 82
 divides by it).
 
@@ -54,13 +61,19 @@ Usage, from the repository root, in a venv of its own
 
 Exits non-zero, saying why, when numba or the module is missing or the check fails.
 
-Measured on 2026-12-16 at cfd1909 (numba 0.68.1, numpy 2.4.6, CPython 3.11.7; a shared
-2-core AMD EPYC at a load average of 5-7 from other builds, so absolute times are inflated;
-the issue quotes 265-330 ns/step for the Rust step): largest check difference 1.1e-13
-relative (6.7e-16 absolute) over 500 steps per case (1.6e-10 relative over 3000). Four runs
-of 5-11 alternating rounds (32 rounds of 2,000,000 steps): numba 698-1391 ns/step (medians
-960-1265), the Rust example 483-908 ns/step (medians 675-778), numba/Rust 1.25-2.02 per
-round (median/median 1.27-1.69): the goal of rgfacl >= 5x numba is not met.
+Measured on 2026-12-16 on 3212935 plus the exact-arc step here (numba 0.68.1, numpy 2.4.6,
+CPython 3.11.7; a shared, noisy 2-core AMD EPYC at a load average of 5-7 from other work, so
+absolute times are inflated and move from round to round; the issue quotes 265-330 ns/step
+for the Rust step): largest check difference 5.4e-12 relative (a TD error of the
+fixed-noise far-start case; largest absolute 7.1e-14) over 500 steps per case.
+Over 3000 steps per case the differences grow to 1.4e-9 relative (1.7e-12 absolute, a pose
+coordinate near 0 in the fixed-noise near-start case), above the default ``--rtol`` of 1e-9,
+so ``--check-steps 3000`` needs a looser ``--rtol``. With the old Euler step this script's
+check fails against the new default (relative differences 0.1 to 47 and a different episode
+count). Four runs of 7-11 alternating rounds (32 rounds of 2,000,000 steps): numba
+595-751 ns/step (per-run minima 595-642, medians 634-684), the Rust example 370-500 ns/step
+(minima 370-393, medians 394-447), numba/Rust 1.29-1.81 per round (median/median 1.52-1.69,
+min/min 1.56-1.68): the goal of rgfacl >= 5x numba is not met.
 """
 
 from __future__ import annotations
@@ -236,8 +249,8 @@ def train_run(actor, critic, hp, n_steps, start_x, start_y, episode_steps, noise
     s[0], s[1] = delta_p, 0.0
     checksum = 0.0
     n_noise = noise.shape[0]
-    tan_p = (dt * v_p) / l_p
-    tan_e = (dt * v_e) / l_e
+    travel_p, turn_p = dt * v_p, (dt * v_p) / l_p
+    travel_e, turn_e = dt * v_e, (dt * v_e) / l_e
     for t in range(n_steps):
         # Algorithm 1, step 6: actor output and explored action
         u = fis_value_grad(actor, s, g_a, mu, w, acc)
@@ -254,16 +267,23 @@ def train_run(actor, critic, hp, n_steps, start_x, start_y, episode_steps, noise
         else:
             u_e = delta_e
         u_e = min(max(u_e, -umax_e), umax_e)
-        # one Euler step of Eq. 27 for both cars
+        # Eq. 27 solved exactly over the sample for each car's held steering
+        # (step_car_exact_arc): turn by omega * T along the chord of the arc
         up = min(max(u_c, -umax_p), umax_p)
-        xp_new = xp + dt * v_p * math.cos(thp)
-        yp_new = yp + dt * v_p * math.sin(thp)
-        thp = wrap(thp + tan_p * math.tan(up))
-        xp, yp = xp_new, yp_new
-        xe_new = xe + dt * v_e * math.cos(the)
-        ye_new = ye + dt * v_e * math.sin(the)
-        the = wrap(the + tan_e * math.tan(u_e))
-        xe, ye = xe_new, ye_new
+        turn = turn_p * math.tan(up)
+        half = 0.5 * turn
+        sinc = 1.0 if half == 0.0 else math.sin(half) / half
+        chord = travel_p * sinc
+        xp += chord * math.cos(thp + half)
+        yp += chord * math.sin(thp + half)
+        thp = wrap(thp + turn)
+        turn = turn_e * math.tan(u_e)
+        half = 0.5 * turn
+        sinc = 1.0 if half == 0.0 else math.sin(half) / half
+        chord = travel_e * sinc
+        xe += chord * math.cos(the + half)
+        ye += chord * math.sin(the + half)
+        the = wrap(the + turn)
         steps += 1
         before = dist
         dx, dy = xe - xp, ye - yp
