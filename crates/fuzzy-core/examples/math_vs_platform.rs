@@ -44,7 +44,7 @@ fn main() {
             .filter(|&&x| ours(x).to_bits() != platform(x).to_bits())
             .count();
         println!(
-            "| {name} | [{lo}, {hi}] | {n} | {d} ({:.3} %) |",
+            "| {name} | [{lo:e}, {hi:e}] | {n} | {d} ({:.3} %) |",
             100.0 * d as f64 / n as f64
         );
     }
