@@ -224,16 +224,20 @@ fn every_function_matches_its_golden_digest() {
     let mut rng = ChaCha8Rng::seed_from_u64(400);
     let normals: Vec<f64> = (0..N).map(|_| math::standard_normal(&mut rng)).collect();
     rows.push(format!("standard_normal {}", digest(normals.into_iter())));
-    let got = rows.join("\n") + "\n";
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/math.sha256");
+    golden("math.sha256", "outputs", &(rows.join("\n") + "\n"));
+}
+
+/// Compare `got` with `tests/golden/NAME`, or rewrite it under `RGFACL_BLESS`.
+fn golden(name: &str, what: &str, got: &str) {
+    let path = format!("{}/tests/golden/{name}", env!("CARGO_MANIFEST_DIR"));
     if std::env::var_os("RGFACL_BLESS").is_some() {
-        std::fs::write(path, &got).unwrap();
+        std::fs::write(&path, got).unwrap();
         return;
     }
-    let want = std::fs::read_to_string(path).expect("tests/golden/math.sha256");
+    let want = std::fs::read_to_string(&path).expect("the golden file");
     assert!(
         got == want,
-        "the maths module's outputs changed:\n{got}\nagainst the golden\n{want}\n\
+        "the maths module's {what} changed:\n{got}\nagainst the golden {name}\n{want}\n\
          (a deliberate change: RGFACL_BLESS=1 cargo test -p fuzzy-core --test math, and say why)"
     );
 }
@@ -269,18 +273,5 @@ fn the_module_source_matches_its_golden_digest() {
         let hex: String = h.iter().map(|b| format!("{b:02x}")).collect();
         rows.push_str(&format!("{rel} {hex}\n"));
     }
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/tests/golden/math-source.sha256"
-    );
-    if std::env::var_os("RGFACL_BLESS").is_some() {
-        std::fs::write(path, &rows).unwrap();
-        return;
-    }
-    let want = std::fs::read_to_string(path).expect("tests/golden/math-source.sha256");
-    assert!(
-        rows == want,
-        "the maths module's source changed:\n{rows}\nagainst the golden\n{want}\n\
-         (a deliberate change: RGFACL_BLESS=1 cargo test -p fuzzy-core --test math, and say why)"
-    );
+    golden("math-source.sha256", "source", &rows);
 }

@@ -32,9 +32,9 @@ const SHIFT: f64 = 6_755_399_441_055_744.0;
 /// $[-1022, 1022]$ and $e^x$ is a normal number, so $2^k$ is an exponent add.
 pub const FAST: f64 = 708.0;
 
-/// $e^x$ for $|x| \le$ [`FAST`] (NaN excluded): straight-line arithmetic, no branch.
+/// The reduction and the rational approximation: $e^x = 2^k y$ with $y \in [0.70, 1.42]$.
 #[inline(always)]
-fn core(x: f64) -> f64 {
+fn reduce(x: f64) -> (f64, i64) {
     let t = x * INVLN2 + SHIFT;
     let k = t.to_bits().wrapping_sub(SHIFT.to_bits()) as i64;
     let kf = t - SHIFT;
@@ -43,8 +43,14 @@ fn core(x: f64) -> f64 {
     let r = hi - lo;
     let rr = r * r;
     let c = r - rr * (P1 + rr * (P2 + rr * (P3 + rr * (P4 + rr * P5))));
-    let y = 1.0 + (r * c / (2.0 - c) - lo + hi);
-    // y lies in [0.70, 1.42]; adding k to its exponent is exact for the results in range.
+    (1.0 + (r * c / (2.0 - c) - lo + hi), k)
+}
+
+/// $e^x$ for $|x| \le$ [`FAST`] (NaN excluded): straight-line arithmetic, no branch.
+#[inline(always)]
+fn core(x: f64) -> f64 {
+    let (y, k) = reduce(x);
+    // Adding k to y's exponent is exact for the results in range.
     f64::from_bits((y.to_bits() as i64).wrapping_add(k << 52) as u64)
 }
 
@@ -82,16 +88,8 @@ fn exp_outside(x: f64) -> f64 {
     }
     // 708 < |x|: the same reduction, with fdlibm's scaling (exact for normal results, one
     // rounding for subnormal ones).
-    let t = x * INVLN2 + SHIFT;
-    let k = t.to_bits().wrapping_sub(SHIFT.to_bits()) as i64 as i32;
-    let kf = t - SHIFT;
-    let hi = x - kf * LN2HI;
-    let lo = kf * LN2LO;
-    let r = hi - lo;
-    let rr = r * r;
-    let c = r - rr * (P1 + rr * (P2 + rr * (P3 + rr * (P4 + rr * P5))));
-    let y = 1.0 + (r * c / (2.0 - c) - lo + hi);
-    scalbn(y, k)
+    let (y, k) = reduce(x);
+    scalbn(y, k as i32)
 }
 
 /// [`exp`] of every lane, in place: bit for bit what `exp` gives each lane, by construction (the
