@@ -51,7 +51,8 @@ fn play_game1_json_has_the_table2_capture() {
     ]);
     assert_eq!(v["captured"], true);
     assert!((v["capture_time"].as_f64().unwrap() - 10.70).abs() < 1e-9);
-    assert_eq!(v["steps"], 214);
+    // (steps + 1) x T under the default model: 213 samples, 10.70 s.
+    assert_eq!(v["steps"], 213);
     assert!(v["min_distance"].as_f64().unwrap() < 0.1);
     assert_eq!(v["evader"], "simple");
     assert_eq!(v["max_steps"], 600);
@@ -73,7 +74,7 @@ fn play_prints_one_sentence_without_json() {
     assert_eq!(out.status.code(), Some(0));
     let text = String::from_utf8(out.stdout).unwrap();
     assert_eq!(text.lines().count(), 1, "{text}");
-    assert!(text.contains("captured at t = 8.00 s"), "{text}");
+    assert!(text.contains("captured at t = 8.05 s"), "{text}");
 }
 
 #[test]
