@@ -99,6 +99,7 @@ pub mod dynamics;
 pub mod experiment;
 pub mod game;
 pub mod np_random;
+pub mod optimal;
 pub mod output;
 pub mod paper;
 pub mod play;

@@ -1,0 +1,307 @@
+//! Semi-Lagrangian value iteration for the minimum capture time.
+//!
+//! For every node $s$ of the [`PolarGrid`] the discrete Isaacs equation of the sampled game is
+//!
+//! $$ V(s) = \min_{u_p \in U_p} \max_{u_e \in U_e} \Bigl[ T + \mathbb 1_{\text{not captured}}\,
+//!      V\bigl(f(s, u_p, u_e)\bigr) \Bigr], $$
+//!
+//! where $f$ is one sample of the configured model ([`RelativeModel`]), $V$ off the nodes is the
+//! trilinear interpolation of the node values, and $U_p$, $U_e$ are steering angles whose turn
+//! rates are evenly spaced between the two full locks (3 gives the bang-bang-or-straight
+//! controls of Isaacs' solution). The pursuer chooses first, so this is the *upper* value of the
+//! sampled game. Against a fixed evader law ([`Opponent::Law`]) the max is replaced by the law's
+//! steering at $s$: the pursuer's best response.
+//!
+//! Beyond the outer radius the value is extended linearly, $V(r, \cdot) = V(r_{\text{outer}},
+//! \cdot) + (r - r_{\text{outer}}) / (V_p - V_e)$: a straight chase of a fleeing evader gains
+//! $V_p - V_e$ per second. The iteration starts from $(r - d_c)/(V_p + V_e)$ and runs
+//! Gauss-Seidel sweeps in alternating radial and bearing order until the largest change in a
+//! sweep is below the tolerance. Values reaching `v_cap` are reported as escapes (infinite).
+
+use std::time::Instant;
+
+use serde::{Deserialize, Serialize};
+
+use super::grid::{PolarGrid, Resolution};
+use super::model::{trig, Next, Relative, RelativeModel};
+use super::value::ValueGrid;
+use crate::config::GameConfig;
+use crate::dynamics::CarState;
+use crate::game::Game;
+use crate::strategy::Strategy;
+
+/// Who the pursuer plays against.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Opponent {
+    /// The optimal evader (the max of the Isaacs equation): the game's value.
+    Optimal,
+    /// A fixed evader law: the pursuer's best response to it.
+    Law(Strategy),
+}
+
+impl std::fmt::Display for Opponent {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Opponent::Optimal => f.write_str("optimal"),
+            Opponent::Law(s) => write!(f, "{s}"),
+        }
+    }
+}
+
+/// What to solve.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SolveSpec {
+    /// The grid.
+    pub resolution: Resolution,
+    /// Number of pursuer steering values (odd, at least 3).
+    pub pursuer_controls: usize,
+    /// Number of evader steering values (odd, at least 3).
+    pub evader_controls: usize,
+    /// Stop when no node changes by more than this in a sweep (s).
+    pub tolerance: f64,
+    /// Stop after this many sweeps whatever the change.
+    pub max_sweeps: usize,
+    /// Values at or above this (s) are escapes.
+    pub v_cap: f64,
+}
+
+impl SolveSpec {
+    /// The grid covering every start of the paper's Tables 2-4 and Figs. 4-9 (up to 14.2 m) with
+    /// margin, at one of three resolutions: 0 coarse, 1 medium, 2 fine.
+    pub fn paper(level: usize) -> Self {
+        let f = [1.0, 1.5, 2.25][level.min(2)];
+        SolveSpec {
+            resolution: Resolution {
+                dr0: 0.06 / f,
+                growth: 0.04 / f,
+                r_max: 18.0,
+                n_bearing: (64.0 * f) as usize,
+                n_psi: (48.0 * f) as usize,
+            },
+            pursuer_controls: 3,
+            evader_controls: 3,
+            tolerance: 1e-6,
+            max_sweeps: 4000,
+            v_cap: 200.0,
+        }
+    }
+
+    /// A small domain (4 m) for tests.
+    pub fn small() -> Self {
+        SolveSpec {
+            resolution: Resolution {
+                dr0: 0.06,
+                growth: 0.06,
+                r_max: 4.0,
+                n_bearing: 48,
+                n_psi: 36,
+            },
+            ..SolveSpec::paper(0)
+        }
+    }
+
+    /// Checks the numbers.
+    pub fn validate(&self, cfg: &GameConfig) -> Result<(), String> {
+        cfg.validate().map_err(|e| e.to_string())?;
+        self.resolution.validate(cfg.capture_radius)?;
+        for (name, n) in [
+            ("pursuer_controls", self.pursuer_controls),
+            ("evader_controls", self.evader_controls),
+        ] {
+            if n < 3 || n % 2 == 0 || n > 41 {
+                return Err(format!("`{name}` must be odd and in 3..=41, found {n}"));
+            }
+        }
+        if !(self.tolerance.is_finite() && self.tolerance > 0.0) {
+            return Err(format!("`tolerance` must be > 0, found {}", self.tolerance));
+        }
+        if !(self.v_cap.is_finite() && self.v_cap > 0.0) {
+            return Err(format!("`v_cap` must be > 0, found {}", self.v_cap));
+        }
+        if cfg.pursuer.speed <= cfg.evader.speed {
+            return Err("the solver needs a pursuer faster than the evader".into());
+        }
+        Ok(())
+    }
+}
+
+/// `n` steering angles whose turn rates $\tan u$ are evenly spaced in $[-\tan u_{\max},
+/// \tan u_{\max}]$, 0 among them.
+pub fn controls(max_steer: f64, n: usize) -> Vec<f64> {
+    let t = max_steer.tan();
+    let half = (n / 2) as f64;
+    (0..n)
+        .map(|i| {
+            let f = (i as f64 - half) / half;
+            if i == n / 2 {
+                0.0
+            } else if i == 0 {
+                -max_steer
+            } else if i == n - 1 {
+                max_steer
+            } else {
+                (f * t).atan()
+            }
+        })
+        .collect()
+}
+
+/// How the solve went.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SolveStats {
+    /// Sweeps run.
+    pub sweeps: usize,
+    /// Largest change in the last sweep (s).
+    pub residual: f64,
+    /// Whether the residual fell below the tolerance.
+    pub converged: bool,
+    /// Wall time (s).
+    pub seconds: f64,
+    /// Grid nodes.
+    pub nodes: usize,
+}
+
+/// The evader's steering from the fixed law `s` in relative state `rel` (the pursuer at the
+/// origin heading 0): exactly what [`Strategy::steer`] gives in the game.
+pub fn law_steer(cfg: &GameConfig, law: Strategy, rel: &Relative) -> f64 {
+    let g = Game::from_states(
+        cfg,
+        CarState::default(),
+        CarState {
+            x: rel.x,
+            y: rel.y,
+            theta: rel.psi,
+        },
+    );
+    law.steer(&g, crate::game::Side::Evader)
+}
+
+/// Solves for the value against `opponent`; `progress(sweep, residual)` is called after each
+/// sweep and may return `false` to stop early.
+pub fn solve(
+    cfg: &GameConfig,
+    spec: &SolveSpec,
+    opponent: Opponent,
+    progress: &mut dyn FnMut(usize, f64) -> bool,
+) -> Result<ValueGrid, String> {
+    spec.validate(cfg)?;
+    if let Opponent::Law(s) = opponent {
+        s.check_side(crate::game::Side::Evader)
+            .map_err(|e| e.to_string())?;
+    }
+    let start = Instant::now();
+    let model = RelativeModel::new(cfg);
+    let grid = PolarGrid::new(spec.resolution, cfg.capture_radius);
+    let (nb, np) = (spec.resolution.n_bearing, spec.resolution.n_psi);
+    let dt = cfg.dt;
+    let far_slope = 1.0 / (cfg.pursuer.speed - cfg.evader.speed);
+    let up = controls(cfg.pursuer.max_steer, spec.pursuer_controls);
+    let ue = controls(cfg.evader.max_steer, spec.evader_controls);
+    let p_steps: Vec<(CarState, (f64, f64))> = up
+        .iter()
+        .map(|&u| {
+            let p = model.pursuer_step(u);
+            (p, trig::sin_cos(p.theta))
+        })
+        .collect();
+    let nodes: Vec<Relative> = (0..grid.len())
+        .map(|n| {
+            let (i, j, k) = (n / (nb * np), (n / np) % nb, n % np);
+            Relative::from_polar(grid.r(i), grid.bearing(j), grid.psi(k))
+        })
+        .collect();
+    // The evader's moves from each node: per heading node for the optimal evader, per node for
+    // a fixed law.
+    let e_moves: Vec<CarState> = match opponent {
+        Opponent::Optimal => (0..np)
+            .flat_map(|k| {
+                let psi = nodes[k].psi;
+                let model = &model;
+                ue.iter()
+                    .map(move |&u| model.evader_step_from_origin(psi, u))
+            })
+            .collect(),
+        Opponent::Law(law) => nodes
+            .iter()
+            .map(|s| model.evader_step_from_origin(s.psi, law_steer(cfg, law, s)))
+            .collect(),
+    };
+    let mut v: Vec<f64> = (0..grid.len())
+        .map(|n| (grid.r(n / (nb * np)) - cfg.capture_radius) / (cfg.pursuer.speed + cfg.evader.speed))
+        .collect();
+    let mut vg = ValueGrid::new(cfg.clone(), *spec, opponent, grid, Vec::new());
+    let r_outer = grid.r_outer();
+    let lookup = |v: &[f64], s: &Relative| -> f64 {
+        let r = s.distance();
+        let st = grid.stencil(r, s.bearing(), s.psi);
+        let mut acc = 0.0;
+        for c in 0..8 {
+            acc += st.w[c] * v[st.idx[c] as usize];
+        }
+        if r > r_outer {
+            acc + (r - r_outer) * far_slope
+        } else {
+            acc
+        }
+    };
+    let q = |v: &[f64], s: &Relative, p: usize, e: &CarState| -> f64 {
+        match model.combine(s, &p_steps[p].0, p_steps[p].1, e) {
+            Next::Captured => dt,
+            Next::At(s2) => dt + lookup(v, &s2),
+        }
+    };
+    let mut sweeps = 0;
+    let mut residual = f64::INFINITY;
+    let mut quiet = 0;
+    while sweeps < spec.max_sweeps {
+        let order = sweeps % 4;
+        let mut change: f64 = 0.0;
+        for ii in 0..grid.n_r {
+            let i = if order % 2 == 0 { ii } else { grid.n_r - 1 - ii };
+            for jj in 0..nb {
+                let j = if order < 2 { jj } else { nb - 1 - jj };
+                for k in 0..np {
+                    let n = grid.index(i, j, k);
+                    let s = &nodes[n];
+                    let mut best = f64::INFINITY;
+                    for p in 0..up.len() {
+                        let val = match opponent {
+                            Opponent::Optimal => {
+                                let mut worst = f64::NEG_INFINITY;
+                                for e in &e_moves[k * ue.len()..(k + 1) * ue.len()] {
+                                    worst = worst.max(q(&v, s, p, e));
+                                    if worst >= best {
+                                        break;
+                                    }
+                                }
+                                worst
+                            }
+                            Opponent::Law(_) => q(&v, s, p, &e_moves[n]),
+                        };
+                        best = best.min(val);
+                    }
+                    let new = best.min(spec.v_cap);
+                    change = change.max((new - v[n]).abs());
+                    v[n] = new;
+                }
+            }
+        }
+        sweeps += 1;
+        residual = change;
+        quiet = if change < spec.tolerance { quiet + 1 } else { 0 };
+        if !progress(sweeps, residual) || quiet >= 2 {
+            break;
+        }
+    }
+    vg.values = v;
+    vg.stats = SolveStats {
+        sweeps,
+        residual,
+        converged: residual < spec.tolerance,
+        seconds: start.elapsed().as_secs_f64(),
+        nodes: grid.len(),
+    };
+    Ok(vg)
+}
