@@ -9,6 +9,9 @@
 //! Add a subcommand by adding a variant to [`Command`], its `Args` struct and one `run_*`
 //! function.
 
+#[path = "rgfacl/optimal.rs"]
+mod optimal;
+
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -61,6 +64,10 @@ enum Command {
     Eval(EvalArgs),
     /// Write a saved controller's actor (or critic) as a fuzzylite FLL file.
     Export(ExportArgs),
+    /// The game's value (the capture time under optimal play) of two poses (docs/optimal.md).
+    Value(optimal::ValueArgs),
+    /// Solve and cache the value and best-response grids, or print the yardstick table.
+    Optimal(optimal::OptimalArgs),
 }
 
 /// Where a run writes: `--out DIR` (refusing a folder holding another run unless `--force`)
@@ -699,6 +706,8 @@ fn main() -> ExitCode {
         Command::Export(args) => run_export_cmd(args),
         Command::Baird(args) => run_baird_cmd(args),
         Command::Sweep(args) => run_sweep_cmd(args),
+        Command::Value(args) => optimal::run_value_cmd(args),
+        Command::Optimal(args) => optimal::run_optimal_cmd(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -8,12 +8,17 @@
 //! optimal players steer by one-step lookahead on the grid ([`value`], [`player`]).
 //! `docs/optimal.md` gives the method, its measured error and the results.
 
+pub mod api;
 pub mod grid;
 pub mod model;
+pub mod player;
 pub mod solve;
+pub mod store;
 pub mod value;
+pub mod yardstick;
 
 pub use grid::{PolarGrid, Resolution};
 pub use model::{Next, Relative, RelativeModel};
+pub use player::OptimalPlayer;
 pub use solve::{solve, Opponent, SolveSpec, SolveStats};
 pub use value::ValueGrid;

@@ -32,6 +32,16 @@ pub(crate) mod trig {
     pub fn ln_1p(x: f64) -> f64 {
         x.ln_1p()
     }
+    /// $\tan a$.
+    #[inline]
+    pub fn tan(a: f64) -> f64 {
+        a.tan()
+    }
+    /// $\tan^{-1} a$.
+    #[inline]
+    pub fn atan(a: f64) -> f64 {
+        a.atan()
+    }
     /// $e^x - 1$.
     #[inline]
     pub fn exp_m1(x: f64) -> f64 {

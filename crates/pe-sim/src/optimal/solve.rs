@@ -65,6 +65,10 @@ pub struct SolveSpec {
     pub max_sweeps: usize,
     /// Values at or above this (s) are escapes.
     pub v_cap: f64,
+    /// The evader chooses first (max-min, the *lower* value of the sampled game) instead of
+    /// the pursuer (min-max, the upper value). Only for [`Opponent::Optimal`].
+    #[serde(default)]
+    pub evader_first: bool,
 }
 
 impl SolveSpec {
@@ -85,6 +89,7 @@ impl SolveSpec {
             tolerance: 1e-6,
             max_sweeps: 4000,
             v_cap: 200.0,
+            evader_first: false,
         }
     }
 
@@ -98,6 +103,21 @@ impl SolveSpec {
                 n_bearing: 48,
                 n_psi: 36,
             },
+            ..SolveSpec::paper(0)
+        }
+    }
+
+    /// The CI test grid: 3 m, coarse (about 10^4 nodes).
+    pub fn ci() -> Self {
+        SolveSpec {
+            resolution: Resolution {
+                dr0: 0.06,
+                growth: 0.08,
+                r_max: 3.0,
+                n_bearing: 40,
+                n_psi: 24,
+            },
+            tolerance: 1e-4,
             ..SolveSpec::paper(0)
         }
     }
@@ -130,7 +150,7 @@ impl SolveSpec {
 /// `n` steering angles whose turn rates $\tan u$ are evenly spaced in $[-\tan u_{\max},
 /// \tan u_{\max}]$, 0 among them.
 pub fn controls(max_steer: f64, n: usize) -> Vec<f64> {
-    let t = max_steer.tan();
+    let t = trig::tan(max_steer);
     let half = (n / 2) as f64;
     (0..n)
         .map(|i| {
@@ -142,7 +162,7 @@ pub fn controls(max_steer: f64, n: usize) -> Vec<f64> {
             } else if i == n - 1 {
                 max_steer
             } else {
-                (f * t).atan()
+                trig::atan(f * t)
             }
         })
         .collect()
@@ -233,23 +253,35 @@ pub fn solve(
         .collect();
     let mut vg = ValueGrid::new(cfg.clone(), *spec, opponent, grid, Vec::new());
     let r_outer = grid.r_outer();
-    let lookup = |v: &[f64], s: &Relative| -> f64 {
-        let r = s.distance();
-        let st = grid.stencil(r, s.bearing(), s.psi);
-        let mut acc = 0.0;
-        for c in 0..8 {
-            acc += st.w[c] * v[st.idx[c] as usize];
-        }
-        if r > r_outer {
-            acc + (r - r_outer) * far_slope
-        } else {
-            acc
-        }
-    };
-    let q = |v: &[f64], s: &Relative, p: usize, e: &CarState| -> f64 {
+    // T + V(next) for node `n`, with the node's own share of the interpolation solved for:
+    // the fixed point of V = T + w V(n) + rest is (T + rest) / (1 - w). That has the same fixed
+    // point as the plain update (it is on the same side of V for every pair of controls) and
+    // converges far faster where a sample moves the state by a small part of a cell.
+    let q = |v: &[f64], n: usize, s: &Relative, p: usize, e: &CarState| -> f64 {
         match model.combine(s, &p_steps[p].0, p_steps[p].1, e) {
             Next::Captured => dt,
-            Next::At(s2) => dt + lookup(v, &s2),
+            Next::At(s2) => {
+                let r = s2.distance();
+                let st = grid.stencil(r, s2.bearing(), s2.psi);
+                let mut rest = dt;
+                let mut own = 0.0;
+                for c in 0..8 {
+                    let m = st.idx[c] as usize;
+                    if m == n {
+                        own += st.w[c];
+                    } else {
+                        rest += st.w[c] * v[m];
+                    }
+                }
+                if r > r_outer {
+                    rest += (r - r_outer) * far_slope;
+                }
+                if own >= 1.0 - 1e-12 {
+                    spec.v_cap
+                } else {
+                    (rest / (1.0 - own)).min(spec.v_cap)
+                }
+            }
         }
     };
     let mut sweeps = 0;
@@ -266,19 +298,35 @@ pub fn solve(
                     let n = grid.index(i, j, k);
                     let s = &nodes[n];
                     let mut best = f64::INFINITY;
+                    if spec.evader_first && opponent == Opponent::Optimal {
+                        best = f64::NEG_INFINITY;
+                        for e in &e_moves[k * ue.len()..(k + 1) * ue.len()] {
+                            let mut least = f64::INFINITY;
+                            for p in 0..up.len() {
+                                least = least.min(q(&v, n, s, p, e));
+                                if least <= best {
+                                    break;
+                                }
+                            }
+                            best = best.max(least);
+                        }
+                    }
                     for p in 0..up.len() {
+                        if spec.evader_first && opponent == Opponent::Optimal {
+                            break;
+                        }
                         let val = match opponent {
                             Opponent::Optimal => {
                                 let mut worst = f64::NEG_INFINITY;
                                 for e in &e_moves[k * ue.len()..(k + 1) * ue.len()] {
-                                    worst = worst.max(q(&v, s, p, e));
+                                    worst = worst.max(q(&v, n, s, p, e));
                                     if worst >= best {
                                         break;
                                     }
                                 }
                                 worst
                             }
-                            Opponent::Law(_) => q(&v, s, p, &e_moves[n]),
+                            Opponent::Law(_) => q(&v, n, s, p, &e_moves[n]),
                         };
                         best = best.min(val);
                     }

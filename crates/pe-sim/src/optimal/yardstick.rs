@@ -1,0 +1,145 @@
+//! The yardstick at the paper's evaluation starts: the game's value, the best responses to the
+//! paper's evaders, and simulated games of the optimal players (`rgfacl optimal table`).
+
+use std::path::Path;
+use std::sync::Arc;
+
+use serde::Serialize;
+
+use super::api::value_grids;
+use super::player::OptimalPlayer;
+use super::solve::{Opponent, SolveSpec};
+use super::store::load_or_solve;
+use crate::config::GameConfig;
+use crate::dynamics::CarState;
+use crate::game::Game;
+use crate::paper::{GAME3_START, TABLE2_STARTS, TABLE3_STARTS};
+use crate::play::play_controllers;
+use crate::strategy::{Controller, Strategy};
+
+/// Steps a simulated game may last (150 s at the paper's $T$).
+pub const MAX_STEPS: usize = 3000;
+
+/// One start of Tables 2-4.
+#[derive(Debug, Clone, Serialize)]
+pub struct YardstickRow {
+    /// 2, 3 or 4.
+    pub table: u8,
+    /// The evader's start (the pursuer at its configured pose).
+    pub start: (f64, f64),
+    /// The table's evader law (`simple`, `intelligent`), or `learned` for Table 4.
+    pub evader: String,
+    /// Upper value of the sampled game on the grid (s).
+    pub value_upper: Option<f64>,
+    /// Lower value (s).
+    pub value_lower: Option<f64>,
+    /// The best response's capture time against the table's evader on the grid (s).
+    pub best_response_grid: Option<f64>,
+    /// The best-response pursuer (lookahead on that grid) against the law, simulated (s).
+    pub best_response_played: Option<f64>,
+    /// The classical pursuer against the table's evader law, simulated (s).
+    pub classical: Option<f64>,
+    /// The optimal pursuer against the optimal evader, simulated (s).
+    pub optimal_vs_optimal: Option<f64>,
+    /// The classical pursuer against the optimal evader, simulated (s).
+    pub classical_vs_optimal: Option<f64>,
+    /// The optimal pursuer against the table's evader law, simulated (s).
+    pub optimal_vs_law: Option<f64>,
+}
+
+/// A capture time of a simulated game, `None` if not captured within [`MAX_STEPS`].
+pub fn played(
+    cfg: &GameConfig,
+    p: CarState,
+    e: CarState,
+    pursuer: &mut dyn Controller,
+    evader: &mut dyn Controller,
+) -> Option<f64> {
+    let mut g = Game::from_states(cfg, p, e);
+    play_controllers(&mut g, pursuer, evader, MAX_STEPS, false).capture_time
+}
+
+/// The rows for every start of Tables 2-4, solving (or reading from `dir`) the value grids and
+/// the best responses to the simple and intelligent evaders at `level`.
+pub fn yardstick(
+    cfg: &GameConfig,
+    level: usize,
+    dir: Option<&Path>,
+    progress: &mut dyn FnMut(&str, usize, f64) -> bool,
+) -> Result<Vec<YardstickRow>, String> {
+    let [up, lo] = value_grids(cfg, level, dir, progress)?;
+    let spec = SolveSpec::paper(level);
+    let mut br = Vec::new();
+    for law in [Strategy::SimpleEvader, Strategy::IntelligentEvader] {
+        let name = format!("best response to {law}");
+        let (g, _) = load_or_solve(dir, cfg, &spec, Opponent::Law(law), &mut |k, r| {
+            progress(&name, k, r)
+        })?;
+        br.push(Arc::new(g));
+    }
+    let up = Arc::new(up);
+    let lo = Arc::new(lo);
+    let fin = |v: f64| v.is_finite().then_some(v);
+    let p = CarState::new(cfg.pursuer.x, cfg.pursuer.y, cfg.pursuer.theta);
+    let mut rows = Vec::new();
+    let sets: [(u8, &[(f64, f64)], Option<usize>); 3] = [
+        (2, &TABLE2_STARTS, Some(0)),
+        (3, &TABLE3_STARTS, Some(1)),
+        (4, std::slice::from_ref(&GAME3_START), None),
+    ];
+    for (table, starts, law) in sets {
+        for &(x, y) in starts {
+            let e = CarState::new(x, y, cfg.evader.theta);
+            let lawgrid = law.map(|i| br[i].clone());
+            let strategy = law.map(|i| [Strategy::SimpleEvader, Strategy::IntelligentEvader][i]);
+            let mut opt_p = OptimalPlayer::new(up.clone());
+            let mut opt_e = OptimalPlayer::new(lo.clone());
+            rows.push(YardstickRow {
+                table,
+                start: (x, y),
+                evader: strategy.map_or("learned".into(), |s| s.to_string()),
+                value_upper: fin(up.value(&p, &e)),
+                value_lower: fin(lo.value(&p, &e)),
+                best_response_grid: lawgrid.as_ref().and_then(|g| fin(g.value(&p, &e))),
+                best_response_played: match (&lawgrid, strategy) {
+                    (Some(g), Some(mut s)) => {
+                        played(cfg, p, e, &mut OptimalPlayer::new(g.clone()), &mut s)
+                    }
+                    _ => None,
+                },
+                classical: strategy
+                    .and_then(|mut s| played(cfg, p, e, &mut Strategy::Classical, &mut s)),
+                optimal_vs_optimal: played(cfg, p, e, &mut opt_p, &mut opt_e),
+                classical_vs_optimal: played(cfg, p, e, &mut Strategy::Classical, &mut opt_e),
+                optimal_vs_law: strategy.and_then(|mut s| played(cfg, p, e, &mut opt_p, &mut s)),
+            });
+        }
+    }
+    Ok(rows)
+}
+
+/// The rows as a markdown table.
+pub fn markdown(rows: &[YardstickRow]) -> String {
+    let f = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.2}"));
+    let mut s = String::from(
+        "| table | start | evader | V upper | V lower | BR grid | BR played | classical | opt vs opt | classical vs opt evader | opt vs law |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
+    );
+    for r in rows {
+        s += &format!(
+            "| {} | ({}, {}) | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+            r.table,
+            r.start.0,
+            r.start.1,
+            r.evader,
+            f(r.value_upper),
+            f(r.value_lower),
+            f(r.best_response_grid),
+            f(r.best_response_played),
+            f(r.classical),
+            f(r.optimal_vs_optimal),
+            f(r.classical_vs_optimal),
+            f(r.optimal_vs_law),
+        );
+    }
+    s
+}

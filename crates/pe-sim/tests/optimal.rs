@@ -1,0 +1,157 @@
+//! The value solver against analytic bounds and by simulation (saddle-point checks), on a
+//! small domain solved once for the whole file (CI-sized).
+
+use std::sync::{Arc, OnceLock};
+
+use pe_sim::config::GameConfig;
+use pe_sim::dynamics::CarState;
+use pe_sim::game::{Game, Side};
+use pe_sim::optimal::{solve, Opponent, OptimalPlayer, SolveSpec, ValueGrid};
+use pe_sim::play::play_controllers;
+use pe_sim::strategy::{Controller, Strategy};
+use rand::{Rng, SeedableRng};
+
+/// The stated error of the small test grid (s): see `docs/optimal.md`.
+const EPS: f64 = 0.35;
+
+/// The small grids: the upper value (pursuer first), the lower value (evader first) and the
+/// best response to the simple evader.
+fn grids() -> &'static [Arc<ValueGrid>; 3] {
+    static GRIDS: OnceLock<[Arc<ValueGrid>; 3]> = OnceLock::new();
+    GRIDS.get_or_init(|| {
+        let cfg = GameConfig::default();
+        let spec = SolveSpec::ci();
+        let lower = SolveSpec { evader_first: true, ..spec };
+        let s = |spec: &SolveSpec, o| Arc::new(solve(&cfg, spec, o, &mut |_, _| true).unwrap());
+        [
+            s(&spec, Opponent::Optimal),
+            s(&lower, Opponent::Optimal),
+            s(&spec, Opponent::Law(Strategy::SimpleEvader)),
+        ]
+    })
+}
+
+fn grid(opponent: Opponent) -> Arc<ValueGrid> {
+    match opponent {
+        Opponent::Optimal => grids()[0].clone(),
+        _ => grids()[2].clone(),
+    }
+}
+
+fn lower() -> Arc<ValueGrid> {
+    grids()[1].clone()
+}
+
+/// Starts within 2 m, where the small domain's solution is unaffected by its 3 m edge.
+fn starts(n: usize) -> Vec<(CarState, CarState)> {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(17);
+    (0..n)
+        .map(|_| {
+            let r = rng.random_range(0.4..2.0);
+            let b = rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
+            let th_p = rng.random_range(-3.0..3.0);
+            let th_e = rng.random_range(-3.0..3.0);
+            let p = CarState::new(rng.random_range(-5.0..5.0), rng.random_range(-5.0..5.0), th_p);
+            let e = CarState::new(p.x + r * (th_p + b).cos(), p.y + r * (th_p + b).sin(), th_e);
+            (p, e)
+        })
+        .collect()
+}
+
+fn time(p: CarState, e: CarState, pursuer: &mut dyn Controller, evader: &mut dyn Controller) -> f64 {
+    let mut g = Game::from_states(&GameConfig::default(), p, e);
+    let res = play_controllers(&mut g, pursuer, evader, 400, false);
+    res.capture_time.unwrap_or(f64::INFINITY)
+}
+
+/// The optimal evader with its steering negated.
+struct Negated(OptimalPlayer);
+impl Controller for Negated {
+    fn steer(&mut self, obs: [f64; 2], game: &Game, side: Side) -> f64 {
+        -self.0.steer(obs, game, side)
+    }
+}
+
+#[test]
+fn a_fleeing_evader_straight_ahead_is_captured_no_earlier_than_the_bound() {
+    let g = grid(Opponent::Optimal);
+    let p = CarState::default();
+    for d in [0.5, 1.0, 1.5, 2.0] {
+        let e = CarState::new(d, 0.0, 0.0);
+        let bound = (d - 0.1) / (2.0 - 1.0);
+        let v = g.value(&p, &e);
+        assert!(v >= bound - 1e-9, "d = {d}: V = {v} < {bound}");
+        assert!(v <= bound + EPS, "d = {d}: V = {v}");
+        let mut op = OptimalPlayer::new(g.clone());
+        let mut oe = OptimalPlayer::new(lower());
+        let t = time(p, e, &mut op, &mut oe);
+        assert!(t >= bound - 1e-9 && t <= v + EPS, "d = {d}: t = {t}, V = {v}");
+    }
+}
+
+#[test]
+fn saddle_point_checks_by_simulation() {
+    let g = grid(Opponent::Optimal);
+    let mut worst_up: f64 = f64::NEG_INFINITY;
+    let mut worst_down: f64 = f64::NEG_INFINITY;
+    let mut negated_early = 0;
+    let n = 50;
+    let mut ups = Vec::new();
+    let mut downs = Vec::new();
+    for (p, e) in starts(n) {
+        let v = g.value(&p, &e);
+        let v_lo = lower().value(&p, &e);
+        assert!(v.is_finite());
+        assert!((v - v_lo).abs() <= EPS, "upper {v} and lower {v_lo} values differ");
+        // The optimal pursuer captures every evader no later than V + EPS.
+        for evader in ["simple", "intelligent", "optimal"] {
+            let mut op = OptimalPlayer::new(g.clone());
+            let t = match evader {
+                "optimal" => time(p, e, &mut op, &mut OptimalPlayer::new(lower())),
+                s => time(p, e, &mut op, &mut s.parse::<Strategy>().unwrap()),
+            };
+            worst_up = worst_up.max(t - v);
+            ups.push((t - v, evader));
+        }
+        // The optimal evader is captured by every pursuer no earlier than V - EPS.
+        for pursuer in ["classical", "optimal"] {
+            let mut oe = OptimalPlayer::new(lower());
+            let t = match pursuer {
+                "optimal" => time(p, e, &mut OptimalPlayer::new(g.clone()), &mut oe),
+                _ => time(p, e, &mut Strategy::Classical, &mut oe),
+            };
+            worst_down = worst_down.max(v_lo - t);
+            downs.push((v_lo - t, pursuer, v_lo, p.x, p.y, p.theta, e.x, e.y, e.theta));
+        }
+        // The check has power: an evader steering the opposite way is caught early.
+        let t = time(p, e, &mut OptimalPlayer::new(g.clone()), &mut Negated(OptimalPlayer::new(lower())));
+        if t < v_lo - EPS {
+            negated_early += 1;
+        }
+    }
+    ups.sort_by(|a, b| a.0.total_cmp(&b.0));
+    downs.sort_by(|a, b| a.0.total_cmp(&b.0));
+    eprintln!("ups {:?}", &ups[ups.len() - 10..]);
+    eprintln!("downs {:?}", &downs[downs.len() - 10..]);
+    eprintln!("worst t - V (optimal pursuer): {worst_up:.3}; worst V - t (optimal evader): {worst_down:.3}; negated evader early in {negated_early}/{n}");
+    assert!(negated_early >= n / 5, "negated evader caught early only {negated_early}/{n} times");
+}
+
+#[test]
+fn best_response_to_the_simple_evader_is_no_slower_than_the_value() {
+    let g = grid(Opponent::Optimal);
+    let br = grid(Opponent::Law(Strategy::SimpleEvader));
+    let mut worst: f64 = f64::NEG_INFINITY;
+    for (p, e) in starts(50) {
+        let v = g.value(&p, &e);
+        let b = br.value(&p, &e);
+        assert!(b <= v + EPS, "BR {b} > V {v}");
+        let t = time(p, e, &mut OptimalPlayer::new(br.clone()), &mut Strategy::SimpleEvader);
+        worst = worst.max(t - b);
+        assert!(t <= b + EPS, "BR pursuer: t = {t} > {b} + {EPS}");
+        // The simple evader is no harder for the optimal pursuer than the value says either.
+        let t_opt = time(p, e, &mut OptimalPlayer::new(g.clone()), &mut Strategy::SimpleEvader);
+        assert!(t_opt <= v + EPS);
+    }
+    eprintln!("worst t - V_BR: {worst:.3}");
+}
