@@ -19,32 +19,34 @@ const EPS: f64 = 0.35;
 /// grid (worst 3.49 s): the lookahead players do not realise the grid's value there.
 const EPS_NEAR: f64 = 3.6;
 
-/// The small grids: the upper value (pursuer first), the lower value (evader first) and the
-/// best response to the simple evader.
-fn grids() -> &'static [Arc<ValueGrid>; 3] {
-    static GRIDS: OnceLock<[Arc<ValueGrid>; 3]> = OnceLock::new();
-    GRIDS.get_or_init(|| {
-        let cfg = GameConfig::default();
-        let spec = SolveSpec::ci();
-        let lower = SolveSpec { evader_first: true, ..spec };
-        let s = |spec: &SolveSpec, o| Arc::new(solve(&cfg, spec, o, &mut |_, _| true).unwrap());
-        [
-            s(&spec, Opponent::Optimal),
-            s(&lower, Opponent::Optimal),
-            s(&spec, Opponent::Law(Strategy::SimpleEvader)),
-        ]
-    })
+/// The small grids, each solved once for the whole file (by whichever test needs it first):
+/// the upper value (pursuer first), the lower value (evader first) and the best response to
+/// the simple evader.
+fn solved(which: usize) -> Arc<ValueGrid> {
+    static GRIDS: [OnceLock<Arc<ValueGrid>>; 3] = [OnceLock::new(), OnceLock::new(), OnceLock::new()];
+    GRIDS[which]
+        .get_or_init(|| {
+            let cfg = GameConfig::default();
+            let spec = SolveSpec::ci();
+            let (spec, o) = match which {
+                0 => (spec, Opponent::Optimal),
+                1 => (SolveSpec { evader_first: true, ..spec }, Opponent::Optimal),
+                _ => (spec, Opponent::Law(Strategy::SimpleEvader)),
+            };
+            Arc::new(solve(&cfg, &spec, o, &mut |_, _| true).unwrap())
+        })
+        .clone()
 }
 
 fn grid(opponent: Opponent) -> Arc<ValueGrid> {
     match opponent {
-        Opponent::Optimal => grids()[0].clone(),
-        _ => grids()[2].clone(),
+        Opponent::Optimal => solved(0),
+        _ => solved(2),
     }
 }
 
 fn lower() -> Arc<ValueGrid> {
-    grids()[1].clone()
+    solved(1)
 }
 
 /// Starts within 2 m, where the small domain's solution is unaffected by its 3 m edge.

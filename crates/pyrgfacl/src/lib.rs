@@ -18,6 +18,7 @@
 //! | `_core.sweep_*` | [`pe_sim::experiment::sweep`] (see [`sweep`]) |
 //! | `_core.load_checkpoint` | [`pe_sim::experiment::Checkpoint::load`] |
 //! | `_core.baird` | [`fuzzy_core::baird::run`] |
+//! | `_core.game_value` | [`pe_sim::optimal::api`] |
 //! | `_core.stats_*` | [`pe_sim::stats`] |
 //!
 //! Errors are mapped to Python exceptions in one place, [`error`].
@@ -35,6 +36,7 @@ pub mod error;
 pub mod experiment;
 pub mod fis;
 pub mod game;
+pub mod optimal;
 pub mod paper;
 pub mod play;
 pub mod stats;
@@ -59,6 +61,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(experiment::reproduce, m)?)?;
     m.add_function(wrap_pyfunction!(experiment::load_checkpoint, m)?)?;
     m.add_function(wrap_pyfunction!(baird::baird, m)?)?;
+    m.add_function(wrap_pyfunction!(optimal::game_value, m)?)?;
     stats::register(m)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_plan, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_prepare, m)?)?;

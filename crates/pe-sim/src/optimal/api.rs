@@ -46,14 +46,17 @@ pub fn parse_pose(what: &str, s: &str) -> Result<CarState, String> {
     check_pose(what, &v)
 }
 
-/// The grid level names: 0 coarse (the default), 1 medium, 2 fine.
-pub fn check_level(level: i64) -> Result<usize, String> {
-    if (0..=2).contains(&level) {
-        Ok(level as usize)
-    } else {
-        Err(format!(
-            "level must be 0 (coarse), 1 (medium) or 2 (fine), found {level}"
-        ))
+/// The grid of a level name: `0` coarse (the default), `1` medium, `2` fine (all covering the
+/// paper's starts, 18 m), or `ci`, the 3 m test grid.
+pub fn spec_of(level: &str) -> Result<SolveSpec, String> {
+    match level.trim() {
+        "0" => Ok(SolveSpec::paper(0)),
+        "1" => Ok(SolveSpec::paper(1)),
+        "2" => Ok(SolveSpec::paper(2)),
+        "ci" => Ok(SolveSpec::ci()),
+        other => Err(format!(
+            "level must be 0 (coarse), 1 (medium), 2 (fine) or ci (the 3 m test grid), found `{other}`"
+        )),
     }
 }
 
@@ -61,11 +64,11 @@ pub fn check_level(level: i64) -> Result<usize, String> {
 /// sample) and the lower value (the evader does).
 pub fn value_grids(
     cfg: &GameConfig,
-    level: usize,
+    spec: &SolveSpec,
     dir: Option<&Path>,
     progress: &mut dyn FnMut(&str, usize, f64) -> bool,
 ) -> Result<[ValueGrid; 2], String> {
-    let spec = SolveSpec::paper(level);
+    let spec = *spec;
     let lower = SolveSpec {
         evader_first: true,
         ..spec
@@ -92,14 +95,14 @@ pub struct ValueReport {
     /// Distance between the robots (m).
     pub distance: f64,
     /// Grid level used.
-    pub level: usize,
+    pub level: String,
     /// Outer radius of the solved domain (m).
     pub r_max: f64,
 }
 
 /// The value of two poses on grids from [`value_grids`]; poses farther apart than the solved
 /// domain are refused.
-pub fn value_of(grids: &[ValueGrid; 2], level: usize, p: &CarState, e: &CarState) -> Result<ValueReport, String> {
+pub fn value_of(grids: &[ValueGrid; 2], level: &str, p: &CarState, e: &CarState) -> Result<ValueReport, String> {
     let cfg = &grids[0].config;
     let d = (e.x - p.x).hypot(e.y - p.y);
     let r_max = grids[0].spec.resolution.r_max;
@@ -115,7 +118,7 @@ pub fn value_of(grids: &[ValueGrid; 2], level: usize, p: &CarState, e: &CarState
         straight_chase_bound: ((d - cfg.capture_radius) / (cfg.pursuer.speed - cfg.evader.speed))
             .max(0.0),
         distance: d,
-        level,
+        level: level.to_string(),
         r_max,
     })
 }
@@ -134,7 +137,7 @@ mod tests {
             let e = parse_pose("pursuer", bad).unwrap_err();
             assert!(e.starts_with("pursuer must"), "{bad:?}: {e}");
         }
-        assert!(check_level(3).is_err() && check_level(-1).is_err());
-        assert_eq!(check_level(2), Ok(2));
+        assert!(spec_of("3").is_err() && spec_of("-1").is_err() && spec_of("").is_err());
+        assert_eq!(spec_of("2"), Ok(SolveSpec::paper(2)));
     }
 }

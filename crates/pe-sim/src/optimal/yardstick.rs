@@ -60,15 +60,15 @@ pub fn played(
 }
 
 /// The rows for every start of Tables 2-4, solving (or reading from `dir`) the value grids and
-/// the best responses to the simple and intelligent evaders at `level`.
+/// the best responses to the simple and intelligent evaders on `spec`'s grid.
 pub fn yardstick(
     cfg: &GameConfig,
-    level: usize,
+    spec: &SolveSpec,
     dir: Option<&Path>,
     progress: &mut dyn FnMut(&str, usize, f64) -> bool,
 ) -> Result<Vec<YardstickRow>, String> {
-    let [up, lo] = value_grids(cfg, level, dir, progress)?;
-    let spec = SolveSpec::paper(level);
+    let [up, lo] = value_grids(cfg, spec, dir, progress)?;
+    let spec = *spec;
     let mut br = Vec::new();
     for law in [Strategy::SimpleEvader, Strategy::IntelligentEvader] {
         let name = format!("best response to {law}");

@@ -9,7 +9,7 @@ use anyhow::{anyhow, Result};
 use clap::{Args, Subcommand};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
-use pe_sim::optimal::api::{check_level, parse_pose, value_grids, value_of};
+use pe_sim::optimal::api::{parse_pose, spec_of, value_grids, value_of};
 use pe_sim::optimal::solve::{Opponent, SolveSpec};
 use pe_sim::optimal::store::{default_dir, load_or_solve};
 use pe_sim::optimal::yardstick::{markdown, yardstick};
@@ -19,9 +19,10 @@ use pe_sim::train::RunConfig;
 /// Flags shared by the value commands.
 #[derive(Debug, Args)]
 pub struct GridArgs {
-    /// Grid level: 0 coarse (about 2 x 10^5 nodes), 1 medium, 2 fine [default: 0].
-    #[arg(long, value_name = "L", allow_negative_numbers = true)]
-    level: Option<i64>,
+    /// Grid level: 0 coarse (about 2 x 10^5 nodes), 1 medium, 2 fine, or ci (a 3 m test grid)
+    /// [default: 0].
+    #[arg(long, value_name = "L", allow_hyphen_values = true)]
+    level: Option<String>,
     /// A TOML run configuration; its [game] section is the game solved.
     #[arg(long, value_name = "FILE.toml")]
     config: Option<PathBuf>,
@@ -35,14 +36,15 @@ pub struct GridArgs {
 }
 
 impl GridArgs {
-    fn resolve(&self) -> Result<(pe_sim::config::GameConfig, usize, Option<PathBuf>)> {
+    fn resolve(&self) -> Result<(pe_sim::config::GameConfig, String, SolveSpec, Option<PathBuf>)> {
         let cfg = match &self.config {
             Some(p) => RunConfig::from_toml_file(p)?.game,
             None => Default::default(),
         };
-        let level = check_level(self.level.unwrap_or(0)).map_err(|e| anyhow!(e))?;
+        let level = self.level.clone().unwrap_or_else(|| "0".into());
+        let spec = spec_of(&level).map_err(|e| anyhow!(e))?;
         let dir = self.cache.clone().or_else(default_dir);
-        Ok((cfg, level, dir))
+        Ok((cfg, level, spec, dir))
     }
 }
 
@@ -112,10 +114,10 @@ fn reporter(quiet: bool) -> impl FnMut(&str, usize, f64) -> bool {
 pub fn run_value_cmd(args: ValueArgs) -> Result<()> {
     let p = parse_pose("--pursuer", &args.pursuer).map_err(|e| anyhow!(e))?;
     let e = parse_pose("--evader", &args.evader).map_err(|e| anyhow!(e))?;
-    let (cfg, level, dir) = args.grid.resolve()?;
-    let grids = value_grids(&cfg, level, dir.as_deref(), &mut reporter(args.grid.quiet))
+    let (cfg, level, spec, dir) = args.grid.resolve()?;
+    let grids = value_grids(&cfg, &spec, dir.as_deref(), &mut reporter(args.grid.quiet))
         .map_err(|e| anyhow!(e))?;
-    let report = value_of(&grids, level, &p, &e).map_err(|e| anyhow!(e))?;
+    let report = value_of(&grids, &level, &p, &e).map_err(|e| anyhow!(e))?;
     if args.json {
         println!("{}", serde_json::to_string(&report)?);
     } else {
@@ -135,8 +137,7 @@ pub fn run_value_cmd(args: ValueArgs) -> Result<()> {
 pub fn run_optimal_cmd(args: OptimalArgs) -> Result<()> {
     match args.command {
         OptimalCommand::Solve(grid) => {
-            let (cfg, level, dir) = grid.resolve()?;
-            let spec = SolveSpec::paper(level);
+            let (cfg, _, spec, dir) = grid.resolve()?;
             let lower = SolveSpec {
                 evader_first: true,
                 ..spec
@@ -169,8 +170,8 @@ pub fn run_optimal_cmd(args: OptimalArgs) -> Result<()> {
             Ok(())
         }
         OptimalCommand::Table { json, grid } => {
-            let (cfg, level, dir) = grid.resolve()?;
-            let rows = yardstick(&cfg, level, dir.as_deref(), &mut reporter(grid.quiet))
+            let (cfg, _, spec, dir) = grid.resolve()?;
+            let rows = yardstick(&cfg, &spec, dir.as_deref(), &mut reporter(grid.quiet))
                 .map_err(|e| anyhow!(e))?;
             if json {
                 println!("{}", serde_json::to_string(&rows)?);
