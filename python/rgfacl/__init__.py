@@ -17,6 +17,9 @@ environments and plots.
   ``--config``.
 - :func:`baird` -- Baird's counterexample through the learners' critic: the direct update's
   weights diverge, the residual gradient's converge (``rgfacl baird``).
+- :func:`game_value` -- the game's value (the capture time under optimal play) of a pursuer
+  and an evader pose, from grids solved on first use and cached (``rgfacl value``;
+  ``docs/optimal.md``).
 - :mod:`rgfacl.stats` -- Wilson and t intervals, exact McNemar and paired t tests, Holm.
 - :func:`sweep` -- ``rgfacl sweep``: a grid of run configurations, locally or on a Ray cluster
   (``backend="ray"``, ``pip install 'rgfacl[ray]'``); the rows as a list of dicts
@@ -44,7 +47,7 @@ from rgfacl._core import (
     VecGame,
     __version__,
 )
-from rgfacl._core import baird
+from rgfacl._core import baird, game_value
 from rgfacl._play import game_config, play
 from rgfacl._sweep import sweep
 from rgfacl._train import load_checkpoint, reproduce, run_config, train
@@ -63,6 +66,7 @@ __all__ = [
     "__version__",
     "baird",
     "game_config",
+    "game_value",
     "load_checkpoint",
     "play",
     "reproduce",

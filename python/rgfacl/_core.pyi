@@ -17,6 +17,7 @@ __all__ = [
     "VecGame",
     "__version__",
     "baird",
+    "game_value",
     "load_checkpoint",
     "play",
     "reproduce",
@@ -380,6 +381,20 @@ def baird(
     """Baird's counterexample through the critic, direct and residual updates (``rgfacl baird``):
     ``settings``, ``direct`` and ``residual`` (``sweep``, ``weight_norm``, ``value_rms``,
     ``bellman_rms``, ``weights`` arrays and ``overflowed_at``) and ``text``."""
+
+def game_value(
+    pursuer: Sequence[float],
+    evader: Sequence[float],
+    *,
+    level: int | str | None = None,
+    config: GameConfig | None = None,
+    cache_dir: str | PathLike[str] | None = None,
+    quiet: bool = False,
+    details: bool = False,
+) -> Any:
+    """The game's value (s) of two poses ``(x, y, theta)``: ``math.inf`` where the evader
+    escapes; with ``details`` the dict ``rgfacl value --json`` prints. Grids are solved on first
+    use and cached (``rgfacl optimal solve``)."""
 
 stats_Z95: float
 

@@ -23,14 +23,21 @@ const EPS_NEAR: f64 = 3.6;
 /// the upper value (pursuer first), the lower value (evader first) and the best response to
 /// the simple evader.
 fn solved(which: usize) -> Arc<ValueGrid> {
-    static GRIDS: [OnceLock<Arc<ValueGrid>>; 3] = [OnceLock::new(), OnceLock::new(), OnceLock::new()];
+    static GRIDS: [OnceLock<Arc<ValueGrid>>; 3] =
+        [OnceLock::new(), OnceLock::new(), OnceLock::new()];
     GRIDS[which]
         .get_or_init(|| {
             let cfg = GameConfig::default();
             let spec = SolveSpec::ci();
             let (spec, o) = match which {
                 0 => (spec, Opponent::Optimal),
-                1 => (SolveSpec { evader_first: true, ..spec }, Opponent::Optimal),
+                1 => (
+                    SolveSpec {
+                        evader_first: true,
+                        ..spec
+                    },
+                    Opponent::Optimal,
+                ),
                 _ => (spec, Opponent::Law(Strategy::SimpleEvader)),
             };
             Arc::new(solve(&cfg, &spec, o, &mut |_, _| true).unwrap())
@@ -58,14 +65,23 @@ fn starts(n: usize) -> Vec<(CarState, CarState)> {
             let b = rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
             let th_p = rng.random_range(-3.0..3.0);
             let th_e = rng.random_range(-3.0..3.0);
-            let p = CarState::new(rng.random_range(-5.0..5.0), rng.random_range(-5.0..5.0), th_p);
+            let p = CarState::new(
+                rng.random_range(-5.0..5.0),
+                rng.random_range(-5.0..5.0),
+                th_p,
+            );
             let e = CarState::new(p.x + r * (th_p + b).cos(), p.y + r * (th_p + b).sin(), th_e);
             (p, e)
         })
         .collect()
 }
 
-fn time(p: CarState, e: CarState, pursuer: &mut dyn Controller, evader: &mut dyn Controller) -> f64 {
+fn time(
+    p: CarState,
+    e: CarState,
+    pursuer: &mut dyn Controller,
+    evader: &mut dyn Controller,
+) -> f64 {
     let mut g = Game::from_states(&GameConfig::default(), p, e);
     let res = play_controllers(&mut g, pursuer, evader, 400, false);
     res.capture_time.unwrap_or(f64::INFINITY)
@@ -92,7 +108,10 @@ fn a_fleeing_evader_straight_ahead_is_captured_no_earlier_than_the_bound() {
         let mut op = OptimalPlayer::new(g.clone());
         let mut oe = OptimalPlayer::new(lower());
         let t = time(p, e, &mut op, &mut oe);
-        assert!(t >= bound - 1e-9 && t <= v + EPS, "d = {d}: t = {t}, V = {v}");
+        assert!(
+            t >= bound - 1e-9 && t <= v + EPS,
+            "d = {d}: t = {t}, V = {v}"
+        );
     }
 }
 
@@ -109,15 +128,29 @@ fn saddle_point_checks_by_simulation() {
         let v = g.value(&p, &e);
         let v_lo = lower().value(&p, &e);
         assert!(v.is_finite() && v_lo.is_finite());
-        assert!((v - v_lo).abs() <= EPS, "upper {v} and lower {v_lo} values differ");
+        assert!(
+            (v - v_lo).abs() <= EPS,
+            "upper {v} and lower {v_lo} values differ"
+        );
         // The optimal pursuer captures the paper's evaders no later than V + EPS ...
         for mut law in [Strategy::SimpleEvader, Strategy::IntelligentEvader] {
             let t = time(p, e, &mut OptimalPlayer::new(g.clone()), &mut law);
-            assert!(t <= v + EPS, "{law} evader from {p:?} {e:?}: t = {t} > V = {v} + {EPS}");
+            assert!(
+                t <= v + EPS,
+                "{law} evader from {p:?} {e:?}: t = {t} > V = {v} + {EPS}"
+            );
         }
         // ... and the optimal evader no later than V + EPS_NEAR.
-        let t = time(p, e, &mut OptimalPlayer::new(g.clone()), &mut OptimalPlayer::new(lower()));
-        assert!(t <= v + EPS_NEAR, "optimal evader from {p:?} {e:?}: t = {t} > V = {v} + {EPS_NEAR}");
+        let t = time(
+            p,
+            e,
+            &mut OptimalPlayer::new(g.clone()),
+            &mut OptimalPlayer::new(lower()),
+        );
+        assert!(
+            t <= v + EPS_NEAR,
+            "optimal evader from {p:?} {e:?}: t = {t} > V = {v} + {EPS_NEAR}"
+        );
         against_optimal.push(t - v);
         // The optimal evader is captured by every pursuer no earlier than V - EPS_NEAR.
         for pursuer in ["classical", "optimal"] {
@@ -126,11 +159,19 @@ fn saddle_point_checks_by_simulation() {
                 "optimal" => time(p, e, &mut OptimalPlayer::new(g.clone()), &mut oe),
                 _ => time(p, e, &mut Strategy::Classical, &mut oe),
             };
-            assert!(t >= v_lo - EPS_NEAR, "{pursuer} pursuer from {p:?} {e:?}: t = {t} < V = {v_lo} - {EPS_NEAR}");
+            assert!(
+                t >= v_lo - EPS_NEAR,
+                "{pursuer} pursuer from {p:?} {e:?}: t = {t} < V = {v_lo} - {EPS_NEAR}"
+            );
             shortfalls.push(v_lo - t);
         }
         // The same check for an evader steering the opposite way.
-        let t = time(p, e, &mut OptimalPlayer::new(g.clone()), &mut Negated(OptimalPlayer::new(lower())));
+        let t = time(
+            p,
+            e,
+            &mut OptimalPlayer::new(g.clone()),
+            &mut Negated(OptimalPlayer::new(lower())),
+        );
         negated.push(v_lo - t);
     }
     let share = |xs: &[f64]| xs.iter().filter(|x| **x <= EPS).count() as f64 / xs.len() as f64;
@@ -147,8 +188,14 @@ fn saddle_point_checks_by_simulation() {
     // Most games come within EPS of the value; the negated evader's do not.
     assert!(share(&against_optimal) >= 0.8);
     assert!(share(&shortfalls) >= 0.6);
-    assert!(share(&negated) < 0.2, "the negated evader does as well as the optimal one");
-    assert!(worst(&negated) > EPS_NEAR, "the negated evader passes the per-start check");
+    assert!(
+        share(&negated) < 0.2,
+        "the negated evader does as well as the optimal one"
+    );
+    assert!(
+        worst(&negated) > EPS_NEAR,
+        "the negated evader passes the per-start check"
+    );
 }
 
 #[test]
@@ -160,11 +207,21 @@ fn best_response_to_the_simple_evader_is_no_slower_than_the_value() {
         let v = g.value(&p, &e);
         let b = br.value(&p, &e);
         assert!(b <= v + EPS, "BR {b} > V {v}");
-        let t = time(p, e, &mut OptimalPlayer::new(br.clone()), &mut Strategy::SimpleEvader);
+        let t = time(
+            p,
+            e,
+            &mut OptimalPlayer::new(br.clone()),
+            &mut Strategy::SimpleEvader,
+        );
         worst = worst.max(t - b);
         assert!(t <= b + EPS, "BR pursuer: t = {t} > {b} + {EPS}");
         // The simple evader is no harder for the optimal pursuer than the value says either.
-        let t_opt = time(p, e, &mut OptimalPlayer::new(g.clone()), &mut Strategy::SimpleEvader);
+        let t_opt = time(
+            p,
+            e,
+            &mut OptimalPlayer::new(g.clone()),
+            &mut Strategy::SimpleEvader,
+        );
         assert!(t_opt <= v + EPS);
     }
     eprintln!("worst t - V_BR: {worst:.3}");

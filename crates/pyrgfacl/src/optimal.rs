@@ -6,16 +6,18 @@ use std::path::PathBuf;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use pe_sim::optimal::api::{check_pose, spec_of, value_grids, value_of};
+use pe_sim::optimal::api::{check_domain, check_pose, spec_of, value_grids, value_of};
 use pe_sim::optimal::store::default_dir;
 
 use crate::error::{arg, Result};
 
 /// Three numbers from a Python sequence, or a `ValueError` naming `what`.
 fn pose(what: &str, v: &Bound<'_, PyAny>) -> Result<pe_sim::dynamics::CarState> {
-    let xs: Vec<f64> = v
-        .extract()
-        .map_err(|_| arg(format!("{what} must be a sequence of three numbers (x, y, theta)")))?;
+    let xs: Vec<f64> = v.extract().map_err(|_| {
+        arg(format!(
+            "{what} must be a sequence of three numbers (x, y, theta)"
+        ))
+    })?;
     check_pose(what, &xs).map_err(arg)
 }
 
@@ -52,6 +54,7 @@ pub fn game_value<'py>(
         }
     };
     let spec = spec_of(&level).map_err(arg)?;
+    check_domain(&spec, &p, &e).map_err(arg)?;
     let cfg = config.map(|c| c.inner.clone()).unwrap_or_default();
     cfg.validate().map_err(|e| arg(e.to_string()))?;
     let dir = cache_dir.or_else(default_dir);

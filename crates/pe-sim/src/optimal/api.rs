@@ -82,6 +82,19 @@ pub fn value_grids(
     Ok([up, lo])
 }
 
+/// `Ok` if the poses are no farther apart than the domain of `spec` (checked before solving).
+pub fn check_domain(spec: &SolveSpec, p: &CarState, e: &CarState) -> Result<(), String> {
+    let d = (e.x - p.x).hypot(e.y - p.y);
+    let r_max = spec.resolution.r_max;
+    if d > r_max {
+        Err(format!(
+            "the robots are {d:.3} m apart, beyond the solved domain (distance <= {r_max} m)"
+        ))
+    } else {
+        Ok(())
+    }
+}
+
 /// What `rgfacl value` prints.
 #[derive(Debug, Clone, Serialize)]
 pub struct ValueReport {
@@ -102,15 +115,16 @@ pub struct ValueReport {
 
 /// The value of two poses on grids from [`value_grids`]; poses farther apart than the solved
 /// domain are refused.
-pub fn value_of(grids: &[ValueGrid; 2], level: &str, p: &CarState, e: &CarState) -> Result<ValueReport, String> {
+pub fn value_of(
+    grids: &[ValueGrid; 2],
+    level: &str,
+    p: &CarState,
+    e: &CarState,
+) -> Result<ValueReport, String> {
     let cfg = &grids[0].config;
+    check_domain(&grids[0].spec, p, e)?;
     let d = (e.x - p.x).hypot(e.y - p.y);
     let r_max = grids[0].spec.resolution.r_max;
-    if d > r_max {
-        return Err(format!(
-            "the robots are {d:.3} m apart, beyond the solved domain (distance <= {r_max} m)"
-        ));
-    }
     let fin = |v: f64| v.is_finite().then_some(v);
     Ok(ValueReport {
         value: fin(grids[0].value(p, e)),
@@ -133,7 +147,9 @@ mod tests {
             parse_pose("pursuer", " 1, -2.5,3 ").unwrap(),
             CarState::new(1.0, -2.5, 3.0)
         );
-        for bad in ["", "1,2", "1,2,3,4", "a,b,c", "nan,0,0", "0,inf,0", "1e5,0,0", "0,0,2e3", "1;2;3"] {
+        for bad in [
+            "", "1,2", "1,2,3,4", "a,b,c", "nan,0,0", "0,inf,0", "1e5,0,0", "0,0,2e3", "1;2;3",
+        ] {
             let e = parse_pose("pursuer", bad).unwrap_err();
             assert!(e.starts_with("pursuer must"), "{bad:?}: {e}");
         }

@@ -52,7 +52,10 @@ impl Resolution {
         }
         let g = PolarGrid::new(*self, capture_radius);
         if g.len() > 1 << 26 {
-            return Err(format!("the grid would have {} nodes (limit 2^26)", g.len()));
+            return Err(format!(
+                "the grid would have {} nodes (limit 2^26)",
+                g.len()
+            ));
         }
         Ok(())
     }
@@ -185,7 +188,12 @@ mod tests {
     fn stencils_reproduce_node_values_and_linear_functions_in_s() {
         let g = PolarGrid::new(res(), 0.1);
         let st = g.stencil(g.r(3), g.bearing(5), g.psi(11));
-        let at = st.w.iter().zip(st.idx).find(|(w, _)| **w > 0.999).unwrap().1;
+        let at =
+            st.w.iter()
+                .zip(st.idx)
+                .find(|(w, _)| **w > 0.999)
+                .unwrap()
+                .1;
         assert_eq!(at as usize, g.index(3, 5, 11));
         // Periodic wrap: just below a full turn interpolates between the last and first nodes.
         let st = g.stencil(g.r(2), -1e-9, TAU - 1e-9);
@@ -198,11 +206,24 @@ mod tests {
     fn bad_resolutions_are_refused() {
         assert!(res().validate(0.1).is_ok());
         for bad in [
-            Resolution { dr0: f64::NAN, ..res() },
-            Resolution { growth: 0.0, ..res() },
-            Resolution { r_max: 0.15, ..res() },
+            Resolution {
+                dr0: f64::NAN,
+                ..res()
+            },
+            Resolution {
+                growth: 0.0,
+                ..res()
+            },
+            Resolution {
+                r_max: 0.15,
+                ..res()
+            },
             Resolution { n_psi: 3, ..res() },
-            Resolution { n_bearing: 1 << 20, n_psi: 1 << 20, ..res() },
+            Resolution {
+                n_bearing: 1 << 20,
+                n_psi: 1 << 20,
+                ..res()
+            },
         ] {
             assert!(bad.validate(0.1).is_err(), "{bad:?}");
         }

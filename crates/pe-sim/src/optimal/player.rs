@@ -35,7 +35,9 @@ impl OptimalPlayer {
     /// and for the evader it is the game's value (not a best response).
     pub fn check_game(&self, cfg: &crate::config::GameConfig, side: Side) -> Result<(), String> {
         if !same_game(&self.grid.config, cfg) {
-            return Err("the optimal player's grid was solved for a different game configuration".into());
+            return Err(
+                "the optimal player's grid was solved for a different game configuration".into(),
+            );
         }
         if side == Side::Evader && self.grid.opponent != Opponent::Optimal {
             return Err(format!(

@@ -249,7 +249,9 @@ pub fn solve(
             .collect(),
     };
     let mut v: Vec<f64> = (0..grid.len())
-        .map(|n| (grid.r(n / (nb * np)) - cfg.capture_radius) / (cfg.pursuer.speed + cfg.evader.speed))
+        .map(|n| {
+            (grid.r(n / (nb * np)) - cfg.capture_radius) / (cfg.pursuer.speed + cfg.evader.speed)
+        })
         .collect();
     let mut vg = ValueGrid::new(cfg.clone(), *spec, opponent, grid, Vec::new());
     let r_outer = grid.r_outer();
@@ -291,7 +293,11 @@ pub fn solve(
         let order = sweeps % 4;
         let mut change: f64 = 0.0;
         for ii in 0..grid.n_r {
-            let i = if order % 2 == 0 { ii } else { grid.n_r - 1 - ii };
+            let i = if order % 2 == 0 {
+                ii
+            } else {
+                grid.n_r - 1 - ii
+            };
             for jj in 0..nb {
                 let j = if order < 2 { jj } else { nb - 1 - jj };
                 for k in 0..np {
@@ -338,7 +344,11 @@ pub fn solve(
         }
         sweeps += 1;
         residual = change;
-        quiet = if change < spec.tolerance { quiet + 1 } else { 0 };
+        quiet = if change < spec.tolerance {
+            quiet + 1
+        } else {
+            0
+        };
         if !progress(sweeps, residual) || quiet >= 2 {
             break;
         }

@@ -18,7 +18,11 @@ const MAX_FILE: u64 = 1 << 30;
 
 /// The default cache directory (see the module docs), or `None` when no variable names one.
 pub fn default_dir() -> Option<PathBuf> {
-    let env = |k: &str| std::env::var_os(k).filter(|v| !v.is_empty()).map(PathBuf::from);
+    let env = |k: &str| {
+        std::env::var_os(k)
+            .filter(|v| !v.is_empty())
+            .map(PathBuf::from)
+    };
     env("RGFACL_CACHE_DIR")
         .or_else(|| env("XDG_CACHE_HOME").map(|p| p.join("rgfacl")))
         .or_else(|| env("HOME").map(|p| p.join(".cache").join("rgfacl")))
@@ -81,7 +85,8 @@ pub fn save(grid: &ValueGrid, path: &Path) -> Result<(), String> {
 
 /// Reads a grid written by [`save`].
 pub fn load(path: &Path) -> Result<ValueGrid, String> {
-    let f = std::fs::File::open(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let f =
+        std::fs::File::open(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     let mut r = std::io::BufReader::new(f.take(MAX_FILE));
     let mut header = String::new();
     r.read_line(&mut header)

@@ -180,7 +180,8 @@ impl ValueGrid {
         let model = RelativeModel::new(&self.config);
         let up = self.pursuer_controls();
         let ue = self.evader_controls();
-        self.evader_search(&model, &up, &ue, s, self.evader_depth.max(1)).1
+        self.evader_search(&model, &up, &ue, s, self.evader_depth.max(1))
+            .1
     }
 
     fn evader_search(
@@ -200,7 +201,9 @@ impl ValueGrid {
                     Next::At(n) if depth <= 1 => {
                         self.config.dt + self.value_rel_as(&n, self.evader_reading)
                     }
-                    Next::At(n) => self.config.dt + self.evader_search(model, up, ue, &n, depth - 1).0,
+                    Next::At(n) => {
+                        self.config.dt + self.evader_search(model, up, ue, &n, depth - 1).0
+                    }
                 };
                 least = least.min(v);
                 if least <= best.0 {

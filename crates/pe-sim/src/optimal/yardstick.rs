@@ -23,11 +23,12 @@ pub const MAX_STEPS: usize = 3000;
 /// One start of Tables 2-4.
 #[derive(Debug, Clone, Serialize)]
 pub struct YardstickRow {
-    /// 2, 3 or 4.
+    /// 2 or 3 (Table 4 has Table 3's starts and evader), or 9 for the start of Figs. 4-9
+    /// (game 3, whose evader learns: no fixed law).
     pub table: u8,
     /// The evader's start (the pursuer at its configured pose).
     pub start: (f64, f64),
-    /// The table's evader law (`simple`, `intelligent`), or `learned` for Table 4.
+    /// The table's evader law (`simple`, `intelligent`), or `learned` for Figs. 4-9.
     pub evader: String,
     /// Upper value of the sampled game on the grid (s).
     pub value_upper: Option<f64>,
@@ -59,7 +60,7 @@ pub fn played(
     play_controllers(&mut g, pursuer, evader, MAX_STEPS, false).capture_time
 }
 
-/// The rows for every start of Tables 2-4, solving (or reading from `dir`) the value grids and
+/// The rows for every start of Tables 2-4 and Figs. 4-9, solving (or reading from `dir`) the value grids and
 /// the best responses to the simple and intelligent evaders on `spec`'s grid.
 pub fn yardstick(
     cfg: &GameConfig,
@@ -85,7 +86,7 @@ pub fn yardstick(
     let sets: [(u8, &[(f64, f64)], Option<usize>); 3] = [
         (2, &TABLE2_STARTS, Some(0)),
         (3, &TABLE3_STARTS, Some(1)),
-        (4, std::slice::from_ref(&GAME3_START), None),
+        (9, std::slice::from_ref(&GAME3_START), None),
     ];
     for (table, starts, law) in sets {
         for &(x, y) in starts {
@@ -122,7 +123,7 @@ pub fn yardstick(
 pub fn markdown(rows: &[YardstickRow]) -> String {
     let f = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.2}"));
     let mut s = String::from(
-        "| table | start | evader | V upper | V lower | BR grid | BR played | classical | opt vs opt | classical vs opt evader | opt vs law |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "| table (9: Figs. 4-9) | start | evader | V upper | V lower | BR grid | BR played | classical | opt vs opt | classical vs opt evader | opt vs law |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for r in rows {
         s += &format!(

@@ -9,7 +9,7 @@ use anyhow::{anyhow, Result};
 use clap::{Args, Subcommand};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
-use pe_sim::optimal::api::{parse_pose, spec_of, value_grids, value_of};
+use pe_sim::optimal::api::{check_domain, parse_pose, spec_of, value_grids, value_of};
 use pe_sim::optimal::solve::{Opponent, SolveSpec};
 use pe_sim::optimal::store::{default_dir, load_or_solve};
 use pe_sim::optimal::yardstick::{markdown, yardstick};
@@ -36,7 +36,14 @@ pub struct GridArgs {
 }
 
 impl GridArgs {
-    fn resolve(&self) -> Result<(pe_sim::config::GameConfig, String, SolveSpec, Option<PathBuf>)> {
+    fn resolve(
+        &self,
+    ) -> Result<(
+        pe_sim::config::GameConfig,
+        String,
+        SolveSpec,
+        Option<PathBuf>,
+    )> {
         let cfg = match &self.config {
             Some(p) => RunConfig::from_toml_file(p)?.game,
             None => Default::default(),
@@ -115,6 +122,7 @@ pub fn run_value_cmd(args: ValueArgs) -> Result<()> {
     let p = parse_pose("--pursuer", &args.pursuer).map_err(|e| anyhow!(e))?;
     let e = parse_pose("--evader", &args.evader).map_err(|e| anyhow!(e))?;
     let (cfg, level, spec, dir) = args.grid.resolve()?;
+    check_domain(&spec, &p, &e).map_err(|e| anyhow!(e))?;
     let grids = value_grids(&cfg, &spec, dir.as_deref(), &mut reporter(args.grid.quiet))
         .map_err(|e| anyhow!(e))?;
     let report = value_of(&grids, &level, &p, &e).map_err(|e| anyhow!(e))?;
@@ -146,7 +154,11 @@ pub fn run_optimal_cmd(args: OptimalArgs) -> Result<()> {
             for (name, spec, opponent) in [
                 ("upper value", spec, Opponent::Optimal),
                 ("lower value", lower, Opponent::Optimal),
-                ("best response to simple", spec, Opponent::Law(Strategy::SimpleEvader)),
+                (
+                    "best response to simple",
+                    spec,
+                    Opponent::Law(Strategy::SimpleEvader),
+                ),
                 (
                     "best response to intelligent",
                     spec,
@@ -154,16 +166,21 @@ pub fn run_optimal_cmd(args: OptimalArgs) -> Result<()> {
                 ),
             ] {
                 let t = Instant::now();
-                let (g, solved) = load_or_solve(dir.as_deref(), &cfg, &spec, opponent, &mut |k, r| {
-                    progress(name, k, r)
-                })
-                .map_err(|e| anyhow!(e))?;
+                let (g, solved) =
+                    load_or_solve(dir.as_deref(), &cfg, &spec, opponent, &mut |k, r| {
+                        progress(name, k, r)
+                    })
+                    .map_err(|e| anyhow!(e))?;
                 println!(
                     "{name}: {} nodes, {} sweeps, residual {:.1e} s, {} in {:.1} s",
                     g.stats.nodes,
                     g.stats.sweeps,
                     g.stats.residual,
-                    if solved { "solved" } else { "read from the cache" },
+                    if solved {
+                        "solved"
+                    } else {
+                        "read from the cache"
+                    },
                     t.elapsed().as_secs_f64()
                 );
             }
