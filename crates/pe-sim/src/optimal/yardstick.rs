@@ -60,6 +60,9 @@ pub fn played(
     play_controllers(&mut g, pursuer, evader, MAX_STEPS, false).capture_time
 }
 
+/// A table number, its starts and the index of its evader law's best response.
+type StartSet = (u8, &'static [(f64, f64)], Option<usize>);
+
 /// The rows for every start of Tables 2-4 and Figs. 4-9, solving (or reading from `dir`) the value grids and
 /// the best responses to the simple and intelligent evaders on `spec`'s grid.
 pub fn yardstick(
@@ -83,7 +86,7 @@ pub fn yardstick(
     let fin = |v: f64| v.is_finite().then_some(v);
     let p = CarState::new(cfg.pursuer.x, cfg.pursuer.y, cfg.pursuer.theta);
     let mut rows = Vec::new();
-    let sets: [(u8, &[(f64, f64)], Option<usize>); 3] = [
+    let sets: [StartSet; 3] = [
         (2, &TABLE2_STARTS, Some(0)),
         (3, &TABLE3_STARTS, Some(1)),
         (9, std::slice::from_ref(&GAME3_START), None),
