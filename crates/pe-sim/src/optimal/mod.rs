@@ -4,7 +4,7 @@
 //! the capture time when both sides play optimally; the pursuer's best response to a fixed
 //! evader law (Eqs. 30-32) is the least capture time against that law. Both are computed here
 //! on a polar grid of the relative state by semi-Lagrangian value iteration of the *sampled*
-//! game, one sample of the configured model at a time ([`model`], [`grid`], [`solve`]); the
+//! game, one sample of the configured model at a time ([`model`], [`grid`], [`solve`](mod@solve)); the
 //! optimal players steer by one-step lookahead on the grid ([`value`], [`player`]).
 //! `docs/optimal.md` gives the method, its measured error and the results.
 

@@ -9,7 +9,7 @@
 //! [`crate::dynamics::step_car_with`], and the evader is then re-expressed in the moved
 //! pursuer's frame.
 //!
-//! This file holds the solver's few trigonometric calls ([`trig`]), so that they can be swapped
+//! This file holds the solver's few trigonometric calls (the private module `trig`), so that they can be swapped
 //! for a deterministic maths module in one place.
 
 use crate::config::{CaptureTest, GameConfig};

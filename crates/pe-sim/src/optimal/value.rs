@@ -88,7 +88,7 @@ impl ValueGrid {
     }
 
     /// The interpolated value (s, steps $\times T$) at a relative state: 0 inside the capture
-    /// radius, extended linearly beyond the grid (see [`super::solve`]). Escapes read as
+    /// radius, extended linearly beyond the grid (see [the solver](mod@super::solve)). Escapes read as
     /// `v_cap` or more.
     pub fn value_rel(&self, s: &Relative) -> f64 {
         self.value_rel_as(s, Reading::Interpolated)

@@ -23,7 +23,7 @@ pub struct GridArgs {
     /// [default: 0].
     #[arg(long, value_name = "L", allow_hyphen_values = true)]
     level: Option<String>,
-    /// A TOML run configuration; its [game] section is the game solved.
+    /// A TOML run configuration; its `[game]` section is the game solved.
     #[arg(long, value_name = "FILE.toml")]
     config: Option<PathBuf>,
     /// Where grids are cached [default: $RGFACL_CACHE_DIR, $XDG_CACHE_HOME/rgfacl or
