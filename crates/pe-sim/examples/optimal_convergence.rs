@@ -3,7 +3,8 @@
 //!
 //!     cargo run --release -p pe-sim --example optimal_convergence -- 0    # level 0, 1 or 2
 //!
-//! `LOWER=1` solves the lower value instead; `TOL=1e-5` sets the tolerance (the table's runs).
+//! `LOWER=1` solves the lower value instead; `TOL=1e-5` sets the tolerance (the table's runs);
+//! `RMAX=24` moves the outer radius (the far-field check).
 
 use pe_sim::config::GameConfig;
 use pe_sim::dynamics::CarState;
@@ -18,6 +19,9 @@ fn main() {
     spec.evader_first = std::env::var("LOWER").is_ok();
     if let Some(t) = std::env::var("TOL").ok().and_then(|v| v.parse().ok()) {
         spec.tolerance = t;
+    }
+    if let Some(r) = std::env::var("RMAX").ok().and_then(|v| v.parse().ok()) {
+        spec.resolution.r_max = r;
     }
     let g = solve(
         &GameConfig::default(),
