@@ -26,7 +26,7 @@ pub struct GridArgs {
     /// A TOML run configuration; its `[game]` section is the game solved.
     #[arg(long, value_name = "FILE.toml")]
     config: Option<PathBuf>,
-    /// Where grids are cached [default: $RGFACL_CACHE_DIR, $XDG_CACHE_HOME/rgfacl or
+    /// Where grids are cached, used as given [default: $RGFACL_CACHE_DIR, $XDG_CACHE_HOME/rgfacl or
     /// ~/.cache/rgfacl, then optimal/].
     #[arg(long, value_name = "DIR")]
     cache: Option<PathBuf>,
