@@ -287,7 +287,7 @@ pub fn solve(
         }
     };
     let mut sweeps = 0;
-    let mut residual = f64::INFINITY;
+    let mut residual = f64::MAX;
     let mut quiet = 0;
     while sweeps < spec.max_sweeps {
         let order = sweeps % 4;

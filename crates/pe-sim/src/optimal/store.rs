@@ -1,8 +1,8 @@
 //! Grids cached on disk: solved on first use, then read back.
 //!
 //! A grid file is one line of JSON (the [`ValueGrid`] without its values) followed by the node
-//! values as little-endian `f32`. The file name is a hash of the game, the spec and the
-//! opponent, so a change in any of them (for example a new default integrator) solves afresh
+//! values as little-endian `f32`. The file name is a hash of the game, the spec, the
+//! opponent and the solver's version ([`SOLVER_VERSION`]), so a change in any of them (for example a new default integrator) solves afresh
 //! instead of reading a stale grid. The directory is `$RGFACL_CACHE_DIR`, else
 //! `$XDG_CACHE_HOME/rgfacl`, else `$HOME/.cache/rgfacl`, with `optimal/` below it.
 
@@ -12,6 +12,10 @@ use std::path::{Path, PathBuf};
 use super::solve::{solve, Opponent, SolveSpec};
 use super::value::ValueGrid;
 use crate::config::GameConfig;
+
+/// Bumped whenever the solver's arithmetic changes, so that grids solved by an older solver
+/// are solved afresh rather than read (part of every file's key).
+pub const SOLVER_VERSION: u32 = 1;
 
 /// Largest grid file read (bytes).
 const MAX_FILE: u64 = 1 << 30;
@@ -50,7 +54,8 @@ fn key(cfg: &GameConfig, spec: &SolveSpec, opponent: Opponent) -> String {
     c.evader.theta = 0.0;
     c.reward = Default::default();
     c.capture_reward = 0.0;
-    serde_json::to_string(&(c, spec, opponent)).expect("plain data serialises")
+    serde_json::to_string(&(SOLVER_VERSION, env!("CARGO_PKG_VERSION"), c, spec, opponent))
+        .expect("plain data serialises")
 }
 
 /// The file a grid is cached in, within `dir`.
@@ -139,4 +144,45 @@ pub fn load_or_solve(
         save(&g, p)?;
     }
     Ok((g, true))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::optimal::grid::PolarGrid;
+
+    #[test]
+    fn grids_round_trip_and_bad_files_are_refused() {
+        let cfg = GameConfig::default();
+        let spec = SolveSpec::ci();
+        let grid = PolarGrid::new(spec.resolution, cfg.capture_radius);
+        let values: Vec<f64> = (0..grid.len()).map(|i| (i % 977) as f64 * 0.25).collect();
+        let g = ValueGrid::new(cfg.clone(), spec, Opponent::Optimal, grid, values.clone());
+        let dir = std::env::temp_dir().join(format!("rgfacl-store-{}", std::process::id()));
+        let path = path_in(&dir, &cfg, &spec, Opponent::Optimal);
+        save(&g, &path).unwrap();
+        let back = load(&path).unwrap();
+        assert_eq!(back.values, values);
+        assert_eq!(back.grid, g.grid);
+        // Another opponent or a moved start pose: another file, or the same one.
+        assert_ne!(
+            path,
+            path_in(
+                &dir,
+                &cfg,
+                &spec,
+                Opponent::Law(crate::strategy::Strategy::SimpleEvader)
+            )
+        );
+        let mut moved = cfg.clone();
+        moved.pursuer.x = 3.0;
+        assert_eq!(path, path_in(&dir, &moved, &spec, Opponent::Optimal));
+        // A truncated file is refused with a message.
+        let bytes = std::fs::read(&path).unwrap();
+        std::fs::write(&path, &bytes[..bytes.len() - 3]).unwrap();
+        assert!(load(&path).unwrap_err().contains("bytes of values"));
+        std::fs::write(&path, b"not json\n").unwrap();
+        assert!(load(&path).unwrap_err().contains("not a grid file"));
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 }

@@ -76,7 +76,7 @@ impl ValueGrid {
             values,
             stats: SolveStats {
                 sweeps: 0,
-                residual: f64::INFINITY,
+                residual: f64::MAX,
                 converged: false,
                 seconds: 0.0,
                 nodes: grid.len(),
