@@ -19,6 +19,7 @@
 //! | `_core.load_checkpoint` | [`pe_sim::experiment::Checkpoint::load`] |
 //! | `_core.baird` | [`fuzzy_core::baird::run`] |
 //! | `_core.math` | [`fuzzy_core::math`] |
+//! | `_core.game_value` | [`pe_sim::optimal::api`] |
 //! | `_core.stats_*` | [`pe_sim::stats`] |
 //!
 //! Errors are mapped to Python exceptions in one place, [`error`].
@@ -37,6 +38,7 @@ pub mod experiment;
 pub mod fis;
 pub mod game;
 pub mod math;
+pub mod optimal;
 pub mod paper;
 pub mod play;
 pub mod stats;
@@ -62,6 +64,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(experiment::load_checkpoint, m)?)?;
     m.add_function(wrap_pyfunction!(baird::baird, m)?)?;
     m.add_function(wrap_pyfunction!(math::math, m)?)?;
+    m.add_function(wrap_pyfunction!(optimal::game_value, m)?)?;
     stats::register(m)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_plan, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_prepare, m)?)?;
