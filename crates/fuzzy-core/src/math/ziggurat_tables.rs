@@ -1,15 +1,15 @@
 //! The normal ziggurat's tables (R, the layers' x and f values), copied from the `rand_distr`
 //! crate 0.5.1 (`src/ziggurat_tables.rs`, generated there by `ziggurat_tables.py`), so that
-//! [`super::normal::standard_normal`] draws what `rand_distr::StandardNormal` draws. Its notice:
-//!
-//! Copyright 2018 Developers of the Rand project.
-//! Copyright 2013 The Rust Project Developers.
-//!
-//! Licensed under the Apache License, Version 2.0 <LICENSE-APACHE or
-//! https://www.apache.org/licenses/LICENSE-2.0> or the MIT license
-//! <LICENSE-MIT or https://opensource.org/licenses/MIT>, at your
-//! option. This file may not be copied, modified, or distributed
-//! except according to those terms.
+//! [`super::normal::standard_normal`] draws what `rand_distr::StandardNormal` draws. Its notice follows.
+
+// Copyright 2018 Developers of the Rand project.
+// Copyright 2013 The Rust Project Developers.
+//
+// Licensed under the Apache License, Version 2.0 <LICENSE-APACHE or
+// https://www.apache.org/licenses/LICENSE-2.0> or the MIT license
+// <LICENSE-MIT or https://opensource.org/licenses/MIT>, at your
+// option. This file may not be copied, modified, or distributed
+// except according to those terms.
 
 pub(super) const ZIG_NORM_R: f64 = 3.654152885361008796;
 #[rustfmt::skip]
