@@ -4,7 +4,10 @@ reference."""
 
 from __future__ import annotations
 
+import csv
 import itertools
+from pathlib import Path
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -44,3 +47,13 @@ def gradient(means: F64, sigmas: F64, k: F64, x: F64) -> tuple[float, F64, F64, 
             dm[i, j] = 2 * dx / sigmas[i, j] ** 2 * acc  # Eq. 77
             ds[i, j] = 2 * dx**2 / sigmas[i, j] ** 3 * acc  # Eq. 61
     return z, dk, dm, ds
+
+
+def write_path(path: Path, game: dict[str, Any]) -> None:
+    """Write a played game's path as the CSV that `rgfacl eval --path` and run folders hold."""
+    cols = ["t", "x_p", "y_p", "theta_p", "x_e", "y_e", "theta_e", "d"]
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(cols)
+        for row in zip(*(game["path"][c] for c in cols)):
+            w.writerow([repr(float(v)) for v in row])

@@ -5,7 +5,6 @@ command line)."""
 
 from __future__ import annotations
 
-import csv
 import math
 from pathlib import Path
 
@@ -14,6 +13,7 @@ import numpy as np
 import pytest
 
 import rgfacl
+from reference import write_path
 from rgfacl import figures, plot
 
 Image = pytest.importorskip("PIL.Image")
@@ -146,17 +146,8 @@ def test_record_video_of_the_env(tmp_path: Path) -> None:
     assert secs == pytest.approx((steps + 1) / 20, abs=0.06)
 
 
-def _write_path(path: Path, game: dict) -> None:
-    cols = ["t", "x_p", "y_p", "theta_p", "x_e", "y_e", "theta_e", "d"]
-    with open(path, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(cols)
-        for row in zip(*(game["path"][c] for c in cols)):
-            w.writerow([repr(float(v)) for v in row])
-
-
 def test_figures_animate(game: dict, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    _write_path(tmp_path / "eval_path.csv", game)
+    write_path(tmp_path / "eval_path.csv", game)
     (tmp_path / "notes.csv").write_text("a,b\n1,2\n")  # not a path: left alone
     assert figures.main([str(tmp_path), "--animate", "--every", "4"]) == 0
     out = capsys.readouterr().out
@@ -178,7 +169,7 @@ def test_figures_animate(game: dict, tmp_path: Path, capsys: pytest.CaptureFixtu
 )
 def test_figures_animate_errors(game: dict, tmp_path: Path, capsys: pytest.CaptureFixture[str],
                                 args: list[str], message: str) -> None:
-    _write_path(tmp_path / "eval_path.csv", game)
+    write_path(tmp_path / "eval_path.csv", game)
     assert figures.main([str(tmp_path), *args]) == 2
     err = capsys.readouterr().err
     assert err.strip() == message

@@ -2,31 +2,22 @@
 
 from __future__ import annotations
 
-import csv
 from pathlib import Path
 
 import pytest
 
 import rgfacl
+from reference import write_path
 from rgfacl import figures
 
 pytest.importorskip("matplotlib")
 
 
-def _write_path(path: Path, game: dict) -> None:
-    cols = ["t", "x_p", "y_p", "theta_p", "x_e", "y_e", "theta_e", "d"]
-    with open(path, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(cols)
-        for row in zip(*(game["path"][c] for c in cols)):
-            w.writerow([repr(float(v)) for v in row])
-
-
 def test_figures_from_a_run_folder(tmp_path: Path) -> None:
     fig = tmp_path / "figure6"
     fig.mkdir()
-    _write_path(fig / "learned_path_trial00.csv", rgfacl.play(game=1, evader_start=(-10, -10)))
-    _write_path(fig / "classical_path.csv", rgfacl.play(game=1, evader_start=(-10, -10)))
+    write_path(fig / "learned_path_trial00.csv", rgfacl.play(game=1, evader_start=(-10, -10)))
+    write_path(fig / "classical_path.csv", rgfacl.play(game=1, evader_start=(-10, -10)))
     table = tmp_path / "table3"
     table.mkdir()
     (table / "curves.csv").write_text(
