@@ -120,11 +120,25 @@ fn two_by_two_grid_rows_and_thread_count_independence() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// The trial files of `.partial/`, by name.
+fn partial_units(out: &Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(out.join(".partial"))
+        .map(|d| {
+            d.filter_map(Result::ok)
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .filter(|n| n.ends_with(".json") && !n.starts_with('.'))
+                .collect()
+        })
+        .unwrap_or_default();
+    v.sort();
+    v
+}
+
 #[test]
-fn resume_after_sigkill_gives_the_same_bytes() {
+fn resume_after_sigkill_keeps_the_finished_trials_of_unfinished_points() {
     let dir = scratch("kill");
-    // Eight points, each long enough that the sweep is still running when the first point
-    // files appear.
+    // Four points of three trials, each trial long enough that the kill lands between two
+    // trials of one point.
     let grid = write(
         &dir,
         "grid.toml",
@@ -133,51 +147,50 @@ game = 2
 algorithms = ["rgfacl"]
 episodes = 12
 steps = 1500
-trials = 2
+trials = 3
 validation_starts = 2
 
 [grid]
-"learner.gamma" = [0.7, 0.8, 0.9, 0.95]
+"learner.gamma" = [0.8, 0.9]
 "learner.sigma_n.start" = [1.0, 1.5]
 "#,
     );
     let full = dir.join("full");
     sweep(&grid, &full, &[], None);
+    assert!(!full.join(".partial").exists());
 
     let cut = dir.join("cut");
+    // One thread: the trials run in order, so the first trial file is point 0's first trial.
     let mut child = Command::new(env!("CARGO_BIN_EXE_rgfacl"))
         .args(["sweep", "--grid", grid.to_str().unwrap(), "--out"])
         .arg(&cut)
         .arg("--quiet")
+        .env("RAYON_NUM_THREADS", "1")
         .stdout(Stdio::null())
         .stderr(Stdio::null())
         .spawn()
         .unwrap();
     let t0 = Instant::now();
-    let points = cut.join("points");
-    let done = || {
-        std::fs::read_dir(&points)
-            .map(|d| {
-                d.filter_map(Result::ok)
-                    .filter(|e| e.file_name().to_string_lossy().ends_with(".json"))
-                    .filter(|e| !e.file_name().to_string_lossy().starts_with('.'))
-                    .count()
-            })
-            .unwrap_or(0)
-    };
-    while done() < 2 && t0.elapsed() < Duration::from_secs(300) {
-        std::thread::sleep(Duration::from_millis(5));
+    while partial_units(&cut).is_empty() && t0.elapsed() < Duration::from_secs(300) {
+        std::thread::sleep(Duration::from_millis(2));
     }
     child.kill().unwrap(); // SIGKILL on Unix
     child.wait().unwrap();
-    let finished = done();
+    let kept = partial_units(&cut);
+    let of_point = |p: usize| {
+        kept.iter()
+            .filter(|n| n.starts_with(&format!("point{p:04}__")))
+            .count()
+    };
     assert!(
-        (2..8).contains(&finished),
-        "the kill should land mid-sweep: {finished} of 8 points were written"
+        (0..4).any(|p| (1..3).contains(&of_point(p))),
+        "the kill should land inside a point (between two of its three trials): {kept:?}"
     );
-    assert!(!cut.join("rows.json").exists(), "killed before assembling");
+    assert!(!cut.join("rows.json").exists(), "killed before the rows");
+    let manifest = read(&cut.join("manifest.json"));
+    assert!(manifest.contains("\"running\""), "{manifest}");
 
-    // Without --resume the folder is refused; with it, the rest is run.
+    // Without --resume the folder is refused; with it, only the rest is trained.
     let o = rgfacl_env(
         &[
             "sweep",
@@ -191,7 +204,16 @@ validation_starts = 2
     );
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("--resume"));
-    sweep(&grid, &cut, &["--resume"], None);
+    // --resume DIR alone reads the folder's grid.toml.
+    let o = rgfacl_env(&["sweep", "--resume", cut.to_str().unwrap()], None);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    let resumed = format!(
+        "{} of 12 trials trained now, {} resumed",
+        12 - kept.len(),
+        kept.len()
+    );
+    assert!(err.contains(&resumed), "expected `{resumed}` in: {err}");
     for f in FILES {
         assert_eq!(
             read(&full.join(f)),
@@ -199,27 +221,36 @@ validation_starts = 2
             "{f} differs after resume"
         );
     }
-    for i in 0..8 {
-        let p = format!("points/{i:04}.json");
-        assert_eq!(read(&full.join(&p)), read(&cut.join(&p)), "{p}");
-    }
-    // A different grid (here: another seed) cannot resume into the folder.
+    assert_eq!(
+        read(&full.join("manifest.json")),
+        read(&cut.join("manifest.json"))
+    );
+    assert!(!cut.join(".partial").exists());
+    // A different grid (here: another seed) cannot resume into the folder, and a complete
+    // folder has nothing to resume.
     let o = rgfacl_env(
         &[
             "sweep",
             "--grid",
             grid.to_str().unwrap(),
-            "--out",
+            "--resume",
             cut.to_str().unwrap(),
             "--seed",
             "2",
-            "--resume",
             "--quiet",
         ],
         None,
     );
     assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("different sweep"));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("differs in seed, config"), "{err}");
+    let o = rgfacl_env(&["sweep", "--resume", cut.to_str().unwrap()], None);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("already complete"));
+    // --force clears a folder holding another sweep.
+    let other = write(&dir, "other.toml", GRID_2X2);
+    sweep(&other, &cut, &["--force"], None);
+    assert!(read(&cut.join("grid.toml")).contains("qlfis"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -256,6 +287,15 @@ fn bad_grids_are_one_line_errors_before_anything_runs() {
     }
     let msg = assert_bad_input(&["sweep", "--grid", "/no/such/grid.toml", "--out", "x"]);
     assert!(msg.contains("/no/such/grid.toml"), "{msg}");
+    // Where to write: --out DIR or --resume DIR, not both, not neither; --force needs --out.
+    let msg = assert_bad_input(&["sweep", "--grid", "/no/such/grid.toml"]);
+    assert!(msg.contains("--out") && msg.contains("--resume"), "{msg}");
+    let msg = assert_bad_input(&["sweep", "--grid", "g.toml", "--out", "a", "--resume", "b"]);
+    assert!(msg.contains("cannot be used with"), "{msg}");
+    let msg = assert_bad_input(&["sweep", "--grid", "g.toml", "--resume", "b", "--force"]);
+    assert!(msg.contains("--force"), "{msg}");
+    let msg = assert_bad_input(&["sweep", "--resume", dir.join("nothing").to_str().unwrap()]);
+    assert!(msg.contains("grid.toml"), "{msg}");
     let grid = write(&dir, "ok.toml", GRID_2X2);
     assert_bad_input(&[
         "sweep",

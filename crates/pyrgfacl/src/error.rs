@@ -153,6 +153,9 @@ impl From<Error> for PyErr {
             Error::Experiment(e) => experiment_error(e),
             Error::Batch(e) => PyValueError::new_err(e.to_string()),
             Error::Agent(e) => PyValueError::new_err(e.to_string()),
+            Error::Sweep(pe_sim::experiment::sweep::SweepError::Experiment(e)) => {
+                experiment_error(e)
+            }
             Error::Sweep(e) => PyValueError::new_err(e.to_string()),
             Error::Arg(msg) => PyValueError::new_err(msg),
             Error::Py(e) => e,

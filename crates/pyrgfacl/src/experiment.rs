@@ -144,7 +144,7 @@ where
 }
 
 /// The folder policy of `force` and `resume`.
-fn folder_mode(force: bool, resume: bool) -> Result<FolderMode> {
+pub(crate) fn folder_mode(force: bool, resume: bool) -> Result<FolderMode> {
     match (force, resume) {
         (true, true) => Err(arg("give at most one of force=True and resume=True")),
         (true, false) => Ok(FolderMode::Force),

@@ -67,10 +67,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(optimal::game_value, m)?)?;
     stats::register(m)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_plan, m)?)?;
-    m.add_function(wrap_pyfunction!(sweep::sweep_prepare, m)?)?;
-    m.add_function(wrap_pyfunction!(sweep::sweep_point, m)?)?;
-    m.add_function(wrap_pyfunction!(sweep::sweep_save, m)?)?;
-    m.add_function(wrap_pyfunction!(sweep::sweep_assemble, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_open, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_trial, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_store, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_run, m)?)?;
     Ok(())
 }

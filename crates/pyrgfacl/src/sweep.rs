@@ -1,30 +1,30 @@
 //! `rgfacl._core.sweep_*`, the bindings of [`pe_sim::experiment::sweep`]: the pieces
 //! `rgfacl.sweep` puts together, for the local backend (one call, [`sweep_run`]) and for the
-//! Ray backend (plan, prepare, one [`sweep_point`] per Ray task, save, assemble). Every piece
+//! Ray backend (open the folder, one [`sweep_trial`] per Ray task, store each result, then
+//! [`sweep_run`] on the complete folder, which trains nothing and writes the rows). Every piece
 //! takes the *resolved* grid text ([`sweep_plan`]'s first result), which names no file, so a
-//! Ray worker on another machine needs nothing but the text and its index.
+//! Ray worker on another machine needs nothing but the text and its trial's key.
 //!
 //! | Python | Rust |
 //! |---|---|
 //! | `sweep_plan(text, origin=None, trials=None, seed=None)` -> `(resolved, points, axes)` | [`SweepRequest::resolve`], [`SweepPlan::resolved_toml`] |
-//! | `sweep_prepare(resolved, out, resume)` -> indices still to run | [`prepare_folder`] |
-//! | `sweep_point(resolved, index, threads=None)` -> the point's JSON | [`run_point`], [`point_json`] |
-//! | `sweep_save(resolved, out, point)` | [`SweepPlan::parse_point`], [`save_point`] |
-//! | `sweep_assemble(resolved, out)` -> `rows.json`'s text | [`assemble`] |
-//! | `sweep_run(resolved, out, resume, progress=False)` -> `rows.json`'s text | [`run_sweep`] |
+//! | `sweep_open(resolved, out, force=False, resume=False)` -> trials still to run, `[(point, algorithm, trial)]` | [`open_sweep`] |
+//! | `sweep_trial(resolved, point, algorithm, trial)` -> the trial file's JSON | [`train_trial_unit`] |
+//! | `sweep_store(resolved, out, point, algorithm, trial, unit)` | [`store_trial_unit`] |
+//! | `sweep_run(resolved, out, force=False, resume=False, progress=False)` -> `rows.json`'s text | [`run_sweep`] |
 //!
-//! The GIL is released while points run.
+//! The GIL is released while trials run.
 
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
+use fuzzy_core::Algorithm;
 use pe_sim::control::FolderMode;
 use pe_sim::experiment::sweep::{
-    assemble, point_json, prepare_folder, run_point, run_sweep, save_point, SweepPlan, SweepRequest,
+    open_sweep, run_sweep, store_trial_unit, train_trial_unit, SweepPlan, SweepRequest, TrialKey,
 };
 use pyo3::prelude::*;
 
-use crate::experiment::{detached, write_stderr};
+use crate::experiment::{detached, folder_mode};
 
 use crate::convert::{count, seed as seed_arg};
 use crate::error::{arg, Result};
@@ -35,6 +35,19 @@ fn plan_of(resolved: &str) -> Result<SweepPlan> {
         ..Default::default()
     }
     .resolve()?)
+}
+
+fn key_of(point: &Bound<'_, PyAny>, algorithm: &str, trial: &Bound<'_, PyAny>) -> Result<TrialKey> {
+    let index = |v: &Bound<'_, PyAny>, what: &str| -> Result<usize> {
+        usize::try_from(crate::convert::whole(v, what)?)
+            .map_err(|_| arg(format!("{what} must be a whole number >= 0, got {v}")))
+    };
+    let algorithm: Algorithm = algorithm.parse().map_err(|e| arg(format!("{e}")))?;
+    Ok(TrialKey {
+        point: index(point, "point")?,
+        algorithm,
+        trial: index(trial, "trial")?,
+    })
 }
 
 /// Resolve a grid file's text: `(resolved grid text, number of points, axes)`.
@@ -58,88 +71,82 @@ pub fn sweep_plan(
     Ok((plan.resolved_toml(), plan.len(), plan.axes.clone()))
 }
 
-/// Write `out/grid.toml` (or, with `resume`, check it) and return the points still to run.
+/// Open `out` for the sweep (write `manifest.json` and `grid.toml`, under the folder policy of
+/// `force` and `resume`) and return the trials it does not hold yet, as
+/// `(point, algorithm, trial)` tuples in order.
 #[pyfunction]
-pub fn sweep_prepare(resolved: &str, out: PathBuf, resume: bool) -> Result<Vec<usize>> {
-    Ok(prepare_folder(&plan_of(resolved)?, &out, resume)?)
+#[pyo3(signature = (resolved, out, force = false, resume = false))]
+pub fn sweep_open(
+    resolved: &str,
+    out: PathBuf,
+    force: bool,
+    resume: bool,
+) -> Result<Vec<(usize, String, usize)>> {
+    let plan = plan_of(resolved)?;
+    let (_, todo) = open_sweep(&plan, &out, folder_mode(force, resume)?)?;
+    Ok(todo
+        .into_iter()
+        .map(|k| (k.point, k.algorithm.name().to_string(), k.trial))
+        .collect())
 }
 
-/// Run point `index` of a resolved grid (on `threads` threads, all by default) and return its
-/// result as the JSON text of `points/NNNN.json`.
+/// Train one trial of a resolved grid (on this thread) and return its trial file's JSON text.
 #[pyfunction]
-#[pyo3(signature = (resolved, index, threads = None))]
-pub fn sweep_point(
+pub fn sweep_trial(
     py: Python<'_>,
     resolved: &str,
-    index: &Bound<'_, PyAny>,
-    threads: Option<&Bound<'_, PyAny>>,
+    point: &Bound<'_, PyAny>,
+    algorithm: &str,
+    trial: &Bound<'_, PyAny>,
 ) -> Result<String> {
     let plan = plan_of(resolved)?;
-    let index = usize::try_from(crate::convert::whole(index, "index")?)
-        .map_err(|_| arg(format!("index must be a whole number >= 0, got {index}")))?;
-    let threads = threads.map(|t| count(t, "threads")).transpose()?;
-    let pool = match threads {
-        None => None,
-        Some(n) => Some(
-            rayon::ThreadPoolBuilder::new()
-                .num_threads(n)
-                .build()
-                .map_err(|e| arg(format!("cannot start {n} threads: {e}")))?,
-        ),
-    };
-    // Detached with signal checks: Ctrl-C stops the point between episodes.
+    let key = key_of(point, algorithm, trial)?;
+    // Detached with signal checks: Ctrl-C stops the trial between episodes.
     let r = detached(py, "", 0, false, FolderMode::New, |control| {
-        let work = || run_point(&plan, index, control).map(|r| point_json(&r));
-        match &pool {
-            None => work(),
-            Some(pool) => pool.install(work),
-        }
+        train_trial_unit(&plan, key, control)
     })?;
     Ok(r?)
 }
 
-/// Check a point's JSON against the grid and write it as `out/points/NNNN.json`.
+/// Check a trial file's text (from [`sweep_trial`]) against the grid and record it in the
+/// sweep folder `out` (opened by [`sweep_open`]).
 #[pyfunction]
-pub fn sweep_save(resolved: &str, out: PathBuf, point: &str) -> Result<usize> {
+pub fn sweep_store(
+    resolved: &str,
+    out: PathBuf,
+    point: &Bound<'_, PyAny>,
+    algorithm: &str,
+    trial: &Bound<'_, PyAny>,
+    unit: &str,
+) -> Result<()> {
     let plan = plan_of(resolved)?;
-    let r = plan.parse_point(point, "from a worker")?;
-    save_point(&out, &r)?;
-    Ok(r.point)
+    let key = key_of(point, algorithm, trial)?;
+    Ok(store_trial_unit(&plan, &out, key, unit)?)
 }
 
-/// Assemble `rows.json`, `rows.csv` and `games.csv` from the point files; returns `rows.json`'s
-/// text.
+/// The local backend: open `out`, train every trial still to run (all points' trials in one
+/// rayon pool), write the rows and mark the folder complete; returns `rows.json`'s text. With
+/// `progress`, a progress line on `sys.stderr` as the episodes go by.
 #[pyfunction]
-pub fn sweep_assemble(py: Python<'_>, resolved: &str, out: PathBuf) -> Result<String> {
-    let plan = plan_of(resolved)?;
-    let run = py.detach(|| assemble(&plan, &out))?;
-    Ok(run.rows_json())
-}
-
-/// The local backend: every point still to run, points and trials in one rayon pool; returns
-/// `rows.json`'s text. With `progress`, one `rgfacl sweep: k/n points` line per finished point
-/// on `sys.stderr`.
-#[pyfunction]
-#[pyo3(signature = (resolved, out, resume = false, progress = false))]
+#[pyo3(signature = (resolved, out, force = false, resume = false, progress = false))]
 pub fn sweep_run(
     py: Python<'_>,
     resolved: &str,
     out: PathBuf,
+    force: bool,
     resume: bool,
     progress: bool,
 ) -> Result<String> {
     let plan = plan_of(resolved)?;
-    let total = plan.len();
-    let done = AtomicUsize::new(0);
-    let on_point = || {
-        let k = done.fetch_add(1, Ordering::Relaxed) + 1;
-        if progress {
-            write_stderr(&format!("rgfacl sweep: {k}/{total} points run\n"));
-        }
-    };
-    // Detached with signal checks: Ctrl-C stops the sweep; the finished points stay on disk.
-    let run = detached(py, "", 0, false, FolderMode::New, |control| {
-        run_sweep(&plan, &out, resume, &on_point, control)
-    })??;
+    let mode = folder_mode(force, resume)?;
+    // Detached with signal checks: Ctrl-C stops the sweep; the finished trials stay on disk.
+    let run = detached(
+        py,
+        "rgfacl sweep",
+        plan.total_episodes(),
+        progress,
+        mode,
+        |control| run_sweep(&plan, &out, mode, control),
+    )??;
     Ok(run.rows_json())
 }

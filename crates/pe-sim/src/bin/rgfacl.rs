@@ -81,7 +81,7 @@ struct OutArgs {
     out: Option<PathBuf>,
 
     /// Clear the output folder first, whatever it holds.
-    #[arg(long, requires = "out")]
+    #[arg(long, requires = "out", conflicts_with = "resume")]
     force: bool,
 
     /// Continue the interrupted run in DIR (same command, configuration and version) from the
@@ -173,15 +173,28 @@ fn run_baird_cmd(args: BairdArgs) -> Result<()> {
 }
 
 #[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("folder").required(true).args(["out", "resume"])))]
 struct SweepArgs {
     /// The grid file: `[sweep]` (what each point runs), `[grid]` (full product of dotted config
-    /// keys) or `[[points]]` (listed points), optional `[base]` or `base = FILE`.
+    /// keys) or `[[points]]` (listed points), optional `[base]` or `base = FILE`
+    /// [default with --resume: the folder's grid.toml].
     #[arg(long, value_name = "GRID.toml")]
-    grid: PathBuf,
+    grid: Option<PathBuf>,
 
-    /// Output folder: grid.toml, points/NNNN.json, then rows.json, rows.csv, games.csv.
+    /// Output folder: manifest.json, grid.toml, then rows.json, rows.csv, games.csv; a folder
+    /// holding anything but this same sweep is refused unless --force.
+    #[arg(long, value_name = "DIR", conflicts_with = "resume")]
+    out: Option<PathBuf>,
+
+    /// Clear the output folder first, whatever it holds.
+    #[arg(long, requires = "out", conflicts_with = "resume")]
+    force: bool,
+
+    /// Continue the interrupted sweep in DIR (same grid, --trials, --seed and version) from
+    /// the trials it finished, those of unfinished points included; the finished folder is
+    /// the same, byte for byte, as an uninterrupted sweep's.
     #[arg(long, value_name = "DIR")]
-    out: PathBuf,
+    resume: Option<PathBuf>,
 
     /// Trials per learner and point instead of the grid's.
     #[arg(long, value_name = "N", value_parser = parse_count)]
@@ -190,10 +203,6 @@ struct SweepArgs {
     /// Run seed instead of the grid's; trial k is seeded from (seed, k) at every point.
     #[arg(long, value_name = "S")]
     seed: Option<u64>,
-
-    /// Continue the sweep already in DIR: skip the points whose files are there.
-    #[arg(long)]
-    resume: bool,
 
     /// No progress bar and no notes on stderr.
     #[arg(long)]
@@ -631,36 +640,36 @@ fn run_export_cmd(args: ExportArgs) -> Result<()> {
 }
 
 fn run_sweep_cmd(args: SweepArgs) -> Result<()> {
-    use pe_sim::experiment::sweep::{prepare_folder, run_sweep, SweepRequest};
-    let mut req = SweepRequest::from_file(&args.grid)?;
+    use pe_sim::experiment::sweep::{run_sweep, SweepError, SweepRequest};
+    let (dir, mode) = match (args.resume, args.out) {
+        (Some(dir), _) => (dir, FolderMode::Resume),
+        (None, Some(dir)) if args.force => (dir, FolderMode::Force),
+        (None, Some(dir)) => (dir, FolderMode::New),
+        (None, None) => unreachable!("clap requires --out or --resume"),
+    };
+    let grid = args.grid.unwrap_or_else(|| dir.join("grid.toml"));
+    let mut req = SweepRequest::from_file(&grid)?;
     req.trials = args.trials;
     req.seed = args.seed;
     let plan = req.resolve()?;
-    let todo = prepare_folder(&plan, &args.out, args.resume)?;
-    let bar = progress_bar(plan.len() as u64, "points", args.quiet);
-    bar.set_position((plan.len() - todo.len()) as u64);
-    let nothing = || {};
-    let control = Control::new(&nothing).with_cancel(&CANCEL);
-    let run = run_sweep(&plan, &args.out, true, &|| bar.inc(1), &control);
+    let bar = progress_bar(plan.total_episodes(), "episodes", args.quiet);
+    let tick = || bar.inc(1);
+    let control = Control::new(&tick).with_cancel(&CANCEL).with_folder(mode);
+    let run = run_sweep(&plan, &dir, mode, &control);
     bar.finish_and_clear();
     let run = match run {
-        Err(pe_sim::experiment::sweep::SweepError::Interrupted) => {
-            return Err(Stopped(format!(
-                "interrupted: the finished points are kept in `{}`; rerun the same command \
-                 with --resume to continue",
-                args.out.display()
-            ))
-            .into())
-        }
+        Err(SweepError::Experiment(e)) => return Err(stopped(e, &dir)),
         run => run?,
     };
     if !args.quiet {
+        let trials = plan.len() * plan.algorithms.len() * plan.trials;
         eprintln!(
-            "{} points ({} run now), {} rows: wrote {}",
+            "{} points, {} rows; {} of {trials} trials trained now, {} resumed: wrote {}",
             plan.len(),
-            todo.len(),
             run.points.iter().map(|p| p.rows.len()).sum::<usize>(),
-            args.out.display()
+            trials - run.resumed_trials,
+            run.resumed_trials,
+            dir.display()
         );
     }
     Ok(())

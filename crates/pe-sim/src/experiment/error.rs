@@ -9,6 +9,14 @@ use crate::paper::UnknownGame;
 use crate::play::PlayError;
 use crate::train::TrainError;
 
+fn within_prefix(within: &str) -> String {
+    if within.is_empty() {
+        String::new()
+    } else {
+        format!("{within}: ")
+    }
+}
+
 /// Why an experiment could not be set up, run or written.
 #[derive(Debug, thiserror::Error)]
 pub enum ExperimentError {
@@ -16,8 +24,11 @@ pub enum ExperimentError {
     #[error(transparent)]
     Train(#[from] TrainError),
     /// A trial failed (e.g. its learner diverged).
-    #[error("{algorithm} trial {trial}: {source}")]
+    #[error("{}{algorithm} trial {trial}: {source}", within_prefix(within))]
     Trial {
+        /// The experiment or sweep point the trial belongs to (`table3`, `point0004`; empty
+        /// for `train`).
+        within: String,
         /// The learner.
         algorithm: Algorithm,
         /// The trial index.

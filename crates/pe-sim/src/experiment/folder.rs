@@ -236,6 +236,19 @@ impl Manifest {
         })
     }
 
+    /// A sweep's manifest: its configuration is the resolved grid (as JSON), which names
+    /// every point's configuration, the trials and the seed.
+    pub(crate) fn sweep(command: String, seed: u64, grid: serde_json::Value) -> Manifest {
+        Manifest {
+            format: MANIFEST_FORMAT,
+            status: STATUS_RUNNING.into(),
+            version: env!("CARGO_PKG_VERSION").into(),
+            command,
+            seed,
+            config: grid,
+        }
+    }
+
     pub(crate) fn train(plan: &TrainPlan) -> Result<Manifest, ExperimentError> {
         Manifest::new(plan.rerun(), plan.seed, plan.spec.config())
     }
@@ -292,6 +305,18 @@ pub(crate) struct TrialUnit {
     pub(crate) format: u32,
     pub(crate) checkpoint: super::records::Checkpoint,
     pub(crate) curve: Vec<super::records::CurveRow>,
+}
+
+impl TrialUnit {
+    /// Parse a trial file's (or a Ray worker's) JSON text.
+    pub(crate) fn from_json(text: &str) -> Result<TrialUnit, String> {
+        serde_json::from_str(text).map_err(|e| e.to_string())
+    }
+
+    /// The JSON text of a trial file.
+    pub(crate) fn to_json(&self) -> String {
+        serde_json::to_string(self).unwrap_or_default()
+    }
 }
 
 /// An output folder opened for a run: the manifest is written, the policy applied.
@@ -461,6 +486,35 @@ impl RunFolder {
         Ok(f)
     }
 
+    /// The folder of an unfinished run of `manifest` that another process opened (the driver
+    /// of a Ray sweep storing what its workers send): nothing is written, and a folder that
+    /// holds another run, or a finished one, is refused.
+    pub(crate) fn attach(dir: &Path, manifest: Manifest) -> Result<RunFolder, ExperimentError> {
+        let Some(old) = read_manifest(dir) else {
+            return Err(ExperimentError::FolderInUse {
+                path: dir.to_path_buf(),
+                why: "it holds no manifest.json of an rgfacl run: open it for the run first",
+            });
+        };
+        let diff = old.differences(&manifest);
+        if !diff.is_empty() {
+            return Err(ExperimentError::ResumeMismatch {
+                path: dir.to_path_buf(),
+                fields: diff.join(", "),
+                was: old.command,
+            });
+        }
+        if old.status == STATUS_COMPLETE {
+            return Err(ExperimentError::AlreadyComplete {
+                path: dir.to_path_buf(),
+            });
+        }
+        Ok(RunFolder {
+            dir: dir.to_path_buf(),
+            manifest,
+        })
+    }
+
     /// The folder.
     pub fn dir(&self) -> &Path {
         &self.dir
@@ -470,32 +524,28 @@ impl RunFolder {
         self.dir.join(PARTIAL_DIR).join(format!("{key}.json"))
     }
 
-    /// The finished trial `key`, if an earlier attempt recorded it.
-    pub(crate) fn load_unit(&self, key: &str) -> Result<Option<TrialUnit>, ExperimentError> {
+    /// The finished trial `key`, if an earlier attempt recorded it; `check` says whether it
+    /// is the trial the run expects there (its message is the error otherwise).
+    pub(crate) fn load_unit(
+        &self,
+        key: &str,
+        check: impl FnOnce(&TrialUnit) -> Result<(), String>,
+    ) -> Result<Option<TrialUnit>, ExperimentError> {
         let path = self.unit_path(key);
         let text = match std::fs::read_to_string(&path) {
             Ok(t) => t,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
             Err(source) => return Err(ExperimentError::Read { path, source }),
         };
-        let unit: TrialUnit =
-            serde_json::from_str(&text).map_err(|e| ExperimentError::Checkpoint {
-                path: path.clone(),
-                message: e.to_string(),
-            })?;
-        if unit.format != MANIFEST_FORMAT {
-            return Err(ExperimentError::Checkpoint {
-                path,
-                message: format!(
-                    "trial file format {} (this rgfacl writes {MANIFEST_FORMAT})",
-                    unit.format
-                ),
-            });
-        }
-        unit.checkpoint
-            .validate()
+        let unit = TrialUnit::from_json(&text)
+            .and_then(|u| check(&u).map(|()| u))
             .map_err(|message| ExperimentError::Checkpoint { path, message })?;
         Ok(Some(unit))
+    }
+
+    /// Whether trial `key` is recorded.
+    pub(crate) fn has_unit(&self, key: &str) -> bool {
+        self.unit_path(key).is_file()
     }
 
     /// Record the finished trial `key` durably (atomic write, synced).

@@ -35,26 +35,142 @@ use crate::play::PlayResult;
 use crate::train::{evaluate, train_trial, Policy, TrainError, TrainSpec};
 
 /// A trained and evaluated trial.
-struct Trained {
-    trial: usize,
-    checkpoint: Checkpoint,
-    curve: Vec<CurveRow>,
-    evals: Vec<PlayResult>,
+pub(crate) struct Trained {
+    pub(crate) trial: usize,
+    pub(crate) checkpoint: Checkpoint,
+    pub(crate) curve: Vec<CurveRow>,
+    /// The evaluation games, one per start of the work, in order.
+    pub(crate) evals: Vec<PlayResult>,
+    /// Whether the trial was read from `.partial/` (trained by an earlier attempt) rather
+    /// than trained now.
+    pub(crate) resumed: bool,
 }
 
-/// The work of one experiment: `trials` trials of each spec, evaluated from `starts`.
-struct Work<'a> {
-    /// Names this work's trials in `.partial/` (the experiment's name; empty for `train`).
-    name: String,
-    specs: Vec<TrainSpec>,
-    trials: usize,
-    starts: &'a [(f64, f64)],
-    record_paths: bool,
+/// The work of one experiment (or one sweep point): `trials` trials of each spec, evaluated
+/// from `starts`.
+pub(crate) struct Work<'a> {
+    /// Names this work's trials in `.partial/` (the experiment's name, `pointNNNN` for a sweep
+    /// point; empty for `train`).
+    pub(crate) name: String,
+    pub(crate) specs: Vec<TrainSpec>,
+    pub(crate) trials: usize,
+    pub(crate) starts: &'a [(f64, f64)],
+    pub(crate) record_paths: bool,
+    /// Whether the learning curves are kept (a sweep writes none, so its trial files stay
+    /// small).
+    pub(crate) record_curves: bool,
 }
 
 impl Work<'_> {
     fn jobs(&self) -> impl Iterator<Item = (&Self, usize, usize)> + '_ {
         (0..self.specs.len()).flat_map(move |s| (0..self.trials).map(move |t| (self, s, t)))
+    }
+
+    /// The name of trial `trial` of `self.specs[s]` in `.partial/`.
+    pub(crate) fn key(&self, s: usize, trial: usize) -> String {
+        let algorithm = self.specs[s].algorithm();
+        if self.name.is_empty() {
+            format!("{algorithm}_trial{trial:02}")
+        } else {
+            format!("{}__{algorithm}_trial{trial:02}", self.name)
+        }
+    }
+
+    /// Train trial `trial` of `self.specs[s]` (no folder involved): what it learned and, if
+    /// kept, its learning curve.
+    pub(crate) fn train_unit(
+        &self,
+        s: usize,
+        trial: usize,
+        seed: u64,
+        control: &dyn RunControl,
+    ) -> Result<TrialUnit, ExperimentError> {
+        let spec = &self.specs[s];
+        let r = train_trial(spec, seed, trial, control).map_err(|source| match source {
+            TrainError::Interrupted => ExperimentError::Interrupted {
+                finished: 0,
+                total: 0,
+            },
+            source => ExperimentError::Trial {
+                within: self.name.clone(),
+                algorithm: spec.algorithm(),
+                trial,
+                source,
+            },
+        })?;
+        let pair = |l: &fuzzy_core::ActorCritic| ActorCriticFis {
+            actor: l.actor.clone(),
+            critic: l.critic.approx.clone(),
+        };
+        let curve = if self.record_curves {
+            r.curve
+                .iter()
+                .map(|c| CurveRow {
+                    algorithm: spec.algorithm(),
+                    trial,
+                    episode: c.episode,
+                    captured: c.captured,
+                    capture_time: c.capture_time,
+                    steps: c.steps,
+                    return_pursuer: c.return_pursuer,
+                    mean_abs_td: c.mean_abs_td,
+                })
+                .collect()
+        } else {
+            Vec::new()
+        };
+        Ok(TrialUnit {
+            format: MANIFEST_FORMAT,
+            checkpoint: Checkpoint {
+                version: CHECKPOINT_VERSION,
+                algorithm: spec.algorithm(),
+                game: spec.game(),
+                trial,
+                seed,
+                episodes: spec.episodes(),
+                steps: spec.steps(),
+                pursuer: pair(&r.pursuer),
+                evader: r.evader.as_ref().map(pair),
+            },
+            curve,
+        })
+    }
+
+    /// Whether `unit` is trial `trial` of `self.specs[s]` under `seed` (a trial file of
+    /// `.partial/`, or one a Ray worker sends back): learner, game, trial, seed, episodes and
+    /// steps agree, and the controllers are valid.
+    pub(crate) fn check_unit(
+        &self,
+        s: usize,
+        trial: usize,
+        seed: u64,
+        unit: &TrialUnit,
+    ) -> Result<(), String> {
+        let spec = &self.specs[s];
+        let c = &unit.checkpoint;
+        if unit.format != MANIFEST_FORMAT {
+            return Err(format!(
+                "trial file format {} (this rgfacl writes {MANIFEST_FORMAT})",
+                unit.format
+            ));
+        }
+        let want = (
+            spec.algorithm(),
+            spec.game(),
+            trial,
+            seed,
+            spec.episodes(),
+            spec.steps(),
+        );
+        let got = (c.algorithm, c.game, c.trial, c.seed, c.episodes, c.steps);
+        if want != got {
+            return Err(format!(
+                "it is {} trial {} of game {} (seed {}, {} x {}), expected {} trial {} of game {} (seed {}, {} x {})",
+                got.0, got.2, got.1, got.3, got.4, got.5, want.0, want.2, want.1, want.3, want.4,
+                want.5
+            ));
+        }
+        c.validate()
     }
 }
 
@@ -69,19 +185,12 @@ fn run_job(
     control: &dyn RunControl,
 ) -> Result<Trained, ExperimentError> {
     let spec = &work.specs[s];
-    let key = if work.name.is_empty() {
-        format!("{}_trial{trial:02}", spec.algorithm())
-    } else {
-        format!("{}__{}_trial{trial:02}", work.name, spec.algorithm())
-    };
-    let interrupted = || ExperimentError::Interrupted {
-        finished: 0,
-        total: 0,
-    };
+    let key = work.key(s, trial);
     let loaded = match folder {
-        Some(f) => f.load_unit(&key)?,
+        Some(f) => f.load_unit(&key, |u| work.check_unit(s, trial, seed, u))?,
         None => None,
     };
+    let resumed = loaded.is_some();
     let unit = match loaded {
         Some(u) => {
             for _ in 0..spec.episodes() {
@@ -91,49 +200,12 @@ fn run_job(
         }
         None => {
             if control.cancelled() {
-                return Err(interrupted());
+                return Err(ExperimentError::Interrupted {
+                    finished: 0,
+                    total: 0,
+                });
             }
-            let r = train_trial(spec, seed, trial, control).map_err(|source| match source {
-                TrainError::Interrupted => interrupted(),
-                source => ExperimentError::Trial {
-                    algorithm: spec.algorithm(),
-                    trial,
-                    source,
-                },
-            })?;
-            let pair = |l: &fuzzy_core::ActorCritic| ActorCriticFis {
-                actor: l.actor.clone(),
-                critic: l.critic.approx.clone(),
-            };
-            let curve = r
-                .curve
-                .iter()
-                .map(|c| CurveRow {
-                    algorithm: spec.algorithm(),
-                    trial,
-                    episode: c.episode,
-                    captured: c.captured,
-                    capture_time: c.capture_time,
-                    steps: c.steps,
-                    return_pursuer: c.return_pursuer,
-                    mean_abs_td: c.mean_abs_td,
-                })
-                .collect();
-            let unit = TrialUnit {
-                format: MANIFEST_FORMAT,
-                checkpoint: Checkpoint {
-                    version: CHECKPOINT_VERSION,
-                    algorithm: spec.algorithm(),
-                    game: spec.game(),
-                    trial,
-                    seed,
-                    episodes: spec.episodes(),
-                    steps: spec.steps(),
-                    pursuer: pair(&r.pursuer),
-                    evader: r.evader.as_ref().map(pair),
-                },
-                curve,
-            };
+            let unit = work.train_unit(s, trial, seed, control)?;
             if let Some(f) = folder {
                 f.store_unit(&key, &unit)?;
             }
@@ -154,13 +226,14 @@ fn run_job(
         checkpoint: unit.checkpoint,
         curve: unit.curve,
         evals,
+        resumed,
     })
 }
 
 /// Every job of every work item, in parallel; results per work item in (spec, trial) order,
 /// whatever the thread count. The first failing job in that order wins, except that an
 /// interruption is reported as such, with the count of trials that finished.
-fn run_works(
+pub(crate) fn run_works(
     works: &[Work<'_>],
     seed: u64,
     folder: Option<&RunFolder>,
@@ -263,6 +336,7 @@ pub fn run_train(
         trials: plan.trials,
         starts: &plan.eval_starts,
         record_paths: false,
+        record_curves: true,
     };
     check_work(&[(&work.specs, plan.trials, work.record_paths)])?;
     let run_folder = match out {
@@ -326,6 +400,7 @@ fn table_work(table: &'static TableSpec, opts: &RunOptions) -> Work<'static> {
         trials,
         starts: table.starts,
         record_paths: false,
+        record_curves: true,
     }
 }
 
@@ -343,6 +418,7 @@ fn figure_work(fig: &'static FigureSpec, opts: &RunOptions) -> Work<'static> {
         trials,
         starts: std::slice::from_ref(&fig.start),
         record_paths: true,
+        record_curves: true,
     }
 }
 

@@ -1,0 +1,456 @@
+//! `rgfacl sweep`: many run configurations, each trained and scored the same way, one row per
+//! (point, learner, start set). The grid file's layout, the output files and every column are
+//! described in `docs/sweep.md`.
+//!
+//! A sweep is a client of the runner ([`super::runner`]): a point is the runner's work item
+//! `pointNNNN`, whose trials are the runner's jobs, run in the runner's run folder
+//! ([`super::folder::RunFolder`]: `manifest.json` first, every finished trial recorded in
+//! `.partial/`, the folder policy of `--out`, `--force` and `--resume DIR`, the version check).
+//! What is a sweep's own lives here, one concept per module:
+//!
+//! | module | what |
+//! | --- | --- |
+//! | [`grid`] | the grid file, its dotted keys, and the checked plan ([`SweepRequest`], [`SweepPlan`]) |
+//! | [`rows`] | the summary and per-game rows, and `rows.json` / `rows.csv` ([`SweepRow`], [`GameRow`]) |
+//! | this module | running a plan through the runner, and the pieces a Ray driver uses ([`open_sweep`], [`train_trial_unit`], [`store_trial_unit`]) |
+//!
+//! **Flow.** [`run_sweep`] opens the folder for the plan (writing `manifest.json`, then
+//! `grid.toml`: the resolved grid), runs every trial not yet in `.partial/` (all points' trials
+//! in one rayon pool), evaluates each trained pursuer noise-free from the point's evaluation
+//! and validation starts, writes `rows.json`, `rows.csv` and `games.csv`, and marks the
+//! manifest complete. A killed sweep keeps every trial it finished, including those of the
+//! points in flight; `--resume DIR` reruns only the rest.
+//!
+//! **Determinism.** Trial `k` of every learner at every point is trained with `(seed, k)`
+//! ([`crate::train::train_trial`]), so learners and points are compared on the same training
+//! starts and exploration streams (paired comparisons), and a trial is a function of the
+//! resolved grid, its point, learner and index alone: the same bytes whatever the thread
+//! count, whether it ran in this process, before a `--resume`, or in a Ray worker.
+
+pub mod grid;
+pub mod rows;
+
+use std::path::Path;
+
+use fuzzy_core::Algorithm;
+
+pub use grid::{
+    SweepPlan, SweepPoint, SweepRequest, SweepTarget, DEFAULT_VALIDATION_STARTS, MAX_POINTS,
+};
+pub use rows::{GameRow, Param, PointResult, StartSet, SweepRow, SweepRun};
+
+use rows::{push_games, summary, Outcome};
+
+use super::error::ExperimentError;
+use super::folder::{Manifest, RunFolder, TrialUnit};
+use super::runner::{run_works, Trained, Work};
+use crate::control::{FolderMode, RunControl};
+use crate::output::{write_csv_atomic, write_text_atomic, OutputError};
+use crate::train::{evaluate, validation_starts, Policy, TrainSpec};
+
+/// Why a sweep could not be set up, run or written.
+#[derive(Debug, thiserror::Error)]
+pub enum SweepError {
+    /// The grid file is not valid TOML, or has an unknown or ill-formed entry.
+    #[error("grid {location}: {message}")]
+    Grid {
+        /// `file:line:column`, or the file, or `text`.
+        location: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// One point's configuration is invalid (an unknown key, a value of the wrong type or out of
+    /// range).
+    #[error("grid point {index} ({params}): {message}")]
+    Point {
+        /// The point's index from 0.
+        index: usize,
+        /// The point's overrides, `key = value, ...`.
+        params: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// A trial that is not one of this grid's: a point index past the end of the grid, a
+    /// learner the grid does not run, a trial index past its trials.
+    #[error("no trial {trial} of {algorithm} at point {point} in this grid ({points} points, {trials} trials of {algorithms})")]
+    NoSuchTrial {
+        /// The point asked for.
+        point: usize,
+        /// The learner asked for.
+        algorithm: Algorithm,
+        /// The trial asked for.
+        trial: usize,
+        /// Points in the grid.
+        points: usize,
+        /// Trials per learner and point.
+        trials: usize,
+        /// The grid's learners.
+        algorithms: String,
+    },
+    /// Everything the runner reports: a setting out of range, a failed trial, an
+    /// interruption, a folder that holds another run, a file that cannot be written.
+    #[error(transparent)]
+    Experiment(#[from] ExperimentError),
+}
+
+impl From<OutputError> for SweepError {
+    fn from(e: OutputError) -> Self {
+        SweepError::Experiment(e.into())
+    }
+}
+
+/// One trial of a sweep: the runner's job (point, learner, trial).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TrialKey {
+    /// The point's index.
+    pub point: usize,
+    /// The learner.
+    pub algorithm: Algorithm,
+    /// The trial's index.
+    pub trial: usize,
+}
+
+impl SweepPlan {
+    /// Point `index`'s scoring starts: the evaluation starts, then its validation starts.
+    fn starts_of(&self, index: usize) -> Vec<(f64, f64)> {
+        let mut s = self.eval_starts().to_vec();
+        s.extend(validation_starts(
+            &self.points[index].config,
+            self.validation_starts,
+        ));
+        s
+    }
+
+    /// The runner's work items, one per point, evaluated from `starts[point]`.
+    fn works<'a>(&self, starts: &'a [Vec<(f64, f64)>]) -> Vec<Work<'a>> {
+        let game = self.game();
+        self.points
+            .iter()
+            .zip(starts)
+            .enumerate()
+            .map(|(i, (p, starts))| Work {
+                name: format!("point{i:04}"),
+                // The plan's values and the point's configuration were checked by `resolve`.
+                specs: self
+                    .algorithms
+                    .iter()
+                    .map(|&a| {
+                        TrainSpec::checked(a, game, self.episodes, self.steps, p.config.clone())
+                    })
+                    .collect(),
+                trials: self.trials,
+                starts,
+                record_paths: false,
+                record_curves: false,
+            })
+            .collect()
+    }
+
+    /// The runner's manifest of this sweep: the resolved grid is its configuration.
+    fn manifest(&self) -> Manifest {
+        let grid = toml::from_str::<toml::Value>(&self.resolved_toml())
+            .ok()
+            .and_then(|v| serde_json::to_value(v).ok())
+            .unwrap_or(serde_json::Value::Null);
+        Manifest::sweep("rgfacl sweep --grid grid.toml".into(), self.seed, grid)
+    }
+
+    /// Training episodes of the whole sweep (for a progress bar).
+    pub fn total_episodes(&self) -> u64 {
+        let trials = self.len() * self.algorithms.len() * self.trials;
+        trials as u64 * self.episodes as u64
+    }
+
+    /// `key`'s learner index, after checking that the grid has that trial.
+    fn spec_index(&self, key: TrialKey) -> Result<usize, SweepError> {
+        let s = self.algorithms.iter().position(|&a| a == key.algorithm);
+        match s {
+            Some(s) if key.point < self.len() && key.trial < self.trials => Ok(s),
+            _ => Err(SweepError::NoSuchTrial {
+                point: key.point,
+                algorithm: key.algorithm,
+                trial: key.trial,
+                points: self.len(),
+                trials: self.trials,
+                algorithms: self
+                    .algorithms
+                    .iter()
+                    .map(|a| a.name())
+                    .collect::<Vec<_>>()
+                    .join(", "),
+            }),
+        }
+    }
+}
+
+/// Open `out` for the plan under `mode` (the runner's folder policy: a new folder, `--force`,
+/// or `--resume`), writing `manifest.json` and then `grid.toml`; returns the folder and the
+/// trials it does not hold yet, in (point, learner, trial) order.
+pub fn open_sweep(
+    plan: &SweepPlan,
+    out: &Path,
+    mode: FolderMode,
+) -> Result<(RunFolder, Vec<TrialKey>), SweepError> {
+    let folder = RunFolder::open(out, plan.manifest(), mode)?;
+    write_text_atomic(&out.join("grid.toml"), &plan.resolved_toml())?;
+    let no_starts: Vec<Vec<(f64, f64)>> = vec![Vec::new(); plan.len()];
+    let mut todo = Vec::new();
+    for (point, w) in plan.works(&no_starts).iter().enumerate() {
+        for (s, &algorithm) in plan.algorithms.iter().enumerate() {
+            for trial in 0..plan.trials {
+                if !folder.has_unit(&w.key(s, trial)) {
+                    todo.push(TrialKey {
+                        point,
+                        algorithm,
+                        trial,
+                    });
+                }
+            }
+        }
+    }
+    Ok((folder, todo))
+}
+
+/// Train one trial of the plan with no folder involved (a Ray worker's task) and return its
+/// trial file's JSON text, which [`store_trial_unit`] records.
+pub fn train_trial_unit(
+    plan: &SweepPlan,
+    key: TrialKey,
+    control: &dyn RunControl,
+) -> Result<String, SweepError> {
+    let s = plan.spec_index(key)?;
+    let no_starts: Vec<Vec<(f64, f64)>> = vec![Vec::new(); plan.len()];
+    let works = plan.works(&no_starts);
+    let unit = works[key.point].train_unit(s, key.trial, plan.seed, control)?;
+    Ok(unit.to_json())
+}
+
+/// Record a trial file's text (from [`train_trial_unit`], e.g. in a Ray worker) in the sweep
+/// folder `out` that [`open_sweep`] opened for this plan, after checking that it is that trial.
+pub fn store_trial_unit(
+    plan: &SweepPlan,
+    out: &Path,
+    key: TrialKey,
+    text: &str,
+) -> Result<(), SweepError> {
+    let s = plan.spec_index(key)?;
+    let folder = RunFolder::attach(out, plan.manifest())?;
+    let no_starts: Vec<Vec<(f64, f64)>> = vec![Vec::new(); plan.len()];
+    let works = plan.works(&no_starts);
+    let w = &works[key.point];
+    let name = w.key(s, key.trial);
+    let bad = |message: String| ExperimentError::Checkpoint {
+        path: out.join(format!("{name} (from a worker)")),
+        message,
+    };
+    let unit = TrialUnit::from_json(text).map_err(bad)?;
+    w.check_unit(s, key.trial, plan.seed, &unit).map_err(bad)?;
+    folder.store_unit(&name, &unit)?;
+    Ok(())
+}
+
+/// Run the sweep into `out` under the folder policy `mode`: open the folder
+/// ([`open_sweep`]), train every trial not yet recorded (all points' trials in one rayon pool,
+/// each recorded in `.partial/` as it finishes), evaluate, write `rows.json`, `rows.csv` and
+/// `games.csv`, and mark the run complete. `control` is told of every training episode (a
+/// recorded trial counts its episodes at once) and can stop the sweep between episodes: the
+/// finished trials stay, `--resume DIR` continues ([`ExperimentError::Interrupted`]).
+pub fn run_sweep(
+    plan: &SweepPlan,
+    out: &Path,
+    mode: FolderMode,
+    control: &dyn RunControl,
+) -> Result<SweepRun, SweepError> {
+    let (folder, _) = open_sweep(plan, out, mode)?;
+    let starts: Vec<Vec<(f64, f64)>> = (0..plan.len()).map(|i| plan.starts_of(i)).collect();
+    let works = plan.works(&starts);
+    let trained = run_works(&works, plan.seed, Some(&folder), control)?;
+    let run = SweepRun {
+        points: trained
+            .iter()
+            .enumerate()
+            .map(|(i, t)| point_result(plan, i, &starts[i], t))
+            .collect(),
+        resumed_trials: trained.iter().flatten().filter(|t| t.resumed).count(),
+    };
+    write_text_atomic(&out.join("rows.json"), &run.rows_json())?;
+    write_text_atomic(&out.join("rows.csv"), &run.rows_csv(&plan.axes))?;
+    write_csv_atomic(
+        &out.join("games.csv"),
+        run.points.iter().flat_map(|p| p.games.iter()),
+    )?;
+    folder.complete()?;
+    Ok(run)
+}
+
+/// Point `index`'s rows and games: the classical pursuer once, then every learner's trials
+/// (`trained`, in learner then trial order), on the evaluation starts and then the
+/// validation starts (`starts` holds both, in that order).
+fn point_result(
+    plan: &SweepPlan,
+    index: usize,
+    starts: &[(f64, f64)],
+    trained: &[Trained],
+) -> PointResult {
+    let cfg = &plan.points[index].config;
+    let game = plan.game();
+    let (eval, val) = starts.split_at(plan.eval_starts().len());
+    let sets = [(StartSet::Evaluation, eval), (StartSet::Validation, val)];
+    let mut rows = Vec::new();
+    let mut games = Vec::new();
+    let cp = Policy::Strategy(game.pursuer_strategy());
+    let ce = Policy::Strategy(game.evader_strategy());
+    for (set, starts) in sets {
+        let per_trial = [starts
+            .iter()
+            .map(|&s| Outcome::from(&evaluate(&cfg.game, &cp, &ce, s, plan.steps, false)))
+            .collect::<Vec<_>>()];
+        rows.push(summary("classical", set, &per_trial));
+        push_games(
+            &mut games,
+            index,
+            "classical",
+            set,
+            starts,
+            &per_trial,
+            true,
+        );
+    }
+    for (a, mine) in plan.algorithms.iter().zip(trained.chunks(plan.trials)) {
+        let mut offset = 0;
+        for (set, starts) in sets {
+            let per_trial: Vec<Vec<Outcome>> = mine
+                .iter()
+                .map(|t| {
+                    t.evals[offset..offset + starts.len()]
+                        .iter()
+                        .map(Outcome::from)
+                        .collect()
+                })
+                .collect();
+            offset += starts.len();
+            rows.push(summary(a.name(), set, &per_trial));
+            push_games(&mut games, index, a.name(), set, starts, &per_trial, false);
+        }
+    }
+    PointResult {
+        point: index,
+        params: plan.points[index].params.clone(),
+        rows,
+        games,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn plan(text: &str) -> SweepPlan {
+        SweepRequest {
+            text: text.into(),
+            ..Default::default()
+        }
+        .resolve()
+        .unwrap()
+    }
+
+    fn scratch(name: &str) -> std::path::PathBuf {
+        let d = std::env::temp_dir().join(format!("pe-sim-sweep-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        d
+    }
+
+    const GRID: &str = "[sweep]\ngame = 1\nalgorithms = [\"qlfis\", \"rgfacl\"]\nepisodes = 2\nsteps = 40\ntrials = 3\nvalidation_starts = 2\n[grid]\n\"learner.gamma\" = [0.8, 0.9]\n";
+
+    #[test]
+    fn a_sweep_is_thread_count_independent_and_has_its_rows() {
+        let plan = plan(GRID);
+        let (a, b) = (scratch("t1"), scratch("t2"));
+        let one = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .unwrap();
+        let ra = one
+            .install(|| run_sweep(&plan, &a, FolderMode::New, &|| {}))
+            .unwrap();
+        let rb = run_sweep(&plan, &b, FolderMode::New, &|| {}).unwrap();
+        assert_eq!(ra, rb);
+        for f in ["rows.json", "rows.csv", "games.csv", "grid.toml"] {
+            assert_eq!(
+                std::fs::read(a.join(f)).unwrap(),
+                std::fs::read(b.join(f)).unwrap(),
+                "{f}"
+            );
+        }
+        let p = &ra.points[1];
+        assert_eq!(p.rows.len(), 6);
+        assert_eq!(p.rows[2].algorithm, "qlfis");
+        assert_eq!(p.rows[2].trial_captures.len(), 3);
+        let per_set = plan.eval_starts().len() + 2;
+        assert_eq!(p.games.len(), per_set + 2 * 3 * per_set);
+        assert!(
+            !a.join(".partial").exists(),
+            "a complete run drops .partial/"
+        );
+        for d in [a, b] {
+            std::fs::remove_dir_all(d).unwrap();
+        }
+    }
+
+    #[test]
+    fn a_cancelled_sweep_keeps_nothing_half_done_and_resumes() {
+        let plan = plan(GRID);
+        let out = scratch("cancel");
+        let flag = std::sync::atomic::AtomicBool::new(true);
+        let nothing = || {};
+        let stop = crate::control::Control::new(&nothing).with_cancel(&flag);
+        assert!(matches!(
+            run_sweep(&plan, &out, FolderMode::New, &stop),
+            Err(SweepError::Experiment(ExperimentError::Interrupted { .. }))
+        ));
+        assert!(!out.join("rows.json").exists());
+        let done = run_sweep(&plan, &out, FolderMode::Resume, &|| {}).unwrap();
+        assert_eq!(done.points.len(), 2);
+        std::fs::remove_dir_all(&out).unwrap();
+    }
+
+    #[test]
+    fn trials_trained_elsewhere_and_stored_give_the_same_bytes() {
+        let plan = plan(GRID);
+        let (local, remote) = (scratch("local"), scratch("remote"));
+        run_sweep(&plan, &local, FolderMode::New, &|| {}).unwrap();
+        let (_, todo) = open_sweep(&plan, &remote, FolderMode::New).unwrap();
+        assert_eq!(todo.len(), 2 * 2 * 3);
+        for &k in &todo {
+            let text = train_trial_unit(&plan, k, &|| {}).unwrap();
+            store_trial_unit(&plan, &remote, k, &text).unwrap();
+        }
+        // A trial stored under another key is refused, naming what it is.
+        let k0 = todo[0];
+        let text = train_trial_unit(&plan, k0, &|| {}).unwrap();
+        let wrong = TrialKey { trial: 1, ..k0 };
+        let e = store_trial_unit(&plan, &remote, wrong, &text).unwrap_err();
+        assert!(e.to_string().contains("expected"), "{e}");
+        let e = train_trial_unit(&plan, TrialKey { point: 2, ..k0 }, &|| {}).unwrap_err();
+        assert!(matches!(e, SweepError::NoSuchTrial { .. }), "{e}");
+        let (_, left) = open_sweep(&plan, &remote, FolderMode::Resume).unwrap();
+        assert!(left.is_empty());
+        run_sweep(&plan, &remote, FolderMode::Resume, &|| {}).unwrap();
+        for f in [
+            "rows.json",
+            "rows.csv",
+            "games.csv",
+            "grid.toml",
+            "manifest.json",
+        ] {
+            assert_eq!(
+                std::fs::read(local.join(f)).unwrap(),
+                std::fs::read(remote.join(f)).unwrap(),
+                "{f}"
+            );
+        }
+        for d in [local, remote] {
+            std::fs::remove_dir_all(d).unwrap();
+        }
+    }
+}
