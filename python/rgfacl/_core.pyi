@@ -33,12 +33,11 @@ __all__ = [
     "stats_t_quantile",
     "stats_t_sf",
     "stats_wilson",
-    "sweep_assemble",
+    "sweep_open",
     "sweep_plan",
-    "sweep_point",
-    "sweep_prepare",
     "sweep_run",
-    "sweep_save",
+    "sweep_store",
+    "sweep_trial",
     "train",
 ]
 
@@ -418,19 +417,24 @@ def sweep_plan(
 ) -> tuple[str, int, list[str]]:
     """Resolve a grid: (resolved grid text, number of points, axes)."""
 
-def sweep_prepare(resolved: str, out: str | PathLike[str], resume: bool) -> list[int]:
-    """Write (or, resuming, check) ``out/grid.toml``; the points still to run."""
+def sweep_open(
+    resolved: str, out: str | PathLike[str], force: bool = False, resume: bool = False
+) -> list[tuple[int, str, int]]:
+    """Open ``out`` for the sweep; the trials still to run, ``(point, learner, trial)``."""
 
-def sweep_point(resolved: str, index: int, threads: int | None = None) -> str:
-    """Run one point; its ``points/NNNN.json`` text."""
+def sweep_trial(resolved: str, point: int, algorithm: str, trial: int) -> str:
+    """Train one trial; its trial file's JSON text."""
 
-def sweep_save(resolved: str, out: str | PathLike[str], point: str) -> int:
-    """Check a point's JSON and write it under ``out/points``; its index."""
-
-def sweep_assemble(resolved: str, out: str | PathLike[str]) -> str:
-    """Write rows.json, rows.csv, games.csv from the point files; rows.json's text."""
+def sweep_store(
+    resolved: str, out: str | PathLike[str], point: int, algorithm: str, trial: int, unit: str
+) -> None:
+    """Check a trial file's text against the grid and record it in ``out/.partial``."""
 
 def sweep_run(
-    resolved: str, out: str | PathLike[str], resume: bool = False, progress: bool = False
+    resolved: str,
+    out: str | PathLike[str],
+    force: bool = False,
+    resume: bool = False,
+    progress: bool = False,
 ) -> str:
-    """The local backend: every point still to run; rows.json's text."""
+    """The local backend: every trial still to run, then the rows; rows.json's text."""

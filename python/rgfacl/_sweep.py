@@ -48,17 +48,22 @@ def plan(
     return _core.sweep_plan(text, origin, trials, seed)
 
 
-def _point_task(resolved: str, index: int, threads: int | None) -> str:
-    """One Ray task: one point of the resolved grid, its ``points/NNNN.json`` text."""
-    return _core.sweep_point(resolved, index, threads)
+Trial = tuple[int, str, int]
+"""A sweep's trial: ``(point, learner, trial)``."""
+
+
+def _trial_task(resolved: str, point: int, algorithm: str, trial: int) -> str:
+    """One Ray task: one trial of the resolved grid, its trial file's JSON text."""
+    return _core.sweep_trial(resolved, point, algorithm, trial)
 
 
 def _run_ray(
     resolved: str,
     out: str,
-    pending: list[int],
+    pending: list[Trial],
     address: str | None,
     num_cpus: int | None,
+    max_retries: int,
     progress: bool,
 ) -> None:
     try:
@@ -74,25 +79,37 @@ def _run_ray(
             ray.init(num_cpus=num_cpus or os.cpu_count() or 1, log_to_driver=False)
         started = True
     try:
-        # One point per task, on one core: Ray spreads the points over the cluster's CPUs.
-        # Ray retries a task whose worker dies (max_retries); the point is a function of the
-        # resolved grid and its index alone, so a retry gives the same bytes.
-        task = ray.remote(num_cpus=1, max_retries=3)(_point_task)
-        refs = {task.remote(resolved, i, 1): i for i in pending}
-        seen: set[int] = set()
+        # One trial per task, on one core: Ray spreads the trials over the cluster's CPUs.
+        # A task whose worker or node dies is retried up to max_retries times (a trial is a
+        # function of the resolved grid and its key alone, so a retry gives the same bytes);
+        # an exception raised by the trial itself (a diverged learner) is not retried.
+        task = ray.remote(num_cpus=1, max_retries=max_retries, retry_exceptions=False)(_trial_task)
+        grid_ref = ray.put(resolved)
+        refs = {task.remote(grid_ref, *key): key for key in pending}
         waiting = list(refs)
+        done = 0
+        step = max(1, len(pending) // 100)
         while waiting:
             ready, waiting = ray.wait(waiting, num_returns=1)
             for ref in ready:
-                index = _core.sweep_save(resolved, out, ray.get(ref))
-                if index != refs[ref] or index in seen:
-                    raise RuntimeError(f"Ray returned point {index} for task of point {refs[ref]}")
-                seen.add(index)
-                if progress:
-                    print(f"rgfacl sweep (ray): {len(seen)}/{len(pending)} points run",
+                key = refs[ref]
+                try:
+                    unit = ray.get(ref)
+                except ray.exceptions.RayError as e:
+                    for r in waiting:
+                        ray.cancel(r)
+                    raise RuntimeError(
+                        f"Ray could not run trial {key[2]} of {key[1]} at point {key[0]} "
+                        f"({type(e).__name__}, after up to {max_retries} retries): the "
+                        f"{done} trials that finished are kept in `{out}`; rerun with "
+                        f"resume=True to continue. Ray said: {str(e).splitlines()[0]}"
+                    ) from None
+                # Checked against the grid and the key before it is recorded.
+                _core.sweep_store(resolved, out, *key, unit)
+                done += 1
+                if progress and (done % step == 0 or done == len(pending)):
+                    print(f"rgfacl sweep (ray): {done}/{len(pending)} trials run",
                           file=sys.stderr, flush=True)
-        if seen != set(pending):
-            raise RuntimeError(f"Ray lost points {sorted(set(pending) - seen)}")
     finally:
         if started:
             ray.shutdown()
@@ -104,15 +121,17 @@ def sweep(
     *,
     trials: int | None = None,
     seed: int | None = None,
+    force: bool = False,
     resume: bool = False,
     backend: Backend = "local",
     address: str | None = None,
     num_cpus: int | None = None,
+    max_retries: int = 3,
     progress: bool = False,
 ) -> list[dict[str, Any]]:
-    """Run a sweep, as ``rgfacl sweep --grid GRID --out OUT [--trials N] [--seed S] [--resume]``,
-    and return its rows (``rows.json``): one flat dict per (point, method, start set), so
-    ``pandas.DataFrame(rgfacl.sweep(...))`` is the table.
+    """Run a sweep, as ``rgfacl sweep --grid GRID --out OUT [--trials N] [--seed S]``
+    (``--force``, or ``--resume OUT``), and return its rows (``rows.json``): one flat dict per
+    (point, method, start set), so ``pandas.DataFrame(rgfacl.sweep(...))`` is the table.
 
     Parameters
     ----------
@@ -120,22 +139,32 @@ def sweep(
         The grid file (an ``os.PathLike``, or a one-line ``str`` ending in ``.toml``) or its TOML
         text (a relative ``base = FILE`` is then read from the working folder).
     out
-        The output folder (``grid.toml``, ``points/``, ``rows.json``, ``rows.csv``,
-        ``games.csv``); ``None``: a temporary folder, removed afterwards.
+        The run folder (``manifest.json``, ``grid.toml``, ``rows.json``, ``rows.csv``,
+        ``games.csv``; ``.partial/`` holds the finished trials until the sweep completes);
+        ``None``: a temporary folder, removed afterwards.
     trials, seed
         Instead of the grid's.
-    resume
-        Continue the sweep already in ``out``, skipping the points on disk.
+    force, resume
+        What to do when ``out`` is not empty, as the binary's ``--force`` and ``--resume``:
+        by default a folder holding anything but this same sweep is refused; ``force=True``
+        clears it first; ``resume=True`` continues the interrupted sweep there from the trials
+        it finished (those of unfinished points included), and gives the uninterrupted
+        sweep's bytes.
     backend
-        ``"local"``: every point here, points and trials on all cores (the Rust runner of the
-        binary). ``"ray"``: one Ray task per point, each calling the same Rust runner in a worker
-        (needs ``pip install 'rgfacl[ray]'``, and ``rgfacl`` installed on the workers); the rows
-        are the local backend's, byte for byte.
+        ``"local"``: every trial here, on all cores (the Rust runner of the binary). ``"ray"``:
+        one Ray task per (point, learner, trial), each training one trial with the same Rust
+        code in a worker (needs ``pip install 'rgfacl[ray]'``, and ``rgfacl`` installed on the
+        workers); this process records each trial in ``out`` as it arrives, then writes the
+        rows as the local backend does: the same bytes.
     address
         Ray only: the cluster to join; ``None`` joins ``RAY_ADDRESS`` if set, else starts a local
         Ray with ``num_cpus`` CPUs (all by default). A Ray already initialised is used as is.
+    max_retries
+        Ray only: how often a trial whose worker or node dies is rerun elsewhere (Ray's
+        ``max_retries``; 0 turns retries off, and a lost node then fails the sweep, keeping
+        the finished trials for ``resume=True``).
     progress
-        One line on ``sys.stderr`` per finished point.
+        Progress lines on ``sys.stderr``.
     """
     if backend not in ("local", "ray"):
         raise ValueError(f"backend must be 'local' or 'ray', got {backend!r}")
@@ -143,8 +172,10 @@ def sweep(
         raise ValueError("address is for backend='ray' only")
     if num_cpus is not None and (not isinstance(num_cpus, int) or num_cpus < 1):
         raise ValueError(f"num_cpus must be a whole number >= 1, got {num_cpus!r}")
-    if out is None and resume:
-        raise ValueError("resume=True needs the out folder of the sweep to resume")
+    if isinstance(max_retries, bool) or not isinstance(max_retries, int) or max_retries < 0:
+        raise ValueError(f"max_retries must be a whole number >= 0, got {max_retries!r}")
+    if out is None and (resume or force):
+        raise ValueError("resume=True and force=True need the out folder of the sweep")
     resolved, _, _ = plan(grid, trials, seed)
     if backend == "ray":
         try:
@@ -160,11 +191,12 @@ def sweep(
         folder = os.fspath(out)
     try:
         if backend == "local":
-            text = _core.sweep_run(resolved, folder, resume, progress)
+            text = _core.sweep_run(resolved, folder, force, resume, progress)
         else:
-            pending = _core.sweep_prepare(resolved, folder, resume)
-            _run_ray(resolved, folder, pending, address, num_cpus, progress)
-            text = _core.sweep_assemble(resolved, folder)
+            pending = _core.sweep_open(resolved, folder, force, resume)
+            _run_ray(resolved, folder, pending, address, num_cpus, max_retries, progress)
+            # Every trial is recorded now: this trains nothing, it evaluates and writes.
+            text = _core.sweep_run(resolved, folder, False, True, False)
         rows: list[dict[str, Any]] = json.loads(text)
         return rows
     finally:

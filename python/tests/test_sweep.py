@@ -13,11 +13,11 @@ from typing import Any
 import pytest
 
 import rgfacl
-from rgfacl import plot
+from rgfacl import _core, plot
 
 ROOT = Path(__file__).resolve().parents[2]
 GRID = ROOT / "configs" / "sweeps" / "test-2x2.toml"
-FILES = ("grid.toml", "rows.json", "rows.csv", "games.csv")
+FILES = ("manifest.json", "grid.toml", "rows.json", "rows.csv", "games.csv")
 
 
 def binary() -> Path:
@@ -38,12 +38,11 @@ def cli_sweep(out: Path, *extra: str) -> None:
 
 
 def same_files(a: Path, b: Path) -> None:
+    """The two run folders hold the same files with the same bytes (and no ``.partial/``)."""
+    assert sorted(p.name for p in a.iterdir()) == sorted(FILES)
+    assert sorted(p.name for p in b.iterdir()) == sorted(FILES)
     for f in FILES:
         assert (a / f).read_bytes() == (b / f).read_bytes(), f
-    pa = sorted(p.name for p in (a / "points").iterdir())
-    assert pa == sorted(p.name for p in (b / "points").iterdir())
-    for name in pa:
-        assert (a / "points" / name).read_bytes() == (b / "points" / name).read_bytes(), name
 
 
 @pytest.fixture(scope="module")
@@ -81,15 +80,26 @@ def test_resume_completes_a_partial_folder(local: tuple[Path, list[dict[str, Any
                                            tmp_path: Path) -> None:
     out, rows = local
     part = tmp_path / "part"
-    rgfacl.sweep(GRID, part)
-    for f in ("rows.json", "rows.csv", "games.csv", "points/0001.json", "points/0003.json"):
-        (part / f).unlink()
+    resolved = rgfacl._sweep.plan(GRID)[0]
+    todo = _core.sweep_open(resolved, part)
+    assert len(todo) == 4 * 2 * 2 and todo[0] == (0, "rgfacl", 0) and todo[-1] == (3, "qlfis", 1)
+    # Five trials finished elsewhere (as an interrupted sweep or a Ray worker leaves them).
+    for key in todo[:5]:
+        _core.sweep_store(resolved, part, *key, _core.sweep_trial(resolved, *key))
     with pytest.raises(ValueError, match="resume"):
         rgfacl.sweep(GRID, part)
+    assert _core.sweep_open(resolved, part, resume=True) == todo[5:]
     assert rgfacl.sweep(GRID, part, resume=True) == rows
     same_files(out, part)
-    with pytest.raises(ValueError, match="different sweep"):
+    with pytest.raises(ValueError, match="already complete"):
+        rgfacl.sweep(GRID, part, resume=True)
+    with pytest.raises(ValueError, match="differs in seed, config"):
         rgfacl.sweep(GRID, part, resume=True, seed=2)
+    # force=True clears a folder holding another sweep.
+    rows2 = rgfacl.sweep(GRID, part, seed=2, force=True)
+    assert rows2 != rows and "seed = 2" in (part / "grid.toml").read_text()
+    with pytest.raises(ValueError, match="at most one"):
+        rgfacl.sweep(GRID, part, force=True, resume=True)
 
 
 def test_trials_and_seed_override_the_grid() -> None:
@@ -122,12 +132,29 @@ def test_bad_arguments(tmp_path: Path) -> None:
         rgfacl.sweep(GRID, trials=0)
     with pytest.raises(ValueError, match="address"):
         rgfacl.sweep(GRID, address="ray://x:10001")
-    with pytest.raises(ValueError, match="index"):
-        rgfacl._core.sweep_point(rgfacl._sweep.plan(GRID)[0], -1)
-    with pytest.raises(ValueError, match="out of range"):
-        rgfacl._core.sweep_point(rgfacl._sweep.plan(GRID)[0], 4)
-    with pytest.raises(ValueError, match="invalid point result"):
-        rgfacl._core.sweep_save(rgfacl._sweep.plan(GRID)[0], str(tmp_path), "{}")
+    with pytest.raises(ValueError, match="max_retries"):
+        rgfacl.sweep(GRID, backend="ray", max_retries=-1)
+    with pytest.raises(ValueError, match="force"):
+        rgfacl.sweep(GRID, force=True)
+    resolved = rgfacl._sweep.plan(GRID)[0]
+    with pytest.raises(ValueError, match="point must be a whole number"):
+        _core.sweep_trial(resolved, -1, "rgfacl", 0)
+    with pytest.raises(ValueError, match="no trial 0 of rgfacl at point 4"):
+        _core.sweep_trial(resolved, 4, "rgfacl", 0)
+    with pytest.raises(ValueError, match="no trial 2 of qlfis"):
+        _core.sweep_trial(resolved, 0, "qlfis", 2)
+    with pytest.raises(ValueError, match="no trial 0 of facl"):
+        _core.sweep_trial(resolved, 0, "facl", 0)
+    with pytest.raises(ValueError, match="sarsa"):
+        _core.sweep_trial(resolved, 0, "sarsa", 0)
+    with pytest.raises(ValueError, match="no manifest.json"):
+        _core.sweep_store(resolved, str(tmp_path), 0, "rgfacl", 0, "{}")
+    _core.sweep_open(resolved, tmp_path / "s")
+    with pytest.raises(ValueError, match="invalid checkpoint"):
+        _core.sweep_store(resolved, tmp_path / "s", 0, "rgfacl", 0, "{}")
+    unit = _core.sweep_trial(resolved, 0, "rgfacl", 0)
+    with pytest.raises(ValueError, match="expected rgfacl trial 1"):
+        _core.sweep_store(resolved, tmp_path / "s", 0, "rgfacl", 1, unit)
 
 
 def test_ray_backend_without_ray_says_how_to_install(monkeypatch: pytest.MonkeyPatch,
