@@ -1,4 +1,5 @@
-"""Statistics for comparing learners over trials, computed in Rust (``pe_sim::stats``).
+"""Statistics for comparing learners over trials, computed in Rust (the
+``rgfacl-stats`` crate).
 
 - :func:`wilson` -- Wilson score interval for a capture rate (``successes`` of ``trials``).
 - :func:`mean_interval` -- Student-t confidence interval for a mean (e.g. capture time).

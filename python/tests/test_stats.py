@@ -1,4 +1,4 @@
-"""rgfacl.stats (Rust, pe_sim::stats) against scipy: Wilson interval, t interval and
+"""rgfacl.stats (Rust, rgfacl_stats) against scipy: Wilson interval, t interval and
 distribution, paired t test, exact binomial and McNemar tests, and Holm against a reference
 written out here (scipy has no Holm; its false_discovery_control is Benjamini-Hochberg)."""
 

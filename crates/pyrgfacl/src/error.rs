@@ -23,8 +23,8 @@ pub enum Error {
     Fis(fuzzy_core::FisError),
     /// A fuzzy-core learner error (e.g. bad settings of the Baird run).
     Learner(fuzzy_core::LearnerError),
-    /// A pe-sim statistics error (a bad count, sample or p-value).
-    Stats(pe_sim::stats::StatsError),
+    /// An rgfacl-stats error (a bad count, sample or p-value).
+    Stats(rgfacl_stats::StatsError),
     /// A pe-sim configuration error: a bad field, bad TOML or JSON, an unreadable file.
     Config(pe_sim::ConfigError),
     /// A pe-sim game that cannot be set up (bad config, start or strategy).
@@ -70,8 +70,8 @@ impl From<fuzzy_core::LearnerError> for Error {
     }
 }
 
-impl From<pe_sim::stats::StatsError> for Error {
-    fn from(e: pe_sim::stats::StatsError) -> Self {
+impl From<rgfacl_stats::StatsError> for Error {
+    fn from(e: rgfacl_stats::StatsError) -> Self {
         Error::Stats(e)
     }
 }

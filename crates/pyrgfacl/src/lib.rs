@@ -1,6 +1,6 @@
-//! Python bindings (`rgfacl._core`) for `fuzzy-core` and `pe-sim`. Bindings only: each class
-//! converts its arguments, calls the library and converts the result back; names mirror the
-//! Rust ones one to one:
+//! Python bindings (`rgfacl._core`) for `fuzzy-core`, `pe-sim` and `rgfacl-stats`. Bindings
+//! only: each class converts its arguments, calls the library and converts the result back;
+//! names mirror the Rust ones one to one:
 //!
 //! | Python | Rust |
 //! |---|---|
@@ -20,7 +20,7 @@
 //! | `_core.baird` | [`fuzzy_core::baird::run`] |
 //! | `_core.math` | [`fuzzy_core::math`] |
 //! | `_core.game_value` | [`pe_sim::optimal::api`] |
-//! | `_core.stats_*` | [`pe_sim::stats`] |
+//! | `_core.stats_*` | [`rgfacl_stats`] |
 //!
 //! Errors are mapped to Python exceptions in one place, [`error`].
 //!

@@ -1,11 +1,11 @@
-//! `rgfacl._core.stats_*`, the bindings of [`pe_sim::stats`]: confidence intervals, exact and
+//! `rgfacl._core.stats_*`, the bindings of [`rgfacl_stats`]: confidence intervals, exact and
 //! paired tests, the Holm adjustment and the Student t distribution. Counts are whole numbers
 //! (a negative one is a `ValueError` naming it), samples any 1-D array-like of floats, binary
 //! outcomes any 1-D array-like of `bool` (or 0 / 1). Results are dicts of floats, or a float.
 
-use pe_sim::stats;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+use rgfacl_stats as stats;
 
 use crate::convert::{array_out, shape_str, take, whole, ArrayIn};
 use crate::error::{arg, Result};
