@@ -7,16 +7,16 @@
 //!
 //! - **Observation ranges.** Each observation component $o_i$ comes with a range
 //!   $[\text{low}_i, \text{high}_i]$ and is mapped linearly to
-//!   $x_i = c\,(2 (o_i - \text{low}_i)/(\text{high}_i - \text{low}_i) - 1) \in [-c, c]$ with
+//!   $x_i = c\thinspace(2 (o_i - \text{low}_i)/(\text{high}_i - \text{low}_i) - 1) \in [-c, c]$ with
 //!   $c$ = [`AgentConfig::input_scale`]. The critic and every actor are grid FIS with
 //!   [`AgentConfig::n_mfs`] MFs laid over $[-c, c]$ per input, so one set of learning rates
 //!   serves observations of any units. Values outside the range are not clipped: the Gaussian
 //!   MFs extend past the grid.
 //! - **Several action dimensions.** One actor FIS per action component $d$, each with its own
-//!   exploration noise $\sigma_d = \sigma_n(e)\,\nu_d$ ($\sigma_n$ the per-episode schedule,
+//!   exploration noise $\sigma_d = \sigma_n(e)\thinspace\nu_d$ ($\sigma_n$ the per-episode schedule,
 //!   $\nu_d$ = [`AgentConfig::noise_scale`], by default half the width of the action range) and
 //!   bounds. All actors share the critic's TD error $\Delta_t$. Actor $d$ follows Eq. 82 with
-//!   $(u_{c,d} - u_d)/\sigma_n = \nu_d\,\xi$ ($\xi$ standard normal), so its step is in the
+//!   $(u_{c,d} - u_d)/\sigma_n = \nu_d\thinspace\xi$ ($\xi$ standard normal), so its step is in the
 //!   action's own units and one $\beta$ serves actions of any range.
 //! - **Clipping.** The action sent to the environment is the explored action
 //!   $u_{c,d} = u_d + \mathcal N(0, \sigma_d)$ clipped to the bounds; the actor update sees the
@@ -28,7 +28,7 @@
 //! - **Reward scale.** The learner sees $r_t \cdot$ [`AgentConfig::reward_scale`]; returns are
 //!   reported unscaled.
 //! - **Separate premise and consequent rates.** The critic's premises (means, widths) move at
-//!   $\rho\,\alpha$ and the actors' at $\rho\,\beta$, $\rho$ = [`AgentConfig::premise_ratio`];
+//!   $\rho\thinspace\alpha$ and the actors' at $\rho\thinspace\beta$, $\rho$ = [`AgentConfig::premise_ratio`];
 //!   consequents at $\alpha$ and $\beta$. FACL never moves premises.
 //! - **Seeded noise.** Exploration comes from one ChaCha8 stream seeded by a `u64`: the same
 //!   seed, config and transitions give the same parameters, bit for bit.

@@ -20,8 +20,8 @@
 //! transition under the uniform distribution over states, all from the same weights
 //! $w_k$, and the sum is applied at the end of the sweep). With
 //! $\delta_s = 0 + \gamma \hat v_{w_k}(7) - \hat v_{w_k}(s)$ (the TD error of Eq. 34):
-//! $$ \text{direct:}\quad w_{k+1} = w_k + \frac{\alpha}{7}\sum_{s=1}^{7} \delta_s\,\mathbf x(s) $$
-//! $$ \text{residual:}\quad w_{k+1} = w_k - \frac{\alpha}{7}\sum_{s=1}^{7} \delta_s\,\bigl(\gamma\,\mathbf x(7) - \mathbf x(s)\bigr) $$
+//! $$ \text{direct:}\quad w_{k+1} = w_k + \frac{\alpha}{7}\sum_{s=1}^{7} \delta_s\thinspace\mathbf x(s) $$
+//! $$ \text{residual:}\quad w_{k+1} = w_k - \frac{\alpha}{7}\sum_{s=1}^{7} \delta_s\thinspace\bigl(\gamma\thinspace\mathbf x(7) - \mathbf x(s)\bigr) $$
 //! The second is gradient descent on the mean squared Bellman error
 //! $\overline{\mathrm{BE}}(w) = \frac17\sum_s \delta_s^2$ (times one half), so it converges for a
 //! small enough $\alpha$; the first is not the gradient of anything and, here, diverges for

@@ -6,7 +6,7 @@
 //! Rule $l$ (Eq. 11): IF $s_1$ is $F_1^l$ and … and $s_n$ is $F_n^l$ THEN $z_l = k_l$.
 //!
 //! Gaussian membership function (Eq. 12), one per (input $i$, MF $a$), indexed
-//! $j = i\,h + a$ as in Eq. 13 ($\Omega(s_i)$ holds $j = (i-1)h+1,\dots,ih$ in the paper's 1-based
+//! $j = i\thinspace h + a$ as in Eq. 13 ($\Omega(s_i)$ holds $j = (i-1)h+1,\dots,ih$ in the paper's 1-based
 //! numbering):
 //! $$ \mu_j(s_i) = \exp\left(-\left(\frac{s_i - m_j}{\sigma_j}\right)^2\right) \tag{12} $$
 //!
@@ -14,7 +14,7 @@
 //! with product inference (Eq. 14):
 //! $$ \omega_l(\mathbf s) = \prod_{i=1}^n \mu^{F_i^l}(s_i), \qquad
 //!    \Phi_l(\mathbf s) = \frac{\omega_l(\mathbf s)}{\sum_l \omega_l(\mathbf s)}, \qquad
-//!    Z(\mathbf s) = \sum_{l=1}^{L} \Phi_l(\mathbf s)\, k_l . $$
+//!    Z(\mathbf s) = \sum_{l=1}^{L} \Phi_l(\mathbf s)\thinspace k_l . $$
 //!
 //! There are $L = h^n$ rules in the paper's order: the **first input varies slowest**, so
 //! rule $l$ (0-based here) uses MF $a_i = \lfloor l / h^{n-1-i} \rfloor \bmod h$ of input $i$.
@@ -26,9 +26,9 @@
 //! With $\xi_{j,l} = 1$ when MF $j$ takes part in rule $l$ (Eq. 60):
 //! $$ \frac{\partial Z}{\partial k_l} = \Phi_l(\mathbf s) \tag{39} $$
 //! $$ \frac{\partial Z}{\partial \sigma_j} = \frac{2(s_i - m_j)^2}{\sigma_j^3}
-//!    \sum_{l=1}^L \xi_{j,l}\,\frac{k_l - Z(\mathbf s)}{\sum_l \omega_l(\mathbf s)}\,\omega_l(\mathbf s) \tag{61} $$
+//!    \sum_{l=1}^L \xi_{j,l}\thinspace\frac{k_l - Z(\mathbf s)}{\sum_l \omega_l(\mathbf s)}\thinspace\omega_l(\mathbf s) \tag{61} $$
 //! $$ \frac{\partial Z}{\partial m_j} = \frac{2(s_i - m_j)}{\sigma_j^2}
-//!    \sum_{l=1}^L \xi_{j,l}\,\frac{k_l - Z(\mathbf s)}{\sum_l \omega_l(\mathbf s)}\,\omega_l(\mathbf s) \tag{77} $$
+//!    \sum_{l=1}^L \xi_{j,l}\thinspace\frac{k_l - Z(\mathbf s)}{\sum_l \omega_l(\mathbf s)}\thinspace\omega_l(\mathbf s) \tag{77} $$
 //! Eqs. 40, 62 and 78 are the same expressions at $\mathbf s_{t+1}$; Eqs. 20–22, 24–26 and
 //! 83–85 are the same expressions for the QLFIS FIS and for the actor.
 //!

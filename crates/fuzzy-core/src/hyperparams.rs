@@ -25,9 +25,9 @@ pub enum CriticGradient {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ActorRule {
-    /// Eq. 82: $\psi^A \mathrel{+}= \beta\,\Delta_t\,\frac{u_c - u_t}{\sigma_n}\,\partial u_t/\partial\psi^A$.
+    /// Eq. 82: $\psi^A \mathrel{+}= \beta\thinspace\Delta_t\thinspace\frac{u_c - u_t}{\sigma_n}\thinspace\partial u_t/\partial\psi^A$.
     Gradient,
-    /// $\psi^A \mathrel{+}= \beta\,\mathrm{sign}(\Delta_t (u_c - u_t))\,\partial u_t/\partial\psi^A$,
+    /// $\psi^A \mathrel{+}= \beta\thinspace\mathrm{sign}(\Delta_t (u_c - u_t))\thinspace\partial u_t/\partial\psi^A$,
     /// the form some of the research group's FACL code uses.
     Sign,
 }

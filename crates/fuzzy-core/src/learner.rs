@@ -9,17 +9,17 @@
 //! nothing.
 //!
 //! **Critic, residual gradient** (RGFACL; Eqs. 36–38, component-wise Eqs. 79–81):
-//! $$ \psi^C_{t+1} = \psi^C_t - \alpha\,\Delta_t\left[\gamma\frac{\partial V_t(\mathbf s_{t+1})}{\partial\psi^C_t}
-//!    - \frac{\partial V_t(\mathbf s_t)}{\partial\psi^C_t}\right] \tag{38} $$
+//! $$ \psi^C_{t+1} = \psi^C_t - \alpha\thinspace\Delta_t\left[\gamma\frac{\partial V_t(\mathbf s_{t+1})}{\partial\psi^C_t} -
+//!    \frac{\partial V_t(\mathbf s_t)}{\partial\psi^C_t}\right] \tag{38} $$
 //!
 //! **Critic, direct gradient** (QLFIS Eq. 18, FACL; Eq. 7): the same with the
 //! $\partial V_t(\mathbf s_{t+1})/\partial\psi$ term set to zero,
-//! $\psi^C_{t+1} = \psi^C_t + \alpha\,\Delta_t\,\partial V_t(\mathbf s_t)/\partial\psi^C_t$, optionally
+//! $\psi^C_{t+1} = \psi^C_t + \alpha\thinspace\Delta_t\thinspace\partial V_t(\mathbf s_t)/\partial\psi^C_t$, optionally
 //! with an eligibility trace $e_t = \gamma\lambda e_{t-1} + \partial V_t(\mathbf s_t)/\partial\psi$.
 //!
 //! **Actor** (Eq. 82, component-wise Eqs. 86–88; Eq. 23 for QLFIS), with
 //! $u_c = u_t + \mathcal N(0, \sigma_n)$:
-//! $$ \psi^A_{t+1} = \psi^A_t + \beta\,\Delta_t\,\frac{\partial u_t}{\partial\psi^A_t}\left[\frac{u_c - u_t}{\sigma_n}\right] \tag{82} $$
+//! $$ \psi^A_{t+1} = \psi^A_t + \beta\thinspace\Delta_t\thinspace\frac{\partial u_t}{\partial\psi^A_t}\left[\frac{u_c - u_t}{\sigma_n}\right] \tag{82} $$
 //!
 //! **What is tuned**: means, widths and consequents (RGFACL, QLFIS) or consequents only (FACL).
 //!
@@ -176,8 +176,8 @@ impl<C: ValueApproximator> Critic<C> {
 }
 
 /// The factor an actor's gradient $\partial u_t/\partial\psi^A$ is multiplied by in one actor
-/// update: $\beta\,\Delta_t\,(u_c - u_t)/\sigma_n$ (Eq. 82) for [`ActorRule::Gradient`], or
-/// $\beta\,\mathrm{sign}(\Delta_t (u_c - u_t))$ for [`ActorRule::Sign`]. `explore` is
+/// update: $\beta\thinspace\Delta_t\thinspace(u_c - u_t)/\sigma_n$ (Eq. 82) for [`ActorRule::Gradient`], or
+/// $\beta\thinspace\mathrm{sign}(\Delta_t (u_c - u_t))$ for [`ActorRule::Sign`]. `explore` is
 /// $u_c - u_t$. Every actor update in this crate goes through here.
 pub fn actor_scale(rule: ActorRule, beta: f64, td_error: f64, explore: f64, sigma_n: f64) -> f64 {
     match rule {

@@ -1,12 +1,12 @@
 //! Car-like kinematics of one robot (Eq. 27), sampled every $T$.
 //!
-//! For robot $\kappa \in \{p, e\}$ with speed $V_\kappa$, wheelbase $L_\kappa$ and steering
-//! angle $u_\kappa \in [-u_{\kappa\max}, u_{\kappa\max}]$:
+//! For robot $\kappa \in \lbrace p, e\rbrace$ with speed $V_\kappa$, wheelbase $L_\kappa$ and
+//! steering angle $u_\kappa \in [-u_{\kappa\max}, u_{\kappa\max}]$:
 //!
 //! $$
 //! \begin{aligned}
-//! \dot x_\kappa &= V_\kappa \cos\theta_\kappa \\
-//! \dot y_\kappa &= V_\kappa \sin\theta_\kappa \\
+//! \dot x_\kappa &= V_\kappa \cos\theta_\kappa \cr
+//! \dot y_\kappa &= V_\kappa \sin\theta_\kappa \cr
 //! \dot\theta_\kappa &= \frac{V_\kappa}{L_\kappa} \tan u_\kappa
 //! \end{aligned}
 //! \tag{27}
@@ -117,8 +117,8 @@ pub fn step_car(state: &CarState, steer: f64, robot: &RobotConfig, dt: f64) -> C
 ///
 /// $$
 /// \theta_{t+1} = \theta_t + \omega T,\quad
-/// x_{t+1} = x_t + V T\,\operatorname{sinc}\!\bigl(\tfrac{\omega T}{2}\bigr)\cos\bigl(\theta_t + \tfrac{\omega T}{2}\bigr),\quad
-/// y_{t+1} = y_t + V T\,\operatorname{sinc}\!\bigl(\tfrac{\omega T}{2}\bigr)\sin\bigl(\theta_t + \tfrac{\omega T}{2}\bigr),
+/// x_{t+1} = x_t + V T\thinspace\operatorname{sinc}\negthinspace\bigl(\tfrac{\omega T}{2}\bigr)\cos\bigl(\theta_t + \tfrac{\omega T}{2}\bigr),\quad
+/// y_{t+1} = y_t + V T\thinspace\operatorname{sinc}\negthinspace\bigl(\tfrac{\omega T}{2}\bigr)\sin\bigl(\theta_t + \tfrac{\omega T}{2}\bigr),
 /// $$
 ///
 /// with $\operatorname{sinc} a = \sin a / a$ (1 at 0): the chord of the arc, written so that it

@@ -13,7 +13,7 @@
 //! The line of sight (LoS) angle from the pursuer to the evader, and each side's angle difference
 //! (Eq. 29, with `atan2` and the difference wrapped into $(-\pi, \pi]$):
 //!
-//! $$ \lambda = \operatorname{atan2}(y_e - y_p,\; x_e - x_p), \qquad
+//! $$ \lambda = \operatorname{atan2}(y_e - y_p,\thickspace x_e - x_p), \qquad
 //!    \delta_\kappa = \operatorname{wrap}(\lambda - \theta_\kappa) \tag{29} $$
 //!
 //! Side $\kappa$ observes $[\delta_\kappa, \dot\delta_\kappa]$ ([`Game::observe`]) with
@@ -44,7 +44,7 @@
 //! ([`RewardKind::ClosingDistance`], traced to the authors' group; `docs/hyperparameters.md`) is the closing distance normalised by its
 //! largest possible value,
 //!
-//! $$ r_{p,t} = \frac{D_t - D_{t+1}}{(V_p + V_e)\,T} \in [-1, 1], \qquad r_{e,t} = -r_{p,t}. $$
+//! $$ r_{p,t} = \frac{D_t - D_{t+1}}{(V_p + V_e)\thinspace T} \in [-1, 1], \qquad r_{e,t} = -r_{p,t}. $$
 //!
 //! [`RewardKind::Sparse`] gives $r_p = 1$ on the capturing step and $0$ otherwise.
 //!

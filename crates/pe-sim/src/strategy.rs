@@ -4,16 +4,16 @@
 //! sight, saturated at the steering limit,
 //!
 //! $$ u_\kappa = \begin{cases}
-//!   -u_{\kappa\max} & \delta_\kappa < -u_{\kappa\max} \\
-//!   \delta_\kappa & -u_{\kappa\max} \le \delta_\kappa \le u_{\kappa\max} \\
+//!   -u_{\kappa\max} & \delta_\kappa < -u_{\kappa\max} \cr
+//!   \delta_\kappa & -u_{\kappa\max} \le \delta_\kappa \le u_{\kappa\max} \cr
 //!   u_{\kappa\max} & \delta_\kappa > u_{\kappa\max}
 //! \end{cases} \tag{28} $$
 //!
-//! $$ \delta_\kappa = \tan^{-1}\!\left(\frac{y_e - y_p}{x_e - x_p}\right) - \theta_\kappa \tag{29} $$
+//! $$ \delta_\kappa = \tan^{-1}\negthinspace\left(\frac{y_e - y_p}{x_e - x_p}\right) - \theta_\kappa \tag{29} $$
 //!
 //! **Simple evader**: run away along the line of sight,
 //!
-//! $$ u_e = \tan^{-1}\!\left(\frac{y_e - y_p}{x_e - x_p}\right) - \theta_e \tag{30} $$
+//! $$ u_e = \tan^{-1}\negthinspace\left(\frac{y_e - y_p}{x_e - x_p}\right) - \theta_e \tag{30} $$
 //!
 //! **Intelligent evader**: Eq. (30) while $d > \bar d$; once the pursuer is within $\bar d$ (its
 //! smallest turning radius), turn to the direction opposite the pursuer's heading, exploiting the

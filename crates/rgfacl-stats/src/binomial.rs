@@ -1,7 +1,7 @@
 //! The exact two-sided binomial test, and the binomial pmf that the exact McNemar test sums.
 //!
 //! Two-sided: the total probability of every outcome no more likely than the one observed,
-//! $\sum_{i:\,f(i) \le f(k)} f(i)$ with $f$ the Binomial$(n, p)$ pmf (outcomes within a relative
+//! $\sum_{i:\thinspace f(i) \le f(k)} f(i)$ with $f$ the Binomial$(n, p)$ pmf (outcomes within a relative
 //! $10^{-7}$ of $f(k)$ count as equally likely, as in scipy's `binomtest`). The pmf is
 //! $\exp\bigl(\ln\binom{n}{k} + k\ln p + (n-k)\ln(1-p)\bigr)$ with the binomial coefficient
 //! from [`ln_gamma`].

@@ -9,7 +9,7 @@
 //! Unlike the Wald interval $\hat p \pm z\sqrt{\hat p(1-\hat p)/n}$ it stays inside $[0, 1]$ and
 //! does not collapse to a point when $k = 0$ or $k = n$.
 //!
-//! **t interval** (Student 1908). $\bar x \pm t_{1-(1-c)/2,\,n-1}\, s/\sqrt n$ with $s$ the
+//! **t interval** (Student 1908). $\bar x \pm t_{1-(1-c)/2,\thinspace n-1}\thinspace s/\sqrt n$ with $s$ the
 //! sample standard deviation ($n - 1$ in the denominator) and $t_{q,\nu}$ the $q$-quantile of
 //! Student's t with $\nu$ degrees of freedom ([`student_t_quantile`]).
 
@@ -41,7 +41,7 @@ pub struct MeanInterval {
     pub mean: f64,
     /// Sample standard deviation $s$ (denominator $n - 1$).
     pub sd: f64,
-    /// The quantile $t_{1-(1-c)/2,\,n-1}$ used.
+    /// The quantile $t_{1-(1-c)/2,\thinspace n-1}$ used.
     pub t: f64,
     /// The interval.
     pub interval: Interval,

@@ -1,7 +1,7 @@
 //! Correction for testing several comparisons at once: Holm–Bonferroni (Holm 1979).
 //!
 //! Sort the $m$ p-values, $p_{(1)} \le \dots \le p_{(m)}$; the adjusted values are
-//! $\tilde p_{(i)} = \max_{j \le i} \min\bigl(1, (m - j + 1)\,p_{(j)}\bigr)$, returned in the
+//! $\tilde p_{(i)} = \max_{j \le i} \min\bigl(1, (m - j + 1)\thinspace p_{(j)}\bigr)$, returned in the
 //! input order. Rejecting every hypothesis with $\tilde p \le \alpha$ controls the family-wise
 //! error rate at $\alpha$ under any dependence.
 

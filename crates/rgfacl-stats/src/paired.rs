@@ -9,7 +9,7 @@
 //! trials: of the pairs where exactly one succeeded, $b$ are "first only" and $c$ "second only".
 //! Under the null hypothesis that both succeed equally often, $b \sim \mathrm{Binomial}(b + c,
 //! 1/2)$; the p-value is the two-sided exact binomial test of that,
-//! $\min\bigl(1, 2\,P(X \le \min(b, c))\bigr)$. Concordant pairs carry no information and do
+//! $\min\bigl(1, 2\thinspace P(X \le \min(b, c))\bigr)$. Concordant pairs carry no information and do
 //! not enter.
 
 use serde::Serialize;

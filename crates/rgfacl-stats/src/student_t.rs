@@ -13,7 +13,7 @@ use crate::StatsError;
 
 /// The largest degrees of freedom the t functions accept. For large `df` the continued fraction
 /// cancels in the body of the distribution: the relative error of a tail probability grows
-/// like $10^{-17}\,\nu$ (about $10^{-12}$ at $\nu = 10^5$, $2\cdot10^{-10}$ at $10^7$; exact to
+/// like $10^{-17}\thinspace\nu$ (about $10^{-12}$ at $\nu = 10^5$, $2\cdot10^{-10}$ at $10^7$; exact to
 /// rounding for $\nu \le 10^4$). Beyond $10^7$ the normal quantile is within $3\cdot10^{-7}$ of
 /// the t one anyway.
 pub const MAX_DF: f64 = 1e7;

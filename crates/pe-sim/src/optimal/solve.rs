@@ -2,7 +2,7 @@
 //!
 //! For every node $s$ of the [`PolarGrid`] the discrete Isaacs equation of the sampled game is
 //!
-//! $$ V(s) = \min_{u_p \in U_p} \max_{u_e \in U_e} \Bigl[ T + \mathbb 1_{\text{not captured}}\,
+//! $$ V(s) = \min_{u_p \in U_p} \max_{u_e \in U_e} \Bigl[ T + \mathbb 1_{\text{not captured}}\thinspace
 //!      V\bigl(f(s, u_p, u_e)\bigr) \Bigr], $$
 //!
 //! where $f$ is one sample of the configured model ([`RelativeModel`]), $V$ off the nodes is the
