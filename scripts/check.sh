@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The one command that checks everything, for people and CI alike:
 #   bash scripts/check.sh
-# Rust: fmt check, clippy with warnings denied, every test, docs with warnings denied.
+# Rust: fmt check, clippy with warnings denied, every test, docs with warnings denied and their
+# maths checked (scripts/check_doc_maths.py).
 # Python: a virtual environment in .venv (made here if missing) with maturin and the test
 # dependencies, the extension module built from source, pytest, and mypy's stubtest.
 set -euo pipefail
@@ -18,8 +19,11 @@ cargo clippy --workspace --all-targets -- -D warnings
 step "cargo test"
 cargo test --workspace
 
-step "cargo doc (warnings denied)"
-RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
+step "cargo doc (warnings denied; maths rendered by KaTeX)"
+# The header is given by absolute path: rustdoc reads it relative to its own working directory.
+RUSTDOCFLAGS="-D warnings --html-in-header $PWD/docs/katex-header.html" \
+  cargo doc --workspace --no-deps --quiet
+python3 scripts/check_doc_maths.py target/doc
 
 if [ -f pyproject.toml ] && [ -d python/tests ]; then
   bash scripts/python-tests.sh
