@@ -40,8 +40,6 @@
 //! batch     BatchGame::new(BatchSpec { game, evader, max_steps, start_range, min_start_distance }, n)
 //!           BatchGame::reset(seeds, start, mask), step(&actions, &mut StepOut)  // N games, autoreset
 //! np_random NpRandom::from_seed(u128), uniform(low, high)             // numpy's PCG64 stream
-//! stats     the rgfacl_stats crate, re-exported: wilson, mean_interval, paired_t_test,
-//!           binom_test, mcnemar_exact(_counts), holm, student_t_*, reg_inc_beta, ln_gamma
 //! output    write_csv_atomic, write_json_atomic, write_atomic        // temp file + rename
 //! run_config RunConfig { game, learner, evader_learner, fis, starts } // the one TOML layout
 //!           RunConfig::from_toml_str(&str, origin) / from_toml_file(&Path) -> Result<_, TrainError>
@@ -103,8 +101,6 @@ pub mod output;
 pub mod paper;
 pub mod play;
 pub mod run_config;
-/// The statistics of the claim study: the general [`rgfacl_stats`] crate, under its old name.
-pub use rgfacl_stats as stats;
 pub mod strategy;
 pub mod toml_text;
 pub mod train;

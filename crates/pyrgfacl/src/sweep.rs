@@ -42,7 +42,7 @@ fn key_of(point: &Bound<'_, PyAny>, algorithm: &str, trial: &Bound<'_, PyAny>) -
         usize::try_from(crate::convert::whole(v, what)?)
             .map_err(|_| arg(format!("{what} must be a whole number >= 0, got {v}")))
     };
-    let algorithm: Algorithm = algorithm.parse().map_err(|e| arg(format!("{e}")))?;
+    let algorithm: Algorithm = algorithm.parse().map_err(arg)?;
     Ok(TrialKey {
         point: index(point, "point")?,
         algorithm,

@@ -35,7 +35,7 @@
 //! **Dependencies.** `fuzzy-core` only for [`fuzzy_core::math`] (`ln`, `ln_1p`, `exp`, `sin`):
 //! the project's own platform-independent maths, so a p-value's bytes do not depend on the
 //! platform's libm. The arrow points from this crate to the lowest crate of the workspace;
-//! `pe-sim` depends on this one (and re-exports it as `pe_sim::stats`).
+//! `pe-sim` (the sweep's intervals, the report's capture-rate intervals) and the Python bindings depend on this one.
 //!
 //! ```
 //! use rgfacl_stats::{holm, mcnemar_exact_counts, wilson, Z95};

@@ -169,7 +169,7 @@ impl TableResult {
 /// `; 95 % CI a-b %`: the Wilson score interval of a cell's capture rate, for cells over
 /// several trials.
 fn rate_interval(r: &EvalRow) -> String {
-    match crate::stats::wilson(r.captures as u64, r.runs as u64, crate::stats::Z95) {
+    match rgfacl_stats::wilson(r.captures as u64, r.runs as u64, rgfacl_stats::Z95) {
         Ok(i) if r.runs > 1 => format!("; 95% CI {:.0}-{:.0}%", i.lo * 100.0, i.hi * 100.0),
         _ => String::new(),
     }

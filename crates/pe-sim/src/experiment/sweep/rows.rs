@@ -8,22 +8,22 @@ use serde::{Deserialize, Serialize, Serializer};
 
 use crate::play::PlayResult;
 
-/// 95 % Wilson score interval of `k` successes in `n` trials ([`crate::stats::wilson`]);
+/// 95 % Wilson score interval of `k` successes in `n` trials ([`rgfacl_stats::wilson`]);
 /// `(0, 1)` for `n = 0`.
 fn wilson95(k: usize, n: usize) -> (f64, f64) {
-    match crate::stats::wilson(k as u64, n as u64, crate::stats::Z95) {
+    match rgfacl_stats::wilson(k as u64, n as u64, rgfacl_stats::Z95) {
         Ok(i) => (i.lo, i.hi),
         Err(_) => (0.0, 1.0),
     }
 }
 
-/// Mean, sample standard deviation and 95 % t interval of `xs` ([`crate::stats::mean_interval`]):
+/// Mean, sample standard deviation and 95 % t interval of `xs` ([`rgfacl_stats::mean_interval`]):
 /// `None`s where undefined (no values; one value for the deviation and the interval).
 fn mean_interval(xs: &[f64]) -> (Option<f64>, Option<f64>, Option<(f64, f64)>) {
     match xs {
         [] => (None, None, None),
         [x] => (Some(*x), None, None),
-        _ => match crate::stats::mean_interval(xs, 0.95) {
+        _ => match rgfacl_stats::mean_interval(xs, 0.95) {
             Ok(m) => (
                 Some(m.mean),
                 Some(m.sd),
@@ -343,8 +343,6 @@ fn csv_line(fields: impl Iterator<Item = String>) -> String {
         .join(",")
 }
 
-/// Read every point file of `out` and write `rows.json`, `rows.csv` and `games.csv` from them
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -364,7 +362,7 @@ mod tests {
 
     /// The 97.5 % quantile of Student's t with `df` degrees of freedom.
     fn t975(df: usize) -> f64 {
-        crate::stats::student_t_quantile(0.975, df as f64).unwrap()
+        rgfacl_stats::student_t_quantile(0.975, df as f64).unwrap()
     }
 
     #[test]
