@@ -2,7 +2,7 @@
 
 1. the local backend on 1 and on 2 threads (``RAYON_NUM_THREADS``; each run in a fresh Python
    process, since rayon's pool is sized once per process): points per second and the speed-up;
-2. the Ray backend (a local Ray with 2 CPUs, started before the clock, one task per point on one
+2. the Ray backend (a local Ray with 2 CPUs, started before the clock, one task per trial on one
    core each) against the local backend on 2 threads, on the same grid: Ray's overhead in %.
 
 Every run writes a fresh temporary folder; the rows of every run are checked to be the same
@@ -125,7 +125,7 @@ def main() -> None:
     print(f"  speed-up 2 threads / 1 thread: {best['1 thread'] / best['2 threads']:.2f}x (goal >= 1.8x)")
     if "ray (2 CPUs)" in best:
         over = 100 * (best["ray (2 CPUs)"] / best["2 threads"] - 1)
-        print(f"  Ray overhead against local on 2 threads: {over:+.1f} % (goal within 15 %)")
+        print(f"  Ray overhead against local on 2 threads: {over:+.1f} % (goal within 10 %)")
     if ray is not None:
         ray.shutdown()
     shutil.rmtree(tmp, ignore_errors=True)
