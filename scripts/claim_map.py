@@ -41,10 +41,10 @@ def load(folder: Path) -> tuple[list[dict[str, Any]], dict[tuple[int, str, str],
 
 
 def axes_of(rows: list[dict[str, Any]]) -> list[str]:
-    fixed = {"point", "algorithm", "starts", "trials", "games", "captures", "capture_rate",
-             "capture_rate_lo", "capture_rate_hi", "mean_capture_time", "std_capture_time",
-             "capture_time_lo", "capture_time_hi", "mean_min_distance", "trial_captures"}
-    return [k for k in rows[0] if k not in fixed and "." in k]
+    """The grid's axes: a row's keys between `point` and `algorithm` (the layout rgfacl writes:
+    the point, its axes, then the summary's fields)."""
+    keys = list(rows[0])
+    return keys[1:keys.index("algorithm")]
 
 
 def short(v: Any) -> Any:

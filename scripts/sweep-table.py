@@ -18,11 +18,6 @@ import tomllib
 from pathlib import Path
 from typing import Any
 
-FIXED = {"point", "algorithm", "starts", "trials", "games", "captures", "capture_rate",
-         "capture_rate_lo", "capture_rate_hi", "mean_capture_time", "std_capture_time",
-         "capture_time_lo", "capture_time_hi", "mean_min_distance", "trial_captures"}
-
-
 def load(d: Path, starts: str, algorithms: list[str] | None) -> list[dict[str, Any]]:
     rows = json.loads((d / "rows.json").read_text())
     return [r for r in rows if r["starts"] == starts
@@ -30,7 +25,12 @@ def load(d: Path, starts: str, algorithms: list[str] | None) -> list[dict[str, A
 
 
 def axes(rows: list[dict[str, Any]]) -> list[str]:
-    return [k for k in rows[0] if k not in FIXED] if rows else []
+    """The grid's axes: a row's keys between `point` and `algorithm` (the layout rgfacl writes:
+    the point, its axes, then the summary's fields)."""
+    if not rows:
+        return []
+    keys = list(rows[0])
+    return keys[1:keys.index("algorithm")]
 
 
 def time_of(r: dict[str, Any]) -> str:

@@ -145,35 +145,64 @@ impl Serialize for FlatRow<'_> {
         }
         // The row's fields in declaration order (serde_json keeps struct field order when it
         // writes, but its `Value` map may not: so go through the struct's own order).
-        for (k, v) in row_fields(self.row, &row) {
+        for (k, v) in row_fields(&row) {
             m.serialize_entry(k, v)?;
         }
         m.end()
     }
 }
 
-const ROW_FIELDS: [&str; 14] = [
-    "algorithm",
-    "starts",
-    "trials",
-    "games",
-    "captures",
-    "capture_rate",
-    "capture_rate_lo",
-    "capture_rate_hi",
-    "mean_capture_time",
-    "std_capture_time",
-    "capture_time_lo",
-    "capture_time_hi",
-    "mean_min_distance",
-    "trial_captures",
-];
+/// The fields of a struct that derives `Deserialize`, in declaration order: the names its
+/// derived `deserialize_struct` call hands to the deserializer. So the columns of `rows.csv`
+/// come from [`SweepRow`] itself, not from a list kept by hand beside it.
+fn struct_fields<T: serde::de::DeserializeOwned>() -> &'static [&'static str] {
+    use serde::de::{Error, Visitor};
+    use std::cell::Cell;
 
+    #[derive(Debug)]
+    struct Stop;
+    impl std::fmt::Display for Stop {
+        fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+            f.write_str("field names read")
+        }
+    }
+    impl std::error::Error for Stop {}
+    impl Error for Stop {
+        fn custom<M: std::fmt::Display>(_: M) -> Self {
+            Stop
+        }
+    }
+    struct Names<'a>(&'a Cell<&'static [&'static str]>);
+    impl<'de> serde::Deserializer<'de> for Names<'_> {
+        type Error = Stop;
+        fn deserialize_any<V: Visitor<'de>>(self, _: V) -> Result<V::Value, Stop> {
+            Err(Stop)
+        }
+        fn deserialize_struct<V: Visitor<'de>>(
+            self,
+            _: &'static str,
+            fields: &'static [&'static str],
+            _: V,
+        ) -> Result<V::Value, Stop> {
+            self.0.set(fields);
+            Err(Stop)
+        }
+        serde::forward_to_deserialize_any! {
+            bool i8 i16 i32 i64 i128 u8 u16 u32 u64 u128 f32 f64 char str string bytes
+            byte_buf option unit unit_struct newtype_struct seq tuple tuple_struct map enum
+            identifier ignored_any
+        }
+    }
+    let names = Cell::new(&[][..]);
+    let _ = T::deserialize(Names(&names));
+    names.get()
+}
+
+/// `row`'s fields (its JSON `v`) in [`SweepRow`]'s declaration order.
 fn row_fields<'v>(
-    _row: &SweepRow,
     v: &'v serde_json::Value,
 ) -> impl Iterator<Item = (&'static str, &'v serde_json::Value)> {
-    ROW_FIELDS
+    struct_fields::<SweepRow>()
         .iter()
         .map(move |k| (*k, v.get(*k).unwrap_or(&serde_json::Value::Null)))
 }
@@ -314,14 +343,14 @@ impl SweepRun {
         let mut s = String::new();
         let mut header: Vec<&str> = vec!["point"];
         header.extend(axes.iter().map(String::as_str));
-        header.extend(ROW_FIELDS);
+        header.extend(struct_fields::<SweepRow>());
         let _ = writeln!(s, "{}", csv_line(header.iter().map(|h| h.to_string())));
         for p in &self.points {
             for row in &p.rows {
                 let v = serde_json::to_value(row).unwrap_or_default();
                 let fields = std::iter::once(p.point.to_string())
                     .chain(p.params.iter().map(|x| csv_field(&x.value)))
-                    .chain(row_fields(row, &v).map(|(_, x)| csv_field(x)));
+                    .chain(row_fields(&v).map(|(_, x)| csv_field(x)));
                 let _ = writeln!(s, "{}", csv_line(fields));
             }
         }
@@ -346,6 +375,16 @@ fn csv_line(fields: impl Iterator<Item = String>) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_columns_are_the_row_types_fields_in_order() {
+        let f = struct_fields::<SweepRow>();
+        assert_eq!(f.len(), 14);
+        assert_eq!(f[0], "algorithm");
+        assert_eq!(f[9], "std_capture_time");
+        assert_eq!(f[13], "trial_captures");
+        assert_eq!(struct_fields::<GameRow>()[0], "point");
+    }
 
     #[test]
     fn wilson_matches_known_values() {
