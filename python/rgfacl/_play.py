@@ -3,7 +3,6 @@
 
 from __future__ import annotations
 
-import json
 import os
 from collections.abc import Mapping
 from typing import Any, Union
@@ -37,7 +36,7 @@ def game_config(config: ConfigLike = None) -> _core.GameConfig:
     if isinstance(config, _core.GameConfig):
         return config
     if isinstance(config, Mapping):
-        return _core.GameConfig.from_json(json.dumps(dict(config)))
+        return _core.GameConfig.from_dict(config)
     path = _toml_path(config)
     if path is not None:
         return _core.GameConfig.from_toml_file(path)

@@ -3,7 +3,6 @@
 
 from __future__ import annotations
 
-import json
 import os
 from collections.abc import Iterable, Mapping
 from typing import Any, Union
@@ -26,7 +25,7 @@ def run_config(config: RunConfigLike = None) -> _core.RunConfig:
     if isinstance(config, _core.RunConfig):
         return config
     if isinstance(config, Mapping):
-        return _core.RunConfig.from_json(json.dumps(dict(config)))
+        return _core.RunConfig.from_dict(config)
     path = _toml_path(config)
     if path is not None:
         return _core.RunConfig.from_toml_file(path)

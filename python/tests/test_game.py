@@ -197,3 +197,31 @@ def test_play_with_a_fis_actor_matches_a_hand_rolled_loop() -> None:
     assert both["evader"] == "fis" and both["steps"] == 50
     with pytest.raises(TypeError, match="pursuer must be a strategy name"):
         rgfacl.play(1, pursuer=3.0)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("mapping,needle", [
+    ({"pursuer": {"sped": 2.0}}, "`pursuer.sped`: unknown field `sped`"),
+    ({"pursuer": {"speed": "fast"}}, "`pursuer.speed`: TypeError: must be real number"),
+    ({"capture_test": "sometimes"}, "`capture_test`: unknown variant `sometimes`"),
+    ({"dt": float("nan")}, "`dt` must be a finite number > 0"),
+    ({"evader": [1, 2]}, "`evader`: unexpected type"),
+])
+def test_a_bad_config_mapping_names_the_key_path(mapping: dict, needle: str) -> None:
+    # The mapping is read by Rust as it is (no JSON text in between), so the error names the
+    # key, never a line and column of text the user did not write.
+    with pytest.raises(ValueError) as e:
+        rgfacl.game_config(mapping)
+    assert needle in str(e.value), str(e.value)
+    assert "line 1" not in str(e.value)
+
+
+@pytest.mark.parametrize("mapping,needle", [
+    ({"learner": {"gama": 0.9}}, "`learner.gama`: unknown field `gama`"),
+    ({"fis": {"n_mfs": 2.5}}, "`fis.n_mfs`: TypeError: 'float' object cannot be interpreted"),
+    ({"learner": {"sigma_n": {"kind": "constant"}}}, "sigma_n: missing field `value`"),
+    ({"game": {"pursuer": {"x": "a"}}}, "`game.pursuer.x`: TypeError"),
+])
+def test_a_bad_run_config_mapping_names_the_key_path(mapping: dict, needle: str) -> None:
+    with pytest.raises(ValueError) as e:
+        rgfacl.run_config(mapping)
+    assert needle in str(e.value), str(e.value)

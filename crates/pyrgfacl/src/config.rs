@@ -51,6 +51,15 @@ impl GameConfig {
         Ok(GameConfig { inner })
     }
 
+    /// Read a mapping with the fields of the TOML form (unknown keys rejected, missing keys
+    /// defaulted) and validate it; an error names the key's path (`pursuer.speed`).
+    #[classmethod]
+    fn from_dict(_cls: &Bound<'_, PyType>, mapping: &Bound<'_, PyAny>) -> Result<Self> {
+        let inner: pe_sim::GameConfig = crate::convert::from_py(mapping, "game config")?;
+        inner.validate()?;
+        Ok(GameConfig { inner })
+    }
+
     /// The configuration as TOML text.
     fn to_toml(&self) -> Result<String> {
         Ok(self.inner.to_toml_string()?)

@@ -99,3 +99,19 @@ pub fn seed(obj: &Bound<'_, PyAny>) -> Result<u64> {
         Err(e) => Err(e.into()),
     }
 }
+
+/// Read `obj` (a mapping with the sections and keys of the TOML form, holding numbers, strings,
+/// lists and mappings) into `T` with `T`'s own serde rules; an error names the dotted path of
+/// the key that is wrong (`pursuer.speed`), not a position in some text.
+pub fn from_py<T: serde::de::DeserializeOwned>(obj: &Bound<'_, PyAny>, what: &str) -> Result<T> {
+    let mut de = pythonize::Depythonizer::from_object(obj);
+    serde_path_to_error::deserialize(&mut de).map_err(|e| {
+        let path = e.path().to_string();
+        let inner = e.into_inner();
+        if path == "." || path.is_empty() {
+            arg(format!("invalid {what}: {inner}"))
+        } else {
+            arg(format!("invalid {what}: `{path}`: {inner}"))
+        }
+    })
+}

@@ -55,6 +55,15 @@ impl RunConfig {
         Ok(RunConfig { inner })
     }
 
+    /// Read a mapping with the sections of the TOML form (unknown keys rejected, missing keys
+    /// defaulted) and validate it; an error names the key's path (`learner.gamma`).
+    #[classmethod]
+    fn from_dict(_cls: &Bound<'_, PyType>, mapping: &Bound<'_, PyAny>) -> Result<Self> {
+        let inner: pe_sim::run_config::RunConfig = crate::convert::from_py(mapping, "run config")?;
+        inner.validate()?;
+        Ok(RunConfig { inner })
+    }
+
     /// The resolved configuration as TOML (what a run writes to its `config.toml`).
     fn to_toml(&self) -> Result<String> {
         Ok(self.inner.to_toml_string()?)
