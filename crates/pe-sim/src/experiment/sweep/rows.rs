@@ -199,9 +199,7 @@ fn struct_fields<T: serde::de::DeserializeOwned>() -> &'static [&'static str] {
 }
 
 /// `row`'s fields (its JSON `v`) in [`SweepRow`]'s declaration order.
-fn row_fields<'v>(
-    v: &'v serde_json::Value,
-) -> impl Iterator<Item = (&'static str, &'v serde_json::Value)> {
+fn row_fields(v: &serde_json::Value) -> impl Iterator<Item = (&'static str, &serde_json::Value)> {
     struct_fields::<SweepRow>()
         .iter()
         .map(move |k| (*k, v.get(*k).unwrap_or(&serde_json::Value::Null)))
