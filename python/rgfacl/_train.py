@@ -105,7 +105,7 @@ def train(
     dict
         The binary's ``--json`` output, key for key and value for value: ``game, episodes, steps,
         trials, seed`` and ``rows`` (one dict per start: ``algorithm, start, capture_rate,
-        mean_capture_time, std_capture_time, captures, runs, mean_min_distance``). Then ``text``
+        mean_capture_time, capture_time_sd_population, captures, runs, mean_min_distance``). Then ``text``
         (the binary's table), ``curves`` (``{algo: {"capture_time", "return", "mean_abs_td",
         "steps", "captured"}}``, arrays of shape ``(trials, episodes)``, ``capture_time`` NaN
         without capture), ``trial_rows`` (one dict per trial and start: ``algorithm, trial,

@@ -127,7 +127,11 @@ fn reproduce_table3_json_is_identical_across_runs_and_thread_counts() {
     for r in rows {
         let rate = r["capture_rate"].as_f64().unwrap();
         assert_eq!(rate == 0.0, r["mean_capture_time"].is_null(), "{r}");
-        assert_eq!(rate == 0.0, r["std_capture_time"].is_null(), "{r}");
+        assert_eq!(
+            rate == 0.0,
+            r["capture_time_sd_population"].is_null(),
+            "{r}"
+        );
     }
 }
 

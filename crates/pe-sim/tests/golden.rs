@@ -84,11 +84,15 @@ fn reproduce_writes_the_golden_bytes() {
         .into_iter()
         .filter(|l| !l.contains("/manifest.json "))
         .collect();
-    let want_euler = std::fs::read_to_string(concat!(
+    let euler_path = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/tests/golden/reproduce-euler.sha256"
-    ))
-    .expect("tests/golden/reproduce-euler.sha256");
+    );
+    if std::env::var_os("RGFACL_BLESS").is_some() {
+        std::fs::write(euler_path, euler.join("\n") + "\n").unwrap();
+    }
+    let want_euler =
+        std::fs::read_to_string(euler_path).expect("tests/golden/reproduce-euler.sha256");
     assert_eq!(
         euler.join("\n") + "\n",
         want_euler,

@@ -135,7 +135,7 @@ impl TableResult {
                     Some(r) => {
                         paper.push(r.paper);
                         let ci = rate_interval(r);
-                        match (r.mean_capture_time, r.std_capture_time) {
+                        match (r.mean_capture_time, r.capture_time_sd_population) {
                             (Some(t), Some(sd)) if r.runs > 1 => format!(
                                 "{t:.2} ± {sd:.2}, {:.0}% ({}/{}{ci})",
                                 r.capture_rate * 100.0,

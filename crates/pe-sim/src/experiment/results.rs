@@ -21,7 +21,7 @@ pub struct EvalRow {
     /// Mean capture time over the runs that captured (s); `None` if none did.
     pub mean_capture_time: Option<f64>,
     /// Population standard deviation of those capture times (s); `None` if none captured.
-    pub std_capture_time: Option<f64>,
+    pub capture_time_sd_population: Option<f64>,
     /// Runs that captured.
     pub captures: usize,
     /// Runs: the trials, or 1 for the (deterministic) classical strategy.
@@ -180,7 +180,7 @@ pub(crate) fn eval_row<'a>(
             0.0
         },
         mean_capture_time: mean,
-        std_capture_time: std,
+        capture_time_sd_population: std,
         captures: n,
         runs,
         mean_min_distance: if runs > 0 { min_d / runs as f64 } else { 0.0 },

@@ -61,10 +61,10 @@ fn cells_aggregate_captured_trials_only() {
     assert_eq!((r.captures, r.runs), (2, 3));
     assert_eq!(r.capture_rate, 2.0 / 3.0);
     assert_eq!(r.mean_capture_time, Some(11.0));
-    assert_eq!(r.std_capture_time, Some(1.0));
+    assert_eq!(r.capture_time_sd_population, Some(1.0));
     let none = eval_row(Method::Facl, (1.0, 2.0), &g[1..2], None);
     assert_eq!(
-        (none.mean_capture_time, none.std_capture_time),
+        (none.mean_capture_time, none.capture_time_sd_population),
         (None, None)
     );
     assert_eq!(format_cell(none.mean_capture_time, 0.0), "No capture");

@@ -77,7 +77,7 @@ pub struct SweepRow {
     /// Mean capture time over the capturing games (s).
     pub mean_capture_time: Option<f64>,
     /// Sample standard deviation of those times (s).
-    pub std_capture_time: Option<f64>,
+    pub capture_time_sd_sample: Option<f64>,
     /// Lower end of the 95 % t interval of the mean capture time (s).
     pub capture_time_lo: Option<f64>,
     /// Upper end of it (s).
@@ -268,7 +268,7 @@ pub(super) fn summary(algorithm: &str, starts: StartSet, per_trial: &[Vec<Outcom
         capture_rate_lo: lo,
         capture_rate_hi: hi,
         mean_capture_time: mean,
-        std_capture_time: sd,
+        capture_time_sd_sample: sd,
         capture_time_lo: ci.map(|c| c.0),
         capture_time_hi: ci.map(|c| c.1),
         mean_min_distance: if games > 0 { min_d / games as f64 } else { 0.0 },
@@ -379,7 +379,7 @@ mod tests {
         let f = struct_fields::<SweepRow>();
         assert_eq!(f.len(), 14);
         assert_eq!(f[0], "algorithm");
-        assert_eq!(f[9], "std_capture_time");
+        assert_eq!(f[9], "capture_time_sd_sample");
         assert_eq!(f[13], "trial_captures");
         assert_eq!(struct_fields::<GameRow>()[0], "point");
     }
