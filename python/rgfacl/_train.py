@@ -108,8 +108,10 @@ def train(
         mean_capture_time, capture_time_sd_population, captures, runs, mean_min_distance``). Then ``text``
         (the binary's table), ``curves`` (``{algo: {"capture_time", "return", "mean_abs_td",
         "steps", "captured"}}``, arrays of shape ``(trials, episodes)``, ``capture_time`` NaN
-        without capture), ``trial_rows`` (one dict per trial and start: ``algorithm, trial,
-        start_x, start_y, captured, capture_time, min_distance``) and ``controllers`` (one dict
+        without capture), ``trial_rows`` (one dict per trial and start, the columns of
+        ``trials.csv`` and of a sweep's ``games.csv``: ``point`` (``None`` outside a sweep),
+        ``algorithm, starts, trial, start_index, start_x, start_y, captured, capture_time,
+        min_distance``) and ``controllers`` (one dict
         per trial: ``algorithm, game, trial, seed, episodes, steps`` and the trained ``actor``,
         ``critic``, ``evader_actor``, ``evader_critic`` as :class:`Fis`, the evader's ``None``
         outside game 3).

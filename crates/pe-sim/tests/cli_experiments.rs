@@ -248,7 +248,7 @@ fn out_writes_config_first_then_the_records_and_reruns_from_its_config() {
     let mut lines = trials.lines();
     assert_eq!(
         lines.next(),
-        Some("algorithm,trial,start_x,start_y,captured,capture_time,min_distance")
+        Some("point,algorithm,starts,trial,start_index,start_x,start_y,captured,capture_time,min_distance")
     );
     assert_eq!(lines.count(), 4, "2 trials x 2 starts");
     let curves = fs::read_to_string(dir.join("curves.csv")).unwrap();
@@ -276,11 +276,11 @@ fn out_writes_config_first_then_the_records_and_reruns_from_its_config() {
     let r = evaluate(&cfg, &p, &e, (7.0, 4.0), 200, false);
     let row = trials
         .lines()
-        .find(|l| l.starts_with("rgfacl,1,7.0,4.0,"))
+        .find(|l| l.starts_with(",rgfacl,evaluation,1,") && l.contains(",7.0,4.0,"))
         .unwrap()
         .to_string();
     let want = format!(
-        "rgfacl,1,7.0,4.0,{},{},{}",
+        ",rgfacl,evaluation,1,1,7.0,4.0,{},{},{}",
         r.captured,
         r.capture_time.map(|t| t.to_string()).unwrap_or_default(),
         r.min_distance

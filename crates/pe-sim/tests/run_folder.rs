@@ -332,7 +332,7 @@ fn eval_and_export_run_a_saved_controller() {
     let trials = std::fs::read_to_string(dir.join("trials.csv")).unwrap();
     let row = trials.lines().nth(1).unwrap().to_string();
     let f: Vec<&str> = row.split(',').collect();
-    let start = format!("--evader-start={},{}", f[2], f[3]);
+    let start = format!("--evader-start={},{}", f[5], f[6]);
     let e = rgfacl_env(
         &["eval", "--controller", c, &start, "--steps", "60", "--json"],
         None,

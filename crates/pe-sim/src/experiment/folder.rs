@@ -5,7 +5,7 @@
 //! | `config.toml` | first: the full resolved [`RunConfig`], after a comment header saying how to rerun it |
 //! | `controllers/<algo>_trial<NN>.json` | the trained controllers ([`super::Checkpoint`]) |
 //! | `curves.csv` | one row per training episode ([`super::CurveRow`]) |
-//! | `trials.csv` | one row per evaluation game ([`super::TrialRow`]) |
+//! | `trials.csv` | one row per evaluation game ([`super::GameRow`], the columns of a sweep's `games.csv`) |
 //! | `learned_path_trial<NN>.csv`, `classical_path.csv` | figures: the paths ([`crate::play::PathRow`]) |
 //! | `result.json` | last: the result `--json` prints |
 //! | `REPORT.md` | `reproduce --all`: every table and figure, ours beside the paper's |

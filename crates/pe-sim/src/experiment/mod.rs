@@ -42,7 +42,7 @@ pub use catalogue::{
 pub use error::ExperimentError;
 pub use folder::Timings;
 pub use records::{
-    curve_grids, ActorCriticFis, Checkpoint, CurveGrid, CurveRow, Records, TrialRow,
+    curve_grids, ActorCriticFis, Checkpoint, CurveGrid, CurveRow, GameRow, Records, StartSet,
 };
 pub use report::{format_cell, report_markdown};
 pub use request::{

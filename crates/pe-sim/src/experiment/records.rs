@@ -12,13 +12,30 @@ use super::error::ExperimentError;
 use crate::paper::PaperGame;
 use crate::train::Policy;
 
-/// One evaluation game of one trial; a row of `trials.csv`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct TrialRow {
+/// Which starts an evaluation game was played from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StartSet {
+    /// The table's (or game's, or `--eval-start`) evaluation starts.
+    Evaluation,
+    /// A sweep's seeded validation starts.
+    Validation,
+}
+
+/// One evaluation game: a row of `trials.csv` (`train`, `reproduce`) and of a sweep's
+/// `games.csv`, the same columns in both.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct GameRow {
+    /// The sweep point (empty outside a sweep).
+    pub point: Option<usize>,
     /// The method.
     pub algorithm: Method,
+    /// Which starts.
+    pub starts: StartSet,
     /// The trial index (empty for the classical strategy).
     pub trial: Option<usize>,
+    /// Index of the start in its set.
+    pub start_index: usize,
     /// Evader start $x$ (m).
     pub start_x: f64,
     /// Evader start $y$ (m).
@@ -29,6 +46,32 @@ pub struct TrialRow {
     pub capture_time: Option<f64>,
     /// Smallest distance reached (m).
     pub min_distance: f64,
+}
+
+impl GameRow {
+    /// The row of game `r`, played by `method` (trial `trial`) from start `start_index` of
+    /// `starts`, `start`; `point` is the sweep point, if any.
+    pub(crate) fn of(
+        point: Option<usize>,
+        method: Method,
+        starts: StartSet,
+        trial: Option<usize>,
+        (start_index, start): (usize, (f64, f64)),
+        r: &crate::play::PlayResult,
+    ) -> GameRow {
+        GameRow {
+            point,
+            algorithm: method,
+            starts,
+            trial,
+            start_index,
+            start_x: start.0,
+            start_y: start.1,
+            captured: r.captured,
+            capture_time: r.capture_time,
+            min_distance: r.min_distance,
+        }
+    }
 }
 
 /// One training episode; a row of `curves.csv`.
@@ -205,7 +248,7 @@ impl Checkpoint {
 #[derive(Debug, Clone, PartialEq, Default, Serialize)]
 pub struct Records {
     /// `trials.csv`.
-    pub trials: Vec<TrialRow>,
+    pub trials: Vec<GameRow>,
     /// `curves.csv`.
     pub curves: Vec<CurveRow>,
     /// `controllers/*.json`.

@@ -22,7 +22,7 @@ use super::error::ExperimentError;
 use super::folder;
 use super::folder::{RunFolder, TrialUnit, MANIFEST_FORMAT};
 use super::records::CHECKPOINT_VERSION;
-use super::records::{ActorCriticFis, Checkpoint, CurveRow, Records, TrialRow};
+use super::records::{ActorCriticFis, Checkpoint, CurveRow, GameRow, Records, StartSet};
 use super::request::check_work;
 use super::request::{Reproduce, ReproducePlan, RunOptions, TrainPlan};
 use super::results::{
@@ -275,16 +275,15 @@ pub(crate) fn run_works(
         .collect()
 }
 
-fn trial_row(method: Method, trial: Option<usize>, start: (f64, f64), r: &PlayResult) -> TrialRow {
-    TrialRow {
-        algorithm: method,
-        trial,
-        start_x: start.0,
-        start_y: start.1,
-        captured: r.captured,
-        capture_time: r.capture_time,
-        min_distance: r.min_distance,
-    }
+/// The row of an evaluation game of a table, `train` or a figure (no sweep point; the
+/// evaluation starts).
+fn trial_row(
+    method: Method,
+    trial: Option<usize>,
+    start: (usize, (f64, f64)),
+    r: &PlayResult,
+) -> GameRow {
+    GameRow::of(None, method, StartSet::Evaluation, trial, start, r)
 }
 
 /// Rows, trial rows, curves and checkpoints of trained learners: rows in (learner, start)
@@ -313,7 +312,7 @@ fn learner_records(
             for (i, &st) in starts.iter().enumerate() {
                 records
                     .trials
-                    .push(trial_row(m, Some(t.trial), st, &t.evals[i]));
+                    .push(trial_row(m, Some(t.trial), (i, st), &t.evals[i]));
             }
         }
     }
@@ -440,7 +439,7 @@ fn table_run(
         rows.push(eval_row(Method::Classical, st, [&r], paper));
         records
             .trials
-            .push(trial_row(Method::Classical, None, st, &r));
+            .push(trial_row(Method::Classical, None, (i, st), &r));
     }
     learner_records(
         &work.specs,
@@ -485,11 +484,14 @@ fn figure_run(fig: &FigureSpec, opts: &RunOptions, trained: Vec<Trained>) -> Fig
         learned.push(PathSummary::new(Some(t.trial), &t.evals[0]));
         records
             .trials
-            .push(trial_row(m, Some(t.trial), fig.start, &t.evals[0]));
+            .push(trial_row(m, Some(t.trial), (0, fig.start), &t.evals[0]));
     }
-    records
-        .trials
-        .push(trial_row(Method::Classical, None, fig.start, &classical));
+    records.trials.push(trial_row(
+        Method::Classical,
+        None,
+        (0, fig.start),
+        &classical,
+    ));
     for mut t in trained {
         learned_paths.push(std::mem::take(&mut t.evals[0].path));
         records.curves.extend(t.curve);

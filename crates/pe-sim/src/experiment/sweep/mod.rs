@@ -41,6 +41,7 @@ pub use rows::{GameRow, Param, PointResult, StartSet, SweepRow, SweepRun};
 
 use rows::{push_games, summary, Outcome};
 
+use super::catalogue::Method;
 use super::error::ExperimentError;
 use super::folder::{Manifest, RunFolder, TrialUnit};
 use super::runner::{run_works, Trained, Work};
@@ -309,7 +310,7 @@ fn point_result(
         push_games(
             &mut games,
             index,
-            "classical",
+            Method::Classical,
             set,
             starts,
             &per_trial,
@@ -330,7 +331,15 @@ fn point_result(
                 .collect();
             offset += starts.len();
             rows.push(summary(a.name(), set, &per_trial));
-            push_games(&mut games, index, a.name(), set, starts, &per_trial, false);
+            push_games(
+                &mut games,
+                index,
+                (*a).into(),
+                set,
+                starts,
+                &per_trial,
+                false,
+            );
         }
     }
     PointResult {

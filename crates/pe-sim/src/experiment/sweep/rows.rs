@@ -6,6 +6,8 @@ use std::fmt::Write as _;
 
 use serde::{Deserialize, Serialize, Serializer};
 
+use crate::experiment::catalogue::Method;
+pub use crate::experiment::records::{GameRow, StartSet};
 use crate::play::PlayResult;
 
 /// 95 % Wilson score interval of `k` successes in `n` trials ([`rgfacl_stats::wilson`]);
@@ -45,16 +47,6 @@ pub struct Param {
     pub value: serde_json::Value,
 }
 
-/// Which starts a row scores.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum StartSet {
-    /// The table's (or game's) paper starts.
-    Evaluation,
-    /// The seeded validation starts.
-    Validation,
-}
-
 /// One (point, method, start set) summary row. Column meanings: `docs/sweep.md`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SweepRow {
@@ -86,31 +78,6 @@ pub struct SweepRow {
     pub mean_min_distance: f64,
     /// Captures of each trial, in trial order (paired comparisons between learners and points).
     pub trial_captures: Vec<usize>,
-}
-
-/// One evaluation game (`games.csv`).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct GameRow {
-    /// The point.
-    pub point: usize,
-    /// `rgfacl`, `qlfis`, `facl`, or `classical`.
-    pub algorithm: String,
-    /// Which starts.
-    pub starts: StartSet,
-    /// The trial (empty for classical).
-    pub trial: Option<usize>,
-    /// Index of the start in its set.
-    pub start_index: usize,
-    /// Evader start x (m).
-    pub start_x: f64,
-    /// Evader start y (m).
-    pub start_y: f64,
-    /// Whether the pursuer captured.
-    pub captured: bool,
-    /// Capture time (s).
-    pub capture_time: Option<f64>,
-    /// Smallest distance (m).
-    pub min_distance: f64,
 }
 
 /// One point's result: its rows and games.
@@ -283,7 +250,7 @@ pub(super) fn summary(algorithm: &str, starts: StartSet, per_trial: &[Vec<Outcom
 pub(super) fn push_games(
     out: &mut Vec<GameRow>,
     point: usize,
-    algorithm: &str,
+    algorithm: Method,
     set: StartSet,
     starts: &[(f64, f64)],
     per_trial: &[Vec<Outcome>],
@@ -292,8 +259,8 @@ pub(super) fn push_games(
     for (t, games) in per_trial.iter().enumerate() {
         for (i, (o, &(x, y))) in games.iter().zip(starts).enumerate() {
             out.push(GameRow {
-                point,
-                algorithm: algorithm.to_string(),
+                point: Some(point),
+                algorithm,
                 starts: set,
                 trial: (!classical).then_some(t),
                 start_index: i,
