@@ -1,9 +1,10 @@
 //! A fuzzy actor–critic agent for any task with box-shaped observation and action spaces.
 //!
-//! [`crate::ActorCritic`] is the paper's learner as the pursuit–evasion game uses it: one
-//! actor output, states in the game's own units, one rate per FIS. [`Agent`] wraps the same
-//! critic update ([`Critic`]) and the same actor rule ([`actor_scale`]) for a general control
-//! task:
+//! [`crate::ActorCritic`] is the paper's learner, Algorithm 1 written once; the pursuit–evasion
+//! game runs it with one actor, states in the game's own units, one rate per FIS. [`Agent`] is
+//! that same learner (an [`ActorCritic`] with one actor per action component) wrapped for a
+//! general control task; what it adds is listed here, and everything else (the act/learn order,
+//! the rates, the noise stream, the critic and actor updates) is the learner's:
 //!
 //! - **Observation ranges.** Each observation component $o_i$ comes with a range
 //!   $[\text{low}_i, \text{high}_i]$ and is mapped linearly to
@@ -30,8 +31,9 @@
 //! - **Separate premise and consequent rates.** The critic's premises (means, widths) move at
 //!   $\rho\thinspace\alpha$ and the actors' at $\rho\thinspace\beta$, $\rho$ = [`AgentConfig::premise_ratio`];
 //!   consequents at $\alpha$ and $\beta$. FACL never moves premises.
-//! - **Seeded noise.** Exploration comes from one ChaCha8 stream seeded by a `u64`: the same
-//!   seed, config and transitions give the same parameters, bit for bit.
+//! - **Seeded noise.** Exploration comes from the learner's one ChaCha8 stream seeded by a
+//!   `u64`: the same seed, config and transitions give the same parameters, bit for bit; the
+//!   stream's position is part of the saved state ([`AgentState`]).
 //!
 //! The episode loop that drives an agent through an environment is in [`crate::episode`].
 //!
@@ -54,8 +56,6 @@
 //! ```
 
 use crate::math;
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -63,7 +63,7 @@ use crate::approx::ValueApproximator;
 use crate::error::{FisError, LearnerError};
 use crate::fis::{Fis, Tuned, MAX_RULES};
 use crate::hyperparams::{ActorRule, Algorithm, LearnerConfig};
-use crate::learner::{actor_scale, Critic, CriticStep, Rates};
+use crate::learner::{premise_step, ActorCritic, CriticStep, Exploration, Rates};
 use crate::schedule::Schedule;
 
 /// What can go wrong when building or running an [`Agent`].
@@ -233,15 +233,6 @@ impl ValueApproximator for ScaledPremises {
     }
 }
 
-/// The premise scale of a step of consequent scale `scale`: none when the premises are not
-/// tuned, or frozen by a zero ratio (which then leaves the FIS's caches alone).
-fn premise_step(tuned: Tuned, ratio: f64, scale: f64) -> Option<f64> {
-    match tuned {
-        Tuned::All if ratio != 0.0 => Some(ratio * scale),
-        _ => None,
-    }
-}
-
 /// The saved form of an [`Agent`]: spec, parameters, episode count and noise-stream position.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -266,20 +257,14 @@ pub struct Agent {
     spec: AgentSpec,
     /// $1 / (\text{high} - \text{low})$ per observation component, times $2c$.
     obs_gain: Vec<f64>,
-    noise_scale: Vec<f64>,
-    critic: Critic<ScaledPremises>,
-    actors: Vec<Fis>,
-    actor_grads: Vec<Vec<f64>>,
-    rng: ChaCha8Rng,
-    noise_seed: u64,
-    episodes: usize,
-    rates: Rates,
+    /// Algorithm 1 over the normalised inputs: the critic, one actor per action component,
+    /// the rates and the noise stream.
+    learner: ActorCritic<ScaledPremises>,
+    /// Scratch: the last observation normalised (the learner keeps its own copy of
+    /// $\mathbf s_t$).
     x: Vec<f64>,
-    x_next: Vec<f64>,
-    u: Vec<f64>,
-    u_c: Vec<f64>,
+    /// The explored action clipped to the bounds.
     action: Vec<f64>,
-    pending: bool,
 }
 
 fn check_ranges(
@@ -495,45 +480,29 @@ impl Agent {
             .zip(&spec.obs_high)
             .map(|(lo, hi)| 2.0 * c / (hi - lo))
             .collect();
-        let algorithm = spec.algorithm;
-        let learner = &spec.config.learner;
-        let critic = Critic::new(
+        let learner = ActorCritic::assemble(
+            spec.algorithm,
+            spec.config.learner.clone(),
+            actors,
             ScaledPremises {
                 fis: critic,
                 premise_ratio: spec.config.premise_ratio,
             },
-            algorithm.critic_gradient(),
-            algorithm.tuned(),
-            learner.gamma,
-            learner.trace_lambda,
+            Exploration {
+                noise_seed,
+                word_pos,
+                episodes,
+                noise_scale,
+                actor_premise_ratio: spec.config.premise_ratio,
+            },
         )?;
-        let mut rng = ChaCha8Rng::seed_from_u64(noise_seed);
-        rng.set_word_pos(word_pos);
-        let actor_grads = actors.iter().map(|a| vec![0.0; a.n_params()]).collect();
-        let mut agent = Agent {
+        Ok(Agent {
             spec,
             obs_gain,
-            noise_scale,
-            critic,
-            actors,
-            actor_grads,
-            rng,
-            noise_seed,
-            episodes,
-            rates: Rates {
-                alpha: 0.0,
-                beta: 0.0,
-                sigma_n: 1.0,
-            },
+            learner,
             x: vec![0.0; n],
-            x_next: vec![0.0; n],
-            u: vec![0.0; m],
-            u_c: vec![0.0; m],
             action: vec![0.0; m],
-            pending: false,
-        };
-        agent.set_rates();
-        Ok(agent)
+        })
     }
 
     /// Rebuild an agent from its saved state (checked as in [`Agent::new`]).
@@ -559,11 +528,11 @@ impl Agent {
     pub fn state(&self) -> AgentState {
         AgentState {
             spec: self.spec.clone(),
-            critic: self.critic.approx.fis.clone(),
-            actors: self.actors.clone(),
-            episodes: self.episodes,
-            noise_seed: self.noise_seed,
-            noise_word_pos: self.rng.get_word_pos().to_string(),
+            critic: self.learner.critic.approx.fis.clone(),
+            actors: self.learner.actors().to_vec(),
+            episodes: self.learner.episodes(),
+            noise_seed: self.learner.noise_seed(),
+            noise_word_pos: self.learner.noise_word_pos().to_string(),
         }
     }
 
@@ -577,36 +546,36 @@ impl Agent {
     }
     /// Number of action components.
     pub fn n_actions(&self) -> usize {
-        self.actors.len()
+        self.learner.n_actions()
     }
     /// The critic FIS (over normalised inputs).
     pub fn critic(&self) -> &Fis {
-        &self.critic.approx.fis
+        &self.learner.critic.approx.fis
     }
     /// The actor FIS, one per action component (over normalised inputs).
     pub fn actors(&self) -> &[Fis] {
-        &self.actors
+        self.learner.actors()
     }
     /// Replace the critic's and the actors' parameters (e.g. to restore a snapshot); same shapes
     /// required. On error nothing changes.
     pub fn set_fis(&mut self, critic: &Fis, actors: &[Fis]) -> Result<(), AgentError> {
-        if actors.len() != self.actors.len() {
+        if actors.len() != self.n_actions() {
             return Err(AgentError::Length {
                 field: "actors",
-                expected: self.actors.len(),
+                expected: self.n_actions(),
                 found: actors.len(),
             });
         }
         let same = |a: &Fis, b: &Fis| a.n_inputs() == b.n_inputs() && a.n_mfs() == b.n_mfs();
-        if !same(critic, &self.critic.approx.fis)
-            || actors.iter().zip(&self.actors).any(|(a, b)| !same(a, b))
+        if !same(critic, self.critic())
+            || actors.iter().zip(self.actors()).any(|(a, b)| !same(a, b))
         {
             return Err(AgentError::State(
                 "replacement FIS must have the agent's inputs and MFs".into(),
             ));
         }
-        self.critic.approx.fis = critic.clone();
-        self.actors = actors.to_vec();
+        self.learner.critic.approx.fis = critic.clone();
+        self.learner.actors_mut().clone_from_slice(actors);
         Ok(())
     }
     /// `fis` (one of the agent's, over normalised inputs) re-expressed over raw observations:
@@ -644,38 +613,25 @@ impl Agent {
 
     /// Episodes begun so far.
     pub fn episodes(&self) -> usize {
-        self.episodes
+        self.learner.episodes()
     }
     /// The rates in force for the current episode.
     pub fn rates(&self) -> Rates {
-        self.rates
+        self.learner.rates()
     }
     /// Seed of the noise stream.
     pub fn noise_seed(&self) -> u64 {
-        self.noise_seed
+        self.learner.noise_seed()
     }
     /// Restart the noise stream from `seed`.
     pub fn reseed(&mut self, seed: u64) {
-        self.noise_seed = seed;
-        self.rng = ChaCha8Rng::seed_from_u64(seed);
-    }
-
-    fn set_rates(&mut self) {
-        let l = &self.spec.config.learner;
-        self.rates = Rates {
-            alpha: l.alpha.at(self.episodes),
-            beta: l.beta.at(self.episodes),
-            sigma_n: l.sigma_n.at(self.episodes),
-        };
+        self.learner.reseed(seed)
     }
 
     /// Start an episode: rates and exploration from the schedules at the current episode
     /// index, which then advances; the critic's trace is forgotten.
     pub fn begin_episode(&mut self) {
-        self.set_rates();
-        self.episodes += 1;
-        self.critic.reset_trace();
-        self.pending = false;
+        self.learner.begin_episode()
     }
 
     /// Map an observation into the normalised input space: `out` = `x` of the module docs.
@@ -706,39 +662,33 @@ impl Agent {
     /// explored action is [`Agent::explored`].
     pub fn act(&mut self, obs: &[f64]) -> Result<&[f64], AgentError> {
         Self::normalise(&self.spec, &self.obs_gain, "observation", obs, &mut self.x)?;
-        for d in 0..self.actors.len() {
-            let u = self.actors[d]
-                .eval_grad(&self.x, &mut self.actor_grads[d])
-                .map_err(LearnerError::from)?;
-            let noise: f64 = math::standard_normal(&mut self.rng);
-            let u_c = u + self.rates.sigma_n * self.noise_scale[d] * noise;
-            self.u[d] = u;
-            self.u_c[d] = u_c;
-            self.action[d] = u_c.clamp(self.spec.act_low[d], self.spec.act_high[d]);
+        let u_c = self.learner.act(&self.x)?;
+        for d in 0..u_c.len() {
+            self.action[d] = u_c[d].clamp(self.spec.act_low[d], self.spec.act_high[d]);
         }
-        self.pending = true;
         Ok(&self.action)
     }
 
     /// The unclipped explored action $u_c$ of the last [`Agent::act`].
     pub fn explored(&self) -> &[f64] {
-        &self.u_c
+        self.learner.explored()
     }
     /// The noise-free actor outputs $u$ of the last [`Agent::act`].
     pub fn actor_outputs(&self) -> &[f64] {
-        &self.u
+        self.learner.actor_outputs()
     }
 
     /// Learn from the transition that followed the last [`Agent::act`]: reward `reward`
     /// (scaled here), next observation `next_obs`, and whether the episode `terminated`
     /// (no bootstrap). A truncated episode is *not* terminated. Returns the critic step.
+    /// A bad reward or next observation is refused before the action is used up.
     pub fn learn(
         &mut self,
         reward: f64,
         next_obs: &[f64],
         terminated: bool,
     ) -> Result<CriticStep, AgentError> {
-        if !self.pending {
+        if !self.learner.pending() {
             return Err(LearnerError::NoAction.into());
         }
         if !reward.is_finite() {
@@ -753,77 +703,40 @@ impl Agent {
             &self.obs_gain,
             "next observation",
             next_obs,
-            &mut self.x_next,
+            &mut self.x,
         )?;
-        self.pending = false;
-        let step = self.critic.update(
-            &self.x,
-            reward * self.spec.config.reward_scale,
-            &self.x_next,
-            terminated,
-            self.rates.alpha,
-        )?;
-        let rule = self.spec.config.learner.actor_rule;
-        let tuned = self.spec.algorithm.tuned();
-        for d in 0..self.actors.len() {
-            // Divided by the schedule's sigma_n, not by sigma_d: the step is then
-            // beta * delta * nu_d * xi (xi standard normal), in the action's own units.
-            let scale = actor_scale(
-                rule,
-                self.rates.beta,
-                step.td_error,
-                self.u_c[d] - self.u[d],
-                self.rates.sigma_n,
-            );
-            let premise = premise_step(tuned, self.spec.config.premise_ratio, scale);
-            self.actors[d]
-                .apply_split_step(premise, scale, &self.actor_grads[d])
-                .map_err(LearnerError::from)?;
-        }
-        Ok(step)
-    }
-
-    /// `obs` normalised into `x_next`, used as scratch by [`Agent::predict`] and
-    /// [`Agent::value`]: `learn` writes it before reading it, so this is safe even between
-    /// `act` and `learn`, and allocates nothing.
-    fn normalise_to_scratch(&mut self, obs: &[f64]) -> Result<(), AgentError> {
-        Self::normalise(
-            &self.spec,
-            &self.obs_gain,
-            "observation",
-            obs,
-            &mut self.x_next,
-        )
+        Ok(self
+            .learner
+            .learn(reward * self.spec.config.reward_scale, &self.x, terminated)?)
     }
 
     /// The noise-free action at `obs`, clipped to the bounds, written into `out`. Touches
-    /// neither the noise stream nor the parameters.
+    /// neither the noise stream nor the parameters, and may come between `act` and `learn`.
     pub fn predict(&mut self, obs: &[f64], out: &mut [f64]) -> Result<(), AgentError> {
-        if out.len() != self.actors.len() {
+        if out.len() != self.n_actions() {
             return Err(AgentError::Length {
                 field: "action",
-                expected: self.actors.len(),
+                expected: self.n_actions(),
                 found: out.len(),
             });
         }
-        self.normalise_to_scratch(obs)?;
-        for d in 0..self.actors.len() {
-            let u = self.actors[d]
-                .eval(&self.x_next)
-                .map_err(LearnerError::from)?;
-            out[d] = u.clamp(self.spec.act_low[d], self.spec.act_high[d]);
+        Self::normalise(&self.spec, &self.obs_gain, "observation", obs, &mut self.x)?;
+        self.learner.predict(&self.x, out)?;
+        for d in 0..out.len() {
+            out[d] = out[d].clamp(self.spec.act_low[d], self.spec.act_high[d]);
         }
         Ok(())
     }
 
     /// The critic's value $V(\mathbf s)$ at `obs` (in scaled-reward units).
     pub fn value(&mut self, obs: &[f64]) -> Result<f64, AgentError> {
-        self.normalise_to_scratch(obs)?;
+        Self::normalise(&self.spec, &self.obs_gain, "observation", obs, &mut self.x)?;
         Ok(self
+            .learner
             .critic
             .approx
             .fis
-            .eval(&self.x_next)
+            .eval(&self.x)
             .map_err(LearnerError::from)?)
     }
 }

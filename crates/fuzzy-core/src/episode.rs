@@ -13,10 +13,10 @@
 //!
 //! An evaluation episode runs [`Learner::predict`] instead and learns nothing.
 //!
-//! Two learners implement [`Learner`]: the general [`Agent`] (observation ranges, several
-//! actions, clipping; see [`crate::agent`]) and [`ActorCriticLearner`], the paper's
-//! [`ActorCritic`] as the pursuit–evasion games train it (one action, states in their own
-//! units). The loop passes observations through two buffers it allocates once per episode, so a
+//! Two learners implement [`Learner`]: the paper's [`ActorCritic`] itself, as the
+//! pursuit–evasion games train it (one action, states in their own units), and the general
+//! [`Agent`] around one (observation ranges, several actions, clipping; see [`crate::agent`]).
+//! Both are Algorithm 1 as [`crate::learner`] writes it once. The loop passes observations through two buffers it allocates once per episode, so a
 //! step allocates nothing.
 //!
 //! ```
@@ -56,9 +56,9 @@ use thiserror::Error;
 
 use crate::agent::{Agent, AgentError};
 use crate::approx::ValueApproximator;
-use crate::error::{FisError, LearnerError};
+use crate::error::LearnerError;
 use crate::fis::Fis;
-use crate::learner::{Action, ActorCritic, CriticStep};
+use crate::learner::{ActorCritic, CriticStep};
 
 /// What an environment reports from one step, besides the next observation (which it writes
 /// into the buffer it is handed).
@@ -136,65 +136,22 @@ impl Learner for Agent {
     }
 }
 
-/// The paper's [`ActorCritic`] as an episode [`Learner`]: one action (the explored $u_c$),
-/// states in the task's own units. It keeps $\mathbf s_t$ and the [`Action`] between
-/// [`Learner::act`] and [`Learner::learn`], and counts episodes for the schedules (the first
-/// [`Learner::begin_episode`] is episode 0).
-#[derive(Debug, Clone)]
-pub struct ActorCriticLearner<C = Fis> {
-    inner: ActorCritic<C>,
-    episodes: usize,
-    s: Vec<f64>,
-    action: Option<Action>,
-    out: [f64; 1],
-}
-
-impl<C: ValueApproximator> ActorCriticLearner<C> {
-    /// Wrap `inner`, which has begun no episode yet.
-    pub fn new(inner: ActorCritic<C>) -> Self {
-        let n = inner.actor.n_inputs();
-        ActorCriticLearner {
-            inner,
-            episodes: 0,
-            s: vec![0.0; n],
-            action: None,
-            out: [0.0],
-        }
-    }
-    /// The learner.
-    pub fn inner(&self) -> &ActorCritic<C> {
-        &self.inner
-    }
-    /// The learner, unwrapped.
-    pub fn into_inner(self) -> ActorCritic<C> {
-        self.inner
-    }
-    /// Training episodes begun.
-    pub fn episodes(&self) -> usize {
-        self.episodes
-    }
-}
-
-impl<C: ValueApproximator> Learner for ActorCriticLearner<C> {
+/// The paper's [`ActorCritic`] as an episode [`Learner`]: its own act and learn (it keeps
+/// $\mathbf s_t$ and the action in between, and counts episodes for the schedules), states in
+/// the task's own units.
+impl<C: ValueApproximator> Learner for ActorCritic<C> {
     type Error = LearnerError;
     fn n_obs(&self) -> usize {
-        self.s.len()
+        ActorCritic::n_obs(self)
     }
     fn n_actions(&self) -> usize {
-        1
+        ActorCritic::n_actions(self)
     }
     fn begin_episode(&mut self) {
-        self.inner.begin_episode(self.episodes);
-        self.episodes += 1;
-        self.action = None;
+        ActorCritic::begin_episode(self)
     }
     fn act(&mut self, obs: &[f64]) -> Result<&[f64], LearnerError> {
-        // The actor checks the length (the FIS's input count, which `s` has).
-        let a = self.inner.act(obs)?;
-        self.s.copy_from_slice(obs);
-        self.action = Some(a);
-        self.out[0] = a.u_c;
-        Ok(&self.out)
+        ActorCritic::act(self, obs)
     }
     fn learn(
         &mut self,
@@ -202,21 +159,10 @@ impl<C: ValueApproximator> Learner for ActorCriticLearner<C> {
         next_obs: &[f64],
         terminated: bool,
     ) -> Result<CriticStep, LearnerError> {
-        let a = self.action.take().ok_or(LearnerError::NoAction)?;
-        // The critic checks the length of `next_obs`.
-        self.inner.learn(&self.s, a, reward, next_obs, terminated)
+        ActorCritic::learn(self, reward, next_obs, terminated)
     }
     fn predict(&mut self, obs: &[f64], action: &mut [f64]) -> Result<(), LearnerError> {
-        if action.len() != 1 {
-            return Err(FisError::Length {
-                field: "action",
-                expected: 1,
-                found: action.len(),
-            }
-            .into());
-        }
-        action[0] = self.inner.greedy(obs)?;
-        Ok(())
+        ActorCritic::predict(self, obs, action)
     }
 }
 
@@ -661,7 +607,7 @@ mod tests {
     #[test]
     fn the_paper_learner_checks_its_inputs_and_its_order() {
         let fis = Fis::grid(&[(-1.0, 1.0), (-1.0, 1.0)], 3, 0.0).unwrap();
-        let ac = ActorCritic::new(
+        let mut l = ActorCritic::new(
             Algorithm::Rgfacl,
             crate::LearnerConfig::default(),
             fis.clone(),
@@ -669,7 +615,6 @@ mod tests {
             3,
         )
         .unwrap();
-        let mut l = ActorCriticLearner::new(ac);
         l.begin_episode();
         assert!(matches!(
             l.learn(0.0, &[0.0, 0.0], false),
@@ -691,7 +636,8 @@ mod tests {
         assert!(l.predict(&[0.1, 0.2], &mut a).is_err());
         let mut a = [0.0];
         l.predict(&[0.1, 0.2], &mut a).unwrap();
-        assert_eq!(a[0], l.inner().actor.clone().eval(&[0.1, 0.2]).unwrap());
-        assert_eq!((l.n_obs(), l.n_actions(), l.episodes()), (2, 1, 1));
+        assert_eq!(a[0], l.actor().clone().eval(&[0.1, 0.2]).unwrap());
+        let n = |l: &ActorCritic| (Learner::n_obs(l), Learner::n_actions(l), l.episodes());
+        assert_eq!(n(&l), (2, 1, 1));
     }
 }

@@ -1,6 +1,9 @@
 //! The box-space `Agent` is the paper's learner: configured like an `ActorCritic` (one action,
 //! inputs already in [-1, 1], premises at the consequent rates, noise scale 1, no reward
-//! scale), it takes the same steps bit for bit, for all three algorithms.
+//! scale), it takes the same steps bit for bit, for all three algorithms. Both run the one
+//! Algorithm 1 of `fuzzy_core::learner`; this is a regression test of the agent's wrapping
+//! (observation map, action bounds, reward scale, premise ratio), not what keeps two copies
+//! equal.
 
 use fuzzy_core::agent::{Agent, AgentConfig, AgentSpec};
 use fuzzy_core::learner::ActorCritic;
@@ -39,26 +42,30 @@ fn agent_takes_the_actor_critic_steps_bit_for_bit() {
             },
         };
         let mut agent = Agent::new(spec, 42).unwrap();
-        ac.begin_episode(0);
+        ac.begin_episode();
         agent.begin_episode();
         // Dyadic observations, so that the agent's input map (o + 1) * 1 - 1 is exact.
         let mut s = [0.5, -0.25];
         for k in 0..200 {
-            let a = ac.act(&s).unwrap();
+            let u_c = ac.act(&s).unwrap()[0];
             let u = agent.act(&s).unwrap()[0];
-            assert_eq!(a.u_c, u, "{algorithm} step {k}");
+            assert_eq!(u_c, u, "{algorithm} step {k}");
             let next = [
                 ((s[0] * 8.0 + 3.0) % 15.0 - 7.0) / 8.0,
                 ((s[1] * 4.0 - 1.0) % 7.0 + 3.0) / 4.0,
             ];
-            let r = -(s[0] * s[0]) - 0.125 * a.u_c.min(1.0);
+            let r = -(s[0] * s[0]) - 0.125 * u_c.min(1.0);
             let done = k % 37 == 36;
-            let x = ac.learn(&s, a, r, &next, done).unwrap();
+            let x = ac.learn(r, &next, done).unwrap();
             let y = agent.learn(r, &next, done).unwrap();
             assert_eq!(x, y, "{algorithm} step {k}");
             s = next;
         }
-        assert_eq!(ac.actor.params(), agent.actors()[0].params(), "{algorithm}");
+        assert_eq!(
+            ac.actor().params(),
+            agent.actors()[0].params(),
+            "{algorithm}"
+        );
         assert_eq!(
             ac.critic.approx.params(),
             agent.critic().params(),

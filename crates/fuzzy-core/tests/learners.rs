@@ -4,8 +4,7 @@
 
 use fuzzy_core::approx::{Linear, ValueApproximator};
 use fuzzy_core::{
-    Action, ActorCritic, ActorRule, Algorithm, Critic, CriticGradient, Fis, LearnerConfig,
-    Schedule, Tuned,
+    ActorCritic, ActorRule, Algorithm, Critic, CriticGradient, Fis, LearnerConfig, Schedule, Tuned,
 };
 
 /// One input, two MFs: m = (-1, 1), sigma = (1, 2), consequents (k0, k1).
@@ -69,9 +68,10 @@ fn check_algorithm(algorithm: Algorithm) {
     let actor0 = tiny(-0.2, 0.6);
     let mut ac =
         ActorCritic::new(algorithm, config(), actor0.clone(), critic0.clone(), 11).unwrap();
-    ac.begin_episode(0);
-    let a = ac.act(&[s]).unwrap();
-    ac.learn(&[s], a, r, &[s_next], false).unwrap();
+    ac.begin_episode();
+    let u_c = ac.act(&[s]).unwrap()[0];
+    let u_t = ac.actor_outputs()[0];
+    ac.learn(r, &[s_next], false).unwrap();
 
     let pc = params6(&critic0);
     let (v, g) = by_hand(&pc, s);
@@ -94,15 +94,15 @@ fn check_algorithm(algorithm: Algorithm) {
 
     let pa = params6(&actor0);
     let (u, gu) = by_hand(&pa, s);
-    assert!((a.u - u).abs() < 1e-15);
+    assert!((u_t - u).abs() < 1e-15);
     let mut want_a = pa;
     for p in 0..6 {
         if p >= 4 || algorithm != Algorithm::Facl {
             // Eqs. 86-88
-            want_a[p] = pa[p] + BETA * td * gu[p] * (a.u_c - a.u) / SIGMA_N;
+            want_a[p] = pa[p] + BETA * td * gu[p] * (u_c - u_t) / SIGMA_N;
         }
     }
-    close(ac.actor.params(), &want_a, 1e-14);
+    close(ac.actor().params(), &want_a, 1e-14);
 }
 
 #[test]
@@ -178,9 +178,9 @@ fn exploration_noise_is_seeded_and_distinct_per_seed() {
         (0..50)
             .map(|i| {
                 let s = [0.01 * i as f64];
-                let a = ac.act(&s).unwrap();
-                ac.learn(&s, a, 0.1, &[0.02 * i as f64], false).unwrap();
-                a.u_c.to_bits()
+                let u_c = ac.act(&s).unwrap()[0];
+                ac.learn(0.1, &[0.02 * i as f64], false).unwrap();
+                u_c.to_bits()
             })
             .collect::<Vec<_>>()
     };
@@ -197,15 +197,15 @@ fn action_clip_and_sign_rule() {
         ..config()
     };
     let mut ac = ActorCritic::new(Algorithm::Facl, cfg, tiny(0.0, 0.0), tiny(0.0, 0.0), 1).unwrap();
-    let a = ac.act(&[0.0]).unwrap();
-    assert!(a.u_c.abs() == 0.5, "clipped: {}", a.u_c);
-    let before = ac.actor.consequents().to_vec();
-    let step = ac.learn(&[0.0], a, 1.0, &[0.1], false).unwrap();
+    let u_c = ac.act(&[0.0]).unwrap()[0];
+    assert!(u_c.abs() == 0.5, "clipped: {u_c}");
+    let before = ac.actor().consequents().to_vec();
+    let step = ac.learn(1.0, &[0.1], false).unwrap();
     // Phi_0 at x = 0: w0 = exp(-1), w1 = exp(-(1/2)^2).
     let (w0, w1) = ((-1.0f64).exp(), (-0.25f64).exp());
     let phi0 = w0 / (w0 + w1);
-    let sign = (step.td_error * a.u_c).signum();
-    assert!((ac.actor.consequents()[0] - (before[0] + BETA * sign * phi0)).abs() < 1e-15);
+    let sign = (step.td_error * u_c).signum();
+    assert!((ac.actor().consequents()[0] - (before[0] + BETA * sign * phi0)).abs() < 1e-15);
 }
 
 #[test]
@@ -254,9 +254,9 @@ fn bad_hyperparameters_are_rejected() {
     )
     .unwrap();
     assert!(ac.act(&[f64::NAN]).is_err());
-    let a = Action { u: 0.0, u_c: 0.1 };
+    ac.act(&[0.0]).unwrap();
     let before = ac.critic.approx.params().to_vec();
-    assert!(ac.learn(&[0.0], a, 0.0, &[f64::INFINITY], false).is_err());
+    assert!(ac.learn(0.0, &[f64::INFINITY], false).is_err());
     assert_eq!(ac.critic.approx.params(), &before[..], "nothing changed");
 }
 

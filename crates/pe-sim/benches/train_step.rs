@@ -28,23 +28,21 @@ fn bench_train_step(c: &mut Criterion, algorithm: Algorithm) {
     let mut game = Game::new(&cfg.game, start);
     let mut s = game.observe(Side::Pursuer);
     let steps = PaperGame::Two.episode_steps();
-    let mut episode = 0;
-    learner.begin_episode(episode);
+    learner.begin_episode();
     c.bench_function(&format!("train_step/{algorithm}_game2"), |b| {
         b.iter(|| {
-            let a = learner.act(&s).unwrap();
+            let u_c = learner.act(&s).unwrap()[0];
             let u_e = Strategy::IntelligentEvader.steer(&game, Side::Evader);
-            let out = game.step(a.u_c, u_e);
+            let out = game.step(u_c, u_e);
             let s_next = game.observe(Side::Pursuer);
             let step = learner
-                .learn(&s, a, out.reward_pursuer, &s_next, out.captured)
+                .learn(out.reward_pursuer, &s_next, out.captured)
                 .unwrap();
             black_box(step.td_error);
             s = s_next;
             // Episodes restart on capture or after game 2's 3000 steps, as in training.
             if out.captured || game.steps() == steps {
-                episode += 1;
-                learner.begin_episode(episode);
+                learner.begin_episode();
                 game.reset(start);
                 s = game.observe(Side::Pursuer);
             }

@@ -49,7 +49,8 @@ fn main() {
                 train_trial(&spec, 1, t, &|| {})
                     .expect("training")
                     .pursuer
-                    .actor
+                    .actor()
+                    .clone()
             })
             .collect();
         for &(x, y) in &TABLE3_STARTS {

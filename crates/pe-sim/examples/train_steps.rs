@@ -29,21 +29,19 @@ fn run(algorithm: Algorithm, n: u64) -> Result<(f64, f64), Box<dyn std::error::E
     let mut game = Game::new(&cfg.game, start);
     let mut s = game.observe(Side::Pursuer);
     let steps = PaperGame::Two.episode_steps();
-    let mut episode = 0;
-    learner.begin_episode(episode);
+    learner.begin_episode();
     let mut checksum = 0.0;
     let t0 = Instant::now();
     for _ in 0..n {
-        let a = learner.act(&s)?;
+        let u_c = learner.act(&s)?[0];
         let u_e = Strategy::IntelligentEvader.steer(&game, Side::Evader);
-        let out = game.step(a.u_c, u_e);
+        let out = game.step(u_c, u_e);
         let s_next = game.observe(Side::Pursuer);
-        let step = learner.learn(&s, a, out.reward_pursuer, &s_next, out.captured)?;
+        let step = learner.learn(out.reward_pursuer, &s_next, out.captured)?;
         checksum += step.td_error;
         s = s_next;
         if out.captured || game.steps() == steps {
-            episode += 1;
-            learner.begin_episode(episode);
+            learner.begin_episode();
             game.reset(start);
             s = game.observe(Side::Pursuer);
         }

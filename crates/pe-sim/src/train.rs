@@ -11,7 +11,8 @@
 //! **One episode loop.** Every training episode, of all three games, is one call of the
 //! crate-wide episode driver [`fuzzy_core::episode::run_episode_from`] (the same loop that
 //! trains [`fuzzy_core::Agent`] on Gymnasium environments): the pursuer is an
-//! [`ActorCriticLearner`] and the game a [`PursuitEnv`], whose evader is a fixed strategy
+//! [`ActorCritic`] (Algorithm 1 as [`fuzzy_core::learner`] writes it once) and the game a
+//! [`PursuitEnv`], whose evader is a fixed strategy
 //! (games 1 and 2) or, in game 3, a second learner stepped inside [`Environment::step`]. Capture
 //! terminates (no bootstrap); the step limit truncates.
 //!
@@ -19,9 +20,7 @@
 //! separate ChaCha8 streams for the training starts, the pursuer's exploration noise and the
 //! evader's exploration noise; results do not depend on thread count or scheduling.
 
-use fuzzy_core::episode::{
-    self, ActorCriticLearner, Environment, Learner, Mode, Outcome, RunError,
-};
+use fuzzy_core::episode::{self, Environment, Mode, Outcome, RunError};
 use fuzzy_core::math;
 use fuzzy_core::{ActorCritic, Algorithm, Fis, FisError, LearnerConfig, LearnerError};
 use rand::{Rng, SeedableRng};
@@ -244,7 +243,7 @@ enum Evader {
     /// A fixed strategy (games 1 and 2).
     Strategy(Strategy),
     /// A learner of its own (game 3), acting on and learning from the evader's observation.
-    Learner(ActorCriticLearner<Fis>),
+    Learner(ActorCritic<Fis>),
 }
 
 /// The pursuit–evasion game as an episode environment ([`Environment`]) for the pursuer: the
@@ -305,7 +304,7 @@ impl PursuitEnv {
 
     fn into_evader(self) -> Option<ActorCritic<Fis>> {
         match self.evader {
-            Evader::Learner(l) => Some(l.into_inner()),
+            Evader::Learner(l) => Some(l),
             Evader::Strategy(_) => None,
         }
     }
@@ -377,7 +376,7 @@ fn check_len(field: &'static str, v: &[f64], n: usize) -> Result<(), LearnerErro
 /// The learners and generators of one trial, seeded from `(run seed, trial)`.
 struct Trial {
     starts: ChaCha8Rng,
-    pursuer: ActorCriticLearner<Fis>,
+    pursuer: ActorCritic<Fis>,
     env: PursuitEnv,
 }
 
@@ -396,17 +395,17 @@ impl Trial {
                     .evader_learner
                     .as_ref()
                     .unwrap_or(&spec.config.learner);
-                Evader::Learner(ActorCriticLearner::new(new_learner(
+                Evader::Learner(new_learner(
                     spec,
                     l,
                     derive_seed(seed, t, STREAM_EVADER_NOISE),
-                )?))
+                )?)
             }
             PaperGame::One | PaperGame::Two => Evader::Strategy(spec.game.evader_strategy()),
         };
         Ok(Trial {
             starts: ChaCha8Rng::seed_from_u64(derive_seed(seed, t, STREAM_STARTS)),
-            pursuer: ActorCriticLearner::new(pursuer),
+            pursuer,
             env: PursuitEnv::with_evader(&spec.config, evader),
         })
     }
@@ -460,7 +459,7 @@ pub fn train_trial(
     }
     Ok(TrialResult {
         trial,
-        pursuer: run.pursuer.into_inner(),
+        pursuer: run.pursuer,
         evader: run.env.into_evader(),
         curve,
     })
@@ -505,9 +504,9 @@ impl TrialResult {
     /// The policies to evaluate this trial with: the learned pursuer, and the learned evader
     /// (game 3) or the game's evader strategy.
     pub fn policies(&self, game: PaperGame) -> (Policy, Policy) {
-        let p = Policy::Learned(self.pursuer.actor.clone());
+        let p = Policy::Learned(self.pursuer.actor().clone());
         let e = match &self.evader {
-            Some(e) => Policy::Learned(e.actor.clone()),
+            Some(e) => Policy::Learned(e.actor().clone()),
             None => Policy::Strategy(game.evader_strategy()),
         };
         (p, e)
@@ -543,25 +542,27 @@ mod tests {
         let mut game = Game::new(&spec.config.game, (1.0, 0.0));
         let mut curve = Vec::new();
         for episode in 0..spec.episodes {
-            p.begin_episode(episode);
+            p.begin_episode();
             if let Some(e) = ev.as_mut() {
-                e.begin_episode(episode);
+                e.begin_episode();
             }
             game.reset(sample_start(&mut starts, &spec.config));
             let (mut s_p, mut s_e) = (game.observe(Side::Pursuer), game.observe(Side::Evader));
             let (mut ret, mut td, mut captured, mut steps) = (0.0, 0.0, false, 0);
             for _ in 0..spec.steps {
-                let a_p = p.act(&s_p).unwrap();
-                let a_e = ev.as_mut().map(|e| e.act(&s_e).unwrap());
-                let u_e = a_e.map_or_else(|| strategy.steer(&game, Side::Evader), |a| a.u_c);
-                let out = game.step(a_p.u_c, u_e);
+                let u_p = p.act(&s_p).unwrap()[0];
+                let u_e = match ev.as_mut() {
+                    Some(e) => e.act(&s_e).unwrap()[0],
+                    None => strategy.steer(&game, Side::Evader),
+                };
+                let out = game.step(u_p, u_e);
                 let s_p_next = game.observe(Side::Pursuer);
                 let st = p
-                    .learn(&s_p, a_p, out.reward_pursuer, &s_p_next, out.captured)
+                    .learn(out.reward_pursuer, &s_p_next, out.captured)
                     .unwrap();
-                if let (Some(e), Some(a)) = (ev.as_mut(), a_e) {
+                if let Some(e) = ev.as_mut() {
                     let s_e_next = game.observe(Side::Evader);
-                    e.learn(&s_e, a, out.reward(Side::Evader), &s_e_next, out.captured)
+                    e.learn(out.reward(Side::Evader), &s_e_next, out.captured)
                         .unwrap();
                     s_e = s_e_next;
                 }
@@ -587,7 +588,7 @@ mod tests {
     }
 
     fn params(ac: &ActorCritic) -> Vec<u64> {
-        let (a, c) = (&ac.actor, &ac.critic.approx);
+        let (a, c) = (ac.actor(), &ac.critic.approx);
         [
             a.means(),
             a.sigmas(),
@@ -634,7 +635,7 @@ mod tests {
     fn the_game_is_an_environment_for_any_learner() {
         let cfg = RunConfig::default();
         let fis = &cfg.fis;
-        let ac = ActorCritic::new(
+        let mut learner = ActorCritic::new(
             Algorithm::Qlfis,
             cfg.learner.clone(),
             fis.build(fis.actor_consequent).unwrap(),
@@ -642,7 +643,6 @@ mod tests {
             1,
         )
         .unwrap();
-        let mut learner = ActorCriticLearner::new(ac);
         let mut env = PursuitEnv::new(&cfg, Strategy::SimpleEvader);
         // Seeded resets: the same seed, the same start.
         let (mut a, mut b) = ([0.0; 2], [0.0; 2]);

@@ -25,7 +25,7 @@ fn same_seed_same_trial_is_bit_identical_and_other_trials_differ() {
     let bits = |r: &pe_sim::train::TrialResult| {
         let mut v: Vec<u64> = r
             .pursuer
-            .actor
+            .actor()
             .params()
             .iter()
             .map(|x| x.to_bits())
@@ -75,11 +75,11 @@ fn facl_keeps_premises_fixed_and_game_three_trains_both_sides() {
     let s = spec(Algorithm::Facl, PaperGame::Three, 2);
     let r = train_trial(&s, 1, 0, &|| {}).unwrap();
     let init = s.config().fis.build(0.0).unwrap();
-    assert_eq!(r.pursuer.actor.means(), init.means());
-    assert_eq!(r.pursuer.actor.sigmas(), init.sigmas());
+    assert_eq!(r.pursuer.actor().means(), init.means());
+    assert_eq!(r.pursuer.actor().sigmas(), init.sigmas());
     let ev = r.evader.as_ref().expect("game 3 has an evader learner");
     assert_ne!(
-        ev.actor.consequents(),
+        ev.actor().consequents(),
         init.consequents(),
         "the evader learned"
     );
@@ -87,7 +87,7 @@ fn facl_keeps_premises_fixed_and_game_three_trains_both_sides() {
     let r = train_trial(&s, 1, 0, &|| {}).unwrap();
     assert!(r.evader.is_none());
     assert_ne!(
-        r.pursuer.actor.means(),
+        r.pursuer.actor().means(),
         init.means(),
         "RGFACL tunes the premises"
     );

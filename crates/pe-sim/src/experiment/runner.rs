@@ -99,7 +99,7 @@ impl Work<'_> {
             },
         })?;
         let pair = |l: &fuzzy_core::ActorCritic| ActorCriticFis {
-            actor: l.actor.clone(),
+            actor: l.actor().clone(),
             critic: l.critic.approx.clone(),
         };
         let curve = if self.record_curves {
