@@ -120,7 +120,7 @@ pub struct SweepPlan {
     pub trials: usize,
     /// The run seed.
     pub seed: u64,
-    /// Validation starts per point ([`validation_starts`]).
+    /// Validation starts per point ([`validation_starts`](crate::train::validation_starts)).
     pub validation_starts: usize,
     /// The grid's axes: every dotted key a point sets, in order of first appearance.
     pub axes: Vec<String>,
