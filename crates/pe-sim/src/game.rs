@@ -178,10 +178,13 @@ impl StepOutcome {
 }
 
 /// The game state: both cars, the step count and what the observations need. Plain data (no heap);
-/// stepping, observing and resetting never allocate. Serialises whole (for saving a game
-/// part-way, e.g. Python's pickle); a deserialised game should be checked with
-/// [`Game::check`].
+/// stepping, observing and resetting never allocate. Serialises its configuration and its state
+/// only ([`SavedGame`]: both poses, the step count, the rates of the angle differences, whether
+/// it has captured), for saving a game part-way (e.g. Python's pickle); what follows from them
+/// (the stepping constants, $\bar d$, the reward scale, the distance and the angles) is worked
+/// out again when it is read, and reading checks the configuration and the numbers.
 #[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(into = "SavedGame", try_from = "SavedGame")]
 pub struct Game {
     cfg: GameConfig,
     d_bar: f64,
@@ -197,6 +200,53 @@ pub struct Game {
     delta: [f64; 2],
     delta_dot: [f64; 2],
     captured: bool,
+}
+
+/// What a [`Game`] serialises: its configuration and its state, nothing derived from them.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SavedGame {
+    /// The configuration.
+    pub cfg: GameConfig,
+    /// The pursuer's pose.
+    pub pursuer: CarState,
+    /// The evader's pose.
+    pub evader: CarState,
+    /// Steps since the episode began.
+    pub steps: usize,
+    /// $\dot\delta$ of the pursuer and the evader (rad/s): the one observation the poses do not
+    /// determine.
+    pub delta_dot: [f64; 2],
+    /// Whether the pursuer has captured (with the sequential capture test, possibly part-way
+    /// through the last step, so not a function of the poses).
+    pub captured: bool,
+}
+
+impl From<Game> for SavedGame {
+    fn from(g: Game) -> Self {
+        SavedGame {
+            cfg: g.cfg,
+            pursuer: g.pursuer,
+            evader: g.evader,
+            steps: g.steps,
+            delta_dot: g.delta_dot,
+            captured: g.captured,
+        }
+    }
+}
+
+impl TryFrom<SavedGame> for Game {
+    type Error = String;
+
+    fn try_from(s: SavedGame) -> Result<Self, String> {
+        s.cfg.validate().map_err(|e| e.to_string())?;
+        let mut g = Game::from_states(&s.cfg, s.pursuer, s.evader);
+        g.steps = s.steps;
+        g.delta_dot = s.delta_dot;
+        g.captured = s.captured;
+        g.check()?;
+        Ok(g)
+    }
 }
 
 impl Game {
@@ -466,6 +516,41 @@ impl Game {
 mod tests {
     use super::*;
     use std::f64::consts::PI;
+
+    #[test]
+    fn a_saved_game_holds_its_configuration_and_state_only_and_continues_exactly() {
+        for cfg in [
+            GameConfig::default(),
+            GameConfig {
+                integrator: Integrator::Euler,
+                ..GameConfig::default()
+            },
+        ] {
+            let mut g = Game::new(&cfg, (-5.0, 9.0));
+            for k in 0..37 {
+                g.step(0.3 * (k as f64).sin(), -0.2);
+            }
+            let text = serde_json::to_string(&g).unwrap();
+            for derived in ["steppers", "d_bar\":", "reward_scale", "\"los\"", "\"distance\""] {
+                assert!(!text.contains(derived), "{derived} in {text}");
+            }
+            let mut back: Game = serde_json::from_str(&text).unwrap();
+            assert_eq!(serde_json::to_string(&back).unwrap(), text);
+            for _ in 0..50 {
+                let (a, b) = (g.step(0.1, 0.4), back.step(0.1, 0.4));
+                assert_eq!(format!("{a:?}"), format!("{b:?}"));
+                assert_eq!(g.observe(Side::Pursuer), back.observe(Side::Pursuer));
+            }
+            // Reading checks: a derived field is an unknown key, a bad configuration or a
+            // non-finite pose is refused.
+            let with_derived = text.replacen('{', "{\"d_bar\":0.5,", 1);
+            assert!(serde_json::from_str::<Game>(&with_derived).is_err());
+            let bad_dt = text.replace("\"dt\":0.05", "\"dt\":-1.0");
+            assert_ne!(bad_dt, text);
+            let e = serde_json::from_str::<Game>(&bad_dt).unwrap_err().to_string();
+            assert!(e.contains("dt"), "{e}");
+        }
+    }
 
     #[test]
     fn checked_step_refuses_non_finite_steering_and_leaves_the_game_alone() {
