@@ -1,12 +1,18 @@
 //! Learned pursuers against the optimal evader (`docs/optimal.md`): train `N` trials of each
-//! learner on game 2 (the defaults: 200 episodes x 3000 steps, intelligent evader, seed 1),
-//! then play each trained pursuer from the Table 3 starts against the intelligent evader and
-//! against the optimal evader (lookahead on the level-0 lower-value grid, read from or written
-//! to the cache), and print capture rate, mean time and mean time minus V*.
+//! learner on game 2 (200 episodes x 3000 steps, intelligent evader, seed 1; the defaults, or
+//! the learner settings of a run configuration), then play each trained pursuer from the
+//! Table 3 starts against the intelligent evader and against the optimal evader (lookahead on
+//! the level-0 lower-value grid, read from or written to the cache), and print capture rate,
+//! mean time and mean time minus V*. Trials train in parallel; each is seeded from (1, trial)
+//! alone, so the table does not depend on the thread count.
 //!
-//!     cargo run --release -p pe-sim --example learned_vs_optimal -- 20
+//!     cargo run --release -p pe-sim --example learned_vs_optimal -- 100
+//!     cargo run --release -p pe-sim --example learned_vs_optimal -- 100 --config configs/corner.toml
 
+use std::path::PathBuf;
 use std::sync::Arc;
+
+use rayon::prelude::*;
 
 use fuzzy_core::Algorithm;
 use pe_sim::dynamics::CarState;
@@ -18,12 +24,40 @@ use pe_sim::paper::{PaperGame, TABLE3_STARTS};
 use pe_sim::strategy::Strategy;
 use pe_sim::train::{train_trial, Policy, RunConfig, TrainSpec};
 
+/// `[TRIALS] [--config FILE.toml]`: trials per learner (default 20) and a run configuration
+/// (default: the defaults). Bad arguments end the program with a one-line message.
+fn args() -> (usize, Option<PathBuf>) {
+    let mut n = 20;
+    let mut config = None;
+    let mut it = std::env::args().skip(1);
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--config" => match it.next() {
+                Some(f) => config = Some(PathBuf::from(f)),
+                None => fail("--config needs a file"),
+            },
+            _ => match a.parse::<usize>() {
+                Ok(k) if k >= 1 => n = k,
+                _ => fail(&format!(
+                    "expected [TRIALS] [--config FILE.toml], found `{a}`"
+                )),
+            },
+        }
+    }
+    (n, config)
+}
+
+fn fail(msg: &str) -> ! {
+    eprintln!("error: {msg}");
+    std::process::exit(2)
+}
+
 fn main() {
-    let n: usize = std::env::args()
-        .nth(1)
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(20);
-    let cfg = RunConfig::default();
+    let (n, config) = args();
+    let cfg = match &config {
+        Some(p) => RunConfig::from_toml_file(p).unwrap_or_else(|e| fail(&e.to_string())),
+        None => RunConfig::default(),
+    };
     let game = cfg.game.clone();
     let dir = default_dir();
     let [up, lo] = value_grids(
@@ -45,6 +79,7 @@ fn main() {
     for algo in [Algorithm::Rgfacl, Algorithm::Qlfis, Algorithm::Facl] {
         let spec = TrainSpec::new(algo, PaperGame::Two, 200, 3000, cfg.clone()).expect("defaults");
         let actors: Vec<_> = (0..n)
+            .into_par_iter()
             .map(|t| {
                 train_trial(&spec, 1, t, &|| {})
                     .expect("training")
