@@ -44,7 +44,10 @@
 //!           binom_test(k, n, p), mcnemar_exact(a, b), mcnemar_exact_counts(b, c), holm(ps),
 //!           student_t_cdf / student_t_sf / student_t_quantile, reg_inc_beta, ln_gamma
 //! output    write_csv_atomic, write_json_atomic, write_atomic        // temp file + rename
-//! run_config RunConfig { game, learner, evader_learner, fis, starts } // the one TOML layout
+//! run_config RunConfig { game, learner, evader_learner, fis, starts, evader } // the one TOML layout
+//!           EvaderConfig { strategy: Option<StrategyName>, optimal_level } // `[evader]`
+//! strategy_name StrategyName { Fixed(Strategy), Optimal }            // FromStr + serde
+//! optimal   OptimalPlayer::load(&GameConfig, Side, level, cache dir, progress) -> Result<_, OptimalError>
 //!           RunConfig::from_toml_str(&str, origin) / from_toml_file(&Path) -> Result<_, TrainError>
 //! train     TrainSpec::new(Algorithm, PaperGame, episodes, steps, RunConfig) -> Result<_, TrainError>
 //!           train_trial(&TrainSpec, seed, trial, &dyn RunControl) -> Result<TrialResult, TrainError>
@@ -106,6 +109,7 @@ pub mod play;
 pub mod run_config;
 pub mod stats;
 pub mod strategy;
+pub mod strategy_name;
 pub mod toml_text;
 pub mod train;
 

@@ -1,6 +1,7 @@
 //! The run configuration: everything a training run is configured by, as one TOML file with
 //! sections `[game]` ([`GameConfig`]), `[learner]` and `[evader_learner]`
-//! ([`fuzzy_core::LearnerConfig`]), `[fis]` ([`FisInit`]) and `[starts]` ([`StartConfig`]).
+//! ([`fuzzy_core::LearnerConfig`]), `[fis]` ([`FisInit`]), `[starts]` ([`StartConfig`]) and
+//! `[evader]` ([`EvaderConfig`]: who the evader is in games 1 and 2, e.g. `optimal`).
 //! Every command reads this one layout, `play` included (it uses the `[game]` section), and
 //! every run folder's `config.toml` is one.
 //!
@@ -13,6 +14,7 @@ use fuzzy_core::{Fis, LearnerConfig};
 use serde::{Deserialize, Serialize};
 
 use crate::config::{read_config_file, to_toml, ConfigError, GameConfig};
+use crate::strategy_name::StrategyName;
 use crate::toml_text::describe_error;
 use crate::train::TrainError;
 
@@ -88,9 +90,49 @@ impl Default for StartConfig {
     }
 }
 
+/// Who plays the evader of games 1 and 2 (`[evader]`; game 3's evader learns). Left out, the
+/// game's own evader: simple in game 1, intelligent in game 2.
+///
+/// ```toml
+/// [evader]
+/// strategy = "optimal"   # classical, simple, intelligent or optimal
+/// optimal_level = "0"    # the optimal evader's grid: 0 (default), 1, 2 or ci (a 3 m domain)
+/// ```
+///
+/// The optimal evader's grid is read from the cache (`$RGFACL_CACHE_DIR`, else
+/// `$XDG_CACHE_HOME/rgfacl`, else `~/.cache/rgfacl`, then `optimal/`) or solved there on first
+/// use: seconds at `ci`, about 2-3 minutes at level 0. Training and evaluation starts must lie
+/// within the grid's domain ([`crate::optimal::OptimalPlayer::check_start`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct EvaderConfig {
+    /// The evader's strategy (default: the game's).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub strategy: Option<StrategyName>,
+    /// The optimal players' grid level: `0`, `1`, `2` or `ci`.
+    pub optimal_level: String,
+}
+
+impl Default for EvaderConfig {
+    fn default() -> Self {
+        EvaderConfig {
+            strategy: None,
+            optimal_level: "0".into(),
+        }
+    }
+}
+
+impl EvaderConfig {
+    /// Whether nothing is set (the section is then left out of a written file, so that run
+    /// folders written before it existed read back the same).
+    pub fn is_default(&self) -> bool {
+        *self == EvaderConfig::default()
+    }
+}
+
 /// Everything a training run is configured by, as one TOML file:
 /// `[game]`, `[learner]`, `[evader_learner]` (game 3; defaults to `[learner]`), `[fis]`,
-/// `[starts]`.
+/// `[starts]`, `[evader]`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 #[serde(deny_unknown_fields, default)]
 pub struct RunConfig {
@@ -104,10 +146,13 @@ pub struct RunConfig {
     pub fis: FisInit,
     /// Training starts.
     pub starts: StartConfig,
+    /// The evader of games 1 and 2 (default: the game's).
+    #[serde(skip_serializing_if = "EvaderConfig::is_default")]
+    pub evader: EvaderConfig,
 }
 
 impl RunConfig {
-    /// Parse TOML text (sections `game`, `learner`, `evader_learner`, `fis`, `starts`; unknown
+    /// Parse TOML text (sections `game`, `learner`, `evader_learner`, `fis`, `starts`, `evader`; unknown
     /// keys are errors, missing keys keep their defaults) and check it. `origin` names the file
     /// in error messages, which give `file:line:column`.
     pub fn from_toml_str(text: &str, origin: Option<&Path>) -> Result<Self, TrainError> {
@@ -138,6 +183,13 @@ impl RunConfig {
             l.clone().check()?;
         }
         self.fis.build(0.0)?;
+        crate::optimal::api::spec_of(&self.evader.optimal_level).map_err(|_| {
+            TrainError::Setting {
+                field: "evader.optimal_level",
+                value: format!("{:?}", self.evader.optimal_level),
+                expected: "must be 0 (coarse), 1 (medium), 2 (fine) or ci (the 3 m test grid)",
+            }
+        })?;
         let s = &self.starts;
         if !(s.min_distance.is_finite() && s.min_distance > self.game.capture_radius) {
             return Err(TrainError::Setting {

@@ -31,9 +31,11 @@ use serde::Serialize;
 use crate::config::{ConfigError, GameConfig};
 use crate::control::RunControl;
 use crate::game::{Game, Side};
+use crate::optimal::{OptimalError, OptimalPlayer};
 use crate::paper::PaperGame;
 use crate::play::{play_controllers, PlayResult};
 use crate::strategy::{Controller, Strategy};
+use crate::strategy_name::StrategyName;
 
 pub use crate::run_config::{FisInit, RunConfig, StartConfig};
 
@@ -52,6 +54,9 @@ pub enum TrainError {
     /// The run was stopped from outside (Ctrl-C, SIGTERM, `KeyboardInterrupt`).
     #[error("interrupted")]
     Interrupted,
+    /// The configured optimal evader could not be set up.
+    #[error(transparent)]
+    Optimal(#[from] OptimalError),
     /// A training-start or FIS-initialisation setting is invalid.
     #[error("{field} = {value}: {expected}")]
     Setting {
@@ -73,6 +78,10 @@ pub struct TrainSpec {
     episodes: usize,
     steps: usize,
     config: RunConfig,
+    /// The evader of games 1 and 2 when the configuration's `[evader]` names one; `None`: the
+    /// game's own.
+    #[serde(skip)]
+    evader: Option<Policy>,
 }
 
 impl TrainSpec {
@@ -93,7 +102,10 @@ impl TrainSpec {
             });
         }
         config.validate()?;
-        Ok(Self::checked(algorithm, game, episodes, steps, config))
+        Self::checked(algorithm, game, episodes, steps, config).with_configured_evader(
+            crate::optimal::store::default_dir().as_deref(),
+            &mut |_, _| true,
+        )
     }
 
     /// A spec from values the caller has already checked (a resolved request).
@@ -110,7 +122,58 @@ impl TrainSpec {
             episodes,
             steps,
             config,
+            evader: None,
         }
+    }
+
+    /// Sets up the evader the configuration's `[evader]` section names (nothing to do when it
+    /// names none): a fixed strategy, or the optimal evader on its level's grid, read from the
+    /// cache `dir` or solved there first (`progress` as in [`OptimalPlayer::load`]). Refuses
+    /// it in game 3 (whose evader learns) and refuses training starts beyond the optimal
+    /// evader's grid (`starts.max_distance` from the pursuer's start).
+    pub fn with_configured_evader(
+        mut self,
+        dir: Option<&std::path::Path>,
+        progress: &mut dyn FnMut(usize, f64) -> bool,
+    ) -> Result<Self, TrainError> {
+        let ev = &self.config.evader;
+        let Some(name) = ev.strategy else {
+            return Ok(self);
+        };
+        if self.game == PaperGame::Three {
+            return Err(OptimalError::Unsupported(format!(
+                "evader.strategy = {name:?} applies to games 1 and 2; game 3's evader learns"
+            ))
+            .into());
+        }
+        if name == StrategyName::Optimal {
+            // Checked before the grid is solved (minutes at level 0).
+            let d = self.config.starts.max_distance;
+            OptimalPlayer::level_covers(
+                &ev.optimal_level,
+                Side::Evader,
+                d,
+                &format!("starts.max_distance = {d}"),
+            )?;
+        }
+        let policy = Policy::from_name(
+            name,
+            Side::Evader,
+            &self.config.game,
+            &ev.optimal_level,
+            dir,
+            progress,
+        )?;
+        self.evader = Some(policy);
+        Ok(self)
+    }
+
+    /// The evader's policy in this spec's games 1 and 2: the configured one, else the game's
+    /// strategy (game 3: the game's strategy, unused, as its evader learns).
+    pub fn evader_policy(&self) -> Policy {
+        self.evader
+            .clone()
+            .unwrap_or(Policy::Strategy(self.game.evader_strategy()))
     }
 
     /// The learner.
@@ -243,6 +306,8 @@ pub fn validation_starts(cfg: &RunConfig, n: usize) -> Vec<(f64, f64)> {
 enum Evader {
     /// A fixed strategy (games 1 and 2).
     Strategy(Strategy),
+    /// The optimal evader (games 1 and 2, configured by `[evader] strategy = "optimal"`).
+    Optimal(OptimalPlayer),
     /// A learner of its own (game 3), acting on and learning from the evader's observation.
     Learner(ActorCriticLearner<Fis>),
 }
@@ -306,7 +371,7 @@ impl PursuitEnv {
     fn into_evader(self) -> Option<ActorCritic<Fis>> {
         match self.evader {
             Evader::Learner(l) => Some(l.into_inner()),
-            Evader::Strategy(_) => None,
+            Evader::Strategy(_) | Evader::Optimal(_) => None,
         }
     }
 }
@@ -332,6 +397,9 @@ impl Environment for PursuitEnv {
         let game = &mut self.game;
         let u_e = match &mut self.evader {
             Evader::Strategy(s) => Strategy::steer(*s, game, Side::Evader),
+            Evader::Optimal(o) => {
+                Controller::steer(o, game.observe(Side::Evader), game, Side::Evader)
+            }
             Evader::Learner(l) => l.act(&game.observe(Side::Evader))?[0],
         };
         let out = game
@@ -402,7 +470,12 @@ impl Trial {
                     derive_seed(seed, t, STREAM_EVADER_NOISE),
                 )?))
             }
-            PaperGame::One | PaperGame::Two => Evader::Strategy(spec.game.evader_strategy()),
+            PaperGame::One | PaperGame::Two => match spec.evader_policy() {
+                Policy::Optimal(o) => Evader::Optimal(o),
+                Policy::Strategy(s) => Evader::Strategy(s),
+                // A learned evader is never configured for training.
+                Policy::Learned(_) => Evader::Strategy(spec.game.evader_strategy()),
+            },
         };
         Ok(Trial {
             starts: ChaCha8Rng::seed_from_u64(derive_seed(seed, t, STREAM_STARTS)),
@@ -467,12 +540,48 @@ pub fn train_trial(
 }
 
 /// Who drives a side in an evaluation game.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Policy {
     /// A fixed strategy.
     Strategy(Strategy),
     /// A learned actor.
     Learned(Fis),
+    /// The optimal player of a solved grid (`optimal`).
+    Optimal(OptimalPlayer),
+}
+
+impl Policy {
+    /// The policy a strategy name means for `side` in games of `cfg`: the fixed strategy
+    /// (checked for the side), or the optimal player on `level`'s grid, read from the cache
+    /// `dir` or solved there first ([`OptimalPlayer::load`]).
+    pub fn from_name(
+        name: StrategyName,
+        side: Side,
+        cfg: &GameConfig,
+        level: &str,
+        dir: Option<&std::path::Path>,
+        progress: &mut dyn FnMut(usize, f64) -> bool,
+    ) -> Result<Policy, OptimalError> {
+        match name {
+            StrategyName::Fixed(s) => {
+                s.check_side(side)
+                    .map_err(|e| OptimalError::Unsupported(e.to_string()))?;
+                Ok(Policy::Strategy(s))
+            }
+            StrategyName::Optimal => Ok(Policy::Optimal(OptimalPlayer::load(
+                cfg, side, level, dir, progress,
+            )?)),
+        }
+    }
+
+    /// The name `play --json` reports: the strategy's, `fis` or `optimal`.
+    pub fn name(&self) -> String {
+        match self {
+            Policy::Strategy(s) => s.name().to_string(),
+            Policy::Learned(_) => "fis".to_string(),
+            Policy::Optimal(_) => "optimal".to_string(),
+        }
+    }
 }
 
 impl Controller for Policy {
@@ -483,6 +592,7 @@ impl Controller for Policy {
             // Observations are always finite and bounded (|delta| <= pi, |delta_dot| <= 2 pi / T),
             // so evaluation cannot fail; 0 (straight ahead) is the fallback all the same.
             Policy::Learned(f) => f.eval(&obs).unwrap_or(0.0),
+            Policy::Optimal(o) => o.steer(obs, game, side),
         }
     }
 }

@@ -29,9 +29,10 @@ use pe_sim::experiment::{
     run_play, run_reproduce, run_train, Checkpoint, ExperimentError, PlayRequest, Reproduce,
     ReproduceRequest, ReproduceRun, TrainRequest,
 };
+use pe_sim::game::Side;
 use pe_sim::paper::PaperGame;
 use pe_sim::play::parse_point;
-use pe_sim::strategy::Strategy;
+use pe_sim::strategy_name::StrategyName;
 use pe_sim::train::{Policy, RunConfig};
 
 /// Reproduction of Awheda & Schwartz (2017), "A residual gradient fuzzy reinforcement learning
@@ -320,14 +321,16 @@ struct PlayArgs {
     #[arg(long, value_parser = game_parser())]
     game: Option<PaperGame>,
 
-    /// The pursuer's strategy [default: classical].
+    /// The pursuer's strategy; optimal: lookahead on the game's upper-value grid
+    /// (--optimal-level) [default: classical].
     #[arg(long, value_parser = strategy_parser())]
-    pursuer: Option<Strategy>,
+    pursuer: Option<StrategyName>,
 
-    /// The evader's strategy [default: simple in game 1, intelligent in game 2, classical in
-    /// game 3].
+    /// The evader's strategy; optimal: lookahead on the game's lower-value grid
+    /// (--optimal-level) [default: the config's [evader] strategy, else simple in game 1,
+    /// intelligent in game 2, classical in game 3].
     #[arg(long, value_parser = strategy_parser())]
-    evader: Option<Strategy>,
+    evader: Option<StrategyName>,
 
     #[command(flatten)]
     game_run: GameRunArgs,
@@ -351,16 +354,95 @@ struct GameRunArgs {
     /// Write the trajectory (t, x_p, y_p, theta_p, x_e, y_e, theta_e, d) to this CSV file.
     #[arg(long, value_name = "FILE.csv")]
     path: Option<PathBuf>,
+
+    /// The optimal players' grid: 0 (coarse, 18 m), 1, 2, or ci (a 3 m test grid); solved on
+    /// first use, then cached [default: the config's evader.optimal_level, 0].
+    #[arg(long, value_name = "L")]
+    optimal_level: Option<String>,
+
+    /// Where the optimal players' grids are cached, used as given [default: as `rgfacl value`].
+    #[arg(long, value_name = "DIR")]
+    cache: Option<PathBuf>,
+}
+
+impl GameRunArgs {
+    /// Refuses an `optimal` side whose game starts beyond its level's grid, before the grid is
+    /// solved (the play request checks it again on the loaded grid).
+    fn check_start(&self, config: &RunConfig, names: [Option<StrategyName>; 2]) -> Result<()> {
+        let level = self
+            .optimal_level
+            .as_deref()
+            .unwrap_or(&config.evader.optimal_level);
+        let (x, y) = self
+            .evader_start
+            .unwrap_or((config.game.evader.x, config.game.evader.y));
+        let p = &config.game.pursuer;
+        for (name, side) in names.into_iter().zip([Side::Pursuer, Side::Evader]) {
+            if name == Some(StrategyName::Optimal) {
+                pe_sim::optimal::OptimalPlayer::level_covers(
+                    level,
+                    side,
+                    fuzzy_core::math::hypot(x - p.x, y - p.y),
+                    &format!("the evader start ({x}, {y})"),
+                )?;
+            }
+        }
+        Ok(())
+    }
+
+    /// The policy `name` means for `side` (an `optimal` one solving its grid on first use).
+    fn policy(
+        &self,
+        name: StrategyName,
+        side: Side,
+        config: &RunConfig,
+        quiet: bool,
+    ) -> Result<Policy> {
+        let level = self
+            .optimal_level
+            .as_deref()
+            .unwrap_or(&config.evader.optimal_level);
+        let dir = self
+            .cache
+            .clone()
+            .or_else(pe_sim::optimal::store::default_dir);
+        let what = format!("optimal {side}");
+        let mut progress = optimal::first_use_progress(quiet, &what, level);
+        Ok(Policy::from_name(
+            name,
+            side,
+            &config.game,
+            level,
+            dir.as_deref(),
+            &mut progress,
+        )?)
+    }
 }
 
 fn run_play_cmd(args: PlayArgs) -> Result<()> {
+    let config = args.common.run_config()?;
+    let quiet = args.common.quiet;
+    let g = &args.game_run;
+    g.check_start(
+        &config,
+        [args.pursuer, args.evader.or(config.evader.strategy)],
+    )?;
+    let pursuer = args
+        .pursuer
+        .map(|n| g.policy(n, Side::Pursuer, &config, quiet))
+        .transpose()?;
+    let evader = args
+        .evader
+        .or(config.evader.strategy)
+        .map(|n| g.policy(n, Side::Evader, &config, quiet))
+        .transpose()?;
     let req = PlayRequest {
         game: args.game,
-        pursuer: args.pursuer.map(Policy::Strategy),
-        evader: args.evader.map(Policy::Strategy),
+        pursuer,
+        evader,
         evader_start: args.game_run.evader_start,
         steps: args.game_run.steps,
-        config: args.common.run_config()?,
+        config,
         record_path: args.game_run.path.is_some(),
     };
     let report = play_to(&req.resolve()?, args.game_run.path.as_deref())?;
@@ -421,10 +503,10 @@ fn algo_parser() -> impl clap::builder::TypedValueParser<Value = Algorithm> {
 }
 
 /// A strategy name, listed as possible values in `--help` and in errors.
-fn strategy_parser() -> impl clap::builder::TypedValueParser<Value = Strategy> {
+fn strategy_parser() -> impl clap::builder::TypedValueParser<Value = StrategyName> {
     use clap::builder::TypedValueParser;
-    clap::builder::PossibleValuesParser::new(Strategy::ALL.map(Strategy::name))
-        .try_map(|s| s.parse::<Strategy>())
+    clap::builder::PossibleValuesParser::new(StrategyName::ALL.map(StrategyName::name))
+        .try_map(|s| s.parse::<StrategyName>())
 }
 
 /// A game number, listed as possible values in `--help` and in errors.
@@ -493,7 +575,10 @@ fn run_train_cmd(args: TrainArgs) -> Result<()> {
         eval_starts: (!args.eval_start.is_empty()).then_some(args.eval_start),
         config: args.common.run_config()?,
     };
-    let plan = req.resolve()?;
+    let level = req.config.evader.optimal_level.clone();
+    let cache = pe_sim::optimal::store::default_dir();
+    let mut progress = optimal::first_use_progress(args.common.quiet, "optimal evader", &level);
+    let plan = req.resolve_with(cache.as_deref(), &mut progress)?;
     let run = run_in_folder(
         plan.total_episodes(),
         args.common.quiet,
@@ -551,6 +636,12 @@ struct EvalArgs {
     #[arg(long, value_parser = game_parser())]
     game: Option<PaperGame>,
 
+    /// The evader instead of the game's: a fixed strategy, or optimal (lookahead on the game's
+    /// lower-value grid, --optimal-level) [default: the config's [evader] strategy, else the
+    /// game's evader].
+    #[arg(long, value_parser = strategy_parser())]
+    evader: Option<StrategyName>,
+
     #[command(flatten)]
     game_run: GameRunArgs,
 
@@ -561,16 +652,22 @@ struct EvalArgs {
 fn run_eval_cmd(args: EvalArgs) -> Result<()> {
     let c = Checkpoint::load(&args.controller)?;
     let game = args.game.unwrap_or(c.game);
-    let evader = match (game, &c.evader) {
-        (PaperGame::Three, Some(e)) => Policy::Learned(e.actor.clone()),
-        (PaperGame::Three, None) => {
+    let config = args.common.run_config()?;
+    let named = args.evader.or(config.evader.strategy);
+    args.game_run.check_start(&config, [None, named])?;
+    let evader = match (game, &c.evader, named) {
+        (_, _, Some(n)) => args
+            .game_run
+            .policy(n, Side::Evader, &config, args.common.quiet)?,
+        (PaperGame::Three, Some(e), None) => Policy::Learned(e.actor.clone()),
+        (PaperGame::Three, None, None) => {
             anyhow::bail!(
                 "game 3 needs a game-3 controller (one with a learned evader); `{}` is from game {}",
                 args.controller.display(),
                 c.game
             )
         }
-        (g, _) => Policy::Strategy(g.evader_strategy()),
+        (g, _, None) => Policy::Strategy(g.evader_strategy()),
     };
     let req = PlayRequest {
         game: Some(game),
@@ -578,7 +675,7 @@ fn run_eval_cmd(args: EvalArgs) -> Result<()> {
         evader: Some(evader),
         evader_start: args.game_run.evader_start,
         steps: args.game_run.steps,
-        config: args.common.run_config()?,
+        config,
         record_path: args.game_run.path.is_some(),
     };
     let report = play_to(&req.resolve()?, args.game_run.path.as_deref())?;
@@ -784,6 +881,9 @@ mod tests {
             "classical",
             "simple",
             "intelligent",
+            "optimal",
+            "--optimal-level",
+            "ci",
             "nan",
             "inf",
             "1e308",

@@ -44,6 +44,9 @@ pub enum ExperimentError {
     /// A game that cannot be set up (a bad start, a strategy for the wrong robot).
     #[error(transparent)]
     Play(#[from] PlayError),
+    /// An optimal player could not be set up.
+    #[error(transparent)]
+    Optimal(#[from] crate::optimal::OptimalError),
     /// A game number the paper does not have.
     #[error(transparent)]
     Game(#[from] UnknownGame),

@@ -51,7 +51,10 @@ impl TableResult {
     }
 
     fn title(&self) -> String {
-        let game = game_description(self.game);
+        let game = match &self.evader {
+            Some(e) => format!("{e} evader, configured"),
+            None => game_description(self.game).to_string(),
+        };
         let what = match self.table {
             Some(n) => format!("Table {n}"),
             None => match self.rows.first() {

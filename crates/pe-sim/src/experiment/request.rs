@@ -10,12 +10,14 @@
 //!
 //! | command | default |
 //! | --- | --- |
-//! | play | game 1; classical pursuer; the game's evader strategy; evader start = the config's `game.evader` (x, y), (-10, -10) by default; the game's episode length |
+//! | play | game 1; classical pursuer; the config's `[evader] strategy`, else the game's evader strategy; evader start = the config's `game.evader` (x, y), (-10, -10) by default; the game's episode length |
 //! | train | RGFACL; game 2; 200 episodes; the game's episode length; 20 trials; seed 1; the game's paper starts |
 //! | reproduce | the paper's episodes, steps and trials for each table and figure; seed 1 |
 //!
 //! Every command takes the same run configuration ([`RunConfig`], one TOML layout with
-//! sections `game`, `learner`, `evader_learner`, `fis`, `starts`); `play` uses its `game`.
+//! sections `game`, `learner`, `evader_learner`, `fis`, `starts`, `evader`); `play` uses its
+//! `game` and `evader`. A policy `optimal` ([`Policy::Optimal`]) needs its game to start within
+//! its grid's domain; `resolve` refuses a start beyond it.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -189,9 +191,35 @@ pub struct PlayPlan {
     _sealed: Sealed,
 }
 
+/// `Ok` if an optimal policy of `side` covers the game of `cfg` from `start`.
+fn check_optimal(
+    side: Side,
+    p: &Policy,
+    cfg: &GameConfig,
+    start: (f64, f64),
+) -> Result<(), ExperimentError> {
+    if let Policy::Optimal(o) = p {
+        o.check_game(cfg, side)
+            .map_err(|message| crate::optimal::OptimalError::Grid { side, message })
+            .map_err(PlayError::from)?;
+        let pose =
+            |r: &crate::config::RobotConfig| crate::dynamics::CarState::new(r.x, r.y, r.theta);
+        let e = crate::dynamics::CarState::new(start.0, start.1, cfg.evader.theta);
+        o.check_start(
+            side,
+            &pose(&cfg.pursuer),
+            &e,
+            &format!("the evader start ({}, {})", start.0, start.1),
+        )
+        .map_err(PlayError::from)?;
+    }
+    Ok(())
+}
+
 fn check_policy(side: Side, p: Policy) -> Result<Policy, ExperimentError> {
     match &p {
         Policy::Strategy(s) => s.check_side(side).map_err(PlayError::from)?,
+        Policy::Optimal(_) => {}
         Policy::Learned(f) => {
             if f.n_inputs() != 2 {
                 return Err(ExperimentError::Invalid {
@@ -217,15 +245,30 @@ impl PlayRequest {
         let pursuer = self
             .pursuer
             .unwrap_or(Policy::Strategy(game.pursuer_strategy()));
-        let evader = self
-            .evader
-            .unwrap_or(Policy::Strategy(game.evader_strategy()));
-        let start = self.evader_start.unwrap_or((cfg.evader.x, cfg.evader.y));
+        let evader = match (self.evader, self.config.evader.strategy) {
+            (Some(e), _) => e,
+            (None, Some(name)) => Policy::from_name(
+                name,
+                Side::Evader,
+                &cfg,
+                &self.config.evader.optimal_level,
+                crate::optimal::store::default_dir().as_deref(),
+                &mut |_, _| true,
+            )
+            .map_err(PlayError::from)?,
+            (None, None) => Policy::Strategy(game.evader_strategy()),
+        };
+        let start = check_start(
+            "evader_start",
+            self.evader_start.unwrap_or((cfg.evader.x, cfg.evader.y)),
+        )?;
+        check_optimal(Side::Pursuer, &pursuer, &cfg, start)?;
+        check_optimal(Side::Evader, &evader, &cfg, start)?;
         Ok(PlayPlan {
             game,
             pursuer: check_policy(Side::Pursuer, pursuer)?,
             evader: check_policy(Side::Evader, evader)?,
-            evader_start: check_start("evader_start", start)?,
+            evader_start: start,
             steps: count_in(
                 "steps",
                 self.steps.unwrap_or(game.episode_steps()),
@@ -259,10 +302,7 @@ pub struct PlayReport {
 }
 
 fn policy_name(p: &Policy) -> String {
-    match p {
-        Policy::Strategy(s) => s.name().to_string(),
-        Policy::Learned(_) => "fis".to_string(),
-    }
+    p.name()
 }
 
 impl PlayReport {
@@ -374,8 +414,23 @@ pub struct TrainPlan {
 }
 
 impl TrainRequest {
-    /// Fill the defaults and check everything once.
+    /// Fill the defaults and check everything once. A configured optimal evader
+    /// (`[evader] strategy = "optimal"`) has its grid read from the default cache or solved
+    /// there first, silently; [`TrainRequest::resolve_with`] shows progress.
     pub fn resolve(self) -> Result<TrainPlan, ExperimentError> {
+        self.resolve_with(
+            crate::optimal::store::default_dir().as_deref(),
+            &mut |_, _| true,
+        )
+    }
+
+    /// [`TrainRequest::resolve`] with the optimal evader's grid cached in `dir` and `progress`
+    /// told each sweep while it solves (as in [`crate::optimal::OptimalPlayer::load`]).
+    pub fn resolve_with(
+        self,
+        dir: Option<&Path>,
+        progress: &mut dyn FnMut(usize, f64) -> bool,
+    ) -> Result<TrainPlan, ExperimentError> {
         let algorithm = self.algorithm.unwrap_or(DEFAULT_ALGORITHM);
         let game = self.game.unwrap_or(DEFAULT_TRAIN_GAME);
         let episodes = count_in(
@@ -404,8 +459,29 @@ impl TrainRequest {
             check_start("eval_starts", s)?;
         }
         self.config.validate()?;
+        if self.config.evader.strategy == Some(crate::strategy_name::StrategyName::Optimal)
+            && game != PaperGame::Three
+        {
+            // The starts are checked against the level before its grid is solved.
+            let p = &self.config.game.pursuer;
+            for &(x, y) in &eval_starts {
+                crate::optimal::OptimalPlayer::level_covers(
+                    &self.config.evader.optimal_level,
+                    Side::Evader,
+                    fuzzy_core::math::hypot(x - p.x, y - p.y),
+                    &format!("the evaluation start ({x}, {y})"),
+                )
+                .map_err(PlayError::from)?;
+            }
+        }
+        let spec = TrainSpec::checked(algorithm, game, episodes, steps, self.config)
+            .with_configured_evader(dir, progress)?;
+        let cfg = &spec.config().game;
+        for &s in &eval_starts {
+            check_optimal(Side::Evader, &spec.evader_policy(), cfg, s)?;
+        }
         Ok(TrainPlan {
-            spec: TrainSpec::checked(algorithm, game, episodes, steps, self.config),
+            spec,
             trials,
             seed: self.seed.unwrap_or(DEFAULT_SEED),
             eval_starts,
@@ -512,6 +588,13 @@ impl ReproduceRequest {
             }
         }
         self.config.validate()?;
+        if let Some(name) = self.config.evader.strategy {
+            return Err(crate::optimal::OptimalError::Unsupported(format!(
+                "reproduce plays the paper's evaders; [evader] strategy = {name:?} is for train \
+                 (remove the [evader] section)"
+            ))
+            .into());
+        }
         Ok(ReproducePlan {
             what: self.what,
             experiments,

@@ -49,6 +49,10 @@ pub struct TableResult {
     pub trials: usize,
     /// The run seed.
     pub seed: u64,
+    /// The evader the run configuration named (`[evader] strategy`, `train` only), in place of
+    /// the game's; absent when it names none.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub evader: Option<String>,
     /// One row per method and start: methods in the paper's order, starts in column order.
     pub rows: Vec<EvalRow>,
 }

@@ -143,6 +143,11 @@ fn run_job(
     // The evaluation games are a function of the controllers, so a resumed trial replays them
     // exactly from its checkpoint.
     let (p, e) = unit.checkpoint.policies();
+    // The configured evader of games 1 and 2 (`[evader]`), the game's strategy by default.
+    let e = match e {
+        Policy::Learned(_) => e,
+        _ => spec.evader_policy(),
+    };
     let cfg = &spec.config().game;
     let evals = work
         .starts
@@ -303,6 +308,7 @@ pub fn run_train(
             steps: spec.steps(),
             trials: plan.trials,
             seed: plan.seed,
+            evader: spec.config().evader.strategy.map(|s| s.name().to_string()),
             rows,
         },
         records,
@@ -382,6 +388,7 @@ fn table_run(
             steps,
             trials,
             seed: opts.seed,
+            evader: None,
             rows,
         },
         records,

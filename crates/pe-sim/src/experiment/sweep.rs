@@ -538,6 +538,12 @@ impl SweepRequest {
                 .try_into()
                 .map_err(|e: toml::de::Error| fail(crate::toml_text::one_line(e.message())))?;
             config.validate().map_err(|e| fail(e.to_string()))?;
+            if let Some(name) = config.evader.strategy {
+                return Err(fail(format!(
+                    "evader.strategy = {name:?}: sweeps play the paper's evaders; the [evader] \
+                     section is for train"
+                )));
+            }
             let resolved = config_table(&config)?;
             let params = axes
                 .iter()

@@ -9,6 +9,7 @@
 //! `docs/optimal.md` gives the method, its measured error and the results.
 
 pub mod api;
+pub mod error;
 pub mod grid;
 pub mod model;
 pub mod player;
@@ -17,6 +18,7 @@ pub mod store;
 pub mod value;
 pub mod yardstick;
 
+pub use error::OptimalError;
 pub use grid::{PolarGrid, Resolution};
 pub use model::{Next, Relative, RelativeModel};
 pub use player::OptimalPlayer;

@@ -1,10 +1,26 @@
 //! The optimal strategies as players: steer by one-step lookahead on a solved grid.
+//!
+//! [`OptimalPlayer::load`] builds the player of one side at a grid level (`0`, `1`, `2`, `ci`),
+//! reading its grid from the cache or solving it there first (see [`super::store`]): the
+//! pursuer steers on the upper-value grid, the evader on the lower-value grid.
+//!
+//! **The domain.** A grid covers distances up to its outer radius `r_max` (18 m at levels 0-2,
+//! 3 m at `ci`). A game that *starts* farther apart is refused ([`OptimalPlayer::check_start`]).
+//! Once playing, a state beyond `r_max` is read through the grid's far-field extension (the
+//! value at `r_max` plus the straight chase's growth, [`ValueGrid::value_rel`]), so the player
+//! keeps steering by lookahead there; it never fails mid-game.
 
+use std::path::Path;
 use std::sync::Arc;
 
+use super::api::spec_of;
+use super::error::OptimalError;
 use super::model::Relative;
-use super::solve::Opponent;
+use super::solve::{Opponent, SolveSpec};
+use super::store::load_or_solve;
 use super::value::ValueGrid;
+use crate::config::GameConfig;
+use crate::dynamics::CarState;
 use crate::game::{Game, Side};
 use crate::strategy::Controller;
 
@@ -24,6 +40,82 @@ impl OptimalPlayer {
     /// A player on `grid`.
     pub fn new(grid: Arc<ValueGrid>) -> Self {
         OptimalPlayer { grid }
+    }
+
+    /// The optimal player of `side` in games of `cfg` on the grid of `level`: read from the
+    /// cache `dir` (`None`: no cache) or solved first, telling `progress` (sweep, largest
+    /// change; return `false` to stop) while it solves (seconds at `ci`, minutes at level 0).
+    pub fn load(
+        cfg: &GameConfig,
+        side: Side,
+        level: &str,
+        dir: Option<&Path>,
+        progress: &mut dyn FnMut(usize, f64) -> bool,
+    ) -> Result<Self, OptimalError> {
+        let spec = spec_of(level).map_err(OptimalError::Level)?;
+        let spec = SolveSpec {
+            evader_first: side == Side::Evader,
+            ..spec
+        };
+        let grid_err = |message: String| OptimalError::Grid { side, message };
+        cfg.validate().map_err(|e| grid_err(e.to_string()))?;
+        let (grid, _) =
+            load_or_solve(dir, cfg, &spec, Opponent::Optimal, progress).map_err(grid_err)?;
+        let player = OptimalPlayer::new(Arc::new(grid));
+        player.check_game(cfg, side).map_err(grid_err)?;
+        Ok(player)
+    }
+
+    /// `Ok` if a game of this player starting from these poses is within the grid's domain;
+    /// `what` names the start in the error (`the evader start (x, y)`).
+    pub fn check_start(
+        &self,
+        side: Side,
+        pursuer: &CarState,
+        evader: &CarState,
+        what: &str,
+    ) -> Result<(), OptimalError> {
+        let d = fuzzy_core::math::hypot(evader.x - pursuer.x, evader.y - pursuer.y);
+        self.check_distance(side, d, what)
+    }
+
+    /// `Ok` if robots `distance` apart are within the grid's domain (see [`Self::check_start`]).
+    pub fn check_distance(
+        &self,
+        side: Side,
+        distance: f64,
+        what: &str,
+    ) -> Result<(), OptimalError> {
+        covers(
+            &self.level(),
+            self.grid.spec.resolution.r_max,
+            side,
+            distance,
+            what,
+        )
+    }
+
+    /// [`Self::check_distance`] before any grid is loaded or solved: `Ok` if the grid of
+    /// `level` covers robots `distance` apart.
+    pub fn level_covers(
+        level: &str,
+        side: Side,
+        distance: f64,
+        what: &str,
+    ) -> Result<(), OptimalError> {
+        let spec = spec_of(level).map_err(OptimalError::Level)?;
+        covers(level.trim(), spec.resolution.r_max, side, distance, what)
+    }
+
+    /// The grid's level name (`0`, `1`, `2`, `ci`), or `custom`.
+    pub fn level(&self) -> String {
+        let mut spec = self.grid.spec;
+        spec.evader_first = false;
+        ["0", "1", "2", "ci"]
+            .into_iter()
+            .find(|l| spec_of(l).is_ok_and(|s| s == spec))
+            .unwrap_or("custom")
+            .to_string()
     }
 
     /// The grid.
@@ -46,6 +138,36 @@ impl OptimalPlayer {
             ));
         }
         Ok(())
+    }
+}
+
+fn covers(
+    level: &str,
+    r_max: f64,
+    side: Side,
+    distance: f64,
+    what: &str,
+) -> Result<(), OptimalError> {
+    if distance <= r_max {
+        Ok(())
+    } else {
+        Err(OptimalError::OutOfDomain {
+            side,
+            level: level.to_string(),
+            r_max,
+            what: what.to_string(),
+            distance,
+        })
+    }
+}
+
+impl PartialEq for OptimalPlayer {
+    /// The same grid: the same game, spec and opponent (the values follow from them).
+    fn eq(&self, other: &Self) -> bool {
+        Arc::ptr_eq(&self.grid, &other.grid)
+            || (same_game(&self.grid.config, &other.grid.config)
+                && self.grid.spec == other.grid.spec
+                && self.grid.opponent == other.grid.opponent)
     }
 }
 

@@ -118,6 +118,26 @@ fn reporter(quiet: bool) -> impl FnMut(&str, usize, f64) -> bool {
     }
 }
 
+/// The progress of a grid solved on first use by `play`, `eval` or `train` (an `optimal`
+/// strategy): one note on stderr when solving starts (even when stderr is not a terminal, so a
+/// log says why the run waits), then the spinner of [`reporter`]. Nothing with `quiet`.
+pub fn first_use_progress(quiet: bool, what: &str, level: &str) -> impl FnMut(usize, f64) -> bool {
+    let mut inner = reporter(quiet);
+    let mut noted = false;
+    let what = what.to_string();
+    let level = level.to_string();
+    move |sweep, residual| {
+        if !noted && !quiet {
+            noted = true;
+            eprintln!(
+                "note: solving the {what}'s grid (optimal_level {level}) on first use: seconds at \
+                 ci, about 2-3 minutes at level 0; it is cached for later runs"
+            );
+        }
+        inner(&what, sweep, residual)
+    }
+}
+
 pub fn run_value_cmd(args: ValueArgs) -> Result<()> {
     let p = parse_pose("--pursuer", &args.pursuer).map_err(|e| anyhow!(e))?;
     let e = parse_pose("--evader", &args.evader).map_err(|e| anyhow!(e))?;
