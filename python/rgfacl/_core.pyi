@@ -244,6 +244,29 @@ class Strategy:
     __hash__: None  # type: ignore[assignment]
 
 @final
+class OptimalPlayer:
+    """Either side's optimal strategy: lookahead on the game's value grid at ``level`` (0, 1, 2
+    or ``"ci"``), read from the cache or solved there on first use."""
+
+    def __new__(
+        cls,
+        side: _Side | str,
+        *,
+        level: int | str | None = None,
+        config: GameConfig | None = None,
+        cache_dir: str | PathLike[str] | None = None,
+        quiet: bool = False,
+    ) -> OptimalPlayer: ...
+    @property
+    def side(self) -> str: ...
+    @property
+    def level(self) -> str: ...
+    @property
+    def r_max(self) -> float: ...
+    def check_distance(self, distance: float, what: str) -> None: ...
+    def steer(self, game: Game) -> float: ...
+
+@final
 class PaperGame:
     """One of the paper's games, 1, 2 or 3."""
 
@@ -305,18 +328,22 @@ class VecGame:
 
 def play(
     game: int | None = None,
-    pursuer: _StrategyName | str | Fis | None = None,
-    evader: _StrategyName | str | Fis | None = None,
+    pursuer: _StrategyName | Literal["optimal"] | str | Fis | OptimalPlayer | None = None,
+    evader: _StrategyName | Literal["optimal"] | str | Fis | OptimalPlayer | None = None,
     evader_start: tuple[float, float] | None = None,
     steps: int | None = None,
     config: RunConfig | GameConfig | None = None,
     record_path: bool = True,
+    optimal_level: int | str | None = None,
+    cache_dir: str | PathLike[str] | None = None,
+    quiet: bool = False,
 ) -> dict[str, Any]:
     """``rgfacl play``; ``None`` takes the library's default."""
 
 @final
 class RunConfig:
-    """A run configuration (``--config``): sections game, learner, evader_learner, fis, starts.
+    """A run configuration (``--config``): sections game, learner, evader_learner, fis, starts,
+    evader.
     ``RunConfig()`` is the default. Always validated."""
 
     def __new__(cls) -> RunConfig: ...

@@ -51,11 +51,12 @@ def game_config(config: ConfigLike = None) -> _core.GameConfig:
 
 def play(
     game: int | None = None,
-    pursuer: str | _core.Fis | None = None,
-    evader: str | _core.Fis | None = None,
+    pursuer: str | _core.Fis | _core.OptimalPlayer | None = None,
+    evader: str | _core.Fis | _core.OptimalPlayer | None = None,
     evader_start: tuple[float, float] | None = None,
     steps: int | None = None,
     config: PlayConfigLike = None,
+    optimal_level: int | str | None = None,
 ) -> dict[str, Any]:
     """Play one noise-free game, as ``rgfacl play`` does. Every argument left ``None`` takes the
     library's default, the same as the command line's.
@@ -65,11 +66,14 @@ def play(
     game:
         The paper's game, 1, 2 or 3 (default 1); it sets the defaults of ``evader`` and ``steps``.
     pursuer:
-        ``"classical"`` (Eqs. 28-29; the default), or a learned actor :class:`Fis` steering
+        ``"classical"`` (Eqs. 28-29; the default), ``"optimal"`` (lookahead on the game's
+        upper-value grid), an ``OptimalPlayer``, or a learned actor :class:`Fis` steering
         ``u = Z(delta, delta_dot)`` (noise-free).
     evader:
-        ``"classical"``, ``"simple"`` (Eq. 30), ``"intelligent"`` (Eqs. 30-32) or a :class:`Fis`;
-        default: simple in game 1, intelligent in game 2, classical in game 3.
+        ``"classical"``, ``"simple"`` (Eq. 30), ``"intelligent"`` (Eqs. 30-32), ``"optimal"``
+        (lookahead on the lower-value grid), an ``OptimalPlayer`` or a :class:`Fis`; default:
+        the configuration's ``[evader] strategy``, else simple in game 1, intelligent in game 2,
+        classical in game 3.
     evader_start:
         The evader's start ``(x, y)`` in m; default: the configuration's evader start
         (``game.evader.x``, ``game.evader.y``: (-10, -10) unless changed).
@@ -79,6 +83,11 @@ def play(
         The run configuration whose ``[game]`` section is played: anything
         :func:`rgfacl.run_config` accepts (the layout of every run folder's ``config.toml``),
         or a :class:`GameConfig`.
+    optimal_level:
+        The grid of an ``"optimal"`` side: 0, 1, 2 (18 m) or ``"ci"`` (3 m); default: the
+        configuration's ``evader.optimal_level``, 0. Solved on first use (minutes at 0; a note
+        on stderr), then cached as ``rgfacl value`` caches. The game must start within the
+        grid's domain (``ValueError`` otherwise).
 
     Returns
     -------
@@ -103,4 +112,4 @@ def play(
                 f"evader_start must be two numbers (x, y), got {evader_start!r}"
             ) from None
         start = (x, y)
-    return _core.play(game, pursuer, evader, start, steps, cfg, True)
+    return _core.play(game, pursuer, evader, start, steps, cfg, True, optimal_level)

@@ -86,13 +86,37 @@ pub struct TrainSpec {
 
 impl TrainSpec {
     /// A checked spec: `steps` at least 1, `config` valid. Zero `episodes` is allowed: the
-    /// untrained controllers, a baseline.
+    /// untrained controllers, a baseline. A configured evader (`[evader]`) is set up here; an
+    /// optimal one's grid is read from the default cache or solved there first.
     pub fn new(
         algorithm: Algorithm,
         game: PaperGame,
         episodes: usize,
         steps: usize,
         config: RunConfig,
+    ) -> Result<Self, TrainError> {
+        Self::new_with_cache(
+            algorithm,
+            game,
+            episodes,
+            steps,
+            config,
+            crate::optimal::store::default_dir().as_deref(),
+            &mut |_, _| true,
+        )
+    }
+
+    /// [`TrainSpec::new`] with a configured optimal evader's grid read from (or solved into)
+    /// the cache `dir`, telling `progress` while it solves ([`TrainSpec::with_configured_evader`]);
+    /// `new` uses the default cache and no progress.
+    pub fn new_with_cache(
+        algorithm: Algorithm,
+        game: PaperGame,
+        episodes: usize,
+        steps: usize,
+        config: RunConfig,
+        dir: Option<&std::path::Path>,
+        progress: &mut dyn FnMut(usize, f64) -> bool,
     ) -> Result<Self, TrainError> {
         if steps == 0 {
             return Err(TrainError::Setting {
@@ -102,10 +126,8 @@ impl TrainSpec {
             });
         }
         config.validate()?;
-        Self::checked(algorithm, game, episodes, steps, config).with_configured_evader(
-            crate::optimal::store::default_dir().as_deref(),
-            &mut |_, _| true,
-        )
+        Self::checked(algorithm, game, episodes, steps, config)
+            .with_configured_evader(dir, progress)
     }
 
     /// A spec from values the caller has already checked (a resolved request).

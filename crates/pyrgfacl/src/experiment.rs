@@ -311,7 +311,14 @@ pub fn train<'py>(
         eval_starts,
         config: config.map(|c| c.inner.clone()).unwrap_or_default(),
     };
-    let plan = req.resolve()?;
+    // A configured optimal evader's grid is solved here on first use (a note on stderr).
+    let level = req.config.evader.optimal_level.clone();
+    let plan = py.detach(|| {
+        req.resolve_with(
+            pe_sim::optimal::store::default_dir().as_deref(),
+            &mut crate::optimal::first_use_note(false, "optimal evader", &level),
+        )
+    })?;
     let label = format!(
         "rgfacl train --algo {} --game {}",
         plan.spec.algorithm(),

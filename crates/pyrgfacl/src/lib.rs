@@ -20,6 +20,7 @@
 //! | `_core.baird` | [`fuzzy_core::baird::run`] |
 //! | `_core.math` | [`fuzzy_core::math`] |
 //! | `_core.game_value` | [`pe_sim::optimal::api`] |
+//! | `_core.OptimalPlayer` | [`pe_sim::optimal::OptimalPlayer`] |
 //! | `_core.stats_*` | [`pe_sim::stats`] |
 //!
 //! Errors are mapped to Python exceptions in one place, [`error`].
@@ -65,6 +66,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(baird::baird, m)?)?;
     m.add_function(wrap_pyfunction!(math::math, m)?)?;
     m.add_function(wrap_pyfunction!(optimal::game_value, m)?)?;
+    m.add_class::<optimal::OptimalPlayer>()?;
     stats::register(m)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_plan, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_prepare, m)?)?;

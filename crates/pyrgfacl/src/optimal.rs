@@ -1,5 +1,6 @@
 //! `rgfacl._core.game_value`, the binding of [`pe_sim::optimal::api`]: the game's value of two
-//! poses, from grids solved on first use and cached.
+//! poses, from grids solved on first use and cached; and `rgfacl._core.OptimalPlayer`, the
+//! binding of [`pe_sim::optimal::OptimalPlayer`]: either side's optimal strategy.
 
 use std::path::PathBuf;
 
@@ -10,6 +11,127 @@ use pe_sim::optimal::api::{check_domain, check_pose, spec_of, value_grids, value
 use pe_sim::optimal::store::default_dir;
 
 use crate::error::{arg, Result};
+
+/// A level given as `0`, `1`, `2` or a string (`"ci"`), as the level's name.
+pub fn level_name(level: Option<&Bound<'_, PyAny>>) -> Result<String> {
+    match level {
+        None => Ok("0".to_string()),
+        Some(l) => {
+            if let Ok(i) = l.extract::<i64>() {
+                Ok(i.to_string())
+            } else if let Ok(s) = l.extract::<String>() {
+                Ok(s)
+            } else {
+                Err(arg("level must be 0, 1, 2 or \"ci\""))
+            }
+        }
+    }
+}
+
+/// The progress of a grid solved on first use: one note on stderr when solving starts, then a
+/// line every 50 sweeps; nothing when `quiet`.
+pub fn first_use_note(quiet: bool, what: &str, level: &str) -> impl FnMut(usize, f64) -> bool {
+    let (what, level) = (what.to_string(), level.to_string());
+    let mut last = 0usize;
+    move |k, r| {
+        if !quiet && (k == 1 || k >= last + 50) {
+            if k == 1 {
+                eprintln!(
+                    "rgfacl: solving the {what}'s grid (level {level}) on first use: seconds at \
+                     ci, about 2-3 minutes at level 0; it is cached for later runs"
+                );
+            }
+            last = k;
+            eprintln!("rgfacl: solving the {what}'s grid: sweep {k}, largest change {r:.2e} s");
+        }
+        true
+    }
+}
+
+/// Either side's optimal strategy: one-step lookahead on the game's value grid (the upper value
+/// for the pursuer, the lower value for the evader) at `level` (`0`, `1`, `2` or `"ci"`, the
+/// 3 m test grid). The grid is read from `cache_dir` (default as `rgfacl value`) or solved
+/// there first (seconds at `"ci"`, minutes at level 0; a note on stderr unless `quiet`).
+/// Games must start within `r_max` of the pursuer (`check_distance`); beyond it, mid-game, the
+/// grid's far-field extension is read.
+#[pyclass(module = "rgfacl._core", name = "OptimalPlayer", frozen)]
+#[derive(Clone)]
+pub struct OptimalPlayer {
+    pub inner: pe_sim::optimal::OptimalPlayer,
+    side: pe_sim::game::Side,
+}
+
+#[pymethods]
+impl OptimalPlayer {
+    #[new]
+    #[pyo3(signature = (side, *, level = None, config = None, cache_dir = None, quiet = false))]
+    fn py_new(
+        py: Python<'_>,
+        side: &str,
+        level: Option<&Bound<'_, PyAny>>,
+        config: Option<PyRef<'_, crate::config::GameConfig>>,
+        cache_dir: Option<PathBuf>,
+        quiet: bool,
+    ) -> Result<Self> {
+        let side = crate::game::parse_side(side)?;
+        let level = level_name(level)?;
+        let cfg = config.map(|c| c.inner.clone()).unwrap_or_default();
+        let dir = cache_dir.or_else(default_dir);
+        let what = format!("optimal {side}");
+        let inner = py
+            .detach(|| {
+                pe_sim::optimal::OptimalPlayer::load(
+                    &cfg,
+                    side,
+                    &level,
+                    dir.as_deref(),
+                    &mut first_use_note(quiet, &what, &level),
+                )
+            })
+            .map_err(|e| arg(e.to_string()))?;
+        Ok(OptimalPlayer { inner, side })
+    }
+
+    /// The side this player steers.
+    #[getter]
+    fn side(&self) -> String {
+        self.side.to_string()
+    }
+
+    /// The grid level.
+    #[getter]
+    fn level(&self) -> String {
+        self.inner.level()
+    }
+
+    /// The grid's outer radius (m): the largest distance a game may start at.
+    #[getter]
+    fn r_max(&self) -> f64 {
+        self.inner.grid().spec.resolution.r_max
+    }
+
+    /// `ValueError` naming `what` if robots `distance` m apart are beyond the grid's domain.
+    fn check_distance(&self, distance: f64, what: &str) -> Result<()> {
+        self.inner
+            .check_distance(self.side, distance, what)
+            .map_err(|e| arg(e.to_string()))
+    }
+
+    /// The steering angle (rad) for this player's side in the current state of `game`.
+    fn steer(&self, game: &crate::game::Game) -> f64 {
+        use pe_sim::strategy::Controller;
+        let g = &game.inner;
+        self.inner.clone().steer(g.observe(self.side), g, self.side)
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "OptimalPlayer({:?}, level={:?})",
+            self.side.to_string(),
+            self.inner.level()
+        )
+    }
+}
 
 /// Three numbers from a Python sequence, or a `ValueError` naming `what`.
 fn pose(what: &str, v: &Bound<'_, PyAny>) -> Result<pe_sim::dynamics::CarState> {
@@ -41,18 +163,7 @@ pub fn game_value<'py>(
 ) -> Result<Bound<'py, PyAny>> {
     let p = pose("pursuer", pursuer)?;
     let e = pose("evader", evader)?;
-    let level = match level {
-        None => "0".to_string(),
-        Some(l) => {
-            if let Ok(i) = l.extract::<i64>() {
-                i.to_string()
-            } else if let Ok(s) = l.extract::<String>() {
-                s
-            } else {
-                return Err(arg("level must be 0, 1, 2 or \"ci\""));
-            }
-        }
-    };
+    let level = level_name(level)?;
     let spec = spec_of(&level).map_err(arg)?;
     check_domain(&spec, &p, &e).map_err(arg)?;
     let cfg = config.map(|c| c.inner.clone()).unwrap_or_default();

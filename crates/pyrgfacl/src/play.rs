@@ -11,22 +11,52 @@ use pyo3::types::PyDict;
 
 use crate::config::GameConfig;
 use crate::convert::{array_out, count};
+use crate::error::arg;
 use crate::error::{Error, Result};
 use crate::experiment::json_dict;
 use crate::fis::Fis;
+use crate::optimal::{first_use_note, level_name};
 use crate::paper::paper_game;
-use crate::strategy::parse_strategy;
 use crate::train::RunConfig;
+use pe_sim::game::Side;
+use pe_sim::strategy_name::StrategyName;
 
-/// A strategy name or a `Fis` (a learned actor, steering `u = Z(delta, delta_dot)`).
-fn policy(who: &str, obj: &Bound<'_, PyAny>) -> Result<Policy> {
+/// Where an `optimal` policy's grid comes from.
+struct Grids<'a> {
+    cfg: &'a pe_sim::GameConfig,
+    level: &'a str,
+    dir: Option<&'a std::path::Path>,
+    quiet: bool,
+}
+
+/// A strategy name (`optimal` included), an `OptimalPlayer` or a `Fis` (a learned actor,
+/// steering `u = Z(delta, delta_dot)`).
+fn policy(py: Python<'_>, who: &str, obj: &Bound<'_, PyAny>, grids: &Grids<'_>) -> Result<Policy> {
     if let Ok(fis) = obj.cast::<Fis>() {
         return Ok(Policy::Learned(fis.borrow().inner.clone()));
     }
+    if let Ok(o) = obj.cast::<crate::optimal::OptimalPlayer>() {
+        return Ok(Policy::Optimal(o.get().inner.clone()));
+    }
+    let side: Side = who.parse().map_err(arg)?;
     match obj.extract::<String>() {
-        Ok(name) => Ok(Policy::Strategy(parse_strategy(&name)?)),
+        Ok(name) => {
+            let name: StrategyName = name.parse().map_err(arg)?;
+            let what = format!("optimal {side}");
+            py.detach(|| {
+                Policy::from_name(
+                    name,
+                    side,
+                    grids.cfg,
+                    grids.level,
+                    grids.dir,
+                    &mut first_use_note(grids.quiet, &what, grids.level),
+                )
+            })
+            .map_err(|e| arg(e.to_string()))
+        }
         Err(_) => Err(Error::Py(PyTypeError::new_err(format!(
-            "{who} must be a strategy name (str) or a Fis, got {}",
+            "{who} must be a strategy name (str), an OptimalPlayer or a Fis, got {}",
             obj.get_type().name()?
         )))),
     }
@@ -60,11 +90,15 @@ pub fn path_dict<'py>(py: Python<'py>, path: &[PathRow]) -> Result<Bound<'py, Py
 
 /// `rgfacl play`: one noise-free game, the GIL released while it runs. Every argument left
 /// `None` takes the library's default ([`PlayRequest`]). `pursuer` and `evader` are strategy
-/// names or `Fis` actors; `config` is a `RunConfig` (its `game` section is played) or a
-/// `GameConfig`. Returns `play --json`'s keys, then `path`.
+/// names (`optimal` included), `OptimalPlayer`s or `Fis` actors; `config` is a `RunConfig` (its
+/// `game` section is played, its `[evader]` names the default evader) or a `GameConfig`.
+/// `optimal_level` (default: the config's `evader.optimal_level`, `0`) and `cache_dir` (default
+/// as `rgfacl value`) say where an `optimal` side's grid comes from. Returns `play --json`'s
+/// keys, then `path`.
 #[pyfunction]
 #[pyo3(signature = (game = None, pursuer = None, evader = None, evader_start = None, steps = None,
-                    config = None, record_path = true))]
+                    config = None, record_path = true, optimal_level = None, cache_dir = None,
+                    quiet = false))]
 #[allow(clippy::too_many_arguments)]
 pub fn play<'py>(
     py: Python<'py>,
@@ -75,6 +109,9 @@ pub fn play<'py>(
     steps: Option<&Bound<'py, PyAny>>,
     config: Option<&Bound<'py, PyAny>>,
     record_path: bool,
+    optimal_level: Option<&Bound<'py, PyAny>>,
+    cache_dir: Option<std::path::PathBuf>,
+    quiet: bool,
 ) -> Result<Bound<'py, PyDict>> {
     let mut run_config = pe_sim::run_config::RunConfig::default();
     if let Some(c) = config {
@@ -89,10 +126,30 @@ pub fn play<'py>(
             ))));
         }
     }
+    let level = match optimal_level {
+        Some(l) => level_name(Some(l))?,
+        None => run_config.evader.optimal_level.clone(),
+    };
+    let dir = cache_dir.or_else(pe_sim::optimal::store::default_dir);
+    let grids = Grids {
+        cfg: &run_config.game,
+        level: &level,
+        dir: dir.as_deref(),
+        quiet,
+    };
+    let evader_name = run_config.evader.strategy.map(|n| n.name());
+    let evader_default = evader_name.map(|n| pyo3::types::PyString::new(py, n).into_any());
+    let evader = evader.or(evader_default.as_ref());
+    let pursuer = pursuer
+        .map(|p| policy(py, "pursuer", p, &grids))
+        .transpose()?;
+    let evader = evader
+        .map(|e| policy(py, "evader", e, &grids))
+        .transpose()?;
     let req = PlayRequest {
         game: game.map(paper_game).transpose()?,
-        pursuer: pursuer.map(|p| policy("pursuer", p)).transpose()?,
-        evader: evader.map(|e| policy("evader", e)).transpose()?,
+        pursuer,
+        evader,
         evader_start,
         steps: steps.map(|s| count(s, "steps")).transpose()?,
         config: run_config,

@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import Any, SupportsFloat
 
 import gymnasium as gym
@@ -23,8 +24,10 @@ class PursuitEvasionEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
     manoeuvrable car-like evader (Section 4 of the paper, Fig. 2). The agent steers the pursuer;
     the evader follows a fixed strategy computed in Rust: the *simple* evader of Eq. (30) (game
     1), the *intelligent* evader of Eqs. (30)-(32) that turns sharply once the pursuer is within
-    its turning radius (game 2), or the *classical* law of Eqs. (28)-(29) (game 3's baseline).
-    Both cars move at constant speed and choose only a steering angle.
+    its turning radius (game 2), the *classical* law of Eqs. (28)-(29) (game 3's baseline), or
+    the *optimal* evader (``evader="optimal"``: lookahead on the game's lower-value grid,
+    ``rgfacl._core.OptimalPlayer``). Both cars move at constant speed and choose only a
+    steering angle.
 
     ## Observation Space
 
@@ -72,7 +75,8 @@ class PursuitEvasionEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
     | argument | default | unit | meaning |
     |---|---|---|---|
     | ``game`` | 2 | | the paper's game, 1, 2 or 3: sets the evader's strategy and ``max_steps`` |
-    | ``evader`` | by game | | ``"simple"``, ``"intelligent"`` or ``"classical"`` |
+    | ``evader`` | by game | | ``"simple"``, ``"intelligent"``, ``"classical"`` or ``"optimal"`` |
+    | ``optimal_level`` | 0 | | the optimal evader's grid: 0, 1, 2 (18 m) or ``"ci"`` (3 m); solved on first use (minutes at 0), then cached |
     | ``max_steps`` | 600 (game 1), 3000 | steps | episode length |
     | ``config`` | the paper's | | game constants (anything ``rgfacl.game_config`` accepts): $V_p = 2$ m/s, $L_p = 0.3$ m, $u_{p\max} = 0.5$ rad, $V_e = 1$ m/s, $L_e = 0.3$ m, $u_{e\max} = 1$ rad, $T = 0.05$ s, $d_c = 0.1$ m |
     | ``start_range`` | 10 | m | half-width $R$ of the square of random evader starts |
@@ -80,6 +84,11 @@ class PursuitEvasionEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
     | ``render_mode`` | None | | ``"rgb_array"``: ``render()`` returns the arena as an RGB image |
 
     ``info`` holds ``distance`` (m), ``time`` (s) and ``evader_action`` (rad).
+
+    With ``evader="optimal"`` every start must be within the grid's ``r_max`` of the pursuer:
+    the constructor raises ``ValueError`` when the square of random starts reaches beyond it,
+    and ``reset`` when ``options["evader_start"]`` does. Beyond ``r_max`` mid-episode the
+    evader reads the grid's far-field extension.
 
     ## Version History
 
@@ -97,13 +106,20 @@ class PursuitEvasionEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
         start_range: float = 10.0,
         min_start_distance: float = 2.0,
         render_mode: str | None = None,
+        optimal_level: int | str = 0,
     ) -> None:
         paper = _core.PaperGame(game)
         self.config = game_config(config)
         self.game_number = paper.number
-        self.evader_strategy = _core.Strategy(paper.evader_strategy if evader is None else evader)
-        if not self.evader_strategy.supports("evader"):  # every strategy does today
-            raise ValueError(f"strategy {self.evader_strategy.name!r} cannot steer the evader")
+        self.evader_strategy: _core.Strategy | _core.OptimalPlayer
+        if evader == "optimal":
+            self.evader_strategy = _core.OptimalPlayer(
+                "evader", level=optimal_level, config=self.config
+            )
+        else:
+            self.evader_strategy = _core.Strategy(paper.evader_strategy if evader is None else evader)
+            if not self.evader_strategy.supports("evader"):  # every strategy does today
+                raise ValueError(f"strategy {self.evader_strategy.name!r} cannot steer the evader")
         steps = paper.episode_steps if max_steps is None else max_steps
         if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) or steps < 1:
             raise ValueError(f"max_steps must be a whole number >= 1, got {steps!r}")
@@ -120,6 +136,13 @@ class PursuitEvasionEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
 
         self.game = _core.Game(self.config, self.config.evader_start)
         self._pursuer_xy = self.game.pursuer[:2]
+        if isinstance(self.evader_strategy, _core.OptimalPlayer):
+            px, py = self._pursuer_xy
+            r = self.start_range
+            farthest = max(math.hypot(sx * r - px, sy * r - py) for sx in (-1, 1) for sy in (-1, 1))
+            self.evader_strategy.check_distance(
+                farthest, f"start_range = {r} (random starts up to {farthest:.3f} m away)"
+            )
         self._trail_p: list[tuple[float, float]] = []
         self._trail_e: list[tuple[float, float]] = []
 
@@ -132,6 +155,9 @@ class PursuitEvasionEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
             start = _common.draw_start(
                 self.np_random, self._pursuer_xy, self.start_range, self.min_start_distance
             )
+        elif isinstance(self.evader_strategy, _core.OptimalPlayer):
+            d = math.hypot(start[0] - self._pursuer_xy[0], start[1] - self._pursuer_xy[1])
+            self.evader_strategy.check_distance(d, f"the evader start ({start[0]}, {start[1]})")
         self.game.reset(start)
         if self.render_mode is not None:
             self._trail_p = [self.game.pursuer[:2]]
@@ -143,7 +169,10 @@ class PursuitEvasionEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
         self, action: NDArray[np.float64] | SupportsFloat
     ) -> tuple[NDArray[np.float64], float, bool, bool, dict[str, Any]]:
         u_p = _common.steering(action)
-        u_e = self.evader_strategy.steer(self.game, "evader")
+        if isinstance(self.evader_strategy, _core.OptimalPlayer):
+            u_e = self.evader_strategy.steer(self.game)
+        else:
+            u_e = self.evader_strategy.steer(self.game, "evader")
         captured, distance, reward = self.game.step(u_p, u_e)
         truncated = not captured and self.game.steps >= self.max_steps
         if self.render_mode is not None:

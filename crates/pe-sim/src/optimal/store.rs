@@ -121,7 +121,8 @@ pub fn load(path: &Path) -> Result<ValueGrid, String> {
 }
 
 /// The grid for (`cfg`, `spec`, `opponent`): read from `dir` if cached there, else solved (with
-/// `progress`) and cached. `Ok((grid, solved_now))`.
+/// `progress`) and cached. A solved grid's values are rounded to the file's `f32` first, so it
+/// is the same grid either way. `Ok((grid, solved_now))`.
 pub fn load_or_solve(
     dir: Option<&Path>,
     cfg: &GameConfig,
@@ -139,7 +140,12 @@ pub fn load_or_solve(
             }
         }
     }
-    let g = solve(cfg, spec, opponent, progress)?;
+    let mut g = solve(cfg, spec, opponent, progress)?;
+    // The file keeps f32 values: use the solved grid as it will be read back, so that the
+    // first use (solving) and every later one (reading) play the same games, bit for bit.
+    for v in &mut g.values {
+        *v = *v as f32 as f64;
+    }
     if let Some(p) = &path {
         save(&g, p)?;
     }
