@@ -410,6 +410,21 @@ def baird(
     ``settings``, ``direct`` and ``residual`` (``sweep``, ``weight_norm``, ``value_rms``,
     ``bellman_rms``, ``weights`` arrays and ``overflowed_at``) and ``text``."""
 
+def game_value_slice(
+    xs: Sequence[float],
+    ys: Sequence[float],
+    *,
+    pursuer: tuple[float, float, float] = (0.0, 0.0, 0.0),
+    evader_heading: float = 0.0,
+    level: int | str | None = None,
+    config: GameConfig | None = None,
+    cache_dir: str | PathLike[str] | None = None,
+    quiet: bool = False,
+) -> NDArray[np.float64]:
+    """The game's value over the plane slice ``xs`` x ``ys`` (evader positions, heading
+    ``evader_heading``), shape ``(len(ys), len(xs))``: ``inf`` on escape, ``nan`` beyond the
+    grid's domain."""
+
 def game_value(
     pursuer: Sequence[float],
     evader: Sequence[float],

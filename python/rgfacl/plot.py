@@ -1,6 +1,7 @@
 """Figures: the paper's path plots (Figs. 4-9), learning curves across trials, the membership
-functions of a :class:`rgfacl.Fis` before and after training, and Baird's counterexample
-(:func:`baird`); and :func:`animate`, a GIF or MP4 of one game.
+functions of a :class:`rgfacl.Fis` before and after training, Baird's counterexample
+(:func:`baird`), a slice of the game's value with played paths over it (:func:`value_slice`);
+and :func:`animate`, a GIF or MP4 of one game.
 
 matplotlib is optional (``pip install .[plot]``); it is imported when a function here is called.
 Every function but :func:`animate` returns the matplotlib ``Figure`` (drawn into ``ax`` when one
@@ -107,6 +108,57 @@ def paths(
     ax.set_aspect("equal", adjustable="datalim")
     ax.grid(True, alpha=0.3)
     ax.legend(loc="best", fontsize="small")
+    if title:
+        ax.set_title(title)
+    return fig
+
+
+def value_slice(
+    values: ArrayLike,
+    xs: ArrayLike,
+    ys: ArrayLike,
+    games: Mapping[str, PathLike] | None = None,
+    ax: Axes | None = None,
+    title: str | None = None,
+    levels: int = 12,
+) -> Figure:
+    """A slice of the game's value $V^*(x, y)$ (from :func:`rgfacl._core.game_value_slice`:
+    shape ``(len(ys), len(xs))``, ``nan`` beyond the grid's domain) as filled contours in
+    seconds, with played ``games`` drawn over it: a dict from a label to a result of
+    :func:`rgfacl.play` (or its ``path``). Each game gets its own line style; the pursuer is
+    red and the evader blue, as in :func:`paths`. ``levels`` is about the number of contour
+    levels (matplotlib picks round values)."""
+    v = np.asarray(values, dtype=np.float64)
+    x = np.asarray(xs, dtype=np.float64)
+    y = np.asarray(ys, dtype=np.float64)
+    if v.ndim != 2 or v.shape != (len(y), len(x)):
+        raise ValueError(f"values must have shape (len(ys), len(xs)) = ({len(y)}, {len(x)}), got {v.shape}")
+    finite = v[np.isfinite(v)]
+    if finite.size == 0:
+        raise ValueError("values has no finite value to draw")
+    if not isinstance(levels, int) or isinstance(levels, bool) or levels < 2:
+        raise ValueError(f"levels must be a whole number >= 2, got {levels!r}")
+    fig, ax = _axes(ax, figsize=(6.4, 5.6))
+    shown = np.where(np.isfinite(v), v, np.nan)
+    cs = ax.contourf(x, y, shown, levels=levels, vmin=0.0, cmap="viridis")
+    ax.contour(x, y, shown, levels=cs.levels, colors="white", linewidths=0.3, alpha=0.5)
+    fig.colorbar(cs, ax=ax, label="V* (s)")
+    styles = ["-", "--", "-.", ":"]
+    for i, (label, game) in enumerate((games or {}).items()):
+        path = _path_of(game)
+        style = styles[i % len(styles)]
+        for who, colour in (("p", PURSUER_COLOUR), ("e", EVADER_COLOUR)):
+            px = np.asarray(path[f"x_{who}"], dtype=np.float64)
+            py = np.asarray(path[f"y_{who}"], dtype=np.float64)
+            name = "pursuer" if who == "p" else "evader"
+            ax.plot(px, py, style, color=colour, lw=1.6, label=f"{label}: {name}")
+            ax.plot(px[-1:], py[-1:], "x", color=colour, markersize=7)
+        ax.plot(np.asarray(path["x_e"])[:1], np.asarray(path["y_e"])[:1], "o", color=EVADER_COLOUR, markersize=5)
+    ax.set_xlabel("evader x (m)")
+    ax.set_ylabel("evader y (m)")
+    ax.set_aspect("equal")
+    if games:
+        ax.legend(loc="lower right", fontsize="x-small")
     if title:
         ax.set_title(title)
     return fig

@@ -19,7 +19,7 @@
 //! | `_core.load_checkpoint` | [`pe_sim::experiment::Checkpoint::load`] |
 //! | `_core.baird` | [`fuzzy_core::baird::run`] |
 //! | `_core.math` | [`fuzzy_core::math`] |
-//! | `_core.game_value` | [`pe_sim::optimal::api`] |
+//! | `_core.game_value`, `_core.game_value_slice` | [`pe_sim::optimal::api`] |
 //! | `_core.OptimalPlayer` | [`pe_sim::optimal::OptimalPlayer`] |
 //! | `_core.stats_*` | [`pe_sim::stats`] |
 //!
@@ -67,6 +67,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(math::math, m)?)?;
     m.add_function(wrap_pyfunction!(optimal::game_value, m)?)?;
     m.add_class::<optimal::OptimalPlayer>()?;
+    m.add_function(wrap_pyfunction!(optimal::game_value_slice, m)?)?;
     stats::register(m)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_plan, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_prepare, m)?)?;

@@ -195,3 +195,64 @@ pub fn game_value<'py>(
         Ok(pyo3::types::PyFloat::new(py, report.value.unwrap_or(f64::INFINITY)).into_any())
     }
 }
+
+/// The game's value (s) over a plane slice: the pursuer at `pursuer` (x, y, theta), the evader
+/// heading `evader_heading` (rad) at every `(x, y)` of the grid `xs` x `ys`. Returns a float64
+/// array of shape `(len(ys), len(xs))`: `inf` where the evader escapes, `nan` beyond the
+/// grid's domain. Grids as in [`game_value`]; the GIL is released while it solves and reads.
+#[pyfunction]
+#[pyo3(signature = (xs, ys, *, pursuer = (0.0, 0.0, 0.0), evader_heading = 0.0, level = None,
+                    config = None, cache_dir = None, quiet = false))]
+#[allow(clippy::too_many_arguments)]
+pub fn game_value_slice<'py>(
+    py: Python<'py>,
+    xs: Vec<f64>,
+    ys: Vec<f64>,
+    pursuer: (f64, f64, f64),
+    evader_heading: f64,
+    level: Option<&Bound<'py, PyAny>>,
+    config: Option<PyRef<'py, crate::config::GameConfig>>,
+    cache_dir: Option<PathBuf>,
+    quiet: bool,
+) -> Result<Bound<'py, PyAny>> {
+    const MAX_POINTS: usize = 4_000_000;
+    if xs.is_empty() || ys.is_empty() || xs.len().saturating_mul(ys.len()) > MAX_POINTS {
+        return Err(arg(format!(
+            "xs and ys must be non-empty with at most {MAX_POINTS} points in all, found {} x {}",
+            xs.len(),
+            ys.len()
+        )));
+    }
+    let p = check_pose("pursuer", &[pursuer.0, pursuer.1, pursuer.2]).map_err(arg)?;
+    for &x in xs.iter().chain(&ys) {
+        check_pose("a slice point", &[x, 0.0, evader_heading]).map_err(arg)?;
+    }
+    let level = level_name(level)?;
+    let spec = spec_of(&level).map_err(arg)?;
+    let cfg = config.map(|c| c.inner.clone()).unwrap_or_default();
+    cfg.validate().map_err(|e| arg(e.to_string()))?;
+    let dir = cache_dir.or_else(default_dir);
+    let values = py
+        .detach(|| -> std::result::Result<Vec<f64>, String> {
+            let grids = value_grids(&cfg, &spec, dir.as_deref(), &mut |what, k, r| {
+                if !quiet && (k == 1 || k % 50 == 0) {
+                    eprintln!("rgfacl: solving the {what}: sweep {k}, largest change {r:.2e} s");
+                }
+                true
+            })?;
+            let mut out = Vec::with_capacity(xs.len() * ys.len());
+            for &y in &ys {
+                for &x in &xs {
+                    let e = pe_sim::dynamics::CarState::new(x, y, evader_heading);
+                    out.push(if check_domain(&spec, &p, &e).is_ok() {
+                        grids[0].value(&p, &e)
+                    } else {
+                        f64::NAN
+                    });
+                }
+            }
+            Ok(out)
+        })
+        .map_err(arg)?;
+    Ok(crate::convert::array_out(py, &[ys.len(), xs.len()], values)?.into_any())
+}
