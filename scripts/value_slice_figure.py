@@ -1,7 +1,7 @@
 """Draw docs/optimal/value-slice.png: a slice of the game's value V*(x, y) with played paths.
 
 The background is the upper value at the start configuration: the pursuer at the origin heading
-0, the evader at (x, y) heading 0 (``rgfacl._core.game_value_slice``). Over it, from one Table 3
+0, the evader at (x, y) heading 0 (``rgfacl.game_value_slice``). Over it, from one Table 3
 start: the optimal pursuer against the optimal evader, and a learned RGFACL pursuer (trial 0 of
 game 2 at the defaults, seed 1: 200 episodes x 3000 steps against the intelligent evader)
 against the optimal evader. Both optimal players steer on the grids of ``--level``.
@@ -26,7 +26,6 @@ import numpy as np  # noqa: E402
 
 import rgfacl  # noqa: E402
 import rgfacl.plot  # noqa: E402
-from rgfacl import _core  # noqa: E402
 
 
 def main() -> None:
@@ -41,10 +40,10 @@ def main() -> None:
     sx, sy = (float(v) for v in args.start.split(","))
     level = args.level
 
-    evader = _core.OptimalPlayer("evader", level=level)
+    evader = rgfacl.OptimalPlayer("evader", level=level)
     half = args.half_width if args.half_width is not None else evader.r_max
     xs = np.linspace(-half, half, args.n)
-    values = _core.game_value_slice(xs, xs, level=level)
+    values = rgfacl.game_value_slice(xs, xs, level=level)
 
     steps = 3000
     optimal = rgfacl.play(2, pursuer="optimal", evader="optimal", evader_start=(sx, sy), steps=steps, optimal_level=level)

@@ -19,7 +19,9 @@ environments and plots.
   weights diverge, the residual gradient's converge (``rgfacl baird``).
 - :func:`game_value` -- the game's value (the capture time under optimal play) of a pursuer
   and an evader pose, from grids solved on first use and cached (``rgfacl value``;
-  ``docs/optimal.md``).
+  ``docs/optimal.md``); :func:`game_value_slice` the value over a plane slice, and
+  :class:`OptimalPlayer` either side's optimal strategy (``"optimal"`` as a strategy name in
+  :func:`play`, the run configuration's ``[evader]`` and the Gymnasium environment).
 - :mod:`rgfacl.stats` -- Wilson and t intervals, exact McNemar and paired t tests, Holm.
 - :func:`sweep` -- ``rgfacl sweep``: a grid of run configurations, locally or on a Ray cluster
   (``backend="ray"``, ``pip install 'rgfacl[ray]'``); the rows as a list of dicts
@@ -42,12 +44,13 @@ from rgfacl._core import (
     Game,
     GameConfig,
     PaperGame,
+    OptimalPlayer,
     RunConfig,
     Strategy,
     VecGame,
     __version__,
 )
-from rgfacl._core import baird, game_value
+from rgfacl._core import baird, game_value, game_value_slice
 from rgfacl._play import game_config, play
 from rgfacl._sweep import sweep
 from rgfacl._train import load_checkpoint, reproduce, run_config, train
@@ -59,6 +62,7 @@ __all__ = [
     "FuzzyActorCritic",
     "Game",
     "GameConfig",
+    "OptimalPlayer",
     "PaperGame",
     "RunConfig",
     "Strategy",
@@ -67,6 +71,7 @@ __all__ = [
     "baird",
     "game_config",
     "game_value",
+    "game_value_slice",
     "load_checkpoint",
     "play",
     "reproduce",

@@ -122,7 +122,7 @@ def value_slice(
     title: str | None = None,
     levels: int = 12,
 ) -> Figure:
-    """A slice of the game's value $V^*(x, y)$ (from :func:`rgfacl._core.game_value_slice`:
+    """A slice of the game's value $V^*(x, y)$ (from :func:`rgfacl.game_value_slice`:
     shape ``(len(ys), len(xs))``, ``nan`` beyond the grid's domain) as filled contours in
     seconds, with played ``games`` drawn over it: a dict from a label to a result of
     :func:`rgfacl.play` (or its ``path``). Each game gets its own line style; the pursuer is

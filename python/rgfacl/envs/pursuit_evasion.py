@@ -26,7 +26,7 @@ class PursuitEvasionEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
     1), the *intelligent* evader of Eqs. (30)-(32) that turns sharply once the pursuer is within
     its turning radius (game 2), the *classical* law of Eqs. (28)-(29) (game 3's baseline), or
     the *optimal* evader (``evader="optimal"``: lookahead on the game's lower-value grid,
-    ``rgfacl._core.OptimalPlayer``). Both cars move at constant speed and choose only a
+    :class:`rgfacl.OptimalPlayer`). Both cars move at constant speed and choose only a
     steering angle.
 
     ## Observation Space
