@@ -327,7 +327,7 @@ struct PlayArgs {
     pursuer: Option<StrategyName>,
 
     /// The evader's strategy; optimal: lookahead on the game's lower-value grid
-    /// (--optimal-level) [default: the config's [evader] strategy, else simple in game 1,
+    /// (--optimal-level) [default: the config's evader.strategy, else simple in game 1,
     /// intelligent in game 2, classical in game 3].
     #[arg(long, value_parser = strategy_parser())]
     evader: Option<StrategyName>,
@@ -637,7 +637,7 @@ struct EvalArgs {
     game: Option<PaperGame>,
 
     /// The evader instead of the game's: a fixed strategy, or optimal (lookahead on the game's
-    /// lower-value grid, --optimal-level) [default: the config's [evader] strategy, else the
+    /// lower-value grid, --optimal-level) [default: the config's evader.strategy, else the
     /// game's evader].
     #[arg(long, value_parser = strategy_parser())]
     evader: Option<StrategyName>,
