@@ -116,6 +116,8 @@ def test_env_with_the_optimal_evader_steps(ci_cache: str) -> None:
     env.close()
     with pytest.raises(ValueError, match="start_range = 10"):
         gym.make(rgfacl.ENV_ID, game=2, evader="optimal", optimal_level="ci")
+    with pytest.raises(ValueError, match="not available in the vector environment"):
+        gym.make_vec(rgfacl.ENV_ID, num_envs=2, vectorization_mode="vector_entry_point", evader="optimal")
 
 
 def test_training_against_the_optimal_evader_is_deterministic(ci_cache: str, tmp_path) -> None:

@@ -129,6 +129,11 @@ class PursuitEvasionVectorEnv(
         paper = _core.PaperGame(game)
         self.config = game_config(config)
         self.game_number = paper.number
+        if evader == "optimal":
+            raise ValueError(
+                'evader="optimal" is not available in the vector environment (its games step '
+                "fixed evader laws in Rust); use rgfacl.envs.PursuitEvasionEnv (gymnasium.make)"
+            )
         self.evader_strategy = _core.Strategy(paper.evader_strategy if evader is None else evader)
         steps = paper.episode_steps if max_steps is None else max_steps
         if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) or steps < 1:
