@@ -46,7 +46,8 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
-    /// Play one noise-free game between two fixed strategies and print the outcome.
+    /// Play one noise-free game between two strategies (fixed, or optimal on a solved grid) and
+    /// print the outcome.
     Play(PlayArgs),
     /// Train one learner for N independent trials and evaluate each trained pursuer
     /// (noise-free) from the evaluation starts.
@@ -204,8 +205,8 @@ struct SweepArgs {
 /// Flags every command shares.
 #[derive(Debug, Args)]
 struct Common {
-    /// A TOML run configuration: sections game, learner, evader_learner, fis, starts (unknown
-    /// keys are errors); every run folder's `config.toml` is one.
+    /// A TOML run configuration: sections game, learner, evader_learner, fis, starts, evader
+    /// (unknown keys are errors); every run folder's `config.toml` is one.
     #[arg(long, value_name = "FILE.toml")]
     config: Option<PathBuf>,
 
