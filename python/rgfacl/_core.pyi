@@ -11,6 +11,7 @@ __all__ = [
     "FuzzyAgent",
     "Game",
     "GameConfig",
+    "OptimalPlayer",
     "PaperGame",
     "RunConfig",
     "Strategy",
@@ -18,6 +19,7 @@ __all__ = [
     "__version__",
     "baird",
     "game_value",
+    "game_value_slice",
     "load_checkpoint",
     "math",
     "play",
@@ -245,6 +247,29 @@ class Strategy:
     __hash__: None  # type: ignore[assignment]
 
 @final
+class OptimalPlayer:
+    """Either side's optimal strategy: lookahead on the game's value grid at ``level`` (0, 1, 2
+    or ``"ci"``), read from the cache or solved there on first use."""
+
+    def __new__(
+        cls,
+        side: _Side | str,
+        *,
+        level: int | str | None = None,
+        config: GameConfig | None = None,
+        cache_dir: str | PathLike[str] | None = None,
+        quiet: bool = False,
+    ) -> OptimalPlayer: ...
+    @property
+    def side(self) -> str: ...
+    @property
+    def level(self) -> str: ...
+    @property
+    def r_max(self) -> float: ...
+    def check_distance(self, distance: float, what: str) -> None: ...
+    def steer(self, game: Game) -> float: ...
+
+@final
 class PaperGame:
     """One of the paper's games, 1, 2 or 3."""
 
@@ -306,18 +331,22 @@ class VecGame:
 
 def play(
     game: int | None = None,
-    pursuer: _StrategyName | str | Fis | None = None,
-    evader: _StrategyName | str | Fis | None = None,
+    pursuer: _StrategyName | Literal["optimal"] | str | Fis | OptimalPlayer | None = None,
+    evader: _StrategyName | Literal["optimal"] | str | Fis | OptimalPlayer | None = None,
     evader_start: tuple[float, float] | None = None,
     steps: int | None = None,
     config: RunConfig | GameConfig | None = None,
     record_path: bool = True,
+    optimal_level: int | str | None = None,
+    cache_dir: str | PathLike[str] | None = None,
+    quiet: bool = False,
 ) -> dict[str, Any]:
     """``rgfacl play``; ``None`` takes the library's default."""
 
 @final
 class RunConfig:
-    """A run configuration (``--config``): sections game, learner, evader_learner, fis, starts.
+    """A run configuration (``--config``): sections game, learner, evader_learner, fis, starts,
+    evader.
     ``RunConfig()`` is the default. Always validated."""
 
     def __new__(cls) -> RunConfig: ...
@@ -385,6 +414,21 @@ def baird(
     """Baird's counterexample through the critic, direct and residual updates (``rgfacl baird``):
     ``settings``, ``direct`` and ``residual`` (``sweep``, ``weight_norm``, ``value_rms``,
     ``bellman_rms``, ``weights`` arrays and ``overflowed_at``) and ``text``."""
+
+def game_value_slice(
+    xs: Sequence[float],
+    ys: Sequence[float],
+    *,
+    pursuer: tuple[float, float, float] = ...,
+    evader_heading: float = 0.0,
+    level: int | str | None = None,
+    config: GameConfig | None = None,
+    cache_dir: str | PathLike[str] | None = None,
+    quiet: bool = False,
+) -> NDArray[np.float64]:
+    """The game's value over the plane slice ``xs`` x ``ys`` (evader positions, heading
+    ``evader_heading``), shape ``(len(ys), len(xs))``: ``inf`` on escape, ``nan`` beyond the
+    grid's domain."""
 
 def game_value(
     pursuer: Sequence[float],

@@ -531,7 +531,13 @@ mod tests {
                 g.step(0.3 * (k as f64).sin(), -0.2);
             }
             let text = serde_json::to_string(&g).unwrap();
-            for derived in ["steppers", "d_bar\":", "reward_scale", "\"los\"", "\"distance\""] {
+            for derived in [
+                "steppers",
+                "d_bar\":",
+                "reward_scale",
+                "\"los\"",
+                "\"distance\"",
+            ] {
                 assert!(!text.contains(derived), "{derived} in {text}");
             }
             let mut back: Game = serde_json::from_str(&text).unwrap();
@@ -547,7 +553,9 @@ mod tests {
             assert!(serde_json::from_str::<Game>(&with_derived).is_err());
             let bad_dt = text.replace("\"dt\":0.05", "\"dt\":-1.0");
             assert_ne!(bad_dt, text);
-            let e = serde_json::from_str::<Game>(&bad_dt).unwrap_err().to_string();
+            let e = serde_json::from_str::<Game>(&bad_dt)
+                .unwrap_err()
+                .to_string();
             assert!(e.contains("dt"), "{e}");
         }
     }

@@ -41,7 +41,10 @@
 //!           BatchGame::reset(seeds, start, mask), step(&actions, &mut StepOut)  // N games, autoreset
 //! np_random NpRandom::from_seed(u128), uniform(low, high)             // numpy's PCG64 stream
 //! output    write_csv_atomic, write_json_atomic, write_atomic        // temp file + rename
-//! run_config RunConfig { game, learner, evader_learner, fis, starts } // the one TOML layout
+//! run_config RunConfig { game, learner, evader_learner, fis, starts, evader } // the one TOML layout
+//!           EvaderConfig { strategy: Option<StrategyName>, optimal_level } // `[evader]`
+//! strategy_name StrategyName { Fixed(Strategy), Optimal }            // FromStr + serde
+//! optimal   OptimalPlayer::load(&GameConfig, Side, level, cache dir, progress) -> Result<_, OptimalError>
 //!           RunConfig::from_toml_str(&str, origin) / from_toml_file(&Path) -> Result<_, TrainError>
 //! train     TrainSpec::new(Algorithm, PaperGame, episodes, steps, RunConfig) -> Result<_, TrainError>
 //!           train_trial(&TrainSpec, seed, trial, &dyn RunControl) -> Result<TrialResult, TrainError>
@@ -102,6 +105,7 @@ pub mod paper;
 pub mod play;
 pub mod run_config;
 pub mod strategy;
+pub mod strategy_name;
 pub mod toml_text;
 pub mod train;
 
