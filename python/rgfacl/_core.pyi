@@ -7,6 +7,10 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 __all__ = [
+    "DEFAULT_EVAL_EPISODES",
+    "DEFAULT_EVAL_SEED",
+    "DEFAULT_MIN_START_DISTANCE",
+    "DEFAULT_START_RANGE",
     "Fis",
     "FuzzyAgent",
     "Game",
@@ -18,6 +22,7 @@ __all__ = [
     "VecGame",
     "__version__",
     "baird",
+    "check_start_square",
     "game_value",
     "game_value_slice",
     "load_checkpoint",
@@ -300,8 +305,8 @@ class VecGame:
         config: GameConfig | None = None,
         evader: _StrategyName | str = "intelligent",
         max_steps: int | None = None,
-        start_range: float = 10.0,
-        min_start_distance: float = 2.0,
+        start_range: float = ...,
+        min_start_distance: float = ...,
     ) -> VecGame: ...
     @property
     def num_envs(self) -> int: ...
@@ -457,6 +462,14 @@ def stats_holm(p_values: ArrayLike) -> _F64: ...
 def stats_t_cdf(t: float, df: float) -> float: ...
 def stats_t_sf(t: float, df: float) -> float: ...
 def stats_t_quantile(q: float, df: float) -> float: ...
+DEFAULT_START_RANGE: float
+DEFAULT_MIN_START_DISTANCE: float
+DEFAULT_EVAL_SEED: int
+DEFAULT_EVAL_EPISODES: int
+
+def check_start_square(start_range: float, min_start_distance: float) -> tuple[float, float]:
+    """Check the random-start settings; returns them."""
+
 def sweep_plan(
     text: str,
     origin: str | PathLike[str] | None = None,

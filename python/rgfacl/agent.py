@@ -38,6 +38,7 @@ from typing import Any, Callable, Mapping
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from rgfacl import _core
 from rgfacl._core import Fis, FuzzyAgent
 
 __all__ = ["FuzzyActorCritic", "TRANSFORMS", "pendulum_angle"]
@@ -45,8 +46,8 @@ __all__ = ["FuzzyActorCritic", "TRANSFORMS", "pendulum_angle"]
 ALGORITHMS = ("rgfacl", "qlfis", "facl")
 
 #: Validation seeds used by ``learn(eval_every=...)`` start here (``eval_seed`` changes it);
-#: keep test seeds elsewhere.
-DEFAULT_EVAL_SEED = 10_000
+#: keep test seeds elsewhere. Rust owns the value (``fuzzy_core::episode::DEFAULT_EVAL_SEED``).
+DEFAULT_EVAL_SEED: int = _core.DEFAULT_EVAL_SEED
 
 
 def pendulum_angle(obs: NDArray[Any]) -> NDArray[np.float64]:
@@ -300,7 +301,7 @@ class FuzzyActorCritic:
         seed: int | None = None,
         callback: Callable[[dict[str, Any]], bool | None] | None = None,
         eval_every: int = 0,
-        eval_episodes: int = 10,
+        eval_episodes: int = _core.DEFAULT_EVAL_EPISODES,
         keep_best: bool = False,
         eval_seed: int = DEFAULT_EVAL_SEED,
         max_steps: int | None = None,

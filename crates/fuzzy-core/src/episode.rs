@@ -321,13 +321,22 @@ pub struct LearnOptions {
     pub max_steps: Option<usize>,
 }
 
+/// The first of the validation reset seeds of [`LearnOptions`] when none are given: the one
+/// owner of this default (`rgfacl.FuzzyActorCritic.learn`'s `eval_seed` reads it). Keep test
+/// seeds elsewhere.
+pub const DEFAULT_EVAL_SEED: u64 = 10_000;
+/// How many validation episodes [`LearnOptions`] plays when none are given.
+pub const DEFAULT_EVAL_EPISODES: usize = 10;
+
 impl Default for LearnOptions {
     fn default() -> Self {
         LearnOptions {
             episodes: 100,
             seed: None,
             eval_every: 0,
-            eval_seeds: (0..10).map(|k| 1_000_000 + k).collect(),
+            eval_seeds: (0..DEFAULT_EVAL_EPISODES as u64)
+                .map(|k| DEFAULT_EVAL_SEED + k)
+                .collect(),
             keep_best: false,
             max_steps: None,
         }

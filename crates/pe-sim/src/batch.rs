@@ -83,6 +83,29 @@ pub enum BatchError {
     },
 }
 
+/// The half-width $R$ of the square of random evader starts (m) when none is given: the one
+/// owner of this default (the Gymnasium, PettingZoo and vector environments read it).
+pub const DEFAULT_START_RANGE: f64 = 10.0;
+/// The smallest distance of a random start from the pursuer (m) when none is given.
+pub const DEFAULT_MIN_START_DISTANCE: f64 = 2.0;
+
+/// Check the random-start settings: `start_range` a finite number > 0, `min_start_distance`
+/// finite, >= 0 and below it (the one check; the Python environments call it too).
+pub fn check_start_square(start_range: f64, min_start_distance: f64) -> Result<(), BatchError> {
+    let r = start_range;
+    if !(r.is_finite() && r > 0.0) {
+        return Err(BatchError::BadStartRange(r));
+    }
+    let m = min_start_distance;
+    if !(m.is_finite() && m >= 0.0 && m < r) {
+        return Err(BatchError::BadMinStartDistance {
+            got: m,
+            start_range: r,
+        });
+    }
+    Ok(())
+}
+
 /// What every game of a batch shares.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BatchSpec {
@@ -106,18 +129,7 @@ impl BatchSpec {
         if self.max_steps == 0 {
             return Err(BatchError::ZeroMaxSteps);
         }
-        let r = self.start_range;
-        if !(r.is_finite() && r > 0.0) {
-            return Err(BatchError::BadStartRange(r));
-        }
-        let m = self.min_start_distance;
-        if !(m.is_finite() && m >= 0.0 && m < r) {
-            return Err(BatchError::BadMinStartDistance {
-                got: m,
-                start_range: r,
-            });
-        }
-        Ok(())
+        check_start_square(self.start_range, self.min_start_distance)
     }
 }
 
@@ -385,8 +397,8 @@ mod tests {
             game: GameConfig::default(),
             evader: Strategy::IntelligentEvader,
             max_steps,
-            start_range: 10.0,
-            min_start_distance: 2.0,
+            start_range: DEFAULT_START_RANGE,
+            min_start_distance: DEFAULT_MIN_START_DISTANCE,
         }
     }
 

@@ -51,6 +51,18 @@ pub mod vector;
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    // Defaults with one owner in Rust, read by the Python side.
+    m.add("DEFAULT_START_RANGE", pe_sim::batch::DEFAULT_START_RANGE)?;
+    m.add(
+        "DEFAULT_MIN_START_DISTANCE",
+        pe_sim::batch::DEFAULT_MIN_START_DISTANCE,
+    )?;
+    m.add("DEFAULT_EVAL_SEED", fuzzy_core::episode::DEFAULT_EVAL_SEED)?;
+    m.add(
+        "DEFAULT_EVAL_EPISODES",
+        fuzzy_core::episode::DEFAULT_EVAL_EPISODES,
+    )?;
+    m.add_function(wrap_pyfunction!(vector::check_start_square, m)?)?;
     m.add_class::<fis::Fis>()?;
     m.add_class::<agent::FuzzyAgent>()?;
     m.add_class::<config::GameConfig>()?;

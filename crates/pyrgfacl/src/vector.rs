@@ -45,11 +45,21 @@ fn floats<'py>(py: Python<'py>, v: &[f64]) -> Bound<'py, PyAny> {
     PyArray1::from_slice(py, v).into_any()
 }
 
+/// Check the random-start settings of an environment (`start_range` a finite number > 0,
+/// `min_start_distance` >= 0 and below it) and return them: the one check, shared by the
+/// vector, Gymnasium and PettingZoo environments.
+#[pyfunction]
+pub fn check_start_square(start_range: f64, min_start_distance: f64) -> Result<(f64, f64)> {
+    pe_sim::batch::check_start_square(start_range, min_start_distance)?;
+    Ok((start_range, min_start_distance))
+}
+
 #[pymethods]
 impl VecGame {
     #[new]
     #[pyo3(signature = (num_envs, config = None, evader = "intelligent", max_steps = None,
-                        start_range = 10.0, min_start_distance = 2.0))]
+                        start_range = pe_sim::batch::DEFAULT_START_RANGE,
+                        min_start_distance = pe_sim::batch::DEFAULT_MIN_START_DISTANCE))]
     fn py_new(
         num_envs: &Bound<'_, PyAny>,
         config: Option<&GameConfig>,

@@ -52,16 +52,16 @@ def observation_bounds(cfg: _core.GameConfig) -> tuple[NDArray[np.float64], NDAr
 def check_start_options(
     start_range: float, min_start_distance: float
 ) -> tuple[float, float]:
-    start_range = float(start_range)
-    min_start_distance = float(min_start_distance)
-    if not (math.isfinite(start_range) and start_range > 0):
-        raise ValueError(f"start_range must be a finite number > 0, got {start_range}")
-    if not (math.isfinite(min_start_distance) and 0 <= min_start_distance < start_range):
+    """The random-start settings, checked by the one Rust check (the vector environment's):
+    ``start_range`` a finite number > 0, ``min_start_distance`` >= 0 and below it."""
+    try:
+        r, m = float(start_range), float(min_start_distance)
+    except (TypeError, ValueError):
         raise ValueError(
-            f"min_start_distance must be >= 0 and below start_range = {start_range}, "
-            f"got {min_start_distance}"
-        )
-    return start_range, min_start_distance
+            f"start_range and min_start_distance must be numbers, got {start_range!r} and "
+            f"{min_start_distance!r}"
+        ) from None
+    return _core.check_start_square(r, m)
 
 
 def draw_start(

@@ -74,8 +74,8 @@ class PursuitEvasionParallelEnv(ParallelEnv[str, NDArray[np.float64], NDArray[np
         self,
         max_steps: int | None = None,
         config: ConfigLike = None,
-        start_range: float = 10.0,
-        min_start_distance: float = 2.0,
+        start_range: float = _core.DEFAULT_START_RANGE,
+        min_start_distance: float = _core.DEFAULT_MIN_START_DISTANCE,
         render_mode: str | None = None,
     ) -> None:
         paper = _core.PaperGame(3)

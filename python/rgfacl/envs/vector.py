@@ -121,8 +121,8 @@ class PursuitEvasionVectorEnv(
         evader: str | None = None,
         max_steps: int | None = None,
         config: ConfigLike = None,
-        start_range: float = 10.0,
-        min_start_distance: float = 2.0,
+        start_range: float = _core.DEFAULT_START_RANGE,
+        min_start_distance: float = _core.DEFAULT_MIN_START_DISTANCE,
         render_mode: str | None = None,
     ) -> None:
         n = _whole(num_envs, "num_envs")
