@@ -3,6 +3,7 @@ the libraries' own checkers, determinism bit for bit, agreement with rgfacl.play
 
 from __future__ import annotations
 
+import math
 import warnings
 
 import gymnasium as gym
@@ -195,3 +196,28 @@ def test_parallel_env_same_seed_same_arrays() -> None:
 
     assert run(9).tobytes() == run(9).tobytes()
     assert run(9).tobytes() != run(10).tobytes()
+
+
+def test_starts_come_from_rusts_environment_and_numpys_stream() -> None:
+    # The Gymnasium and PettingZoo environments wrap Rust's GameEnv (one start sampler, one
+    # truncation rule, one check); its stream is numpy's: a seeded reset draws what
+    # np.random.default_rng(seed).uniform(-R, R, size=2) draws (redrawn when too close).
+    from rgfacl.envs import PursuitEvasionParallelEnv
+
+    for seed in (0, 3, 12345, 2**70 + 1):
+        rng = np.random.default_rng(seed)
+        while True:
+            want = rng.uniform(-10.0, 10.0, size=2)
+            if math.hypot(*want) >= 2.0:
+                break
+        _, info = PursuitEvasionEnv().reset(seed=seed)
+        assert info["evader_start"] == (want[0], want[1])
+        _, infos = PursuitEvasionParallelEnv().reset(seed=seed)
+        assert infos["pursuer"]["evader_start"] == (want[0], want[1])
+        raw = rgfacl._core.GameEnv()
+        raw.seed(seed)
+        assert raw.reset() == (want[0], want[1])
+    with pytest.raises(ValueError, match="start_range must be a finite number > 0, got -1"):
+        PursuitEvasionParallelEnv(start_range=-1.0)
+    with pytest.raises(ValueError, match="seed must be a whole number"):
+        rgfacl._core.GameEnv().seed(2**130)

@@ -7,14 +7,15 @@
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use pe_sim::batch::{BatchGame, BatchSpec, StepOut};
+use pe_sim::batch::{BatchGame, StepOut};
 use pe_sim::config::GameConfig;
+use pe_sim::env::EnvSpec;
 use pe_sim::strategy::Strategy;
 
 fn batch_step(c: &mut Criterion) {
     let mut group = c.benchmark_group("batch_step");
     for n in [64usize, 1024] {
-        let spec = BatchSpec {
+        let spec = EnvSpec {
             game: GameConfig::default(),
             evader: Strategy::IntelligentEvader,
             max_steps: 3000,

@@ -1,11 +1,9 @@
 //! Many games advanced together: the core of the native vector environment
 //! (`rgfacl.envs.PursuitEvasionVectorEnv`).
 //!
-//! [`BatchGame`] holds `n` independent [`Game`]s. Each is what one Gymnasium
-//! `rgfacl/PursuitEvasion-v0` environment is: the learner steers the pursuer, the evader follows
-//! a fixed [`Strategy`], an episode ends on capture (*terminated*) or after `max_steps` steps
-//! without one (*truncated*), and a new episode puts the evader at a random start drawn from the
-//! environment's own random stream. [`BatchGame::step`] advances all of them in one call and
+//! [`BatchGame`] holds `n` independent [`GameEnv`]s, each what one Gymnasium
+//! `rgfacl/PursuitEvasion-v0` environment is (the start sampler, the truncation, the checks and
+//! the defaults live there, once). [`BatchGame::step`] advances all of them in one call and
 //! writes the results into caller-owned buffers ([`StepOut`]); nothing is allocated per step.
 //!
 //! ## Autoreset
@@ -17,121 +15,11 @@
 //!
 //! ## Random starts
 //!
-//! The evader start is drawn uniformly from the square $[-R, R]^2$ (`start_range` $R$) and drawn
-//! again while it is closer than `min_start_distance` to the pursuer's configured position,
-//! from a per-game [`NpRandom`]: seeded with the same integer, a game draws the same starts as
-//! the single Gymnasium environment seeded with it. A game that was never seeded gets a random
-//! seed on its first draw, as Gymnasium's environments do.
+//! As [`GameEnv`]'s: seeded with the same integer, a game draws the same starts as the single
+//! Gymnasium environment seeded with it.
 
-use crate::config::{ConfigError, GameConfig};
+use crate::env::{EnvError, EnvSpec, GameEnv};
 use crate::game::{Game, Side};
-use crate::np_random::NpRandom;
-use crate::strategy::{Strategy, StrategyError};
-use fuzzy_core::math;
-
-/// Why a batch could not be built, reset or stepped.
-#[derive(Debug, thiserror::Error)]
-pub enum BatchError {
-    /// A batch of no games.
-    #[error("num_envs must be a whole number >= 1, got 0")]
-    NoGames,
-    /// An episode length of zero.
-    #[error("max_steps must be a whole number >= 1, got 0")]
-    ZeroMaxSteps,
-    /// A start range that is not a positive finite number.
-    #[error("start_range must be a finite number > 0, got {0}")]
-    BadStartRange(f64),
-    /// A smallest start distance that is negative, not finite or not below the start range.
-    #[error("min_start_distance must be >= 0 and below start_range = {start_range}, got {got}")]
-    BadMinStartDistance {
-        /// The value given.
-        got: f64,
-        /// The start range it must stay below.
-        start_range: f64,
-    },
-    /// The game configuration failed [`GameConfig::validate`].
-    #[error(transparent)]
-    Config(#[from] ConfigError),
-    /// The evader strategy cannot steer the evader.
-    #[error(transparent)]
-    Strategy(#[from] StrategyError),
-    /// A per-game argument with the wrong number of entries.
-    #[error("{what} must have {expected} entries (one per environment), got {got}")]
-    Length {
-        /// The argument.
-        what: &'static str,
-        /// The number of games.
-        expected: usize,
-        /// The number given.
-        got: usize,
-    },
-    /// A steering action that is NaN or infinite.
-    #[error("actions[{index}] = {value} is not a finite steering angle")]
-    NonFiniteAction {
-        /// The game it was for.
-        index: usize,
-        /// The value.
-        value: f64,
-    },
-    /// An evader start that is not two finite numbers.
-    #[error("the evader start must be two finite numbers, found ({x}, {y})")]
-    BadStart {
-        /// The x given.
-        x: f64,
-        /// The y given.
-        y: f64,
-    },
-}
-
-/// The half-width $R$ of the square of random evader starts (m) when none is given: the one
-/// owner of this default (the Gymnasium, PettingZoo and vector environments read it).
-pub const DEFAULT_START_RANGE: f64 = 10.0;
-/// The smallest distance of a random start from the pursuer (m) when none is given.
-pub const DEFAULT_MIN_START_DISTANCE: f64 = 2.0;
-
-/// Check the random-start settings: `start_range` a finite number > 0, `min_start_distance`
-/// finite, >= 0 and below it (the one check; the Python environments call it too).
-pub fn check_start_square(start_range: f64, min_start_distance: f64) -> Result<(), BatchError> {
-    let r = start_range;
-    if !(r.is_finite() && r > 0.0) {
-        return Err(BatchError::BadStartRange(r));
-    }
-    let m = min_start_distance;
-    if !(m.is_finite() && m >= 0.0 && m < r) {
-        return Err(BatchError::BadMinStartDistance {
-            got: m,
-            start_range: r,
-        });
-    }
-    Ok(())
-}
-
-/// What every game of a batch shares.
-#[derive(Debug, Clone, PartialEq)]
-pub struct BatchSpec {
-    /// The game's constants.
-    pub game: GameConfig,
-    /// The evader's fixed strategy.
-    pub evader: Strategy,
-    /// Steps after which an episode without capture is truncated.
-    pub max_steps: usize,
-    /// Half-width $R$ of the square of random evader starts (m).
-    pub start_range: f64,
-    /// The smallest distance of a random start from the pursuer (m).
-    pub min_start_distance: f64,
-}
-
-impl BatchSpec {
-    /// `Ok` if a batch can be built from this spec.
-    pub fn validate(&self) -> Result<(), BatchError> {
-        self.game.validate()?;
-        self.evader.check_side(Side::Evader)?;
-        if self.max_steps == 0 {
-            return Err(BatchError::ZeroMaxSteps);
-        }
-        check_start_square(self.start_range, self.min_start_distance)
-    }
-}
 
 /// What one [`BatchGame::step`] produced, one entry per game (`obs` has two per game,
 /// $[\delta_p, \dot\delta_p]$ in game order). Reused from step to step.
@@ -186,61 +74,54 @@ impl StepOut {
     }
 }
 
-/// `n` games of the same [`BatchSpec`], each with its own random stream, stepped together.
+/// `n` games of the same [`EnvSpec`], each with its own random stream, stepped together.
 #[derive(Debug, Clone)]
 pub struct BatchGame {
-    spec: BatchSpec,
-    games: Vec<Game>,
-    rngs: Vec<Option<NpRandom>>,
+    envs: Vec<GameEnv>,
     /// The episode ended at the last step: the next step resets the game.
     pending_reset: Vec<bool>,
 }
 
 impl BatchGame {
     /// `n` games; each evader at the config's evader start until the first reset.
-    pub fn new(spec: BatchSpec, n: usize) -> Result<Self, BatchError> {
-        spec.validate()?;
+    pub fn new(spec: EnvSpec, n: usize) -> Result<Self, EnvError> {
+        let env = GameEnv::new(spec)?;
         if n == 0 {
-            return Err(BatchError::NoGames);
+            return Err(EnvError::NoGames);
         }
-        let start = (spec.game.evader.x, spec.game.evader.y);
-        let game = Game::new(&spec.game, start);
         Ok(Self {
-            games: vec![game; n],
-            rngs: vec![None; n],
+            envs: vec![env; n],
             pending_reset: vec![false; n],
-            spec,
         })
     }
 
     /// The number of games.
     #[inline]
     pub fn len(&self) -> usize {
-        self.games.len()
+        self.envs.len()
     }
 
     /// Always `false`: a batch has at least one game.
     #[inline]
     pub fn is_empty(&self) -> bool {
-        self.games.is_empty()
+        self.envs.is_empty()
     }
 
     /// The shared settings.
     #[inline]
-    pub fn spec(&self) -> &BatchSpec {
-        &self.spec
+    pub fn spec(&self) -> &EnvSpec {
+        self.envs[0].spec()
     }
 
     /// Game `i` (panics if `i >= len()`).
     #[inline]
     pub fn game(&self, i: usize) -> &Game {
-        &self.games[i]
+        self.envs[i].game()
     }
 
     /// All games, in order.
-    #[inline]
-    pub fn games(&self) -> &[Game] {
-        &self.games
+    pub fn games(&self) -> impl ExactSizeIterator<Item = &Game> + '_ {
+        self.envs.iter().map(GameEnv::game)
     }
 
     /// Whether game `i`'s episode has ended, so that the next [`BatchGame::step`] resets it.
@@ -251,21 +132,7 @@ impl BatchGame {
 
     /// Replaces game `i`'s random stream with the one seeded by `seed` (panics if `i >= len()`).
     pub fn seed(&mut self, i: usize, seed: u128) {
-        self.rngs[i] = Some(NpRandom::from_seed(seed));
-    }
-
-    /// A random start for game `i` from its stream (seeded at random if it never was).
-    fn draw_start(&mut self, i: usize) -> (f64, f64) {
-        let (r, m) = (self.spec.start_range, self.spec.min_start_distance);
-        let (px, py) = (self.spec.game.pursuer.x, self.spec.game.pursuer.y);
-        let rng = self.rngs[i].get_or_insert_with(|| NpRandom::from_seed(rand::random()));
-        loop {
-            let x = rng.uniform(-r, r);
-            let y = rng.uniform(-r, r);
-            if math::hypot(x - px, y - py) >= m {
-                return (x, y);
-            }
-        }
+        self.envs[i].seed(seed);
     }
 
     /// Starts a new episode of game `i` with the evader at `start`, or at a random start if
@@ -274,15 +141,8 @@ impl BatchGame {
         &mut self,
         i: usize,
         start: Option<(f64, f64)>,
-    ) -> Result<(f64, f64), BatchError> {
-        let start = match start {
-            Some((x, y)) if !(x.is_finite() && y.is_finite()) => {
-                return Err(BatchError::BadStart { x, y })
-            }
-            Some(s) => s,
-            None => self.draw_start(i),
-        };
-        self.games[i].reset(start);
+    ) -> Result<(f64, f64), EnvError> {
+        let start = self.envs[i].reset(start)?;
         self.pending_reset[i] = false;
         Ok(start)
     }
@@ -296,7 +156,7 @@ impl BatchGame {
         seeds: Option<&[Option<u128>]>,
         start: Option<(f64, f64)>,
         mask: Option<&[bool]>,
-    ) -> Result<Vec<Option<(f64, f64)>>, BatchError> {
+    ) -> Result<Vec<Option<(f64, f64)>>, EnvError> {
         let n = self.len();
         if let Some(s) = seeds {
             check_len("seeds", n, s.len())?;
@@ -306,7 +166,7 @@ impl BatchGame {
         }
         if let Some((x, y)) = start {
             if !(x.is_finite() && y.is_finite()) {
-                return Err(BatchError::BadStart { x, y });
+                return Err(EnvError::BadStart { x, y });
             }
         }
         let mut starts = vec![None; n];
@@ -324,8 +184,8 @@ impl BatchGame {
 
     /// The pursuer's current observation of every game into `obs` (`2 n` values).
     pub fn observe_into(&self, obs: &mut [f64]) {
-        for (g, o) in self.games.iter().zip(obs.chunks_exact_mut(2)) {
-            o.copy_from_slice(&g.observe(Side::Pursuer));
+        for (e, o) in self.envs.iter().zip(obs.chunks_exact_mut(2)) {
+            o.copy_from_slice(&e.game().observe(Side::Pursuer));
         }
     }
 
@@ -333,54 +193,49 @@ impl BatchGame {
     /// game), the evader steered by the spec's strategy; a game whose episode ended at the last
     /// step is reset instead (see the module docs). Results go into `out` (resized to `n`).
     /// Every action must be finite, that of a game being reset included.
-    pub fn step(&mut self, actions: &[f64], out: &mut StepOut) -> Result<(), BatchError> {
+    pub fn step(&mut self, actions: &[f64], out: &mut StepOut) -> Result<(), EnvError> {
         let n = self.len();
         check_len("actions", n, actions.len())?;
         if let Some((index, &value)) = actions.iter().enumerate().find(|(_, a)| !a.is_finite()) {
-            return Err(BatchError::NonFiniteAction { index, value });
+            return Err(EnvError::NonFiniteAction { index, value });
         }
         out.resize(n);
-        let (evader, max_steps) = (self.spec.evader, self.spec.max_steps);
         for (i, &u_p) in actions.iter().enumerate() {
             if self.pending_reset[i] {
                 let (x, y) = self.reset_game(i, None)?;
-                let g = &self.games[i];
                 out.reward[i] = 0.0;
                 out.terminated[i] = false;
                 out.truncated[i] = false;
-                out.distance[i] = g.distance();
+                out.distance[i] = self.envs[i].game().distance();
                 out.time[i] = 0.0;
                 out.evader_action[i] = 0.0;
                 out.reset[i] = true;
                 out.start[2 * i] = x;
                 out.start[2 * i + 1] = y;
             } else {
-                let g = &mut self.games[i];
-                let u_e = evader.steer(g, Side::Evader);
-                let o = g.step(u_p, u_e);
-                let truncated = !o.captured && g.steps() >= max_steps;
-                out.reward[i] = o.reward_pursuer;
-                out.terminated[i] = o.captured;
-                out.truncated[i] = truncated;
+                let o = self.envs[i].step_checked(u_p);
+                out.reward[i] = o.reward;
+                out.terminated[i] = o.terminated;
+                out.truncated[i] = o.truncated;
                 out.distance[i] = o.distance;
-                out.time[i] = g.time();
-                out.evader_action[i] = u_e;
+                out.time[i] = o.time;
+                out.evader_action[i] = o.evader_action;
                 out.reset[i] = false;
                 out.start[2 * i] = f64::NAN;
                 out.start[2 * i + 1] = f64::NAN;
-                self.pending_reset[i] = o.captured || truncated;
+                self.pending_reset[i] = o.terminated || o.truncated;
             }
-            out.obs[2 * i..2 * i + 2].copy_from_slice(&self.games[i].observe(Side::Pursuer));
+            out.obs[2 * i..2 * i + 2].copy_from_slice(&self.envs[i].game().observe(Side::Pursuer));
         }
         Ok(())
     }
 }
 
-fn check_len(what: &'static str, expected: usize, got: usize) -> Result<(), BatchError> {
+fn check_len(what: &'static str, expected: usize, got: usize) -> Result<(), EnvError> {
     if expected == got {
         Ok(())
     } else {
-        Err(BatchError::Length {
+        Err(EnvError::Length {
             what,
             expected,
             got,
@@ -391,14 +246,17 @@ fn check_len(what: &'static str, expected: usize, got: usize) -> Result<(), Batc
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::config::GameConfig;
+    use crate::np_random::NpRandom;
+    use crate::strategy::Strategy;
 
-    fn spec(max_steps: usize) -> BatchSpec {
-        BatchSpec {
+    fn spec(max_steps: usize) -> EnvSpec {
+        EnvSpec {
             game: GameConfig::default(),
             evader: Strategy::IntelligentEvader,
             max_steps,
-            start_range: DEFAULT_START_RANGE,
-            min_start_distance: DEFAULT_MIN_START_DISTANCE,
+            start_range: crate::env::DEFAULT_START_RANGE,
+            min_start_distance: crate::env::DEFAULT_MIN_START_DISTANCE,
         }
     }
 
@@ -407,11 +265,11 @@ mod tests {
     struct Single {
         game: Game,
         rng: NpRandom,
-        spec: BatchSpec,
+        spec: EnvSpec,
     }
 
     impl Single {
-        fn new(spec: &BatchSpec, seed: u128) -> Self {
+        fn new(spec: &EnvSpec, seed: u128) -> Self {
             Self {
                 game: Game::new(&spec.game, (1.0, 1.0)),
                 rng: NpRandom::from_seed(seed),
@@ -487,7 +345,7 @@ mod tests {
 
     #[test]
     fn a_capture_terminates_and_the_next_step_resets() {
-        let simple = BatchSpec {
+        let simple = EnvSpec {
             evader: Strategy::SimpleEvader,
             ..spec(3000)
         };
@@ -554,23 +412,23 @@ mod tests {
         let ok = spec(10);
         assert!(matches!(
             BatchGame::new(ok.clone(), 0),
-            Err(BatchError::NoGames)
+            Err(EnvError::NoGames)
         ));
-        let bad = |f: fn(&mut BatchSpec)| {
+        let bad = |f: fn(&mut EnvSpec)| {
             let mut s = ok.clone();
             f(&mut s);
             BatchGame::new(s, 1).unwrap_err()
         };
-        assert!(matches!(bad(|s| s.max_steps = 0), BatchError::ZeroMaxSteps));
+        assert!(matches!(bad(|s| s.max_steps = 0), EnvError::ZeroMaxSteps));
         assert!(matches!(
             bad(|s| s.start_range = f64::NAN),
-            BatchError::BadStartRange(_)
+            EnvError::BadStartRange(_)
         ));
         assert!(matches!(
             bad(|s| s.min_start_distance = 10.0),
-            BatchError::BadMinStartDistance { .. }
+            EnvError::BadMinStartDistance { .. }
         ));
-        assert!(matches!(bad(|s| s.game.dt = -1.0), BatchError::Config(_)));
+        assert!(matches!(bad(|s| s.game.dt = -1.0), EnvError::Config(_)));
 
         let mut b = BatchGame::new(ok, 2).unwrap();
         let mut out = StepOut::new(2);
@@ -583,15 +441,15 @@ mod tests {
         assert!(e.to_string().starts_with("actions[1] = NaN"), "{e}");
         assert!(matches!(
             b.reset(None, Some((f64::INFINITY, 0.0)), None),
-            Err(BatchError::BadStart { .. })
+            Err(EnvError::BadStart { .. })
         ));
         assert!(matches!(
             b.reset(Some(&[None]), None, None),
-            Err(BatchError::Length { what: "seeds", .. })
+            Err(EnvError::Length { what: "seeds", .. })
         ));
         assert!(matches!(
             b.reset(None, None, Some(&[true])),
-            Err(BatchError::Length {
+            Err(EnvError::Length {
                 what: "reset_mask",
                 ..
             })

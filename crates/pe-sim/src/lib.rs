@@ -37,7 +37,9 @@
 //!                        final_distance, path: Vec<PathRow> }
 //!           PathRow { t, x_p, y_p, theta_p, x_e, y_e, theta_e, d }  // the CSV columns
 //! paper     PaperGame { One, Two, Three }, TABLE2_STARTS, TABLE3_STARTS, GAME3_START, ...
-//! batch     BatchGame::new(BatchSpec { game, evader, max_steps, start_range, min_start_distance }, n)
+//! env       GameEnv::new(EnvSpec { game, evader, max_steps, start_range, min_start_distance })
+//!           GameEnv::seed(u128), reset(start), step(u_p), step_both(u_p, u_e)    // one environment
+//! batch     BatchGame::new(EnvSpec { .. }, n)                         // n of them, autoreset
 //!           BatchGame::reset(seeds, start, mask), step(&actions, &mut StepOut)  // N games, autoreset
 //! np_random NpRandom::from_seed(u128), uniform(low, high)             // numpy's PCG64 stream
 //! output    write_csv_atomic, write_json_atomic, write_atomic        // temp file + rename
@@ -96,6 +98,7 @@ pub mod batch;
 pub mod config;
 pub mod control;
 pub mod dynamics;
+pub mod env;
 pub mod experiment;
 pub mod game;
 pub mod np_random;

@@ -103,7 +103,8 @@ fn generate_state_u64<const N: usize>(entropy: u128) -> [u64; N] {
 }
 
 /// A PCG64 generator seeded as numpy seeds it, with numpy's `random()` and `uniform()`.
-#[derive(Debug, Clone, PartialEq, Eq)]
+/// Serialises its state (for saving an environment part-way).
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct NpRandom {
     state: u128,
     inc: u128,

@@ -38,7 +38,7 @@ pub enum Error {
     Experiment(pe_sim::experiment::ExperimentError),
     /// A pe-sim batch of games that cannot be built, reset or stepped (bad settings, wrong
     /// lengths, non-finite actions or starts).
-    Batch(pe_sim::batch::BatchError),
+    Batch(pe_sim::env::EnvError),
     /// A fuzzy-core agent error: bad spaces or settings, a bad observation, a diverging step.
     Agent(fuzzy_core::AgentError),
     /// A sweep that cannot be set up, run or written (a bad grid or point, a folder holding
@@ -112,8 +112,8 @@ impl From<pe_sim::experiment::ExperimentError> for Error {
     }
 }
 
-impl From<pe_sim::batch::BatchError> for Error {
-    fn from(e: pe_sim::batch::BatchError) -> Self {
+impl From<pe_sim::env::EnvError> for Error {
+    fn from(e: pe_sim::env::EnvError) -> Self {
         Error::Batch(e)
     }
 }

@@ -40,7 +40,7 @@ fn check_pose(what: &str, p: (f64, f64, f64)) -> Result<CarState> {
     }
 }
 
-fn check_steer(what: &str, u: f64) -> Result<f64> {
+pub(crate) fn check_steer(what: &str, u: f64) -> Result<f64> {
     if u.is_finite() {
         Ok(u)
     } else {

@@ -9,6 +9,7 @@
 //! | `_core.GameConfig` | [`pe_sim::config::GameConfig`] |
 //! | `_core.Game` | [`pe_sim::game::Game`] |
 //! | `_core.Strategy` | [`pe_sim::strategy::Strategy`] |
+//! | `_core.GameEnv` | [`pe_sim::env::GameEnv`] |
 //! | `_core.VecGame` | [`pe_sim::batch::BatchGame`] |
 //! | `_core.PaperGame` | [`pe_sim::paper::PaperGame`] |
 //! | `_core.play` | [`pe_sim::experiment::PlayRequest`], [`pe_sim::experiment::run_play`] |
@@ -34,6 +35,7 @@ pub mod agent;
 pub mod baird;
 pub mod config;
 pub mod convert;
+pub mod env;
 pub mod error;
 pub mod experiment;
 pub mod fis;
@@ -52,10 +54,10 @@ pub mod vector;
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     // Defaults with one owner in Rust, read by the Python side.
-    m.add("DEFAULT_START_RANGE", pe_sim::batch::DEFAULT_START_RANGE)?;
+    m.add("DEFAULT_START_RANGE", pe_sim::env::DEFAULT_START_RANGE)?;
     m.add(
         "DEFAULT_MIN_START_DISTANCE",
-        pe_sim::batch::DEFAULT_MIN_START_DISTANCE,
+        pe_sim::env::DEFAULT_MIN_START_DISTANCE,
     )?;
     m.add("DEFAULT_EVAL_SEED", fuzzy_core::episode::DEFAULT_EVAL_SEED)?;
     m.add(
@@ -70,6 +72,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<strategy::Strategy>()?;
     m.add_class::<paper::PaperGame>()?;
     m.add_class::<train::RunConfig>()?;
+    m.add_class::<env::GameEnv>()?;
     m.add_class::<vector::VecGame>()?;
     m.add_function(wrap_pyfunction!(play::play, m)?)?;
     m.add_function(wrap_pyfunction!(experiment::train, m)?)?;

@@ -6,7 +6,8 @@
 //! out are fresh numpy arrays, never views of one another or of the game.
 
 use numpy::{PyArray1, PyUntypedArrayMethods};
-use pe_sim::batch::{BatchGame, BatchSpec, StepOut};
+use pe_sim::batch::{BatchGame, StepOut};
+use pe_sim::env::EnvSpec;
 use pyo3::exceptions::PyOverflowError;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
@@ -50,7 +51,7 @@ fn floats<'py>(py: Python<'py>, v: &[f64]) -> Bound<'py, PyAny> {
 /// vector, Gymnasium and PettingZoo environments.
 #[pyfunction]
 pub fn check_start_square(start_range: f64, min_start_distance: f64) -> Result<(f64, f64)> {
-    pe_sim::batch::check_start_square(start_range, min_start_distance)?;
+    pe_sim::env::check_start_square(start_range, min_start_distance)?;
     Ok((start_range, min_start_distance))
 }
 
@@ -58,8 +59,8 @@ pub fn check_start_square(start_range: f64, min_start_distance: f64) -> Result<(
 impl VecGame {
     #[new]
     #[pyo3(signature = (num_envs, config = None, evader = "intelligent", max_steps = None,
-                        start_range = pe_sim::batch::DEFAULT_START_RANGE,
-                        min_start_distance = pe_sim::batch::DEFAULT_MIN_START_DISTANCE))]
+                        start_range = pe_sim::env::DEFAULT_START_RANGE,
+                        min_start_distance = pe_sim::env::DEFAULT_MIN_START_DISTANCE))]
     fn py_new(
         num_envs: &Bound<'_, PyAny>,
         config: Option<&GameConfig>,
@@ -73,7 +74,7 @@ impl VecGame {
             Some(m) => count(m, "max_steps")?,
             None => 3000,
         };
-        let spec = BatchSpec {
+        let spec = EnvSpec {
             game: config.map(|c| c.inner.clone()).unwrap_or_default(),
             evader: parse_strategy(evader)?,
             max_steps,
@@ -144,7 +145,7 @@ impl VecGame {
                 None => [f64::NAN; 2],
             })
             .collect();
-        let distance: Vec<f64> = self.inner.games().iter().map(|g| g.distance()).collect();
+        let distance: Vec<f64> = self.inner.games().map(|g| g.distance()).collect();
         let items = [
             self.observe(py)?,
             floats(py, &distance),
@@ -220,12 +221,7 @@ impl VecGame {
 
     /// Steps taken in each game's episode, shape `(num_envs,)`.
     fn steps<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
-        let v: Vec<i64> = self
-            .inner
-            .games()
-            .iter()
-            .map(|g| g.steps() as i64)
-            .collect();
+        let v: Vec<i64> = self.inner.games().map(|g| g.steps() as i64).collect();
         PyArray1::from_vec(py, v).into_any()
     }
 

@@ -1,4 +1,5 @@
-"""What the Gymnasium and PettingZoo environments share: spaces, random starts, drawing."""
+"""What the Gymnasium and PettingZoo environments share besides Rust's ``GameEnv`` (which owns the
+start sampler, the truncation and the checks): spaces, options, drawing."""
 
 from __future__ import annotations
 
@@ -62,20 +63,6 @@ def check_start_options(
             f"{min_start_distance!r}"
         ) from None
     return _core.check_start_square(r, m)
-
-
-def draw_start(
-    rng: np.random.Generator,
-    pursuer_xy: tuple[float, float],
-    start_range: float,
-    min_start_distance: float,
-) -> tuple[float, float]:
-    """An evader start drawn uniformly from the square ``[-start_range, start_range]^2`` around
-    the origin, redrawn while it is closer than ``min_start_distance`` to the pursuer."""
-    while True:
-        x, y = rng.uniform(-start_range, start_range, size=2)
-        if math.hypot(x - pursuer_xy[0], y - pursuer_xy[1]) >= min_start_distance:
-            return float(x), float(y)
 
 
 def evader_start_option(options: dict[str, Any] | None) -> tuple[float, float] | None:

@@ -87,6 +87,11 @@ class PursuitEvasionParallelEnv(ParallelEnv[str, NDArray[np.float64], NDArray[np
         self.start_range, self.min_start_distance = _common.check_start_options(
             start_range, min_start_distance
         )
+        # Rust's GameEnv: the start sampler, truncation and checks; both robots are agents, so
+        # every step is step_both (the law named here is never used).
+        self._env = _core.GameEnv(
+            self.config, "classical", self.max_steps, self.start_range, self.min_start_distance
+        )
         self.render_mode = _common.check_render_mode(render_mode)
         self.possible_agents = list(AGENTS)
         self.agents: list[str] = []
@@ -98,9 +103,8 @@ class PursuitEvasionParallelEnv(ParallelEnv[str, NDArray[np.float64], NDArray[np
         self.action_spaces = {
             a: spaces.Box(-limits[a], limits[a], shape=(1,), dtype=np.float64) for a in AGENTS
         }
-        self.game = _core.Game(self.config, self.config.evader_start)
-        self._pursuer_xy = self.game.pursuer[:2]
         self.np_random, _ = seeding.np_random(None)
+        self._seeded = False
         self._trail_p: list[tuple[float, float]] = []
         self._trail_e: list[tuple[float, float]] = []
 
@@ -111,24 +115,24 @@ class PursuitEvasionParallelEnv(ParallelEnv[str, NDArray[np.float64], NDArray[np
         return self.action_spaces[agent]
 
     def _observations(self) -> dict[str, NDArray[np.float64]]:
-        return {a: self.game.observe(a) for a in AGENTS}
+        return {a: self._env.observe(a) for a in AGENTS}
 
     def reset(
         self, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[dict[str, NDArray[np.float64]], dict[str, dict[str, Any]]]:
         if seed is not None:
             self.np_random, _ = seeding.np_random(seed)
-        start = _common.evader_start_option(options)
-        if start is None:
-            start = _common.draw_start(
-                self.np_random, self._pursuer_xy, self.start_range, self.min_start_distance
-            )
-        self.game.reset(start)
+        if seed is not None or not self._seeded:
+            # Rust draws the starts from numpy's stream: seeded with the same integer as
+            # np_random, the same starts; unseeded, from np_random's own random entropy.
+            self._env.seed(seed if seed is not None else int(self.np_random.integers(2**63)))
+            self._seeded = True
+        start = self._env.reset(_common.evader_start_option(options))
         self.agents = list(AGENTS)
         if self.render_mode is not None:
-            self._trail_p = [self.game.pursuer[:2]]
-            self._trail_e = [self.game.evader[:2]]
-        info = {"distance": self.game.distance, "time": 0.0, "evader_start": start}
+            self._trail_p = [self._env.pursuer[:2]]
+            self._trail_e = [self._env.evader[:2]]
+        info = {"distance": self._env.distance, "time": 0.0, "evader_start": start}
         return self._observations(), {a: dict(info) for a in AGENTS}
 
     def step(self, actions: dict[str, Any]) -> tuple[
@@ -144,16 +148,17 @@ class PursuitEvasionParallelEnv(ParallelEnv[str, NDArray[np.float64], NDArray[np
         if missing:
             raise ValueError(f"actions are missing for {missing}")
         u = {a: _common.steering(actions[a], f"actions[{a!r}]") for a in AGENTS}
-        captured, distance, reward = self.game.step(u["pursuer"], u["evader"])
-        truncated = not captured and self.game.steps >= self.max_steps
+        captured, truncated, reward, distance, time, _ = self._env.step_both(
+            u["pursuer"], u["evader"]
+        )
         if self.render_mode is not None:
-            self._trail_p.append(self.game.pursuer[:2])
-            self._trail_e.append(self.game.evader[:2])
+            self._trail_p.append(self._env.pursuer[:2])
+            self._trail_e.append(self._env.evader[:2])
         obs = self._observations()
         rewards = {"pursuer": reward, "evader": -reward}
         terminations = {a: captured for a in AGENTS}
         truncations = {a: truncated for a in AGENTS}
-        info = {"distance": distance, "time": self.game.time}
+        info = {"distance": distance, "time": time}
         infos = {a: dict(info) for a in AGENTS}
         if captured or truncated:
             self.agents = []
@@ -165,8 +170,8 @@ class PursuitEvasionParallelEnv(ParallelEnv[str, NDArray[np.float64], NDArray[np
         return _common.render_frame(
             self._trail_p,
             self._trail_e,
-            self.game.pursuer,
-            self.game.evader,
+            self._env.pursuer,
+            self._env.evader,
             self.config.capture_radius,
         )
 

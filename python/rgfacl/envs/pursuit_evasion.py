@@ -124,18 +124,26 @@ class PursuitEvasionEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
         if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) or steps < 1:
             raise ValueError(f"max_steps must be a whole number >= 1, got {steps!r}")
         self.max_steps = int(steps)
-        self.start_range, self.min_start_distance = _common.check_start_options(
+        start_range, min_start_distance = _common.check_start_options(
             start_range, min_start_distance
         )
         self.render_mode = _common.check_render_mode(render_mode)
+        # The environment itself (start sampler, truncation, checks) is Rust's GameEnv; an
+        # optimal evader is steered here and handed in (step_both), the laws step in Rust.
+        law = paper.evader_strategy if isinstance(self.evader_strategy, _core.OptimalPlayer) \
+            else self.evader_strategy.name
+        self._env = _core.GameEnv(
+            self.config, law, self.max_steps, start_range, min_start_distance
+        )
+        self.start_range, self.min_start_distance = start_range, min_start_distance
 
         low, high = _common.observation_bounds(self.config)
         self.observation_space = spaces.Box(low, high, shape=(2,), dtype=np.float64)
         u = self.config.pursuer_max_steer
         self.action_space = spaces.Box(-u, u, shape=(1,), dtype=np.float64)
 
-        self.game = _core.Game(self.config, self.config.evader_start)
-        self._pursuer_xy = self.game.pursuer[:2]
+        self._pursuer_xy = self._env.pursuer[:2]
+        self._seeded = False
         if isinstance(self.evader_strategy, _core.OptimalPlayer):
             px, py = self._pursuer_xy
             r = self.start_range
@@ -150,36 +158,41 @@ class PursuitEvasionEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[NDArray[np.float64], dict[str, Any]]:
         super().reset(seed=seed)
+        if seed is not None or not self._seeded:
+            # Rust draws the starts from numpy's stream: seeded with the same integer as
+            # np_random, the same starts; unseeded, from np_random's own random entropy.
+            self._env.seed(seed if seed is not None else int(self.np_random.integers(2**63)))
+            self._seeded = True
         start = _common.evader_start_option(options)
-        if start is None:
-            start = _common.draw_start(
-                self.np_random, self._pursuer_xy, self.start_range, self.min_start_distance
-            )
-        elif isinstance(self.evader_strategy, _core.OptimalPlayer):
+        if start is not None and isinstance(self.evader_strategy, _core.OptimalPlayer):
             d = math.hypot(start[0] - self._pursuer_xy[0], start[1] - self._pursuer_xy[1])
             self.evader_strategy.check_distance(d, f"the evader start ({start[0]}, {start[1]})")
-        self.game.reset(start)
+        start = self._env.reset(start)
         if self.render_mode is not None:
-            self._trail_p = [self.game.pursuer[:2]]
-            self._trail_e = [self.game.evader[:2]]
-        info = {"distance": self.game.distance, "time": 0.0, "evader_start": start}
-        return self.game.observe("pursuer"), info
+            self._trail_p = [self._env.pursuer[:2]]
+            self._trail_e = [self._env.evader[:2]]
+        info = {"distance": self._env.distance, "time": 0.0, "evader_start": start}
+        return self._env.observe("pursuer"), info
 
     def step(
         self, action: NDArray[np.float64] | SupportsFloat
     ) -> tuple[NDArray[np.float64], float, bool, bool, dict[str, Any]]:
         u_p = _common.steering(action)
         if isinstance(self.evader_strategy, _core.OptimalPlayer):
-            u_e = self.evader_strategy.steer(self.game)
+            u_e = self.evader_strategy.steer(self._env.game)
+            captured, truncated, reward, distance, time, _ = self._env.step_both(u_p, u_e)
         else:
-            u_e = self.evader_strategy.steer(self.game, "evader")
-        captured, distance, reward = self.game.step(u_p, u_e)
-        truncated = not captured and self.game.steps >= self.max_steps
+            captured, truncated, reward, distance, time, u_e = self._env.step(u_p)
         if self.render_mode is not None:
-            self._trail_p.append(self.game.pursuer[:2])
-            self._trail_e.append(self.game.evader[:2])
-        info = {"distance": distance, "time": self.game.time, "evader_action": u_e}
-        return self.game.observe("pursuer"), reward, captured, truncated, info
+            self._trail_p.append(self._env.pursuer[:2])
+            self._trail_e.append(self._env.evader[:2])
+        info = {"distance": distance, "time": time, "evader_action": u_e}
+        return self._env.observe("pursuer"), reward, captured, truncated, info
+
+    @property
+    def game(self) -> _core.Game:
+        """A copy of the game now (poses, distance, observations)."""
+        return self._env.game
 
     def render(self) -> NDArray[np.uint8] | None:
         if self.render_mode is None:
@@ -191,7 +204,7 @@ class PursuitEvasionEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
         return _common.render_frame(
             self._trail_p,
             self._trail_e,
-            self.game.pursuer,
-            self.game.evader,
+            self._env.pursuer,
+            self._env.evader,
             self.config.capture_radius,
         )
