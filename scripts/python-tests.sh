@@ -16,7 +16,13 @@
 #    public name without a docstring, a broken cross-reference or any pdoc/nbconvert warning;
 # 5. the fuzzylite cross-check: .venv-fll gets pyfuzzylite with numpy<2 and the same wheel, and
 #    runs python/tests/test_fll.py. RGFACL_FLL_CHECK=0 skips it, =1 makes a failure to install
-#    pyfuzzylite an error (by default such a failure is reported and the check skipped).
+#    pyfuzzylite an error (by default such a failure is reported and the check skipped);
+# 6. the Ray backend check: .venv-ray gets Ray and the wheel, and runs test_sweep_ray.py
+#    (RGFACL_RAY_CHECK=0|1|auto as RGFACL_FLL_CHECK);
+# 7. the hj-reachability cross-check of rgfacl.game_value: .venv-hj gets the extra rgfacl[hj]
+#    (python/requirements-hj.txt: hj-reachability, jax on the CPU, about 860 MB; a first install
+#    took 201 s here) and the wheel, and runs python/tests/test_hj.py (57 s, 37 s of CPU, here).
+#    RGFACL_HJ_CHECK=0|1|auto as RGFACL_FLL_CHECK.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 step() { printf '\n==> %s   [%ss into the Python tests]\n' "$*" "$SECONDS"; }
@@ -24,6 +30,7 @@ PYTHON=${PYTHON:-python3}
 VENV=.venv
 FLL_VENV=.venv-fll
 RAY_VENV=.venv-ray
+HJ_VENV=.venv-hj
 WHEEL_VENV=.venv-wheel
 WHEELS=target/wheels/rgfacl-python-tests
 PIP_FLAGS=(--quiet --disable-pip-version-check --no-input)
@@ -95,6 +102,24 @@ case "${RGFACL_RAY_CHECK:-auto}" in
       exit 1
     else
       echo "note: Ray could not be installed; Ray backend check skipped"
+    fi
+    ;;
+esac
+case "${RGFACL_HJ_CHECK:-auto}" in
+  0) step "hj-reachability cross-check skipped (RGFACL_HJ_CHECK=0)" ;;
+  *)
+    step "hj-reachability cross-check ($HJ_VENV: hj-reachability, jax, the wheel, test_hj.py)"
+    make_venv "$HJ_VENV"
+    if "$HJ_VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" -r python/requirements-hj.txt; then
+      # The wheel's dependencies (numpy, gymnasium) first, then the wheel itself afresh.
+      "$HJ_VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" "$WHEEL"
+      "$HJ_VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" --force-reinstall --no-deps "$WHEEL"
+      RGFACL_REQUIRE_HJ=1 "$HJ_VENV/bin/python" -m pytest python/tests/test_hj.py -q -p no:cacheprovider
+    elif [ "${RGFACL_HJ_CHECK:-auto}" = 1 ]; then
+      echo "error: could not install hj-reachability into $HJ_VENV (RGFACL_HJ_CHECK=1)" >&2
+      exit 1
+    else
+      echo "note: hj-reachability could not be installed; hj-reachability cross-check skipped"
     fi
     ;;
 esac

@@ -19,7 +19,8 @@ environments and plots.
   weights diverge, the residual gradient's converge (``rgfacl baird``).
 - :func:`game_value` -- the game's value (the capture time under optimal play) of a pursuer
   and an evader pose, from grids solved on first use and cached (``rgfacl value``;
-  ``docs/optimal.md``).
+  ``docs/optimal.md``); :mod:`rgfacl.hj` solves the same game's capture time independently with
+  hj-reachability, as a cross-check (``pip install 'rgfacl[hj]'``).
 - :mod:`rgfacl.stats` -- Wilson and t intervals, exact McNemar and paired t tests, Holm.
 - :func:`sweep` -- ``rgfacl sweep``: a grid of run configurations, locally or on a Ray cluster
   (``backend="ray"``, ``pip install 'rgfacl[ray]'``); the rows as a list of dicts
