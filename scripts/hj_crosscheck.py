@@ -44,6 +44,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--per-band", type=int, default=200)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--margin", type=float, default=3.0, help="keep bands this far (m) inside the box edge")
+    ap.add_argument("--states-from", type=Path, default=None,
+                    help="use the states of an earlier run's --out JSON (those in the bands kept here)")
     ap.add_argument("--out", type=Path, default=None, help="write the results as JSON here")
     a = ap.parse_args(argv)
     try:
@@ -65,20 +67,30 @@ def main(argv: list[str] | None = None) -> int:
     print(f"hj: {len(sol.x)} x {len(sol.y)} x {len(sol.psi)} = {nodes} nodes, horizon {sol.horizon:.2f} s, "
           f"solve {sol.wall:.1f} s wall (with JIT compilation)", flush=True)
 
-    states = hj.sample_states(kept, a.per_band, a.seed)
+    if a.states_from is None:
+        states = hj.sample_states(kept, a.per_band, a.seed)
+    else:
+        other = {k: np.asarray(v) for k, v in json.loads(a.states_from.read_text())["states"].items()}
+        band = np.full(len(other["r"]), -1)
+        for i, (lo, hi) in enumerate(kept):
+            band[(other["r"] >= lo) & (other["r"] < hi)] = i
+        states = {k: v[band >= 0] for k, v in other.items()}
+        states["band"] = band[band >= 0]
     ours_t0 = time.perf_counter()
     ours = hj.rgfacl_values(states["x"], states["y"], states["psi"], level=level, cache_dir=a.cache_dir)
     ours_wall = time.perf_counter() - ours_t0
     theirs = sol.at(states["x"], states["y"], states["psi"])
     rows = hj.band_table(states, theirs, ours, kept)
 
+    where = f"the states of {a.states_from}" if a.states_from else f"{a.per_band} states per band (seed {a.seed})"
     print(f"\nrgfacl level {a.level} (upper value) minus hj, box half-width {a.half_width} m, "
-          f"step {a.spacing} m, {a.n_psi} headings; {a.per_band} states per band (seed {a.seed})")
-    print("| band (m) | states | hj beyond horizon | mean abs (s) | p90 abs (s) | max abs (s) | mean signed (s) |")
-    print("|---|---|---|---|---|---|---|")
+          f"step {a.spacing} m, {a.n_psi} headings; {where}")
+    print("| band (m) | states | hj beyond horizon | mean abs (s) | p90 abs (s) | max abs (s) | mean signed (s) "
+          "| median signed (s) |")
+    print("|---|---|---|---|---|---|---|---|")
     for r in rows:
         print(f"| {r['lo']:g}-{r['hi']:g} | {r['n']:.0f} | {r['hj_beyond']:.0f} | {r['mean_abs']:.3f} | "
-              f"{r['p90_abs']:.3f} | {r['max_abs']:.3f} | {r['mean_signed']:+.3f} |")
+              f"{r['p90_abs']:.3f} | {r['max_abs']:.3f} | {r['mean_signed']:+.3f} | {r['median_signed']:+.3f} |")
     if dropped:
         print(f"(left out, within {a.margin} m of the box edge: {', '.join(f'{lo:g}-{hi:g}' for lo, hi in dropped)})")
 
@@ -97,7 +109,8 @@ def main(argv: list[str] | None = None) -> int:
         a.out.parent.mkdir(parents=True, exist_ok=True)
         a.out.write_text(json.dumps({
             "settings": {**sol.settings, "horizon": sol.horizon, "level": str(a.level), "seed": a.seed,
-                         "per_band": a.per_band, "margin": a.margin, "nodes": nodes},
+                         "per_band": a.per_band, "margin": a.margin,
+                         "states_from": None if a.states_from is None else str(a.states_from), "nodes": nodes},
             "wall": {"hj_solve": sol.wall, "rgfacl_values": ours_wall, "total": total},
             "bands": rows, "fleeing": fleeing,
             "states": {k: v.tolist() for k, v in states.items()},
