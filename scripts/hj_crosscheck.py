@@ -13,6 +13,12 @@ mean, 90th percentile and largest |rgfacl - hj| and the mean of rgfacl - hj (s).
 closer than --margin (m) to the box edge are left out (the edge's values are wrong). It also
 prints the evader straight ahead and fleeing at 1 and 2 m, against the straight-chase bound
 (d - d_c) / (V_p - V_e). --out writes all of it, the states and both values as JSON.
+
+    .venv-hj/bin/python scripts/hj_crosscheck.py diff A.json B.json
+
+compares two runs' hj values on their common states (the same states: --states-from), per band
+of A: the mean and largest |hj_A - hj_B| (s). Two boxes at one grid step show how far in the
+box edge reaches; two grid steps in one box show the grid's own change.
 """
 
 from __future__ import annotations
@@ -30,7 +36,33 @@ import rgfacl
 from rgfacl import hj
 
 
+def diff(a_path: Path, b_path: Path) -> int:
+    """The ``diff`` command (see the module's docstring)."""
+    a, b = (json.loads(p.read_text()) for p in (a_path, b_path))
+    key = lambda run: list(zip(run["states"]["x"], run["states"]["y"], run["states"]["psi"]))  # noqa: E731
+    hj_b = dict(zip(key(b), b["hj"]))
+    print(f"hj of {a_path} minus hj of {b_path} on their common states")
+    print("| band (m) | common states | both finite | mean abs (s) | max abs (s) | mean signed (s) |")
+    print("|---|---|---|---|---|---|")
+    for i, row in enumerate(a["bands"]):
+        pairs = [(h, hj_b[s]) for s, h, band in zip(key(a), a["hj"], a["states"]["band"])
+                 if band == i and s in hj_b]
+        d = np.array([x - y for x, y in pairs if x is not None and y is not None])
+        if len(d) == 0:
+            print(f"| {row['lo']:g}-{row['hi']:g} | {len(pairs)} | 0 | - | - | - |")
+            continue
+        print(f"| {row['lo']:g}-{row['hi']:g} | {len(pairs)} | {len(d)} | {np.mean(np.abs(d)):.3f} | "
+              f"{np.max(np.abs(d)):.3f} | {np.mean(d):+.3f} |")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    if argv[:1] == ["diff"]:
+        if len(argv) != 3:
+            print("usage: hj_crosscheck.py diff A.json B.json", file=sys.stderr)
+            return 2
+        return diff(Path(argv[1]), Path(argv[2]))
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--half-width", type=float, required=True, help="box half-width (m)")
     ap.add_argument("--spacing", type=float, required=True, help="grid step in x and y (m)")
