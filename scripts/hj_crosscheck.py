@@ -19,6 +19,10 @@ prints the evader straight ahead and fleeing at 1 and 2 m, against the straight-
 compares two runs' hj values on their common states (the same states: --states-from), per band
 of A: the mean and largest |hj_A - hj_B| (s). Two boxes at one grid step show how far in the
 box edge reaches; two grid steps in one box show the grid's own change.
+
+    .venv-hj/bin/python scripts/hj_crosscheck.py rescore A.json LEVEL [CACHE_DIR]
+
+prints A's table again against rgfacl's values at another grid level (no hj solve).
 """
 
 from __future__ import annotations
@@ -56,8 +60,39 @@ def diff(a_path: Path, b_path: Path) -> int:
     return 0
 
 
+def print_table(rows: list[dict[str, float]]) -> None:
+    """The per-band table of :func:`rgfacl.hj.band_table` rows, as markdown."""
+    print("| band (m) | states | hj beyond horizon | mean abs (s) | p90 abs (s) | max abs (s) | mean signed (s) "
+          "| median signed (s) |")
+    print("|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        print(f"| {r['lo']:g}-{r['hi']:g} | {r['n']:.0f} | {r['hj_beyond']:.0f} | {r['mean_abs']:.3f} | "
+              f"{r['p90_abs']:.3f} | {r['max_abs']:.3f} | {r['mean_signed']:+.3f} | {r['median_signed']:+.3f} |")
+
+
+def rescore(path: Path, level: str, cache_dir: str | None) -> int:
+    """The ``rescore`` command (see the module's docstring)."""
+    run = json.loads(path.read_text())
+    states = {k: np.asarray(v) for k, v in run["states"].items()}
+    theirs = np.array([math.inf if v is None else v for v in run["hj"]])
+    lvl: int | str = int(level) if level.isdigit() else level
+    ours = hj.rgfacl_values(states["x"], states["y"], states["psi"], level=lvl, cache_dir=cache_dir)
+    bands = [(b["lo"], b["hi"]) for b in run["bands"]]
+    print(f"rgfacl level {level} (upper value) minus the hj values of {path}")
+    print_table(hj.band_table(states, theirs, ours, bands))
+    for d in (1.0, 2.0):
+        o = float(rgfacl.game_value((0, 0, 0), (d, 0, 0), level=lvl, cache_dir=cache_dir, quiet=True))
+        print(f"evader {d:g} m straight ahead, fleeing: rgfacl level {level} {o:.3f} s")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
+    if argv[:1] == ["rescore"]:
+        if len(argv) not in (3, 4):
+            print("usage: hj_crosscheck.py rescore A.json LEVEL [CACHE_DIR]", file=sys.stderr)
+            return 2
+        return rescore(Path(argv[1]), argv[2], argv[3] if len(argv) == 4 else None)
     if argv[:1] == ["diff"]:
         if len(argv) != 3:
             print("usage: hj_crosscheck.py diff A.json B.json", file=sys.stderr)
@@ -117,12 +152,7 @@ def main(argv: list[str] | None = None) -> int:
     where = f"the states of {a.states_from}" if a.states_from else f"{a.per_band} states per band (seed {a.seed})"
     print(f"\nrgfacl level {a.level} (upper value) minus hj, box half-width {a.half_width} m, "
           f"step {a.spacing} m, {a.n_psi} headings; {where}")
-    print("| band (m) | states | hj beyond horizon | mean abs (s) | p90 abs (s) | max abs (s) | mean signed (s) "
-          "| median signed (s) |")
-    print("|---|---|---|---|---|---|---|---|")
-    for r in rows:
-        print(f"| {r['lo']:g}-{r['hi']:g} | {r['n']:.0f} | {r['hj_beyond']:.0f} | {r['mean_abs']:.3f} | "
-              f"{r['p90_abs']:.3f} | {r['max_abs']:.3f} | {r['mean_signed']:+.3f} | {r['median_signed']:+.3f} |")
+    print_table(rows)
     if dropped:
         print(f"(left out, within {a.margin} m of the box edge: {', '.join(f'{lo:g}-{hi:g}' for lo, hi in dropped)})")
 
