@@ -20,8 +20,9 @@
 # 6. the Ray backend check: .venv-ray gets Ray and the wheel, and runs test_sweep_ray.py
 #    (RGFACL_RAY_CHECK=0|1|auto as RGFACL_FLL_CHECK);
 # 7. the hj-reachability cross-check of rgfacl.game_value: .venv-hj gets the extra rgfacl[hj]
-#    (python/requirements-hj.txt: hj-reachability, jax on the CPU, about 860 MB; a first install
-#    took 201 s here) and the wheel, and runs python/tests/test_hj.py (57 s, 37 s of CPU, here).
+#    (python/requirements-hj.txt: hj-reachability, jax on the CPU, about 860 MB; a new venv took
+#    201 s with a cold pip cache, 54 s with a warm one) and the wheel, and runs
+#    python/tests/test_hj.py (about 1 minute, 37 s of CPU).
 #    RGFACL_HJ_CHECK=0|1|auto as RGFACL_FLL_CHECK.
 set -euo pipefail
 cd "$(dirname "$0")/.."
