@@ -21,7 +21,9 @@ environments and plots.
   and an evader pose, from grids solved on first use and cached (``rgfacl value``;
   ``docs/optimal.md``); :func:`game_value_slice` the value over a plane slice, and
   :class:`OptimalPlayer` either side's optimal strategy (``"optimal"`` as a strategy name in
-  :func:`play`, the run configuration's ``[evader]`` and the Gymnasium environment).
+  :func:`play`, the run configuration's ``[evader]`` and the Gymnasium environment);
+  :mod:`rgfacl.hj` solves the same game's capture time independently with hj-reachability, as
+  a cross-check (``pip install 'rgfacl[hj]'``).
 - :mod:`rgfacl.stats` -- Wilson and t intervals, exact McNemar and paired t tests, Holm.
 - :func:`sweep` -- ``rgfacl sweep``: a grid of run configurations, locally or on a Ray cluster
   (``backend="ray"``, ``pip install 'rgfacl[ray]'``); the rows as a list of dicts
