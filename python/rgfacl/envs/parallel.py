@@ -1,5 +1,5 @@
 """Game 3 of the paper (both robots learn) as a PettingZoo ``ParallelEnv``, a thin class over the
-Rust game ``rgfacl._core.Game``."""
+Rust environment ``rgfacl._core.GameEnv`` (both robots steered by the agents: ``step_both``)."""
 
 from __future__ import annotations
 

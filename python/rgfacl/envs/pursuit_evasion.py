@@ -1,5 +1,6 @@
 """The pursuit-evasion game of Awheda & Schwartz (2017) as a Gymnasium environment
-(``rgfacl/PursuitEvasion-v0``), a thin class over the Rust game ``rgfacl._core.Game``."""
+(``rgfacl/PursuitEvasion-v0``), a thin class over the Rust environment ``rgfacl._core.GameEnv``
+(the start sampler, truncation and checks of every environment here)."""
 
 from __future__ import annotations
 
@@ -62,8 +63,11 @@ class PursuitEvasionEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
 
     The pursuer at its configured pose ($(0, 0)$, heading 0); the evader with heading 0 at
     ``options["evader_start"]`` if given to ``reset``, otherwise at a point drawn uniformly from
-    the square $[-R, R]^2$ (``start_range`` $R$) from the environment's ``np_random``, redrawn
-    while closer than ``min_start_distance`` to the pursuer.
+    the square $[-R, R]^2$ (``start_range`` $R$), redrawn while closer than
+    ``min_start_distance`` to the pursuer. The drawing is Rust's (``rgfacl._core.GameEnv``, the
+    one sampler of every environment here) from numpy's stream: ``reset(seed=s)`` draws exactly
+    what ``np.random.default_rng(s).uniform(-R, R, size=2)`` would, as ``np_random`` seeded with
+    ``s`` did before.
 
     ## Episode End
 

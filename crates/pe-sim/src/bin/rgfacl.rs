@@ -11,6 +11,8 @@
 
 #[path = "rgfacl/optimal.rs"]
 mod optimal;
+#[path = "rgfacl/sweep.rs"]
+mod sweep;
 
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
@@ -60,7 +62,7 @@ enum Command {
     Baird(BairdArgs),
     /// Train and score every point of a grid of run configurations (docs/sweep.md): rows per
     /// point, learner and start set in DIR/rows.csv and DIR/rows.json.
-    Sweep(SweepArgs),
+    Sweep(sweep::SweepArgs),
     /// Play one noise-free game with a saved controller (`controllers/<algo>_trial<NN>.json`
     /// of a run folder) as the pursuer (and, game 3, its learned evader).
     Eval(EvalArgs),
@@ -172,43 +174,6 @@ fn run_baird_cmd(args: BairdArgs) -> Result<()> {
     };
     let run = fuzzy_core::baird::run(&settings)?;
     print_out(args.json, &run, || run.render_text())
-}
-
-#[derive(Debug, Args)]
-#[command(group(clap::ArgGroup::new("folder").required(true).args(["out", "resume"])))]
-struct SweepArgs {
-    /// The grid file: `[sweep]` (what each point runs), `[grid]` (full product of dotted config
-    /// keys) or `[[points]]` (listed points), optional `[base]` or `base = FILE`
-    /// [default with --resume: the folder's grid.toml].
-    #[arg(long, value_name = "GRID.toml")]
-    grid: Option<PathBuf>,
-
-    /// Output folder: manifest.json, grid.toml, then rows.json, rows.csv, games.csv; a folder
-    /// holding anything but this same sweep is refused unless --force.
-    #[arg(long, value_name = "DIR", conflicts_with = "resume")]
-    out: Option<PathBuf>,
-
-    /// Clear the output folder first, whatever it holds.
-    #[arg(long, requires = "out", conflicts_with = "resume")]
-    force: bool,
-
-    /// Continue the interrupted sweep in DIR (same grid, --trials, --seed and version) from
-    /// the trials it finished, those of unfinished points included; the finished folder is
-    /// the same, byte for byte, as an uninterrupted sweep's.
-    #[arg(long, value_name = "DIR")]
-    resume: Option<PathBuf>,
-
-    /// Trials per learner and point instead of the grid's.
-    #[arg(long, value_name = "N", value_parser = parse_count)]
-    trials: Option<usize>,
-
-    /// Run seed instead of the grid's; trial k is seeded from (seed, k) at every point.
-    #[arg(long, value_name = "S")]
-    seed: Option<u64>,
-
-    /// No progress bar and no notes on stderr.
-    #[arg(long)]
-    quiet: bool,
 }
 
 /// Flags every command shares.
@@ -737,42 +702,6 @@ fn run_export_cmd(args: ExportArgs) -> Result<()> {
     Ok(())
 }
 
-fn run_sweep_cmd(args: SweepArgs) -> Result<()> {
-    use pe_sim::experiment::sweep::{run_sweep, SweepError, SweepRequest};
-    let (dir, mode) = match (args.resume, args.out) {
-        (Some(dir), _) => (dir, FolderMode::Resume),
-        (None, Some(dir)) if args.force => (dir, FolderMode::Force),
-        (None, Some(dir)) => (dir, FolderMode::New),
-        (None, None) => unreachable!("clap requires --out or --resume"),
-    };
-    let grid = args.grid.unwrap_or_else(|| dir.join("grid.toml"));
-    let mut req = SweepRequest::from_file(&grid)?;
-    req.trials = args.trials;
-    req.seed = args.seed;
-    let plan = req.resolve()?;
-    let bar = progress_bar(plan.total_episodes(), "episodes", args.quiet);
-    let tick = || bar.inc(1);
-    let control = Control::new(&tick).with_cancel(&CANCEL).with_folder(mode);
-    let run = run_sweep(&plan, &dir, mode, &control);
-    bar.finish_and_clear();
-    let run = match run {
-        Err(SweepError::Experiment(e)) => return Err(stopped(e, &dir)),
-        run => run?,
-    };
-    if !args.quiet {
-        let trials = plan.len() * plan.algorithms.len() * plan.trials;
-        eprintln!(
-            "{} points, {} rows; {} of {trials} trials trained now, {} resumed: wrote {}",
-            plan.len(),
-            run.points.iter().map(|p| p.rows.len()).sum::<usize>(),
-            trials - run.resumed_trials,
-            run.resumed_trials,
-            dir.display()
-        );
-    }
-    Ok(())
-}
-
 /// clap's message on one line, without its usage and help hints.
 fn clap_one_line(e: &clap::Error) -> String {
     let rendered = e.render().to_string();
@@ -812,7 +741,7 @@ fn main() -> ExitCode {
         Command::Eval(args) => run_eval_cmd(args),
         Command::Export(args) => run_export_cmd(args),
         Command::Baird(args) => run_baird_cmd(args),
-        Command::Sweep(args) => run_sweep_cmd(args),
+        Command::Sweep(args) => sweep::run_sweep_cmd(args),
         Command::Value(args) => optimal::run_value_cmd(args),
         Command::Optimal(args) => optimal::run_optimal_cmd(args),
     };

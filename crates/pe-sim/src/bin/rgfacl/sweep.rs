@@ -1,0 +1,82 @@
+//! `rgfacl sweep`: its flags and the command (`pe_sim::experiment::sweep`, docs/sweep.md).
+
+use std::path::PathBuf;
+
+use anyhow::Result;
+use clap::Args;
+use pe_sim::control::{Control, FolderMode};
+
+use super::{parse_count, progress_bar, stopped, CANCEL};
+
+#[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("folder").required(true).args(["out", "resume"])))]
+pub(crate) struct SweepArgs {
+    /// The grid file: `[sweep]` (what each point runs), `[grid]` (full product of dotted config
+    /// keys) or `[[points]]` (listed points), optional `[base]` or `base = FILE`
+    /// [default with --resume: the folder's grid.toml].
+    #[arg(long, value_name = "GRID.toml")]
+    grid: Option<PathBuf>,
+
+    /// Output folder: manifest.json, grid.toml, then rows.json, rows.csv, games.csv; a folder
+    /// holding anything but this same sweep is refused unless --force.
+    #[arg(long, value_name = "DIR", conflicts_with = "resume")]
+    out: Option<PathBuf>,
+
+    /// Clear the output folder first, whatever it holds.
+    #[arg(long, requires = "out", conflicts_with = "resume")]
+    force: bool,
+
+    /// Continue the interrupted sweep in DIR (same grid, --trials, --seed and version) from
+    /// the trials it finished, those of unfinished points included; the finished folder is
+    /// the same, byte for byte, as an uninterrupted sweep's.
+    #[arg(long, value_name = "DIR")]
+    resume: Option<PathBuf>,
+
+    /// Trials per learner and point instead of the grid's.
+    #[arg(long, value_name = "N", value_parser = parse_count)]
+    trials: Option<usize>,
+
+    /// Run seed instead of the grid's; trial k is seeded from (seed, k) at every point.
+    #[arg(long, value_name = "S")]
+    seed: Option<u64>,
+
+    /// No progress bar and no notes on stderr.
+    #[arg(long)]
+    quiet: bool,
+}
+
+pub(crate) fn run_sweep_cmd(args: SweepArgs) -> Result<()> {
+    use pe_sim::experiment::sweep::{run_sweep, SweepError, SweepRequest};
+    let (dir, mode) = match (args.resume, args.out) {
+        (Some(dir), _) => (dir, FolderMode::Resume),
+        (None, Some(dir)) if args.force => (dir, FolderMode::Force),
+        (None, Some(dir)) => (dir, FolderMode::New),
+        (None, None) => unreachable!("clap requires --out or --resume"),
+    };
+    let grid = args.grid.unwrap_or_else(|| dir.join("grid.toml"));
+    let mut req = SweepRequest::from_file(&grid)?;
+    req.trials = args.trials;
+    req.seed = args.seed;
+    let plan = req.resolve()?;
+    let bar = progress_bar(plan.total_episodes(), "episodes", args.quiet);
+    let tick = || bar.inc(1);
+    let control = Control::new(&tick).with_cancel(&CANCEL).with_folder(mode);
+    let run = run_sweep(&plan, &dir, mode, &control);
+    bar.finish_and_clear();
+    let run = match run {
+        Err(SweepError::Experiment(e)) => return Err(stopped(e, &dir)),
+        run => run?,
+    };
+    if !args.quiet {
+        let trials = plan.len() * plan.algorithms.len() * plan.trials;
+        eprintln!(
+            "{} points, {} rows; {} of {trials} trials trained now, {} resumed: wrote {}",
+            plan.len(),
+            run.points.iter().map(|p| p.rows.len()).sum::<usize>(),
+            trials - run.resumed_trials,
+            run.resumed_trials,
+            dir.display()
+        );
+    }
+    Ok(())
+}
