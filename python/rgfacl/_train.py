@@ -104,8 +104,11 @@ def train(
     -------
     dict
         The binary's ``--json`` output, key for key and value for value: ``game, episodes, steps,
-        trials, seed`` and ``rows`` (one dict per start: ``algorithm, start, capture_rate,
-        mean_capture_time, capture_time_sd_population, captures, runs, mean_min_distance``). Then ``text``
+        trials, seed`` and ``rows`` (one dict per start: ``algorithm, start``, then the summary
+        of its games that every command shares, each named by its estimator: ``games, captures,
+        capture_rate, capture_rate_lo, capture_rate_hi, mean_capture_time,
+        capture_time_sd_population, capture_time_sd_sample, capture_time_lo, capture_time_hi,
+        mean_min_distance``; ``paper`` where the paper has the cell). Then ``text``
         (the binary's table), ``curves`` (``{algo: {"capture_time", "return", "mean_abs_td",
         "steps", "captured"}}``, arrays of shape ``(trials, episodes)``, ``capture_time`` NaN
         without capture), ``trial_rows`` (one dict per trial and start, the columns of

@@ -167,7 +167,7 @@ fn train_game3_is_identical_across_thread_counts() {
     assert_eq!(fa, fb);
     let v: serde_json::Value = serde_json::from_str(&a).unwrap();
     assert_eq!(v["rows"][0]["start"], serde_json::json!([-10.0, -10.0]));
-    assert_eq!(v["rows"][0]["runs"], 3);
+    assert_eq!(v["rows"][0]["games"], 3);
     assert!(v.get("table").is_none());
 }
 

@@ -10,6 +10,7 @@
 //! | [`runner`] | the runners: plans in, results out ([`run_play`], [`run_train`], [`run_table`], [`run_figure`], [`run_all`], [`run_reproduce`]) |
 //! | [`results`] | what `--json` prints ([`TableResult`], [`FigureResult`], [`AllResult`]) and how a cell is aggregated |
 //! | [`records`] | per-trial records: evaluation games, learning curves, checkpoints |
+//! | [`summary`] | one summary of evaluation games for every command, each statistic named by its estimator ([`summary::CaptureSummary`]) |
 //! | [`folder`] | the run folder and its files |
 //! | [`report`] | text and markdown rendering, `REPORT.md` |
 //! | [`sweep`] | `rgfacl sweep`: grids of run configurations, one row per point, learner and start set ([`sweep::SweepRequest`], [`sweep::run_sweep`]) |
@@ -34,6 +35,7 @@ pub mod report;
 pub mod request;
 pub mod results;
 pub mod runner;
+pub mod summary;
 pub mod sweep;
 
 pub use catalogue::{

@@ -100,7 +100,7 @@ impl TableResult {
                     .row(m, st)
                     .map(|r| {
                         paper.push(r.paper);
-                        format_cell(r.mean_capture_time, r.capture_rate)
+                        format_cell(r.summary.mean_capture_time, r.summary.capture_rate)
                     })
                     .unwrap_or_default();
                 let _ = write!(s, "{cell:<col_w$}");
@@ -138,15 +138,16 @@ impl TableResult {
                     Some(r) => {
                         paper.push(r.paper);
                         let ci = rate_interval(r);
-                        match (r.mean_capture_time, r.capture_time_sd_population) {
-                            (Some(t), Some(sd)) if r.runs > 1 => format!(
+                        let c = &r.summary;
+                        match (c.mean_capture_time, c.capture_time_sd_population) {
+                            (Some(t), Some(sd)) if c.games > 1 => format!(
                                 "{t:.2} ± {sd:.2}, {:.0}% ({}/{}{ci})",
-                                r.capture_rate * 100.0,
-                                r.captures,
-                                r.runs
+                                c.capture_rate * 100.0,
+                                c.captures,
+                                c.games
                             ),
-                            (None, _) if r.runs > 1 => format!("No capture (0/{}{ci})", r.runs),
-                            (t, _) => format_cell(t, r.capture_rate),
+                            (None, _) if c.games > 1 => format!("No capture (0/{}{ci})", c.games),
+                            (t, _) => format_cell(t, c.capture_rate),
                         }
                     }
                     None => String::new(),
@@ -172,9 +173,15 @@ impl TableResult {
 /// `; 95 % CI a-b %`: the Wilson score interval of a cell's capture rate, for cells over
 /// several trials.
 fn rate_interval(r: &EvalRow) -> String {
-    match rgfacl_stats::wilson(r.captures as u64, r.runs as u64, rgfacl_stats::Z95) {
-        Ok(i) if r.runs > 1 => format!("; 95% CI {:.0}-{:.0}%", i.lo * 100.0, i.hi * 100.0),
-        _ => String::new(),
+    let c = &r.summary;
+    if c.games > 1 {
+        format!(
+            "; 95% CI {:.0}-{:.0}%",
+            c.capture_rate_lo * 100.0,
+            c.capture_rate_hi * 100.0
+        )
+    } else {
+        String::new()
     }
 }
 

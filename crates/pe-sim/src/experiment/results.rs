@@ -6,28 +6,21 @@ use serde::Serialize;
 
 use super::catalogue::{Method, PaperCell};
 use super::records::Records;
+use super::summary::{CaptureSummary, Outcome};
 use crate::paper::PaperGame;
 use crate::play::{PathRow, PlayResult};
 
-/// One table cell as we measured it: a method from one start, over the trials.
+/// One table cell as we measured it: a method from one start, over the trials (one evaluation
+/// game per trial; one game for the deterministic classical strategy).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct EvalRow {
     /// The method.
     pub algorithm: Method,
     /// The evader start $(x, y)$ (m).
     pub start: [f64; 2],
-    /// Captures / runs.
-    pub capture_rate: f64,
-    /// Mean capture time over the runs that captured (s); `None` if none did.
-    pub mean_capture_time: Option<f64>,
-    /// Population standard deviation of those capture times (s); `None` if none captured.
-    pub capture_time_sd_population: Option<f64>,
-    /// Runs that captured.
-    pub captures: usize,
-    /// Runs: the trials, or 1 for the (deterministic) classical strategy.
-    pub runs: usize,
-    /// Mean over the runs of the smallest distance reached (m).
-    pub mean_min_distance: f64,
+    /// The games' summary (its fields are this row's, each named by its estimator).
+    #[serde(flatten)]
+    pub summary: CaptureSummary,
     /// The paper's cell, where it reports one.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub paper: Option<PaperCell>,
@@ -162,32 +155,11 @@ pub(crate) fn eval_row<'a>(
     games: impl IntoIterator<Item = &'a PlayResult>,
     paper: Option<PaperCell>,
 ) -> EvalRow {
-    let (mut runs, mut min_d) = (0usize, 0.0);
-    let mut times = Vec::new();
-    for g in games {
-        runs += 1;
-        min_d += g.min_distance;
-        if let Some(t) = g.capture_time {
-            times.push(t);
-        }
-    }
-    let n = times.len();
-    let mean = (n > 0).then(|| times.iter().sum::<f64>() / n as f64);
-    let std =
-        mean.map(|m| (times.iter().map(|t| (t - m) * (t - m)).sum::<f64>() / n as f64).sqrt());
+    let outcomes: Vec<Outcome> = games.into_iter().map(Outcome::from).collect();
     EvalRow {
         algorithm: method,
         start: [start.0, start.1],
-        capture_rate: if runs > 0 {
-            n as f64 / runs as f64
-        } else {
-            0.0
-        },
-        mean_capture_time: mean,
-        capture_time_sd_population: std,
-        captures: n,
-        runs,
-        mean_min_distance: if runs > 0 { min_d / runs as f64 } else { 0.0 },
+        summary: CaptureSummary::of(&outcomes),
         paper,
     }
 }

@@ -57,12 +57,13 @@ fn cells_aggregate_captured_trials_only() {
         game(None, 1.0),
         game(Some(12.0), 0.07),
     ];
-    let r = eval_row(Method::Rgfacl, (1.0, 2.0), &g, None);
-    assert_eq!((r.captures, r.runs), (2, 3));
+    let r = eval_row(Method::Rgfacl, (1.0, 2.0), &g, None).summary;
+    assert_eq!((r.captures, r.games), (2, 3));
     assert_eq!(r.capture_rate, 2.0 / 3.0);
     assert_eq!(r.mean_capture_time, Some(11.0));
     assert_eq!(r.capture_time_sd_population, Some(1.0));
-    let none = eval_row(Method::Facl, (1.0, 2.0), &g[1..2], None);
+    assert_eq!(r.capture_time_sd_sample, Some(2f64.sqrt()));
+    let none = eval_row(Method::Facl, (1.0, 2.0), &g[1..2], None).summary;
     assert_eq!(
         (none.mean_capture_time, none.capture_time_sd_population),
         (None, None)

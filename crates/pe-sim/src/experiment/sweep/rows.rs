@@ -8,34 +8,8 @@ use serde::{Deserialize, Serialize, Serializer};
 
 use crate::experiment::catalogue::Method;
 pub use crate::experiment::records::{GameRow, StartSet};
-use crate::play::PlayResult;
-
-/// 95 % Wilson score interval of `k` successes in `n` trials ([`rgfacl_stats::wilson`]);
-/// `(0, 1)` for `n = 0`.
-fn wilson95(k: usize, n: usize) -> (f64, f64) {
-    match rgfacl_stats::wilson(k as u64, n as u64, rgfacl_stats::Z95) {
-        Ok(i) => (i.lo, i.hi),
-        Err(_) => (0.0, 1.0),
-    }
-}
-
-/// Mean, sample standard deviation and 95 % t interval of `xs` ([`rgfacl_stats::mean_interval`]):
-/// `None`s where undefined (no values; one value for the deviation and the interval).
-fn mean_interval(xs: &[f64]) -> (Option<f64>, Option<f64>, Option<(f64, f64)>) {
-    match xs {
-        [] => (None, None, None),
-        [x] => (Some(*x), None, None),
-        _ => match rgfacl_stats::mean_interval(xs, 0.95) {
-            Ok(m) => (
-                Some(m.mean),
-                Some(m.sd),
-                Some((m.interval.lo, m.interval.hi)),
-            ),
-            // Only for non-finite values, which capture times never are.
-            Err(_) => (None, None, None),
-        },
-    }
-}
+use crate::experiment::summary::CaptureSummary;
+pub use crate::experiment::summary::Outcome;
 
 /// A grid axis and its value at one point.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -48,7 +22,7 @@ pub struct Param {
 }
 
 /// One (point, method, start set) summary row. Column meanings: `docs/sweep.md`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SweepRow {
     /// `rgfacl`, `qlfis`, `facl`, or `classical`.
     pub algorithm: String,
@@ -56,32 +30,16 @@ pub struct SweepRow {
     pub starts: StartSet,
     /// Trials (1 for the deterministic classical pursuer).
     pub trials: usize,
-    /// Evaluation games: trials x starts.
-    pub games: usize,
-    /// Games that ended in capture.
-    pub captures: usize,
-    /// captures / games.
-    pub capture_rate: f64,
-    /// Lower end of the 95 % Wilson interval of the capture rate.
-    pub capture_rate_lo: f64,
-    /// Upper end of it.
-    pub capture_rate_hi: f64,
-    /// Mean capture time over the capturing games (s).
-    pub mean_capture_time: Option<f64>,
-    /// Sample standard deviation of those times (s).
-    pub capture_time_sd_sample: Option<f64>,
-    /// Lower end of the 95 % t interval of the mean capture time (s).
-    pub capture_time_lo: Option<f64>,
-    /// Upper end of it (s).
-    pub capture_time_hi: Option<f64>,
-    /// Mean over the games of the smallest distance reached (m).
-    pub mean_min_distance: f64,
+    /// The games' summary (trials x starts games; its fields are this row's, each named by its
+    /// estimator).
+    #[serde(flatten)]
+    pub summary: CaptureSummary,
     /// Captures of each trial, in trial order (paired comparisons between learners and points).
     pub trial_captures: Vec<usize>,
 }
 
 /// One point's result: its rows and games.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct PointResult {
     /// The point's index.
     pub point: usize,
@@ -104,72 +62,50 @@ struct FlatRow<'a> {
 impl Serialize for FlatRow<'_> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         use serde::ser::SerializeMap;
-        let row = serde_json::to_value(self.row).map_err(serde::ser::Error::custom)?;
         let mut m = s.serialize_map(None)?;
         m.serialize_entry("point", &self.point)?;
         for p in self.params {
             m.serialize_entry(&p.key, &p.value)?;
         }
-        // The row's fields in declaration order (serde_json keeps struct field order when it
-        // writes, but its `Value` map may not: so go through the struct's own order).
-        for (k, v) in row_fields(&row) {
-            m.serialize_entry(k, v)?;
+        // The row's fields in its own serialisation order.
+        for (k, v) in ordered_fields(self.row) {
+            m.serialize_entry(&k, &v)?;
         }
         m.end()
     }
 }
 
-/// The fields of a struct that derives `Deserialize`, in declaration order: the names its
-/// derived `deserialize_struct` call hands to the deserializer. So the columns of `rows.csv`
-/// come from [`SweepRow`] itself, not from a list kept by hand beside it.
-fn struct_fields<T: serde::de::DeserializeOwned>() -> &'static [&'static str] {
-    use serde::de::{Error, Visitor};
-    use std::cell::Cell;
+/// `v`'s fields in the order its `Serialize` writes them (flattened fields in place), with
+/// their values: the columns of `rows.csv` and the keys of `rows.json` come from [`SweepRow`]
+/// itself, not from a list kept by hand beside it.
+fn ordered_fields<T: Serialize>(v: &T) -> Vec<(String, serde_json::Value)> {
+    use serde::de::{MapAccess, Visitor};
 
-    #[derive(Debug)]
-    struct Stop;
-    impl std::fmt::Display for Stop {
-        fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-            f.write_str("field names read")
+    struct Fields(Vec<(String, serde_json::Value)>);
+    struct FieldsVisitor;
+    impl<'de> Visitor<'de> for FieldsVisitor {
+        type Value = Fields;
+        fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+            f.write_str("an object")
+        }
+        fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Fields, A::Error> {
+            let mut out = Vec::new();
+            while let Some(entry) = map.next_entry::<String, serde_json::Value>()? {
+                out.push(entry);
+            }
+            Ok(Fields(out))
         }
     }
-    impl std::error::Error for Stop {}
-    impl Error for Stop {
-        fn custom<M: std::fmt::Display>(_: M) -> Self {
-            Stop
+    impl<'de> Deserialize<'de> for Fields {
+        fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            d.deserialize_map(FieldsVisitor)
         }
     }
-    struct Names<'a>(&'a Cell<&'static [&'static str]>);
-    impl<'de> serde::Deserializer<'de> for Names<'_> {
-        type Error = Stop;
-        fn deserialize_any<V: Visitor<'de>>(self, _: V) -> Result<V::Value, Stop> {
-            Err(Stop)
-        }
-        fn deserialize_struct<V: Visitor<'de>>(
-            self,
-            _: &'static str,
-            fields: &'static [&'static str],
-            _: V,
-        ) -> Result<V::Value, Stop> {
-            self.0.set(fields);
-            Err(Stop)
-        }
-        serde::forward_to_deserialize_any! {
-            bool i8 i16 i32 i64 i128 u8 u16 u32 u64 u128 f32 f64 char str string bytes
-            byte_buf option unit unit_struct newtype_struct seq tuple tuple_struct map enum
-            identifier ignored_any
-        }
-    }
-    let names = Cell::new(&[][..]);
-    let _ = T::deserialize(Names(&names));
-    names.get()
-}
-
-/// `row`'s fields (its JSON `v`) in [`SweepRow`]'s declaration order.
-fn row_fields(v: &serde_json::Value) -> impl Iterator<Item = (&'static str, &serde_json::Value)> {
-    struct_fields::<SweepRow>()
-        .iter()
-        .map(move |k| (*k, v.get(*k).unwrap_or(&serde_json::Value::Null)))
+    // Writing JSON text keeps the serialisation order (a `serde_json::Value` map would sort).
+    serde_json::to_string(v)
+        .ok()
+        .and_then(|text| serde_json::from_str::<Fields>(&text).ok())
+        .map_or_else(Vec::new, |f| f.0)
 }
 
 /// A JSON value as one CSV field: strings bare, `null` empty, lists space-separated, anything
@@ -187,58 +123,13 @@ fn csv_field(v: &serde_json::Value) -> String {
     }
 }
 
-/// The outcome of one evaluation game, as the rows need it.
-#[derive(Clone, Copy)]
-pub(super) struct Outcome {
-    captured: bool,
-    capture_time: Option<f64>,
-    min_distance: f64,
-}
-
-impl From<&PlayResult> for Outcome {
-    fn from(r: &PlayResult) -> Self {
-        Outcome {
-            captured: r.captured,
-            capture_time: r.capture_time,
-            min_distance: r.min_distance,
-        }
-    }
-}
-
 /// Summary of `per_trial[t][i]` (trial `t`, start `i`).
 pub(super) fn summary(algorithm: &str, starts: StartSet, per_trial: &[Vec<Outcome>]) -> SweepRow {
-    let games = per_trial.iter().map(Vec::len).sum::<usize>();
-    let times: Vec<f64> = per_trial
-        .iter()
-        .flatten()
-        .filter_map(|o| o.capture_time)
-        .collect();
-    let captures = per_trial.iter().flatten().filter(|o| o.captured).count();
-    let (lo, hi) = wilson95(captures, games);
-    let (mean, sd, ci) = mean_interval(&times);
-    let min_d = per_trial
-        .iter()
-        .flatten()
-        .map(|o| o.min_distance)
-        .sum::<f64>();
     SweepRow {
         algorithm: algorithm.to_string(),
         starts,
         trials: per_trial.len(),
-        games,
-        captures,
-        capture_rate: if games > 0 {
-            captures as f64 / games as f64
-        } else {
-            0.0
-        },
-        capture_rate_lo: lo,
-        capture_rate_hi: hi,
-        mean_capture_time: mean,
-        capture_time_sd_sample: sd,
-        capture_time_lo: ci.map(|c| c.0),
-        capture_time_hi: ci.map(|c| c.1),
-        mean_min_distance: if games > 0 { min_d / games as f64 } else { 0.0 },
+        summary: CaptureSummary::of(per_trial.iter().flatten()),
         trial_captures: per_trial
             .iter()
             .map(|t| t.iter().filter(|o| o.captured).count())
@@ -306,16 +197,19 @@ impl SweepRun {
     /// `rows.csv`'s text: the same rows and columns as `rows.json`.
     pub fn rows_csv(&self, axes: &[String]) -> String {
         let mut s = String::new();
-        let mut header: Vec<&str> = vec!["point"];
-        header.extend(axes.iter().map(String::as_str));
-        header.extend(struct_fields::<SweepRow>());
-        let _ = writeln!(s, "{}", csv_line(header.iter().map(|h| h.to_string())));
+        let mut header: Vec<String> = vec!["point".into()];
+        header.extend(axes.iter().cloned());
+        // The row type's own columns (every row has the same).
+        let first = self.points.first().and_then(|p| p.rows.first());
+        header.extend(first.map_or_else(Vec::new, |r| {
+            ordered_fields(r).into_iter().map(|(k, _)| k).collect()
+        }));
+        let _ = writeln!(s, "{}", csv_line(header.into_iter()));
         for p in &self.points {
             for row in &p.rows {
-                let v = serde_json::to_value(row).unwrap_or_default();
                 let fields = std::iter::once(p.point.to_string())
                     .chain(p.params.iter().map(|x| csv_field(&x.value)))
-                    .chain(row_fields(&v).map(|(_, x)| csv_field(x)));
+                    .chain(ordered_fields(row).into_iter().map(|(_, x)| csv_field(&x)));
                 let _ = writeln!(s, "{}", csv_line(fields));
             }
         }
@@ -343,44 +237,34 @@ mod tests {
 
     #[test]
     fn the_columns_are_the_row_types_fields_in_order() {
-        let f = struct_fields::<SweepRow>();
-        assert_eq!(f.len(), 14);
-        assert_eq!(f[0], "algorithm");
-        assert_eq!(f[9], "capture_time_sd_sample");
-        assert_eq!(f[13], "trial_captures");
-        assert_eq!(struct_fields::<GameRow>()[0], "point");
-    }
-
-    #[test]
-    fn wilson_matches_known_values() {
-        // 8 of 10: (0.4902, 0.9433) (Wilson 1927; any textbook table).
-        let (lo, hi) = wilson95(8, 10);
-        assert!(
-            (lo - 0.4902).abs() < 1e-4 && (hi - 0.9433).abs() < 1e-4,
-            "{lo} {hi}"
+        let g = [Outcome {
+            captured: true,
+            capture_time: Some(3.0),
+            min_distance: 0.05,
+        }];
+        let row = summary("rgfacl", StartSet::Evaluation, &[g.to_vec(), g.to_vec()]);
+        let keys: Vec<String> = ordered_fields(&row).into_iter().map(|(k, _)| k).collect();
+        assert_eq!(
+            keys,
+            [
+                "algorithm",
+                "starts",
+                "trials",
+                "games",
+                "captures",
+                "capture_rate",
+                "capture_rate_lo",
+                "capture_rate_hi",
+                "mean_capture_time",
+                "capture_time_sd_population",
+                "capture_time_sd_sample",
+                "capture_time_lo",
+                "capture_time_hi",
+                "mean_min_distance",
+                "trial_captures"
+            ]
         );
-        let (lo, hi) = wilson95(0, 20);
-        assert!(lo == 0.0 && (hi - 0.1611).abs() < 1e-4, "{lo} {hi}");
-        assert_eq!(wilson95(0, 0), (0.0, 1.0));
-    }
-
-    /// The 97.5 % quantile of Student's t with `df` degrees of freedom.
-    fn t975(df: usize) -> f64 {
-        rgfacl_stats::student_t_quantile(0.975, df as f64).unwrap()
-    }
-
-    #[test]
-    fn t_quantile_is_the_students() {
-        assert!((t975(2) - 4.302_652_729_911_275).abs() < 1e-9);
-        assert!((t975(30) - 2.042).abs() < 1e-3);
-        assert!((t975(31) - 2.0395).abs() < 1e-3, "{}", t975(31));
-        assert!((t975(120) - 1.9799).abs() < 1e-3, "{}", t975(120));
-        let (m, sd, ci) = mean_interval(&[1.0, 2.0, 3.0]);
-        assert_eq!((m, sd), (Some(2.0), Some(1.0)));
-        let (lo, hi) = ci.unwrap();
-        assert!(
-            (hi - 2.0 - 4.302_652_729_911_275 / 3f64.sqrt()).abs() < 1e-9
-                && (2.0 - lo - (hi - 2.0)).abs() < 1e-12
-        );
+        assert_eq!(row.trial_captures, [1, 1]);
+        assert_eq!(row.summary.games, 2);
     }
 }
