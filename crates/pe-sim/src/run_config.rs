@@ -175,6 +175,13 @@ impl RunConfig {
         Ok(to_toml(self)?)
     }
 
+    /// [`RunConfig::validate`], and the configuration as the proof of it: whatever holds a
+    /// [`CheckedRunConfig`] relies on the check without repeating it.
+    pub fn checked(self) -> Result<CheckedRunConfig, TrainError> {
+        self.validate()?;
+        Ok(CheckedRunConfig(self))
+    }
+
     /// Check everything once.
     pub fn validate(&self) -> Result<(), TrainError> {
         self.game.validate()?;
@@ -206,5 +213,50 @@ impl RunConfig {
             });
         }
         Ok(())
+    }
+}
+
+/// A [`RunConfig`] that has passed [`RunConfig::validate`]; made only by
+/// [`RunConfig::checked`] (or from the default), so the plans, specs and sweep points that hold
+/// one rely on the check without repeating it. Reads as the configuration (`Deref`) and
+/// serialises as it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(transparent)]
+pub struct CheckedRunConfig(RunConfig);
+
+impl CheckedRunConfig {
+    /// The configuration.
+    pub fn into_inner(self) -> RunConfig {
+        self.0
+    }
+}
+
+impl Default for CheckedRunConfig {
+    /// The defaults, which are valid (a test checks it).
+    fn default() -> Self {
+        CheckedRunConfig(RunConfig::default())
+    }
+}
+
+impl std::ops::Deref for CheckedRunConfig {
+    type Target = RunConfig;
+    fn deref(&self) -> &RunConfig {
+        &self.0
+    }
+}
+
+#[cfg(test)]
+mod checked_tests {
+    use super::*;
+
+    #[test]
+    fn the_defaults_are_valid_and_a_bad_config_is_never_checked() {
+        assert_eq!(
+            RunConfig::default().checked().unwrap(),
+            CheckedRunConfig::default()
+        );
+        let mut bad = RunConfig::default();
+        bad.learner.gamma = 1.5;
+        assert!(bad.checked().is_err());
     }
 }

@@ -36,7 +36,7 @@ use crate::play::{play_controllers, PlayResult};
 use crate::strategy::{Controller, Strategy};
 use crate::strategy_name::StrategyName;
 
-pub use crate::run_config::{FisInit, RunConfig, StartConfig};
+pub use crate::run_config::{CheckedRunConfig, FisInit, RunConfig, StartConfig};
 
 /// Errors of training and evaluation.
 #[derive(Debug, thiserror::Error)]
@@ -124,25 +124,25 @@ impl TrainSpec {
                 expected: "must be a whole number >= 1",
             });
         }
-        config.validate()?;
-        Self::checked(algorithm, game, episodes, steps, config)
+        Self::checked(algorithm, game, episodes, steps, config.checked()?)
             .with_configured_evader(dir, progress)
     }
 
-    /// A spec from values the caller has already checked (a resolved request).
+    /// A spec from a checked configuration and counts the caller has checked (a resolved
+    /// request).
     pub(crate) fn checked(
         algorithm: Algorithm,
         game: PaperGame,
         episodes: usize,
         steps: usize,
-        config: RunConfig,
+        config: CheckedRunConfig,
     ) -> Self {
         TrainSpec {
             algorithm,
             game,
             episodes,
             steps,
-            config,
+            config: config.into_inner(),
             evader: None,
         }
     }

@@ -31,7 +31,7 @@ use crate::config::GameConfig;
 use crate::game::Side;
 use crate::paper::PaperGame;
 use crate::play::PlayError;
-use crate::train::{Policy, RunConfig, TrainSpec};
+use crate::train::{CheckedRunConfig, Policy, RunConfig, TrainSpec};
 
 /// The run seed when none is given.
 pub const DEFAULT_SEED: u64 = 1;
@@ -458,15 +458,15 @@ impl TrainRequest {
         for &s in &eval_starts {
             check_start("eval_starts", s)?;
         }
-        self.config.validate()?;
-        if self.config.evader.strategy == Some(crate::strategy_name::StrategyName::Optimal)
+        let config = self.config.checked()?;
+        if config.evader.strategy == Some(crate::strategy_name::StrategyName::Optimal)
             && game != PaperGame::Three
         {
             // The starts are checked against the level before its grid is solved.
-            let p = &self.config.game.pursuer;
+            let p = &config.game.pursuer;
             for &(x, y) in &eval_starts {
                 crate::optimal::OptimalPlayer::level_covers(
-                    &self.config.evader.optimal_level,
+                    &config.evader.optimal_level,
                     Side::Evader,
                     fuzzy_core::math::hypot(x - p.x, y - p.y),
                     &format!("the evaluation start ({x}, {y})"),
@@ -474,7 +474,7 @@ impl TrainRequest {
                 .map_err(PlayError::from)?;
             }
         }
-        let spec = TrainSpec::checked(algorithm, game, episodes, steps, self.config)
+        let spec = TrainSpec::checked(algorithm, game, episodes, steps, config)
             .with_configured_evader(dir, progress)?;
         let cfg = &spec.config().game;
         for &s in &eval_starts {
@@ -587,8 +587,8 @@ impl ReproduceRequest {
                 count_in(what, v, limit)?;
             }
         }
-        self.config.validate()?;
-        if let Some(name) = self.config.evader.strategy {
+        let config = self.config.checked()?;
+        if let Some(name) = config.evader.strategy {
             return Err(crate::optimal::OptimalError::Unsupported(format!(
                 "reproduce plays the paper's evaders; [evader] strategy = {name:?} is for train \
                  (remove the [evader] section)"
@@ -603,7 +603,7 @@ impl ReproduceRequest {
                 trials: self.trials,
                 episodes: self.episodes,
                 steps: self.steps,
-                config: self.config,
+                config,
                 _sealed: Sealed,
             },
         })
@@ -623,8 +623,8 @@ pub struct RunOptions {
     pub episodes: Option<usize>,
     /// Steps per episode instead of the paper's.
     pub steps: Option<usize>,
-    /// The run configuration.
-    pub config: RunConfig,
+    /// The run configuration, checked.
+    pub config: CheckedRunConfig,
     _sealed: Sealed,
 }
 

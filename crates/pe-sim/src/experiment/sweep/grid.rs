@@ -22,7 +22,7 @@ use crate::experiment::request::{
 };
 use crate::paper::PaperGame;
 use crate::toml_text::describe_error;
-use crate::train::RunConfig;
+use crate::train::{CheckedRunConfig, RunConfig};
 
 /// Validation starts per point when the grid does not say (the historical search used 12).
 pub const DEFAULT_VALIDATION_STARTS: usize = 12;
@@ -100,7 +100,7 @@ pub struct SweepPoint {
     /// The dotted keys this point sets, in grid order.
     pub overrides: Vec<(String, toml::Value)>,
     /// The base configuration with the overrides applied, checked.
-    pub config: RunConfig,
+    pub config: CheckedRunConfig,
     /// The value of every grid axis in `config` (JSON), in axis order.
     pub params: Vec<Param>,
 }
@@ -407,7 +407,7 @@ impl SweepRequest {
             let config: RunConfig = toml::Value::Table(t)
                 .try_into()
                 .map_err(|e: toml::de::Error| fail(crate::toml_text::one_line(e.message())))?;
-            config.validate().map_err(|e| fail(e.to_string()))?;
+            let config = config.checked().map_err(|e| fail(e.to_string()))?;
             if let Some(name) = config.evader.strategy {
                 return Err(fail(format!(
                     "evader.strategy = {name:?}: sweeps play the paper's evaders; the [evader] \
