@@ -23,6 +23,27 @@ pub struct GameEnv {
     inner: pe_sim::env::GameEnv,
 }
 
+/// The spec of the Python constructors' arguments (`GameEnv` and `VecGame` take the same;
+/// `max_steps` defaults to game 2's 3000).
+pub(crate) fn env_spec(
+    config: Option<&GameConfig>,
+    evader: &str,
+    max_steps: Option<&Bound<'_, PyAny>>,
+    start_range: f64,
+    min_start_distance: f64,
+) -> Result<EnvSpec> {
+    Ok(EnvSpec {
+        game: config.map(|c| c.inner.clone()).unwrap_or_default(),
+        evader: parse_strategy(evader)?,
+        max_steps: match max_steps {
+            Some(m) => count(m, "max_steps")?,
+            None => 3000,
+        },
+        start_range,
+        min_start_distance,
+    })
+}
+
 fn step_tuple(o: EnvStep) -> (bool, bool, f64, f64, f64, f64) {
     (
         o.terminated,
@@ -47,16 +68,7 @@ impl GameEnv {
         start_range: f64,
         min_start_distance: f64,
     ) -> Result<Self> {
-        let spec = EnvSpec {
-            game: config.map(|c| c.inner.clone()).unwrap_or_default(),
-            evader: parse_strategy(evader)?,
-            max_steps: match max_steps {
-                Some(m) => count(m, "max_steps")?,
-                None => 3000,
-            },
-            start_range,
-            min_start_distance,
-        };
+        let spec = env_spec(config, evader, max_steps, start_range, min_start_distance)?;
         Ok(GameEnv {
             inner: pe_sim::env::GameEnv::new(spec)?,
         })

@@ -7,7 +7,6 @@
 
 use numpy::{PyArray1, PyUntypedArrayMethods};
 use pe_sim::batch::{BatchGame, StepOut};
-use pe_sim::env::EnvSpec;
 use pyo3::exceptions::PyOverflowError;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
@@ -15,7 +14,6 @@ use pyo3::types::PyTuple;
 use crate::config::GameConfig;
 use crate::convert::{array_out, count, shape_str, ArrayIn};
 use crate::error::{arg, Result};
-use crate::strategy::parse_strategy;
 
 /// `num_envs` pursuit-evasion games stepped together: the caller steers each pursuer, the evader
 /// follows a fixed strategy, an episode ends on capture (terminated) or after `max_steps` steps
@@ -70,17 +68,8 @@ impl VecGame {
         min_start_distance: f64,
     ) -> Result<Self> {
         let n = count(num_envs, "num_envs")?;
-        let max_steps = match max_steps {
-            Some(m) => count(m, "max_steps")?,
-            None => 3000,
-        };
-        let spec = EnvSpec {
-            game: config.map(|c| c.inner.clone()).unwrap_or_default(),
-            evader: parse_strategy(evader)?,
-            max_steps,
-            start_range,
-            min_start_distance,
-        };
+        let spec =
+            crate::env::env_spec(config, evader, max_steps, start_range, min_start_distance)?;
         Ok(VecGame {
             inner: BatchGame::new(spec, n)?,
             out: StepOut::new(n),

@@ -390,6 +390,21 @@ fn remove_temporaries(dir: &Path) -> Result<(), ExperimentError> {
     Ok(())
 }
 
+/// `Ok` if the folder's manifest `old` is of the run `manifest` describes (everything but the
+/// status equal); else the error naming what differs.
+fn same_run(dir: &Path, old: &Manifest, manifest: &Manifest) -> Result<(), ExperimentError> {
+    let diff = old.differences(manifest);
+    if diff.is_empty() {
+        Ok(())
+    } else {
+        Err(ExperimentError::ResumeMismatch {
+            path: dir.to_path_buf(),
+            fields: diff.join(", "),
+            was: old.command.clone(),
+        })
+    }
+}
+
 impl RunFolder {
     /// Open `dir` for the run `manifest` describes under `mode`, then write the manifest
     /// (`status = "running"`). Nothing is written when the folder is refused.
@@ -416,14 +431,7 @@ impl RunFolder {
                         why: "it holds no manifest.json of an rgfacl run, so there is nothing to resume",
                     });
                 };
-                let diff = old.differences(&manifest);
-                if !diff.is_empty() {
-                    return Err(ExperimentError::ResumeMismatch {
-                        path: dir.to_path_buf(),
-                        fields: diff.join(", "),
-                        was: old.command,
-                    });
-                }
+                same_run(dir, &old, &manifest)?;
                 remove_temporaries(dir)?;
                 if old.status == STATUS_COMPLETE {
                     let partial = dir.join(PARTIAL_DIR);
@@ -496,14 +504,7 @@ impl RunFolder {
                 why: "it holds no manifest.json of an rgfacl run: open it for the run first",
             });
         };
-        let diff = old.differences(&manifest);
-        if !diff.is_empty() {
-            return Err(ExperimentError::ResumeMismatch {
-                path: dir.to_path_buf(),
-                fields: diff.join(", "),
-                was: old.command,
-            });
-        }
+        same_run(dir, &old, &manifest)?;
         if old.status == STATUS_COMPLETE {
             return Err(ExperimentError::AlreadyComplete {
                 path: dir.to_path_buf(),
