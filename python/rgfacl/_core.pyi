@@ -45,7 +45,7 @@ __all__ = [
     "sweep_plan",
     "sweep_run",
     "sweep_store",
-    "sweep_trial",
+    "sweep_trials",
     "train",
 ]
 
@@ -527,8 +527,9 @@ def sweep_open(
 ) -> list[tuple[int, str, int]]:
     """Open ``out`` for the sweep; the trials still to run, ``(point, learner, trial)``."""
 
-def sweep_trial(resolved: str, point: int, algorithm: str, trial: int) -> str:
-    """Train one trial; its trial file's JSON text."""
+def sweep_trials(resolved: str, keys: Sequence[tuple[int, str, int]]) -> list[str]:
+    """Train the trials ``(point, learner, trial)`` one after the other; their trial files'
+    JSON texts, in order (every key is checked first)."""
 
 def sweep_store(
     resolved: str, out: str | PathLike[str], point: int, algorithm: str, trial: int, unit: str

@@ -85,7 +85,7 @@ def test_resume_completes_a_partial_folder(local: tuple[Path, list[dict[str, Any
     assert len(todo) == 4 * 2 * 2 and todo[0] == (0, "rgfacl", 0) and todo[-1] == (3, "qlfis", 1)
     # Five trials finished elsewhere (as an interrupted sweep or a Ray worker leaves them).
     for key in todo[:5]:
-        _core.sweep_store(resolved, part, *key, _core.sweep_trial(resolved, *key))
+        _core.sweep_store(resolved, part, *key, _core.sweep_trials(resolved, [key])[0])
     with pytest.raises(ValueError, match="resume"):
         rgfacl.sweep(GRID, part)
     assert _core.sweep_open(resolved, part, resume=True) == todo[5:]
@@ -138,23 +138,45 @@ def test_bad_arguments(tmp_path: Path) -> None:
         rgfacl.sweep(GRID, force=True)
     resolved = rgfacl._sweep.plan(GRID)[0]
     with pytest.raises(ValueError, match="point must be a whole number"):
-        _core.sweep_trial(resolved, -1, "rgfacl", 0)
+        _core.sweep_trials(resolved, [(-1, "rgfacl", 0)])
     with pytest.raises(ValueError, match="no trial 0 of rgfacl at point 4"):
-        _core.sweep_trial(resolved, 4, "rgfacl", 0)
+        _core.sweep_trials(resolved, [(4, "rgfacl", 0)])
     with pytest.raises(ValueError, match="no trial 2 of qlfis"):
-        _core.sweep_trial(resolved, 0, "qlfis", 2)
+        _core.sweep_trials(resolved, [(0, "qlfis", 2)])
     with pytest.raises(ValueError, match="no trial 0 of facl"):
-        _core.sweep_trial(resolved, 0, "facl", 0)
+        _core.sweep_trials(resolved, [(0, "facl", 0)])
     with pytest.raises(ValueError, match="sarsa"):
-        _core.sweep_trial(resolved, 0, "sarsa", 0)
+        _core.sweep_trials(resolved, [(0, "sarsa", 0)])
+    with pytest.raises(ValueError, match="no trial 0 of rgfacl at point 4"):
+        # A bad key anywhere in a task is refused before any of its trials runs.
+        _core.sweep_trials(resolved, [(0, "rgfacl", 0), (4, "rgfacl", 0)])
+    assert _core.sweep_trials(resolved, []) == []
+    for bad in (0, -2, 1.5, True):
+        with pytest.raises(ValueError, match="trials_per_task"):
+            rgfacl.sweep(GRID, backend="ray", trials_per_task=bad)
+    with pytest.raises(ValueError, match="trials_per_task is for backend='ray'"):
+        rgfacl.sweep(GRID, trials_per_task=2)
     with pytest.raises(ValueError, match="no manifest.json"):
         _core.sweep_store(resolved, str(tmp_path), 0, "rgfacl", 0, "{}")
     _core.sweep_open(resolved, tmp_path / "s")
     with pytest.raises(ValueError, match="invalid checkpoint"):
         _core.sweep_store(resolved, tmp_path / "s", 0, "rgfacl", 0, "{}")
-    unit = _core.sweep_trial(resolved, 0, "rgfacl", 0)
+    unit = _core.sweep_trials(resolved, [(0, "rgfacl", 0)])[0]
     with pytest.raises(ValueError, match="expected rgfacl trial 1"):
         _core.sweep_store(resolved, tmp_path / "s", 0, "rgfacl", 1, unit)
+
+
+def test_ray_tasks_cut_the_trials_in_order() -> None:
+    tasks = rgfacl._sweep._tasks
+    keys = [(p, "rgfacl", t) for p in range(6) for t in range(16)]
+    # By default: at least four tasks per CPU, at most eight trials each.
+    assert [len(k) for k in tasks(keys, None, 2)] == [8] * 12
+    assert [len(k) for k in tasks(keys, None, 4)] == [6] * 16
+    assert [len(k) for k in tasks(keys, None, 64)] == [1] * 96
+    assert [len(k) for k in tasks(keys[:12], None, 2)] == [1] * 12
+    assert [len(k) for k in tasks(keys, 40, 2)] == [40, 40, 16]
+    for n in (None, 1, 5):
+        assert [k for task in tasks(keys, n, 2) for k in task] == keys
 
 
 def test_ray_backend_without_ray_says_how_to_install(monkeypatch: pytest.MonkeyPatch,

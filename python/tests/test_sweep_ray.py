@@ -1,4 +1,4 @@
-"""rgfacl.sweep(backend="ray"): one Ray task per (point, learner, trial), recorded in the same run
+"""rgfacl.sweep(backend="ray"): Ray tasks of one trial (or a few), each trial recorded in the same run
 folder as a local sweep, so the folder has the local backend's bytes (and the binary's, where it
 is built); and on a multi-node cluster on this machine (``ray.cluster_utils.Cluster``: a head
 with no CPUs and two one-CPU worker nodes, joined by address):
@@ -117,6 +117,12 @@ def test_ray_rows_are_the_local_backends_and_the_binarys(local_ray: None, tmp_pa
     same_files(tmp_path / "ray", tmp_path / "cli")
 
 
+def test_ray_tasks_of_several_trials_give_the_same_bytes(local_ray: None, tmp_path: Path) -> None:
+    rows = rgfacl.sweep(GRID, tmp_path / "ray", backend="ray", trials_per_task=3)
+    assert rows == rgfacl.sweep(GRID, tmp_path / "local")
+    same_files(tmp_path / "ray", tmp_path / "local")
+
+
 def test_ray_resumes_a_local_folder_without_rerunning_a_trial(local_ray: None,
                                                               tmp_path: Path) -> None:
     full: list[dict[str, Any]] = rgfacl.sweep(GRID, tmp_path / "full")
@@ -124,7 +130,7 @@ def test_ray_resumes_a_local_folder_without_rerunning_a_trial(local_ray: None,
     resolved = rgfacl._sweep.plan(GRID)[0]
     todo = _core.sweep_open(resolved, part)
     for key in todo[:7]:
-        _core.sweep_store(resolved, part, *key, _core.sweep_trial(resolved, *key))
+        _core.sweep_store(resolved, part, *key, _core.sweep_trials(resolved, [key])[0])
     kept = {name: (part / ".partial" / name).stat().st_mtime_ns for name in partial(part)}
     assert len(kept) == 7
     assert _core.sweep_open(resolved, part, resume=True) == todo[7:]

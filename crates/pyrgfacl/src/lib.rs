@@ -86,7 +86,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     stats::register(m)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_plan, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_open, m)?)?;
-    m.add_function(wrap_pyfunction!(sweep::sweep_trial, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_trials, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_store, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_run, m)?)?;
     Ok(())

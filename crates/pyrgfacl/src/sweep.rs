@@ -1,6 +1,6 @@
 //! `rgfacl._core.sweep_*`, the bindings of [`pe_sim::experiment::sweep`]: the pieces
 //! `rgfacl.sweep` puts together, for the local backend (one call, [`sweep_run`]) and for the
-//! Ray backend (open the folder, one [`sweep_trial`] per Ray task, store each result, then
+//! Ray backend (open the folder, one [`sweep_trials`] per Ray task, store each result, then
 //! [`sweep_run`] on the complete folder, which trains nothing and writes the rows). Every piece
 //! takes the *resolved* grid text ([`sweep_plan`]'s first result), which names no file, so a
 //! Ray worker on another machine needs nothing but the text and its trial's key.
@@ -9,7 +9,7 @@
 //! |---|---|
 //! | `sweep_plan(text, origin=None, trials=None, seed=None)` -> `(resolved, points, axes)` | [`SweepRequest::resolve`], [`SweepPlan::resolved_toml`] |
 //! | `sweep_open(resolved, out, force=False, resume=False)` -> trials still to run, `[(point, algorithm, trial)]` | [`open_sweep`] |
-//! | `sweep_trial(resolved, point, algorithm, trial)` -> the trial file's JSON | [`train_trial_unit`] |
+//! | `sweep_trials(resolved, keys)` -> the trial files' JSON, one per `(point, algorithm, trial)` key | [`train_trial_units`] |
 //! | `sweep_store(resolved, out, point, algorithm, trial, unit)` | [`store_trial_unit`] |
 //! | `sweep_run(resolved, out, force=False, resume=False, progress=False)` -> `rows.json`'s text | [`run_sweep`] |
 //!
@@ -20,7 +20,7 @@ use std::path::PathBuf;
 use fuzzy_core::Algorithm;
 use pe_sim::control::FolderMode;
 use pe_sim::experiment::sweep::{
-    open_sweep, run_sweep, store_trial_unit, train_trial_unit, SweepPlan, SweepRequest, TrialKey,
+    open_sweep, run_sweep, store_trial_unit, train_trial_units, SweepPlan, SweepRequest, TrialKey,
 };
 use pyo3::prelude::*;
 
@@ -90,25 +90,27 @@ pub fn sweep_open(
         .collect())
 }
 
-/// Train one trial of a resolved grid (on this thread) and return its trial file's JSON text.
+/// Train trials of a resolved grid one after the other (on this thread) and return their trial
+/// files' JSON texts, in order: one Ray task's work. Every key is checked before any trial runs.
 #[pyfunction]
-pub fn sweep_trial(
+pub fn sweep_trials(
     py: Python<'_>,
     resolved: &str,
-    point: &Bound<'_, PyAny>,
-    algorithm: &str,
-    trial: &Bound<'_, PyAny>,
-) -> Result<String> {
+    keys: Vec<(Bound<'_, PyAny>, String, Bound<'_, PyAny>)>,
+) -> Result<Vec<String>> {
     let plan = plan_of(resolved)?;
-    let key = key_of(point, algorithm, trial)?;
-    // Detached with signal checks: Ctrl-C stops the trial between episodes.
+    let keys = keys
+        .iter()
+        .map(|(point, algorithm, trial)| key_of(point, algorithm, trial))
+        .collect::<Result<Vec<_>>>()?;
+    // Detached with signal checks: Ctrl-C stops the trial in progress between episodes.
     let r = detached(py, "", 0, false, FolderMode::New, |control| {
-        train_trial_unit(&plan, key, control)
+        train_trial_units(&plan, &keys, control)
     })?;
     Ok(r?)
 }
 
-/// Check a trial file's text (from [`sweep_trial`]) against the grid and record it in the
+/// Check a trial file's text (from [`sweep_trials`]) against the grid and record it in the
 /// sweep folder `out` (opened by [`sweep_open`]).
 #[pyfunction]
 pub fn sweep_store(

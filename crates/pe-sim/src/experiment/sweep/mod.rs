@@ -12,7 +12,7 @@
 //! | --- | --- |
 //! | [`grid`] | the grid file, its dotted keys, and the checked plan ([`SweepRequest`], [`SweepPlan`]) |
 //! | [`rows`] | the summary and per-game rows, and `rows.json` / `rows.csv` ([`SweepRow`], [`GameRow`]) |
-//! | this module | running a plan through the runner, and the pieces a Ray driver uses ([`open_sweep`], [`train_trial_unit`], [`store_trial_unit`]) |
+//! | this module | running a plan through the runner, and the pieces a Ray driver uses ([`open_sweep`], [`train_trial_units`], [`store_trial_unit`]) |
 //!
 //! **Flow.** [`run_sweep`] opens the folder for the plan (writing `manifest.json`, then
 //! `grid.toml`: the resolved grid), runs every trial not yet in `.partial/` (all points' trials
@@ -212,21 +212,30 @@ pub fn open_sweep(
     Ok((folder, todo))
 }
 
-/// Train one trial of the plan with no folder involved (a Ray worker's task) and return its
-/// trial file's JSON text, which [`store_trial_unit`] records.
-pub fn train_trial_unit(
+/// Train trials of the plan one after the other, with no folder involved (a Ray worker's
+/// task), and return their trial files' JSON texts in the order of `keys`, which
+/// [`store_trial_unit`] records. Every key is checked before any trial runs.
+pub fn train_trial_units(
     plan: &SweepPlan,
-    key: TrialKey,
+    keys: &[TrialKey],
     control: &dyn RunControl,
-) -> Result<String, SweepError> {
-    let s = plan.spec_index(key)?;
+) -> Result<Vec<String>, SweepError> {
+    let specs = keys
+        .iter()
+        .map(|&k| plan.spec_index(k))
+        .collect::<Result<Vec<_>, _>>()?;
     let no_starts: Vec<Vec<(f64, f64)>> = vec![Vec::new(); plan.len()];
     let works = plan.works(&no_starts);
-    let unit = works[key.point].train_unit(s, key.trial, plan.seed, control)?;
-    Ok(unit.to_json())
+    keys.iter()
+        .zip(specs)
+        .map(|(k, s)| {
+            let unit = works[k.point].train_unit(s, k.trial, plan.seed, control)?;
+            Ok(unit.to_json())
+        })
+        .collect()
 }
 
-/// Record a trial file's text (from [`train_trial_unit`], e.g. in a Ray worker) in the sweep
+/// Record a trial file's text (from [`train_trial_units`], e.g. in a Ray worker) in the sweep
 /// folder `out` that [`open_sweep`] opened for this plan, after checking that it is that trial.
 pub fn store_trial_unit(
     plan: &SweepPlan,
@@ -430,17 +439,24 @@ mod tests {
         run_sweep(&plan, &local, FolderMode::New, &|| {}).unwrap();
         let (_, todo) = open_sweep(&plan, &remote, FolderMode::New).unwrap();
         assert_eq!(todo.len(), 2 * 2 * 3);
-        for &k in &todo {
-            let text = train_trial_unit(&plan, k, &|| {}).unwrap();
-            store_trial_unit(&plan, &remote, k, &text).unwrap();
+        // In tasks of 1, 2 and the rest, as the Ray driver may batch them.
+        let (one, rest) = todo.split_at(1);
+        let (two, rest) = rest.split_at(2);
+        for keys in [one, two, rest] {
+            let texts = train_trial_units(&plan, keys, &|| {}).unwrap();
+            assert_eq!(texts.len(), keys.len());
+            for (&k, text) in keys.iter().zip(&texts) {
+                store_trial_unit(&plan, &remote, k, text).unwrap();
+            }
         }
         // A trial stored under another key is refused, naming what it is.
         let k0 = todo[0];
-        let text = train_trial_unit(&plan, k0, &|| {}).unwrap();
+        let text = train_trial_units(&plan, &[k0], &|| {}).unwrap().remove(0);
         let wrong = TrialKey { trial: 1, ..k0 };
         let e = store_trial_unit(&plan, &remote, wrong, &text).unwrap_err();
         assert!(e.to_string().contains("expected"), "{e}");
-        let e = train_trial_unit(&plan, TrialKey { point: 2, ..k0 }, &|| {}).unwrap_err();
+        // A bad key anywhere in a task is refused before anything trains.
+        let e = train_trial_units(&plan, &[k0, TrialKey { point: 2, ..k0 }], &|| {}).unwrap_err();
         assert!(matches!(e, SweepError::NoSuchTrial { .. }), "{e}");
         let (_, left) = open_sweep(&plan, &remote, FolderMode::Resume).unwrap();
         assert!(left.is_empty());
