@@ -12,7 +12,7 @@ use pe_sim::strategy::Strategy;
 
 fn bench_step(c: &mut Criterion, name: &str, evader: Strategy, start: (f64, f64)) {
     let cfg = GameConfig::default();
-    let mut game = Game::new(&cfg, start);
+    let mut game = Game::new(&cfg.clone().checked().unwrap(), start);
     c.bench_function(name, |b| {
         b.iter(|| {
             let s_p = game.observe(Side::Pursuer);

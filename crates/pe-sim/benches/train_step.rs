@@ -25,7 +25,7 @@ fn bench_train_step(c: &mut Criterion, algorithm: Algorithm) {
     )
     .unwrap();
     let start = TABLE3_STARTS[0];
-    let mut game = Game::new(&cfg.game, start);
+    let mut game = Game::new(&cfg.game.clone().checked().unwrap(), start);
     let mut s = game.observe(Side::Pursuer);
     let steps = PaperGame::Two.episode_steps();
     learner.begin_episode();

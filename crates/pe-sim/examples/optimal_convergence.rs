@@ -6,7 +6,6 @@
 //! `LOWER=1` solves the lower value instead; `TOL=1e-5` sets the tolerance (the table's runs);
 //! `RMAX=24` moves the outer radius (the far-field check).
 
-use pe_sim::config::GameConfig;
 use pe_sim::dynamics::CarState;
 use pe_sim::optimal::{solve, Opponent, SolveSpec};
 
@@ -24,7 +23,7 @@ fn main() {
         spec.resolution.r_max = r;
     }
     let g = solve(
-        &GameConfig::default(),
+        &Default::default(),
         &spec,
         Opponent::Optimal,
         &mut |k, r| {

@@ -26,7 +26,7 @@ fn run(algorithm: Algorithm, n: u64) -> Result<(f64, f64), Box<dyn std::error::E
         7,
     )?;
     let start = TABLE3_STARTS[0];
-    let mut game = Game::new(&cfg.game, start);
+    let mut game = Game::new(&cfg.game.clone().checked().unwrap(), start);
     let mut s = game.observe(Side::Pursuer);
     let steps = PaperGame::Two.episode_steps();
     learner.begin_episode();

@@ -271,7 +271,7 @@ mod tests {
     impl Single {
         fn new(spec: &EnvSpec, seed: u128) -> Self {
             Self {
-                game: Game::new(&spec.game, (1.0, 1.0)),
+                game: Game::new(&spec.game.clone().checked().unwrap(), (1.0, 1.0)),
                 rng: NpRandom::from_seed(seed),
                 spec: spec.clone(),
             }

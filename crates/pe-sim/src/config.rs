@@ -315,7 +315,55 @@ impl Default for GameConfig {
     }
 }
 
+/// A [`GameConfig`] that has passed [`GameConfig::validate`]: made only by
+/// [`GameConfig::checked`] (or from the default), so a [`crate::game::Game`], which is built
+/// from one, relies on the check without repeating it. Reads as the configuration (`Deref`) and
+/// serialises as it; reading one (a cached value grid, say) checks it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "GameConfig", into = "GameConfig")]
+pub struct CheckedGameConfig(GameConfig);
+
+impl TryFrom<GameConfig> for CheckedGameConfig {
+    type Error = ConfigError;
+    fn try_from(c: GameConfig) -> Result<Self, ConfigError> {
+        c.checked()
+    }
+}
+
+impl From<CheckedGameConfig> for GameConfig {
+    fn from(c: CheckedGameConfig) -> Self {
+        c.0
+    }
+}
+
+impl CheckedGameConfig {
+    /// The configuration.
+    pub fn into_inner(self) -> GameConfig {
+        self.0
+    }
+}
+
+impl Default for CheckedGameConfig {
+    /// The defaults, which are valid (a test checks it).
+    fn default() -> Self {
+        CheckedGameConfig(GameConfig::default())
+    }
+}
+
+impl std::ops::Deref for CheckedGameConfig {
+    type Target = GameConfig;
+    fn deref(&self) -> &GameConfig {
+        &self.0
+    }
+}
+
 impl GameConfig {
+    /// The configuration as a [`CheckedGameConfig`], after [`GameConfig::validate`].
+    pub fn checked(self) -> Result<CheckedGameConfig, ConfigError> {
+        self.validate()?;
+        Ok(CheckedGameConfig(self))
+    }
+
     /// Checks every field: positive and finite $T$, speeds, wheelbases, steering limits (below
     /// $\pi/2$), capture radius and $\bar d$ override; finite start poses.
     pub fn validate(&self) -> Result<(), ConfigError> {
@@ -477,6 +525,27 @@ fn finite(field: &'static str, value: f64) -> Result<(), ConfigError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn only_a_valid_config_is_checked_and_reading_one_checks_it() {
+        assert_eq!(
+            GameConfig::default().checked().unwrap(),
+            CheckedGameConfig::default()
+        );
+        let mut bad = GameConfig::default();
+        bad.dt = -0.05;
+        assert!(bad.clone().checked().unwrap_err().to_string().contains("dt"));
+        let text = serde_json::to_string(&bad).unwrap();
+        let e = serde_json::from_str::<CheckedGameConfig>(&text).unwrap_err();
+        assert!(e.to_string().contains("dt"), "{e}");
+        // Written and read as the plain configuration.
+        let good = serde_json::to_string(&CheckedGameConfig::default()).unwrap();
+        assert_eq!(good, serde_json::to_string(&GameConfig::default()).unwrap());
+        assert_eq!(
+            serde_json::from_str::<CheckedGameConfig>(&good).unwrap(),
+            CheckedGameConfig::default()
+        );
+    }
 
     #[test]
     fn default_is_the_papers_section_6() {

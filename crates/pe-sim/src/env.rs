@@ -20,7 +20,7 @@
 //! environment that was never seeded gets a random seed on its first draw, as Gymnasium's
 //! environments do.
 
-use crate::config::{ConfigError, GameConfig};
+use crate::config::{CheckedGameConfig, ConfigError, GameConfig};
 use crate::game::{Game, NonFiniteSteer, Side};
 use crate::np_random::NpRandom;
 use crate::strategy::{Strategy, StrategyError};
@@ -123,12 +123,18 @@ pub struct EnvSpec {
 impl EnvSpec {
     /// `Ok` if an environment can be built from this spec.
     pub fn validate(&self) -> Result<(), EnvError> {
-        self.game.validate()?;
+        self.checked_game().map(|_| ())
+    }
+
+    /// Check the whole spec; its game configuration, checked.
+    pub fn checked_game(&self) -> Result<CheckedGameConfig, EnvError> {
+        let game = self.game.clone().checked()?;
         self.evader.check_side(Side::Evader)?;
         if self.max_steps == 0 {
             return Err(EnvError::ZeroMaxSteps);
         }
-        check_start_square(self.start_range, self.min_start_distance)
+        check_start_square(self.start_range, self.min_start_distance)?;
+        Ok(game)
     }
 }
 
@@ -162,10 +168,10 @@ pub struct GameEnv {
 impl GameEnv {
     /// An environment; the evader at the config's evader start until the first reset.
     pub fn new(spec: EnvSpec) -> Result<Self, EnvError> {
-        spec.validate()?;
-        let start = (spec.game.evader.x, spec.game.evader.y);
+        let game = spec.checked_game()?;
+        let start = (game.evader.x, game.evader.y);
         Ok(GameEnv {
-            game: Game::new(&spec.game, start),
+            game: Game::new(&game, start),
             rng: None,
             spec,
         })
@@ -175,7 +181,7 @@ impl GameEnv {
     /// valid spec whose game configuration is the game's.
     pub fn check(&self) -> Result<(), String> {
         self.spec.validate().map_err(|e| e.to_string())?;
-        if self.game.config() != &self.spec.game {
+        if **self.game.config() != self.spec.game {
             return Err("the game's configuration is not the environment's".into());
         }
         Ok(())

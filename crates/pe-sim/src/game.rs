@@ -80,7 +80,9 @@
 use fuzzy_core::math;
 use serde::{Deserialize, Serialize};
 
-use crate::config::{CaptureTest, CaptureTime, GameConfig, Integrator, RewardKind, RobotConfig};
+use crate::config::{
+    CaptureTest, CaptureTime, CheckedGameConfig, GameConfig, Integrator, RewardKind, RobotConfig,
+};
 use crate::dynamics::{step_car_exact_arc, wrap_angle, CarState, CarStepper};
 
 /// Which robot.
@@ -186,7 +188,7 @@ impl StepOutcome {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(into = "SavedGame", try_from = "SavedGame")]
 pub struct Game {
-    cfg: GameConfig,
+    cfg: CheckedGameConfig,
     d_bar: f64,
     /// $1 / ((V_p + V_e) T)$.
     reward_scale: f64,
@@ -225,7 +227,7 @@ pub struct SavedGame {
 impl From<Game> for SavedGame {
     fn from(g: Game) -> Self {
         SavedGame {
-            cfg: g.cfg,
+            cfg: g.cfg.into_inner(),
             pursuer: g.pursuer,
             evader: g.evader,
             steps: g.steps,
@@ -239,8 +241,8 @@ impl TryFrom<SavedGame> for Game {
     type Error = String;
 
     fn try_from(s: SavedGame) -> Result<Self, String> {
-        s.cfg.validate().map_err(|e| e.to_string())?;
-        let mut g = Game::from_states(&s.cfg, s.pursuer, s.evader);
+        let cfg = s.cfg.checked().map_err(|e| e.to_string())?;
+        let mut g = Game::from_states(&cfg, s.pursuer, s.evader);
         g.steps = s.steps;
         g.delta_dot = s.delta_dot;
         g.captured = s.captured;
@@ -251,17 +253,15 @@ impl TryFrom<SavedGame> for Game {
 
 impl Game {
     /// A game with the pursuer at its configured pose and the evader at `evader_start` with its
-    /// configured heading. `cfg` should have passed [`GameConfig::validate`] (checked in debug
-    /// builds).
-    pub fn new(cfg: &GameConfig, evader_start: (f64, f64)) -> Self {
+    /// configured heading.
+    pub fn new(cfg: &CheckedGameConfig, evader_start: (f64, f64)) -> Self {
         let p = CarState::new(cfg.pursuer.x, cfg.pursuer.y, cfg.pursuer.theta);
         let e = CarState::new(evader_start.0, evader_start.1, cfg.evader.theta);
         Self::from_states(cfg, p, e)
     }
 
     /// A game from arbitrary poses of both cars (headings are wrapped).
-    pub fn from_states(cfg: &GameConfig, pursuer: CarState, evader: CarState) -> Self {
-        debug_assert!(cfg.validate().is_ok(), "{:?}", cfg.validate());
+    pub fn from_states(cfg: &CheckedGameConfig, pursuer: CarState, evader: CarState) -> Self {
         let mut g = Self {
             cfg: cfg.clone(),
             d_bar: cfg.d_bar(),
@@ -304,10 +304,9 @@ impl Game {
         self.captured = self.distance < self.cfg.capture_radius;
     }
 
-    /// Check a game that did not come from [`Game::new`] (e.g. deserialised): a valid
-    /// configuration and finite state.
+    /// Check a game that did not come from [`Game::new`] (e.g. deserialised): finite state (its
+    /// configuration is a [`CheckedGameConfig`]).
     pub fn check(&self) -> Result<(), String> {
-        self.cfg.validate().map_err(|e| e.to_string())?;
         let steppers = [
             CarStepper::new(&self.cfg.pursuer, self.cfg.dt),
             CarStepper::new(&self.cfg.evader, self.cfg.dt),
@@ -507,7 +506,7 @@ impl Game {
 
     /// The configuration this game was built from.
     #[inline]
-    pub fn config(&self) -> &GameConfig {
+    pub fn config(&self) -> &CheckedGameConfig {
         &self.cfg
     }
 }
@@ -526,7 +525,7 @@ mod tests {
                 ..GameConfig::default()
             },
         ] {
-            let mut g = Game::new(&cfg, (-5.0, 9.0));
+            let mut g = Game::new(&cfg.clone().checked().unwrap(), (-5.0, 9.0));
             for k in 0..37 {
                 g.step(0.3 * (k as f64).sin(), -0.2);
             }
@@ -563,7 +562,7 @@ mod tests {
     #[test]
     fn checked_step_refuses_non_finite_steering_and_leaves_the_game_alone() {
         let cfg = GameConfig::default();
-        let mut g = Game::new(&cfg, (-5.0, 9.0));
+        let mut g = Game::new(&cfg.clone().checked().unwrap(), (-5.0, 9.0));
         let before = (*g.pursuer(), *g.evader(), g.steps());
         for (u_p, u_e) in [
             (f64::NAN, 0.0),
@@ -580,7 +579,7 @@ mod tests {
 
     #[test]
     fn initial_observation_has_zero_rate() {
-        let g = Game::new(&GameConfig::default(), (-5.0, 9.0));
+        let g = Game::new(&Default::default(), (-5.0, 9.0));
         let los = 9f64.atan2(-5.0);
         assert_eq!(g.observe(Side::Pursuer), [los, 0.0]);
         assert_eq!(g.observe(Side::Evader), [los, 0.0]);
@@ -594,7 +593,7 @@ mod tests {
         // pushes the LoS across the +-pi cut; the rate must stay small, not jump by 2pi/T.
         let cfg = GameConfig::default();
         let mut g = Game::from_states(
-            &cfg,
+            &cfg.clone().checked().unwrap(),
             CarState::new(0.0, 0.0, 0.0),
             CarState::new(-5.0, 1e-3, 0.0),
         );
@@ -606,7 +605,7 @@ mod tests {
         assert!(rate.abs() < 1.0, "rate {rate}");
         // Now cross the cut: evader just below the axis.
         let mut g = Game::from_states(
-            &cfg,
+            &cfg.clone().checked().unwrap(),
             CarState::new(0.0, 0.0, 0.0),
             CarState::new(-5.0, 1e-4, -PI / 2.0),
         );
@@ -621,7 +620,7 @@ mod tests {
         let cfg = GameConfig::default();
         // Head-on: the pursuer runs at the evader which runs at the pursuer -> closing at V_p + V_e.
         let mut g = Game::from_states(
-            &cfg,
+            &cfg.clone().checked().unwrap(),
             CarState::new(0.0, 0.0, 0.0),
             CarState::new(10.0, 0.0, PI),
         );
@@ -637,13 +636,13 @@ mod tests {
     fn capture_is_strictly_below_the_radius() {
         let cfg = GameConfig::default();
         let g = Game::from_states(
-            &cfg,
+            &cfg.clone().checked().unwrap(),
             CarState::new(0.0, 0.0, 0.0),
             CarState::new(0.1, 0.0, 0.0),
         );
         assert!(!g.is_captured(), "d = d_c is not a capture");
         let mut g = Game::from_states(
-            &cfg,
+            &cfg.clone().checked().unwrap(),
             CarState::new(0.0, 0.0, 0.0),
             CarState::new(0.22, 0.0, 0.0),
         );
@@ -665,7 +664,7 @@ mod tests {
             ..GameConfig::default()
         };
         let mut g = Game::from_states(
-            &cfg,
+            &cfg.clone().checked().unwrap(),
             CarState::new(0.0, 0.0, 0.0),
             CarState::new(0.3, 0.0, PI),
         );
@@ -679,7 +678,7 @@ mod tests {
     #[test]
     fn reset_restores_the_start() {
         let cfg = GameConfig::default();
-        let mut g = Game::new(&cfg, (3.0, 4.0));
+        let mut g = Game::new(&cfg.clone().checked().unwrap(), (3.0, 4.0));
         let fresh = g.clone();
         for _ in 0..10 {
             g.step(0.3, -0.7);
@@ -699,12 +698,12 @@ mod tests {
         let mut cfg = GameConfig::default();
         let p = CarState::new(0.0, 0.0, 0.0);
         let e = CarState::new(0.16, 0.0, 0.0);
-        let mut g = Game::from_states(&cfg, p, e);
+        let mut g = Game::from_states(&cfg.clone().checked().unwrap(), p, e);
         let out = g.step(0.0, 0.0);
         assert!(!out.captured && !g.is_captured());
         assert!(out.distance > cfg.capture_radius);
         cfg.capture_test = CaptureTest::Sequential;
-        let mut g = Game::from_states(&cfg, p, e);
+        let mut g = Game::from_states(&cfg.clone().checked().unwrap(), p, e);
         let out = g.step(0.0, 0.0);
         assert!(out.captured && g.is_captured());
         assert!(

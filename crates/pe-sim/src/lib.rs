@@ -10,6 +10,7 @@
 //!                        integrator: Integrator, capture_time: CaptureTime,
 //!                        d_bar: Option<f64> }                       // Default = Section 6
 //!           GameConfig::validate(&self) -> Result<(), ConfigError>
+//!           GameConfig::checked(self) -> Result<CheckedGameConfig, ConfigError> // what a Game takes
 //!           GameConfig::from_toml_str(&str) / from_toml_file(path) -> Result<GameConfig, ConfigError>
 //!           GameConfig::d_bar(&self) -> f64                          // Eq. 32 unless overridden
 //!           RobotConfig { speed, wheelbase, max_steer, x, y, theta }, PAPER_PURSUER, PAPER_EVADER
@@ -19,8 +20,8 @@
 //!           step_car_exact_arc(..), step_car_with(Integrator, ..)   // exact arc of constant steer
 //!           wrap_angle(f64) -> f64                                   // into (-pi, pi]
 //! game      Side { Pursuer, Evader }
-//!           Game::new(&GameConfig, evader_start: (f64, f64)) -> Game
-//!           Game::from_states(&GameConfig, CarState, CarState) -> Game
+//!           Game::new(&CheckedGameConfig, evader_start: (f64, f64)) -> Game
+//!           Game::from_states(&CheckedGameConfig, CarState, CarState) -> Game
 //!           Game::reset(&mut self, evader_start), reset_states(&mut self, p, e)
 //!           Game::step(&mut self, u_p, u_e) -> StepOutcome { captured, distance, reward_pursuer }
 //!           Game::observe(&self, Side) -> [f64; 2]                   // [delta, delta_dot]
@@ -46,12 +47,12 @@
 //! run_config RunConfig { game, learner, evader_learner, fis, starts, evader } // the one TOML layout
 //!           EvaderConfig { strategy: Option<StrategyName>, optimal_level } // `[evader]`
 //! strategy_name StrategyName { Fixed(Strategy), Optimal }            // FromStr + serde
-//! optimal   OptimalPlayer::load(&GameConfig, Side, level, cache dir, progress) -> Result<_, OptimalError>
+//! optimal   OptimalPlayer::load(&CheckedGameConfig, Side, level, cache dir, progress) -> Result<_, OptimalError>
 //!           RunConfig::from_toml_str(&str, origin) / from_toml_file(&Path) -> Result<_, TrainError>
 //! train     TrainSpec::new(Algorithm, PaperGame, episodes, steps, RunConfig) -> Result<_, TrainError>
 //!           train_trial(&TrainSpec, seed, trial, &dyn RunControl) -> Result<TrialResult, TrainError>
-//!           PursuitEnv::new(&RunConfig, evader: Strategy)  // the game as a fuzzy_core::episode::Environment
-//!           evaluate(&GameConfig, &Policy, &Policy, start, steps, record_path) -> PlayResult
+//!           PursuitEnv::new(&CheckedRunConfig, evader: Strategy)  // the game as a fuzzy_core::episode::Environment
+//!           evaluate(&CheckedGameConfig, &Policy, &Policy, start, steps, record_path) -> PlayResult
 //!           validation_starts(&RunConfig, n)                        // for choosing settings
 //! control   trait RunControl { episode_done, cancelled, folder_mode }  // any `Fn() + Sync` is one
 //!           Control::new(&progress).with_cancel(&AtomicBool).with_folder(FolderMode::{New, Force, Resume})
@@ -74,8 +75,7 @@
 //! use pe_sim::game::{Game, Side};
 //! use pe_sim::strategy::Strategy;
 //!
-//! let cfg = GameConfig::default();
-//! cfg.validate().unwrap();
+//! let cfg = GameConfig::default().checked().unwrap(); // a Game takes a checked config
 //! let mut game = Game::new(&cfg, (-5.0, 9.0));
 //! for _ in 0..600 {
 //!     let s_p = game.observe(Side::Pursuer);           // learner's state (delta, delta_dot)
@@ -113,7 +113,8 @@ pub mod toml_text;
 pub mod train;
 
 pub use config::{
-    CaptureTest, CaptureTime, ConfigError, GameConfig, Integrator, RewardKind, RobotConfig,
+    CaptureTest, CaptureTime, CheckedGameConfig, ConfigError, GameConfig, Integrator, RewardKind,
+    RobotConfig,
 };
 pub use dynamics::{step_car, wrap_angle, CarState};
 pub use game::{Game, Side, StepOutcome};

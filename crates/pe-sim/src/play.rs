@@ -104,7 +104,7 @@ pub fn play_game(
     max_steps: usize,
     record_path: bool,
 ) -> Result<PlayResult, PlayError> {
-    cfg.validate()?;
+    let cfg = cfg.clone().checked()?;
     pursuer.check_side(Side::Pursuer)?;
     evader.check_side(Side::Evader)?;
     if !(evader_start.0.is_finite() && evader_start.1.is_finite()) {
@@ -113,7 +113,7 @@ pub fn play_game(
             y: evader_start.1,
         });
     }
-    let mut game = Game::new(cfg, evader_start);
+    let mut game = Game::new(&cfg, evader_start);
     let (mut p, mut e) = (pursuer, evader);
     Ok(play_controllers(
         &mut game,
@@ -342,7 +342,7 @@ mod tests {
     #[test]
     fn closures_play_too() {
         // A pursuer that never steers misses an evader sitting off its line.
-        let mut game = Game::new(&GameConfig::default(), (0.0, 5.0));
+        let mut game = Game::new(&Default::default(), (0.0, 5.0));
         let mut straight = FnController(|_: [f64; 2], _: &Game, _| 0.0);
         let mut evader = Strategy::SimpleEvader;
         let r = play_controllers(&mut game, &mut straight, &mut evader, 100, false);

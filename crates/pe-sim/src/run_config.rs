@@ -13,7 +13,7 @@ use std::path::Path;
 use fuzzy_core::{Fis, LearnerConfig};
 use serde::{Deserialize, Serialize};
 
-use crate::config::{read_config_file, to_toml, ConfigError, GameConfig};
+use crate::config::{read_config_file, to_toml, CheckedGameConfig, ConfigError, GameConfig};
 use crate::strategy_name::StrategyName;
 use crate::toml_text::describe_error;
 use crate::train::TrainError;
@@ -179,7 +179,10 @@ impl RunConfig {
     /// [`CheckedRunConfig`] relies on the check without repeating it.
     pub fn checked(self) -> Result<CheckedRunConfig, TrainError> {
         self.validate()?;
-        Ok(CheckedRunConfig(self))
+        Ok(CheckedRunConfig {
+            game: self.game.clone().checked()?,
+            cfg: self,
+        })
     }
 
     /// Check everything once.
@@ -222,26 +225,39 @@ impl RunConfig {
 /// serialises as it.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(transparent)]
-pub struct CheckedRunConfig(RunConfig);
+pub struct CheckedRunConfig {
+    cfg: RunConfig,
+    /// `cfg.game`, checked with it.
+    #[serde(skip)]
+    game: CheckedGameConfig,
+}
 
 impl CheckedRunConfig {
     /// The configuration.
     pub fn into_inner(self) -> RunConfig {
-        self.0
+        self.cfg
+    }
+
+    /// The game's configuration, checked with the rest.
+    pub fn game(&self) -> &CheckedGameConfig {
+        &self.game
     }
 }
 
 impl Default for CheckedRunConfig {
     /// The defaults, which are valid (a test checks it).
     fn default() -> Self {
-        CheckedRunConfig(RunConfig::default())
+        CheckedRunConfig {
+            cfg: RunConfig::default(),
+            game: CheckedGameConfig::default(),
+        }
     }
 }
 
 impl std::ops::Deref for CheckedRunConfig {
     type Target = RunConfig;
     fn deref(&self) -> &RunConfig {
-        &self.0
+        &self.cfg
     }
 }
 

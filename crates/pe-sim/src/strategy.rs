@@ -152,10 +152,10 @@ impl Strategy {
 /// limit are clamped by the dynamics. Implementations used in training loops should not allocate.
 ///
 /// ```
-/// use pe_sim::config::GameConfig;
+/// use pe_sim::config::CheckedGameConfig;
 /// use pe_sim::game::{Game, Side};
 /// use pe_sim::strategy::{Controller, Strategy};
-/// let game = Game::new(&GameConfig::default(), (-5.0, 9.0));
+/// let game = Game::new(&CheckedGameConfig::default(), (-5.0, 9.0));
 /// let mut pursuer = Strategy::Classical;
 /// // `Strategy` also has an inherent `steer(game, side)`; name the trait to get this one.
 /// let u = Controller::steer(&mut pursuer, game.observe(Side::Pursuer), &game, Side::Pursuer);
@@ -223,7 +223,7 @@ mod tests {
     use std::f64::consts::PI;
 
     fn game(p: CarState, e: CarState) -> Game {
-        Game::from_states(&GameConfig::default(), p, e)
+        Game::from_states(&Default::default(), p, e)
     }
 
     #[test]

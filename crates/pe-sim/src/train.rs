@@ -27,7 +27,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 
-use crate::config::{ConfigError, GameConfig};
+use crate::config::{CheckedGameConfig, ConfigError};
 use crate::control::RunControl;
 use crate::game::{Game, Side};
 use crate::optimal::{OptimalError, OptimalPlayer};
@@ -76,7 +76,7 @@ pub struct TrainSpec {
     game: PaperGame,
     episodes: usize,
     steps: usize,
-    config: RunConfig,
+    config: CheckedRunConfig,
     /// The evader of games 1 and 2 when the configuration's `[evader]` names one; `None`: the
     /// game's own.
     #[serde(skip)]
@@ -142,7 +142,7 @@ impl TrainSpec {
             game,
             episodes,
             steps,
-            config: config.into_inner(),
+            config,
             evader: None,
         }
     }
@@ -180,7 +180,7 @@ impl TrainSpec {
         let policy = Policy::from_name(
             name,
             Side::Evader,
-            &self.config.game,
+            self.config.game(),
             &ev.optimal_level,
             dir,
             progress,
@@ -218,7 +218,7 @@ impl TrainSpec {
     }
 
     /// The configuration.
-    pub fn config(&self) -> &RunConfig {
+    pub fn config(&self) -> &CheckedRunConfig {
         &self.config
     }
 }
@@ -344,8 +344,8 @@ enum Evader {
 /// ```
 /// use fuzzy_core::episode::Environment;
 /// use pe_sim::strategy::Strategy;
-/// use pe_sim::train::{PursuitEnv, RunConfig};
-/// let mut env = PursuitEnv::new(&RunConfig::default(), Strategy::SimpleEvader);
+/// use pe_sim::train::{CheckedRunConfig, PursuitEnv};
+/// let mut env = PursuitEnv::new(&CheckedRunConfig::default(), Strategy::SimpleEvader);
 /// let mut obs = [0.0; 2];
 /// env.reset(3, &mut obs).unwrap();
 /// // Steering along the line of sight (the classical pursuer, Eq. 28) catches the simple evader.
@@ -361,13 +361,13 @@ pub struct PursuitEnv {
 
 impl PursuitEnv {
     /// The game of `cfg` against a fixed evader `strategy`, with `cfg`'s training starts.
-    pub fn new(cfg: &RunConfig, strategy: Strategy) -> Self {
+    pub fn new(cfg: &CheckedRunConfig, strategy: Strategy) -> Self {
         Self::with_evader(cfg, Evader::Strategy(strategy))
     }
 
-    fn with_evader(cfg: &RunConfig, evader: Evader) -> Self {
+    fn with_evader(cfg: &CheckedRunConfig, evader: Evader) -> Self {
         PursuitEnv {
-            game: Game::new(&cfg.game, (1.0, 0.0)),
+            game: Game::new(cfg.game(), (1.0, 0.0)),
             evader,
             starts: cfg.starts.clone(),
         }
@@ -578,7 +578,7 @@ impl Policy {
     pub fn from_name(
         name: StrategyName,
         side: Side,
-        cfg: &GameConfig,
+        cfg: &CheckedGameConfig,
         level: &str,
         dir: Option<&std::path::Path>,
         progress: &mut dyn FnMut(usize, f64) -> bool,
@@ -620,7 +620,7 @@ impl Controller for Policy {
 
 /// Play one noise-free evaluation game between two policies from `start`.
 pub fn evaluate(
-    cfg: &GameConfig,
+    cfg: &CheckedGameConfig,
     pursuer: &Policy,
     evader: &Policy,
     start: (f64, f64),
@@ -671,7 +671,7 @@ mod tests {
             .unwrap()
         });
         let strategy = spec.game.evader_strategy();
-        let mut game = Game::new(&spec.config.game, (1.0, 0.0));
+        let mut game = Game::new(spec.config.game(), (1.0, 0.0));
         let mut curve = Vec::new();
         for episode in 0..spec.episodes {
             p.begin_episode();
@@ -775,7 +775,7 @@ mod tests {
             1,
         )
         .unwrap();
-        let mut env = PursuitEnv::new(&cfg, Strategy::SimpleEvader);
+        let mut env = PursuitEnv::new(&cfg.clone().checked().unwrap(), Strategy::SimpleEvader);
         // Seeded resets: the same seed, the same start.
         let (mut a, mut b) = ([0.0; 2], [0.0; 2]);
         env.reset(9, &mut a).unwrap();

@@ -79,7 +79,7 @@ proptest! {
             // Whatever loads is a checkpoint that passes its own checks and can be played.
             prop_assert!(c.validate().is_ok());
             let (p, e) = c.policies();
-            let _ = pe_sim::train::evaluate(&GameConfig::default(), &p, &e, (-5.0, 9.0), 20, false);
+            let _ = pe_sim::train::evaluate(&Default::default(), &p, &e, (-5.0, 9.0), 20, false);
         }
     }
 

@@ -40,7 +40,7 @@ fn solved(which: usize) -> Arc<ValueGrid> {
                 ),
                 _ => (spec, Opponent::Law(Strategy::SimpleEvader)),
             };
-            Arc::new(solve(&cfg, &spec, o, &mut |_, _| true).unwrap())
+            Arc::new(solve(&cfg.clone().checked().unwrap(), &spec, o, &mut |_, _| true).unwrap())
         })
         .clone()
 }
@@ -82,7 +82,7 @@ fn time(
     pursuer: &mut dyn Controller,
     evader: &mut dyn Controller,
 ) -> f64 {
-    let mut g = Game::from_states(&GameConfig::default(), p, e);
+    let mut g = Game::from_states(&Default::default(), p, e);
     let res = play_controllers(&mut g, pursuer, evader, 400, false);
     res.capture_time.unwrap_or(f64::INFINITY)
 }

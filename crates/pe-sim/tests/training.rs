@@ -47,9 +47,9 @@ fn every_learner_learns_to_capture_the_simple_evader() {
         let r = train_trial(&s, 3, 0, &|| {}).unwrap();
         let (p, e) = r.policies(PaperGame::One);
         for &start in &starts {
-            let learned = evaluate(&s.config().game, &p, &e, start, 600, false);
+            let learned = evaluate(s.config().game(), &p, &e, start, 600, false);
             let classical = evaluate(
-                &s.config().game,
+                s.config().game(),
                 &Policy::Strategy(Strategy::Classical),
                 &e,
                 start,
@@ -66,7 +66,7 @@ fn every_learner_learns_to_capture_the_simple_evader() {
         let zero = spec(algorithm, PaperGame::One, 0);
         let z = train_trial(&zero, 3, 0, &|| {}).unwrap();
         let (p0, _) = z.policies(PaperGame::One);
-        assert!(!evaluate(&s.config().game, &p0, &e, (-6.0, 7.0), 600, false).captured);
+        assert!(!evaluate(s.config().game(), &p0, &e, (-6.0, 7.0), 600, false).captured);
     }
 }
 
@@ -142,9 +142,9 @@ fn rgfacl_pursuers_capture_the_intelligent_evader_from_starts_outside_the_tables
         let (p, e) = r.policies(PaperGame::Two);
         for &start in &starts {
             total += 1;
-            caught += evaluate(&s.config().game, &p, &e, start, 3000, false).captured as usize;
+            caught += evaluate(s.config().game(), &p, &e, start, 3000, false).captured as usize;
             let classical = Policy::Strategy(Strategy::Classical);
-            assert!(!evaluate(&s.config().game, &classical, &e, start, 3000, false).captured);
+            assert!(!evaluate(s.config().game(), &classical, &e, start, 3000, false).captured);
         }
     }
     assert!(

@@ -23,7 +23,7 @@ use pe_sim::strategy_name::StrategyName;
 
 /// Where an `optimal` policy's grid comes from.
 struct Grids<'a> {
-    cfg: &'a pe_sim::GameConfig,
+    cfg: &'a pe_sim::CheckedGameConfig,
     level: &'a str,
     dir: Option<&'a std::path::Path>,
     quiet: bool,
@@ -131,8 +131,9 @@ pub fn play<'py>(
         None => run_config.evader.optimal_level.clone(),
     };
     let dir = cache_dir.or_else(pe_sim::optimal::store::default_dir);
+    let checked = run_config.game.clone().checked()?;
     let grids = Grids {
-        cfg: &run_config.game,
+        cfg: &checked,
         level: &level,
         dir: dir.as_deref(),
         quiet,

@@ -386,7 +386,7 @@ impl GameRunArgs {
         Ok(Policy::from_name(
             name,
             side,
-            &config.game,
+            &config.game.clone().checked()?,
             level,
             dir.as_deref(),
             &mut progress,

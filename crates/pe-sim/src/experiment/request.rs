@@ -27,7 +27,7 @@ use serde::Serialize;
 
 use super::catalogue::{Experiment, FigureSpec, TableSpec};
 use super::error::ExperimentError;
-use crate::config::GameConfig;
+use crate::config::{CheckedGameConfig, GameConfig};
 use crate::game::Side;
 use crate::paper::PaperGame;
 use crate::play::PlayError;
@@ -185,7 +185,7 @@ pub struct PlayPlan {
     /// Most steps.
     pub steps: usize,
     /// The game's constants.
-    pub config: GameConfig,
+    pub config: CheckedGameConfig,
     /// Record the trajectory.
     pub record_path: bool,
     _sealed: Sealed,
@@ -240,8 +240,7 @@ impl PlayRequest {
     /// Fill the defaults and check everything once.
     pub fn resolve(self) -> Result<PlayPlan, ExperimentError> {
         let game = self.game.unwrap_or(DEFAULT_PLAY_GAME);
-        let cfg = self.config.game;
-        cfg.validate().map_err(PlayError::from)?;
+        let cfg = self.config.game.checked().map_err(PlayError::from)?;
         let pursuer = self
             .pursuer
             .unwrap_or(Policy::Strategy(game.pursuer_strategy()));

@@ -220,7 +220,7 @@ fn run_job(
         Policy::Learned(_) => e,
         _ => spec.evader_policy(),
     };
-    let cfg = &spec.config().game;
+    let cfg = spec.config().game();
     let evals = work
         .starts
         .iter()
@@ -440,7 +440,7 @@ fn table_run(
     let classical = Policy::Strategy(table.game.pursuer_strategy());
     let evader = Policy::Strategy(table.game.evader_strategy());
     for (i, &st) in table.starts.iter().enumerate() {
-        let r = evaluate(&opts.config.game, &classical, &evader, st, steps, false);
+        let r = evaluate(opts.config.game(), &classical, &evader, st, steps, false);
         let paper = table.paper_cell(Method::Classical, i);
         rows.push(eval_row(Method::Classical, st, [&r], paper));
         records
@@ -476,7 +476,7 @@ fn figure_run(fig: &FigureSpec, opts: &RunOptions, trained: Vec<Trained>) -> Fig
     let (episodes, steps, trials) = opts.resolve(fig.episodes, fig.steps, fig.trials);
     let game = PaperGame::Three;
     let classical = evaluate(
-        &opts.config.game,
+        opts.config.game(),
         &Policy::Strategy(game.pursuer_strategy()),
         &Policy::Strategy(game.evader_strategy()),
         fig.start,

@@ -8,7 +8,7 @@ use serde::Serialize;
 use super::solve::{Opponent, SolveSpec};
 use super::store::load_or_solve;
 use super::value::ValueGrid;
-use crate::config::GameConfig;
+use crate::config::CheckedGameConfig;
 use crate::dynamics::CarState;
 
 /// Largest accepted coordinate (m) and heading (rad) magnitudes, as in the game's config.
@@ -63,7 +63,7 @@ pub fn spec_of(level: &str) -> Result<SolveSpec, String> {
 /// The two grids of the game's value: the upper value (the pursuer chooses first within a
 /// sample) and the lower value (the evader does).
 pub fn value_grids(
-    cfg: &GameConfig,
+    cfg: &CheckedGameConfig,
     spec: &SolveSpec,
     dir: Option<&Path>,
     progress: &mut dyn FnMut(&str, usize, f64) -> bool,

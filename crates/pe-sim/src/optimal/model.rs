@@ -212,7 +212,7 @@ mod tests {
             let m = RelativeModel::new(&cfg);
             let p = CarState::new(1.0, -2.0, 2.0);
             let e = CarState::new(3.0, 1.5, -1.0);
-            let mut g = Game::from_states(&cfg, p, e);
+            let mut g = Game::from_states(&cfg.clone().checked().unwrap(), p, e);
             let s = Relative::of(&p, &e);
             for (u_p, u_e) in [(0.5, -1.0), (0.0, 0.3), (-0.2, 1.0)] {
                 g.reset_states(p, e);

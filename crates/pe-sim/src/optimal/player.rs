@@ -19,7 +19,7 @@ use super::model::Relative;
 use super::solve::{Opponent, SolveSpec};
 use super::store::load_or_solve;
 use super::value::ValueGrid;
-use crate::config::GameConfig;
+use crate::config::CheckedGameConfig;
 use crate::dynamics::CarState;
 use crate::game::{Game, Side};
 use crate::strategy::Controller;
@@ -46,7 +46,7 @@ impl OptimalPlayer {
     /// cache `dir` (`None`: no cache) or solved first, telling `progress` (sweep, largest
     /// change; return `false` to stop) while it solves (seconds at `ci`, minutes at level 0).
     pub fn load(
-        cfg: &GameConfig,
+        cfg: &CheckedGameConfig,
         side: Side,
         level: &str,
         dir: Option<&Path>,
@@ -58,7 +58,6 @@ impl OptimalPlayer {
             ..spec
         };
         let grid_err = |message: String| OptimalError::Grid { side, message };
-        cfg.validate().map_err(|e| grid_err(e.to_string()))?;
         let (grid, _) =
             load_or_solve(dir, cfg, &spec, Opponent::Optimal, progress).map_err(grid_err)?;
         let player = OptimalPlayer::new(Arc::new(grid));

@@ -25,7 +25,7 @@ use serde::{Deserialize, Serialize};
 use super::grid::{PolarGrid, Resolution};
 use super::model::{trig, Next, Relative, RelativeModel};
 use super::value::ValueGrid;
-use crate::config::GameConfig;
+use crate::config::CheckedGameConfig;
 use crate::dynamics::CarState;
 use crate::game::Game;
 use crate::strategy::Strategy;
@@ -123,8 +123,7 @@ impl SolveSpec {
     }
 
     /// Checks the numbers.
-    pub fn validate(&self, cfg: &GameConfig) -> Result<(), String> {
-        cfg.validate().map_err(|e| e.to_string())?;
+    pub fn validate(&self, cfg: &CheckedGameConfig) -> Result<(), String> {
         self.resolution.validate(cfg.capture_radius)?;
         for (name, n) in [
             ("pursuer_controls", self.pursuer_controls),
@@ -185,7 +184,7 @@ pub struct SolveStats {
 
 /// The evader's steering from the fixed law `s` in relative state `rel` (the pursuer at the
 /// origin heading 0): exactly what [`Strategy::steer`] gives in the game.
-pub fn law_steer(cfg: &GameConfig, law: Strategy, rel: &Relative) -> f64 {
+pub fn law_steer(cfg: &CheckedGameConfig, law: Strategy, rel: &Relative) -> f64 {
     let g = Game::from_states(
         cfg,
         CarState::default(),
@@ -201,7 +200,7 @@ pub fn law_steer(cfg: &GameConfig, law: Strategy, rel: &Relative) -> f64 {
 /// Solves for the value against `opponent`; `progress(sweep, residual)` is called after each
 /// sweep and may return `false` to stop early.
 pub fn solve(
-    cfg: &GameConfig,
+    cfg: &CheckedGameConfig,
     spec: &SolveSpec,
     opponent: Opponent,
     progress: &mut dyn FnMut(usize, f64) -> bool,

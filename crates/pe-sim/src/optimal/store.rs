@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 
 use super::solve::{solve, Opponent, SolveSpec};
 use super::value::ValueGrid;
-use crate::config::GameConfig;
+use crate::config::{CheckedGameConfig, GameConfig};
 
 /// Bumped whenever the solver's arithmetic changes, so that grids solved by an older solver
 /// are solved afresh rather than read (part of every file's key).
@@ -125,7 +125,7 @@ pub fn load(path: &Path) -> Result<ValueGrid, String> {
 /// is the same grid either way. `Ok((grid, solved_now))`.
 pub fn load_or_solve(
     dir: Option<&Path>,
-    cfg: &GameConfig,
+    cfg: &CheckedGameConfig,
     spec: &SolveSpec,
     opponent: Opponent,
     progress: &mut dyn FnMut(usize, f64) -> bool,
@@ -159,7 +159,7 @@ mod tests {
 
     #[test]
     fn grids_round_trip_and_bad_files_are_refused() {
-        let cfg = GameConfig::default();
+        let cfg = CheckedGameConfig::default();
         let spec = SolveSpec::ci();
         let grid = PolarGrid::new(spec.resolution, cfg.capture_radius);
         let values: Vec<f64> = (0..grid.len()).map(|i| (i % 977) as f64 * 0.25).collect();
@@ -180,7 +180,7 @@ mod tests {
                 Opponent::Law(crate::strategy::Strategy::SimpleEvader)
             )
         );
-        let mut moved = cfg.clone();
+        let mut moved = GameConfig::clone(&cfg);
         moved.pursuer.x = 3.0;
         assert_eq!(path, path_in(&dir, &moved, &spec, Opponent::Optimal));
         // A truncated file is refused with a message.

@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 use super::grid::PolarGrid;
 use super::model::{Next, Relative, RelativeModel};
 use super::solve::{controls, law_steer, Opponent, SolveSpec, SolveStats};
-use crate::config::{CaptureTime, GameConfig};
+use crate::config::{CaptureTime, CheckedGameConfig};
 use crate::dynamics::CarState;
 
 /// How a value between nodes is read.
@@ -25,7 +25,7 @@ pub enum Reading {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct ValueGrid {
     /// The game solved.
-    pub config: GameConfig,
+    pub config: CheckedGameConfig,
     /// How it was solved.
     pub spec: SolveSpec,
     /// Against whom.
@@ -62,7 +62,7 @@ fn least() -> Reading {
 
 impl ValueGrid {
     pub(crate) fn new(
-        config: GameConfig,
+        config: CheckedGameConfig,
         spec: SolveSpec,
         opponent: Opponent,
         grid: PolarGrid,

@@ -10,7 +10,7 @@ use super::api::value_grids;
 use super::player::OptimalPlayer;
 use super::solve::{Opponent, SolveSpec};
 use super::store::load_or_solve;
-use crate::config::GameConfig;
+use crate::config::CheckedGameConfig;
 use crate::dynamics::CarState;
 use crate::game::Game;
 use crate::paper::{GAME3_START, TABLE2_STARTS, TABLE3_STARTS};
@@ -50,7 +50,7 @@ pub struct YardstickRow {
 
 /// A capture time of a simulated game, `None` if not captured within [`MAX_STEPS`].
 pub fn played(
-    cfg: &GameConfig,
+    cfg: &CheckedGameConfig,
     p: CarState,
     e: CarState,
     pursuer: &mut dyn Controller,
@@ -66,7 +66,7 @@ type StartSet = (u8, &'static [(f64, f64)], Option<usize>);
 /// The rows for every start of Tables 2-4 and Figs. 4-9, solving (or reading from `dir`) the value grids and
 /// the best responses to the simple and intelligent evaders on `spec`'s grid.
 pub fn yardstick(
-    cfg: &GameConfig,
+    cfg: &CheckedGameConfig,
     spec: &SolveSpec,
     dir: Option<&Path>,
     progress: &mut dyn FnMut(&str, usize, f64) -> bool,

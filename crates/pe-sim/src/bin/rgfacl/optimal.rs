@@ -39,13 +39,13 @@ impl GridArgs {
     fn resolve(
         &self,
     ) -> Result<(
-        pe_sim::config::GameConfig,
+        pe_sim::config::CheckedGameConfig,
         String,
         SolveSpec,
         Option<PathBuf>,
     )> {
         let cfg = match &self.config {
-            Some(p) => RunConfig::from_toml_file(p)?.game,
+            Some(p) => RunConfig::from_toml_file(p)?.game.checked()?,
             None => Default::default(),
         };
         let level = self.level.clone().unwrap_or_else(|| "0".into());

@@ -313,7 +313,7 @@ fn point_result(
     for (set, starts) in sets {
         let per_trial = [starts
             .iter()
-            .map(|&s| Outcome::from(&evaluate(&cfg.game, &cp, &ce, s, plan.steps, false)))
+            .map(|&s| Outcome::from(&evaluate(cfg.game(), &cp, &ce, s, plan.steps, false)))
             .collect::<Vec<_>>()];
         rows.push(summary("classical", set, &per_trial));
         push_games(
