@@ -58,7 +58,11 @@ fn main() {
         Some(p) => RunConfig::from_toml_file(p).unwrap_or_else(|e| fail(&e.to_string())),
         None => RunConfig::default(),
     };
-    let game = cfg.game.clone().checked().unwrap_or_else(|e| fail(&e.to_string()));
+    let game = cfg
+        .game
+        .clone()
+        .checked()
+        .unwrap_or_else(|e| fail(&e.to_string()));
     let dir = default_dir();
     let [up, lo] = value_grids(
         &game,

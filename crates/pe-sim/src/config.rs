@@ -534,7 +534,12 @@ mod tests {
         );
         let mut bad = GameConfig::default();
         bad.dt = -0.05;
-        assert!(bad.clone().checked().unwrap_err().to_string().contains("dt"));
+        assert!(bad
+            .clone()
+            .checked()
+            .unwrap_err()
+            .to_string()
+            .contains("dt"));
         let text = serde_json::to_string(&bad).unwrap();
         let e = serde_json::from_str::<CheckedGameConfig>(&text).unwrap_err();
         assert!(e.to_string().contains("dt"), "{e}");

@@ -11,6 +11,14 @@
 //! [`crate::batch::BatchGame`] vectorises [`GameEnv`]; the Python environments wrap it
 //! (`rgfacl._core.GameEnv`).
 //!
+//! The paper's training loop does not run on this environment, on purpose:
+//! [`crate::train::PursuitEnv`] is the environment of Algorithm 1's trials. It holds what a
+//! Gymnasium environment has no place for: in game 3 an evader that learns inside the step, and
+//! the optimal evader of a configured run. Its starts are the run configuration's (`[starts]`:
+//! a distance band around the pursuer, on the trial's ChaCha8 stream), not this square on
+//! numpy's stream. Its episodes end at the step count the training driver gives. Both
+//! environments step one [`Game`], which owns the dynamics, the capture test and the reward.
+//!
 //! ## Random starts
 //!
 //! The evader start is drawn uniformly from the square $[-R, R]^2$ (`start_range` $R$) and drawn

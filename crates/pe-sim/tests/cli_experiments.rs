@@ -272,8 +272,8 @@ fn out_writes_config_first_then_the_records_and_reruns_from_its_config() {
         (1, 5, 1, 3)
     );
     let (p, e) = cp.policies();
-    let cfg = pe_sim::config::GameConfig::default();
-    let r = evaluate(&cfg.clone().checked().unwrap(), &p, &e, (7.0, 4.0), 200, false);
+    let cfg = pe_sim::config::CheckedGameConfig::default();
+    let r = evaluate(&cfg, &p, &e, (7.0, 4.0), 200, false);
     let row = trials
         .lines()
         .find(|l| l.starts_with(",rgfacl,evaluation,1,") && l.contains(",7.0,4.0,"))

@@ -337,12 +337,12 @@ fn a_solved_grid_is_the_grid_read_back() {
     use pe_sim::optimal::{Opponent, SolveSpec};
     let dir = tmp(&format!("fresh-grids-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
-    let cfg = pe_sim::config::GameConfig::default();
+    let cfg = pe_sim::config::CheckedGameConfig::default();
     let spec = SolveSpec::ci();
     let (solved, now) =
-        load_or_solve(Some(&dir), &cfg.clone().checked().unwrap(), &spec, Opponent::Optimal, &mut |_, _| true).unwrap();
+        load_or_solve(Some(&dir), &cfg, &spec, Opponent::Optimal, &mut |_, _| true).unwrap();
     let (read, again) =
-        load_or_solve(Some(&dir), &cfg.clone().checked().unwrap(), &spec, Opponent::Optimal, &mut |_, _| true).unwrap();
+        load_or_solve(Some(&dir), &cfg, &spec, Opponent::Optimal, &mut |_, _| true).unwrap();
     assert!(now && !again);
     assert_eq!(solved.values, read.values);
     let _ = std::fs::remove_dir_all(&dir);
