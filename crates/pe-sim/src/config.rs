@@ -532,8 +532,10 @@ mod tests {
             GameConfig::default().checked().unwrap(),
             CheckedGameConfig::default()
         );
-        let mut bad = GameConfig::default();
-        bad.dt = -0.05;
+        let bad = GameConfig {
+            dt: -0.05,
+            ..Default::default()
+        };
         assert!(bad
             .clone()
             .checked()
