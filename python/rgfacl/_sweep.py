@@ -68,8 +68,8 @@ def _tasks(pending: list[Trial], trials_per_task: int | None, cpus: int) -> list
     ``trials_per_task=None`` chooses ``len(pending) // (4 * cpus)`` trials per task, between 1
     and :data:`MAX_TRIALS_PER_TASK`: at least four tasks per CPU, so the tail of the sweep
     stays balanced, and no more than eight trials lost with a node. Each task costs a few
-    milliseconds of Ray's time (about 6 ms here, against trials of 50-100 ms in the benchmark),
-    so a sweep of many short trials gains from the batching and one of few or long trials runs
+    milliseconds of Ray's time (see ``docs/sweep.md``), against trials of 50-100 ms in the
+    benchmark, so a sweep of many short trials gains from the batching and one of few or long trials runs
     a trial per task."""
     n = trials_per_task or max(1, min(MAX_TRIALS_PER_TASK, len(pending) // (4 * max(cpus, 1))))
     return [pending[i:i + n] for i in range(0, len(pending), n)]

@@ -38,12 +38,13 @@ else:
 
 from test_sweep import GRID, cli_sweep, same_files  # noqa: E402
 
-# Trials long enough (about 0.4-1 s each on one core here: 300 x 3000 steps) that a node or the
-# driver can be lost while some are in flight: 4 points x 1 learner x 3 trials.
+# Trials long enough that a node or the driver can be lost while some are in flight: 4 points x
+# 1 learner x 3 trials of up to 1200 x 3000 steps, about 0.2 s each on one core here (the 12 in
+# 1.2 s on 2 threads; captures end most episodes early).
 SLOW_GRID = """[sweep]
 game = 2
 algorithms = ["rgfacl"]
-episodes = 300
+episodes = 1200
 steps = 3000
 trials = 3
 validation_starts = 2
@@ -164,7 +165,7 @@ def remove_a_worker_when_trials_arrive(cluster: Any, worker: Any, out: Path) -> 
     """Remove ``worker`` once the driver has recorded a trial, while others are in flight."""
     def go() -> None:
         wait_for(lambda: len(partial(out)) >= 1, "the first trial")
-        time.sleep(0.15)  # inside the worker's next trial (each takes 0.4 s or more)
+        time.sleep(0.15)  # inside the worker's next trial (each takes about 0.2 s; 10 or more to go)
         cluster.remove_node(worker)
 
     t = threading.Thread(target=go, daemon=True)

@@ -16,6 +16,15 @@ pub struct GameConfig {
     pub inner: pe_sim::GameConfig,
 }
 
+/// What a `config=None` argument of a game means, checked: the given configuration, or the
+/// paper's.
+pub(crate) fn checked_game(config: Option<&GameConfig>) -> Result<pe_sim::CheckedGameConfig> {
+    Ok(config
+        .map(|c| c.inner.clone())
+        .unwrap_or_default()
+        .checked()?)
+}
+
 #[pymethods]
 impl GameConfig {
     /// The paper's game (Section 6).

@@ -37,7 +37,7 @@ pub(crate) fn env_spec(
         evader: parse_strategy(evader)?,
         max_steps: match max_steps {
             Some(m) => count(m, "max_steps")?,
-            None => 3000,
+            None => pe_sim::paper::PaperGame::Two.episode_steps(),
         },
         start_range,
         min_start_distance,

@@ -67,10 +67,7 @@ impl Game {
     #[new]
     #[pyo3(signature = (config = None, evader_start = None))]
     fn py_new(config: Option<&GameConfig>, evader_start: Option<(f64, f64)>) -> Result<Self> {
-        let cfg = config
-            .map(|c| c.inner.clone())
-            .unwrap_or_default()
-            .checked()?;
+        let cfg = crate::config::checked_game(config)?;
         let start = check_start(evader_start.unwrap_or((cfg.evader.x, cfg.evader.y)))?;
         Ok(Game {
             inner: RGame::new(&cfg, start),

@@ -75,10 +75,7 @@ impl OptimalPlayer {
     ) -> Result<Self> {
         let side = crate::game::parse_side(side)?;
         let level = level_name(level)?;
-        let cfg = config
-            .map(|c| c.inner.clone())
-            .unwrap_or_default()
-            .checked()?;
+        let cfg = crate::config::checked_game(config.as_deref())?;
         let dir = cache_dir.or_else(default_dir);
         let what = format!("optimal {side}");
         let inner = py
@@ -169,11 +166,7 @@ pub fn game_value<'py>(
     let level = level_name(level)?;
     let spec = spec_of(&level).map_err(arg)?;
     check_domain(&spec, &p, &e).map_err(arg)?;
-    let cfg = config
-        .map(|c| c.inner.clone())
-        .unwrap_or_default()
-        .checked()
-        .map_err(|e| arg(e.to_string()))?;
+    let cfg = crate::config::checked_game(config.as_deref())?;
     let dir = cache_dir.or_else(default_dir);
     let report = py
         .detach(|| {
@@ -235,11 +228,7 @@ pub fn game_value_slice<'py>(
     }
     let level = level_name(level)?;
     let spec = spec_of(&level).map_err(arg)?;
-    let cfg = config
-        .map(|c| c.inner.clone())
-        .unwrap_or_default()
-        .checked()
-        .map_err(|e| arg(e.to_string()))?;
+    let cfg = crate::config::checked_game(config.as_deref())?;
     let dir = cache_dir.or_else(default_dir);
     let values = py
         .detach(|| -> std::result::Result<Vec<f64>, String> {
