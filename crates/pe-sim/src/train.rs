@@ -543,14 +543,36 @@ pub fn train_trial(
     trial: usize,
     control: &dyn RunControl,
 ) -> Result<TrialResult, TrainError> {
+    train_trial_observed(spec, seed, trial, control, 0, &mut |_, _| {})
+}
+
+/// [`train_trial`], showing the pursuer's actor to `checkpoint` after every `every` episodes
+/// (`checkpoint(episodes done, actor)`: at 0, `every`, `2 every`, ..., and after the last
+/// episode; never with `every` = 0). Watching changes nothing: the trial is the same, byte for
+/// byte (learning curves evaluated noise-free, `rgfacl curve`).
+pub fn train_trial_observed(
+    spec: &TrainSpec,
+    seed: u64,
+    trial: usize,
+    control: &dyn RunControl,
+    every: usize,
+    checkpoint: &mut dyn FnMut(usize, &Fis),
+) -> Result<TrialResult, TrainError> {
     let mut run = Trial::new(spec, seed, trial)?;
     let mut curve = Vec::with_capacity(spec.episodes);
+    if every > 0 {
+        checkpoint(0, run.pursuer.actor());
+    }
     for episode in 0..spec.episodes {
         if control.cancelled() {
             return Err(TrainError::Interrupted);
         }
         curve.push(run.episode(spec, episode)?);
         control.episode_done();
+        let done = episode + 1;
+        if every > 0 && (done % every == 0 || done == spec.episodes) {
+            checkpoint(done, run.pursuer.actor());
+        }
     }
     Ok(TrialResult {
         trial,

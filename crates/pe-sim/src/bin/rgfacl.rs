@@ -63,6 +63,9 @@ enum Command {
     /// Train and score every point of a grid of run configurations (docs/sweep.md): rows per
     /// point, learner and start set in DIR/rows.csv and DIR/rows.json.
     Sweep(sweep::SweepArgs),
+    /// Learning curves of a grid (the layout of `sweep`'s): every trial played noise-free from
+    /// the validation starts every N episodes, with the ratio to optimal play; one CSV.
+    Curve(sweep::CurveArgs),
     /// Play one noise-free game with a saved controller (`controllers/<algo>_trial<NN>.json`
     /// of a run folder) as the pursuer (and, game 3, its learned evader).
     Eval(EvalArgs),
@@ -742,6 +745,7 @@ fn main() -> ExitCode {
         Command::Export(args) => run_export_cmd(args),
         Command::Baird(args) => run_baird_cmd(args),
         Command::Sweep(args) => sweep::run_sweep_cmd(args),
+        Command::Curve(args) => sweep::run_curve_cmd(args),
         Command::Value(args) => optimal::run_value_cmd(args),
         Command::Optimal(args) => optimal::run_optimal_cmd(args),
     };

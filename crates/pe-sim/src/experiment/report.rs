@@ -170,6 +170,73 @@ impl TableResult {
     }
 }
 
+/// The level of the optimal pursuer that `REPORT.md`'s ratios divide by.
+pub const REPORT_OPTIMAL_LEVEL: &str = "0";
+
+impl TableResult {
+    /// The distance from optimal play, as markdown: per method and start, the mean capture
+    /// time over the trials that captured divided by the optimal pursuer's time against the
+    /// table's evader from the same start (level [`REPORT_OPTIMAL_LEVEL`], its upper-value grid
+    /// read from the cache `dir`; nothing is solved). Without a cached grid, a line saying so
+    /// and the command that makes it. Empty for a configured evader.
+    pub fn render_ratios(&self, opts: &RunOptions, dir: Option<&std::path::Path>) -> String {
+        if self.evader.is_some() {
+            return String::new();
+        }
+        let level = REPORT_OPTIMAL_LEVEL;
+        let starts = self.starts();
+        let law = self.game.evader_strategy();
+        let times = dir.and_then(|d| {
+            crate::optimal::yardstick::cached_optimal_times(
+                opts.config.game(),
+                level,
+                d,
+                law,
+                &starts,
+                self.steps,
+            )
+        });
+        let Some(times) = times else {
+            return format!(
+                "Distance from optimal play: not computed, as the level-{level} value grid of \
+                 this game is not cached (`rgfacl optimal solve --level {level}` solves it once, \
+                 in a few minutes; then rerun).\n\n"
+            );
+        };
+        let mut s = format!(
+            "Distance from optimal play: the mean capture time above divided by the optimal \
+             pursuer's time against the {law} evader from the same start (lookahead on the \
+             level-{level} value grid, played noise-free; its times are in the first row).\n\n| |"
+        );
+        for &st in &starts {
+            let _ = write!(s, " {} |", fmt_start(st));
+        }
+        let _ = writeln!(s);
+        let _ = writeln!(s, "|---|{}", "---|".repeat(starts.len()));
+        let _ = write!(s, "| optimal pursuer (s) |");
+        for t in &times {
+            let _ = write!(s, " {} |", t.map_or("-".into(), |t| format!("{t:.2}")));
+        }
+        let _ = writeln!(s);
+        for m in self.methods() {
+            let _ = write!(s, "| {} |", m.label());
+            for (&st, opt) in starts.iter().zip(&times) {
+                let cell = match (
+                    self.row(m, st).and_then(|r| r.summary.mean_capture_time),
+                    opt,
+                ) {
+                    (Some(t), Some(o)) => format!("{:.3}", t / o),
+                    _ => "-".into(),
+                };
+                let _ = write!(s, " {cell} |");
+            }
+            let _ = writeln!(s);
+        }
+        s.push('\n');
+        s
+    }
+}
+
 /// `; 95 % CI a-b %`: the Wilson score interval of a cell's capture rate, for cells over
 /// several trials.
 fn rate_interval(r: &EvalRow) -> String {
@@ -309,14 +376,16 @@ pub fn report_markdown(all: &AllResult, opts: &RunOptions) -> Result<String, Exp
         opts.trials.map_or("20".into(), |t| t.to_string()),
         opts.trials.map_or("1".into(), |t| t.to_string()),
     );
+    let cache = crate::optimal::store::default_dir();
     for r in &all.experiments {
         match r {
             ExperimentResult::Table(t) => {
                 let _ = writeln!(
                     s,
-                    "## {}\n\n{}\nFiles: `table{}/`.\n",
+                    "## {}\n\n{}\n{}Files: `table{}/`.\n",
                     t.title(),
                     t.render_markdown(),
+                    t.render_ratios(opts, cache.as_deref()),
                     t.table.unwrap_or(0)
                 );
             }

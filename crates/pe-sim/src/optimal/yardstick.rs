@@ -10,6 +10,7 @@ use super::api::value_grids;
 use super::player::OptimalPlayer;
 use super::solve::{Opponent, SolveSpec};
 use super::store::load_or_solve;
+use super::value::ValueGrid;
 use crate::config::CheckedGameConfig;
 use crate::dynamics::CarState;
 use crate::game::Game;
@@ -146,4 +147,54 @@ pub fn markdown(rows: &[YardstickRow]) -> String {
         );
     }
     s
+}
+
+/// The grid for (`cfg`, `spec`, `opponent`) if it is cached in `dir` (and reads back as that
+/// grid); `None` otherwise. Nothing is solved (a cached file that fails to read is not
+/// replaced here: the solve such a file starts is stopped before its first sweep ends).
+pub fn cached_grid(
+    dir: &Path,
+    cfg: &CheckedGameConfig,
+    spec: &SolveSpec,
+    opponent: Opponent,
+) -> Option<ValueGrid> {
+    if !super::store::path_in(dir, cfg, spec, opponent).is_file() {
+        return None;
+    }
+    load_or_solve(Some(dir), cfg, spec, opponent, &mut |_, _| false)
+        .ok()
+        .map(|(g, _)| g)
+}
+
+/// The optimal pursuer's capture time against `law` from each of `starts` (the pursuer at its
+/// configured pose, the evader at the start with its configured heading), playing for at most
+/// `steps` steps by lookahead on `level`'s upper-value grid, if that grid is cached in `dir`;
+/// `None` if it is not (nothing is solved: `rgfacl optimal solve --level 0` makes them).
+pub fn cached_optimal_times(
+    cfg: &CheckedGameConfig,
+    level: &str,
+    dir: &Path,
+    law: Strategy,
+    starts: &[(f64, f64)],
+    steps: usize,
+) -> Option<Vec<Option<f64>>> {
+    let spec = super::api::spec_of(level).ok()?;
+    let grid = Arc::new(cached_grid(dir, cfg, &spec, Opponent::Optimal)?);
+    Some(
+        starts
+            .iter()
+            .map(|&start| {
+                let mut g = Game::new(cfg, start);
+                let mut law = law;
+                play_controllers(
+                    &mut g,
+                    &mut OptimalPlayer::new(grid.clone()),
+                    &mut law,
+                    steps,
+                    false,
+                )
+                .capture_time
+            })
+            .collect(),
+    )
 }

@@ -58,6 +58,7 @@ pub(crate) fn run_sweep_cmd(args: SweepArgs) -> Result<()> {
     req.trials = args.trials;
     req.seed = args.seed;
     let plan = req.resolve()?;
+    note_optimal_solve(&plan, args.quiet);
     let bar = progress_bar(plan.total_episodes(), "episodes", args.quiet);
     let tick = || bar.inc(1);
     let control = Control::new(&tick).with_cancel(&CANCEL).with_folder(mode);
@@ -76,6 +77,108 @@ pub(crate) fn run_sweep_cmd(args: SweepArgs) -> Result<()> {
             trials - run.resumed_trials,
             run.resumed_trials,
             dir.display()
+        );
+    }
+    Ok(())
+}
+
+#[derive(Debug, Args)]
+pub(crate) struct CurveArgs {
+    /// The grid file (the layout of `rgfacl sweep`'s): every point, learner and trial is
+    /// trained once and played noise-free from the point's validation starts at every
+    /// checkpoint; with `[sweep] optimal_level`, the rows carry the ratio to optimal play.
+    #[arg(long, value_name = "GRID.toml")]
+    grid: PathBuf,
+
+    /// Evaluate after every N episodes (and before the first).
+    #[arg(long, value_name = "N", value_parser = parse_count)]
+    every: usize,
+
+    /// The CSV file to write (point, algorithm, trial, episode, games, captures,
+    /// mean_capture_time, ratio_to_optimal); written whole at the end, never half.
+    #[arg(long, value_name = "FILE.csv")]
+    out: PathBuf,
+
+    /// Trials per learner and point instead of the grid's.
+    #[arg(long, value_name = "N", value_parser = parse_count)]
+    trials: Option<usize>,
+
+    /// Run seed instead of the grid's.
+    #[arg(long, value_name = "S")]
+    seed: Option<u64>,
+
+    /// No progress bar and no notes on stderr.
+    #[arg(long)]
+    quiet: bool,
+}
+
+/// One note on stderr when the grid's optimal pursuer is not cached and will be solved first.
+fn note_optimal_solve(plan: &pe_sim::experiment::sweep::SweepPlan, quiet: bool) {
+    use pe_sim::optimal::solve::Opponent;
+    let (Some(level), Some(point), false) = (&plan.optimal_level, plan.points.first(), quiet)
+    else {
+        return;
+    };
+    let Ok(spec) = pe_sim::optimal::api::spec_of(level) else {
+        return;
+    };
+    let cached = pe_sim::optimal::store::default_dir().is_some_and(|d| {
+        pe_sim::optimal::store::path_in(&d, point.config.game(), &spec, Opponent::Optimal).is_file()
+    });
+    if !cached {
+        eprintln!(
+            "note: solving the optimal pursuer's grid (optimal_level {level}) on first use: \
+             seconds at ci, about 2-3 minutes at level 0; it is cached for later runs"
+        );
+    }
+}
+
+pub(crate) fn run_curve_cmd(args: CurveArgs) -> Result<()> {
+    use pe_sim::experiment::sweep::curve::run_curve;
+    use pe_sim::experiment::sweep::{SweepError, SweepRequest};
+    let mut req = SweepRequest::from_file(&args.grid)?;
+    req.trials = args.trials;
+    req.seed = args.seed;
+    let plan = req.resolve()?;
+    if let Some(parent) = args.out.parent().filter(|p| !p.as_os_str().is_empty()) {
+        if !parent.is_dir() {
+            anyhow::bail!(
+                "--out {}: the folder {} does not exist",
+                args.out.display(),
+                parent.display()
+            );
+        }
+    }
+    if args.out.is_dir() {
+        anyhow::bail!(
+            "--out {}: is a folder; give a file name",
+            args.out.display()
+        );
+    }
+    note_optimal_solve(&plan, args.quiet);
+    let bar = progress_bar(plan.total_episodes(), "episodes", args.quiet);
+    let tick = || bar.inc(1);
+    let control = Control::new(&tick).with_cancel(&CANCEL);
+    let rows = run_curve(&plan, args.every, &control);
+    bar.finish_and_clear();
+    let rows = match rows {
+        Err(SweepError::Experiment(pe_sim::experiment::ExperimentError::Interrupted {
+            ..
+        })) => {
+            return Err(super::Stopped(format!(
+                "interrupted: nothing was written to {}",
+                args.out.display()
+            ))
+            .into())
+        }
+        rows => rows?,
+    };
+    pe_sim::output::write_csv_atomic(&args.out, rows.iter())?;
+    if !args.quiet {
+        eprintln!(
+            "{} checkpoint rows: wrote {}",
+            rows.len(),
+            args.out.display()
         );
     }
     Ok(())

@@ -40,6 +40,7 @@ struct SweepSection {
     trials: Option<usize>,
     seed: Option<u64>,
     validation_starts: Option<usize>,
+    optimal_level: Option<String>,
     base: Option<String>,
 }
 
@@ -122,6 +123,10 @@ pub struct SweepPlan {
     pub seed: u64,
     /// Validation starts per point ([`validation_starts`](crate::train::validation_starts)).
     pub validation_starts: usize,
+    /// The grid level (`0`, `1`, `2`, `ci`) of the optimal pursuer whose capture time from
+    /// each start is the denominator of the rows' `ratio_to_optimal`; `None`: no ratio (the
+    /// column is empty). Games 1 and 2 only; every start is within the level's domain.
+    pub optimal_level: Option<String>,
     /// The grid's axes: every dotted key a point sets, in order of first appearance.
     pub axes: Vec<String>,
     /// The points, in index order (full product: the last axis varies fastest).
@@ -147,7 +152,9 @@ fn describe_overrides(o: &[(String, toml::Value)]) -> String {
         .join(", ")
 }
 
-/// Flatten nested tables into dotted keys; every non-table value is a leaf.
+/// Flatten nested tables into dotted keys; every non-table value is a leaf, and so is a table
+/// that names its `kind` (a schedule such as `{ kind = "constant", value = 0.3 }`, which
+/// replaces the base's schedule whole, whatever the base's kind).
 fn flatten(prefix: &str, t: &toml::Table, out: &mut Vec<(String, toml::Value)>) {
     for (k, v) in t {
         let key = if prefix.is_empty() {
@@ -156,7 +163,7 @@ fn flatten(prefix: &str, t: &toml::Table, out: &mut Vec<(String, toml::Value)>) 
             format!("{prefix}.{k}")
         };
         match v {
-            toml::Value::Table(inner) => flatten(&key, inner, out),
+            toml::Value::Table(inner) if !inner.contains_key("kind") => flatten(&key, inner, out),
             _ => out.push((key, v.clone())),
         }
     }
@@ -293,6 +300,23 @@ impl SweepRequest {
             MAX_EVAL_STARTS,
         )?;
 
+        let optimal_level = match s.optimal_level {
+            None => None,
+            Some(level) => {
+                let level = level.trim().to_string();
+                let spec = crate::optimal::api::spec_of(&level)
+                    .map_err(|e| grid_err(&location, format!("[sweep] optimal_level: {e}")))?;
+                if target_game(&target) == PaperGame::Three {
+                    return Err(grid_err(
+                        &location,
+                        "[sweep] optimal_level: game 3's evader learns, so there is no optimal \
+                         pursuer's time to compare with; use it with games 1 and 2 (tables 2-4)",
+                    ));
+                }
+                Some((level, spec.resolution.r_max))
+            }
+        };
+
         // The base configuration.
         let base_cfg = match (s.base, file.base) {
             (Some(_), Some(_)) => {
@@ -428,7 +452,7 @@ impl SweepRequest {
                 params,
             });
         }
-        Ok(SweepPlan {
+        let plan = SweepPlan {
             target,
             algorithms,
             episodes,
@@ -436,20 +460,64 @@ impl SweepRequest {
             trials,
             seed,
             validation_starts,
+            optimal_level: optimal_level.as_ref().map(|(l, _)| l.clone()),
             axes,
             points,
             base,
-        })
+        };
+        if let Some((level, r_max)) = &optimal_level {
+            plan.check_optimal_domain(level, *r_max).map_err(|m| {
+                grid_err(&location, format!("[sweep] optimal_level = {level:?}: {m}"))
+            })?;
+        }
+        Ok(plan)
+    }
+}
+
+/// The game a target plays.
+fn target_game(t: &SweepTarget) -> PaperGame {
+    match t {
+        SweepTarget::Table(t) => t.game,
+        SweepTarget::Game(g) => *g,
+    }
+}
+
+impl SweepPlan {
+    /// `Ok` if every scoring start of every point (evaluation and validation) is within the
+    /// domain (`r_max`) of the optimal pursuer's grid, checked before any grid is solved.
+    fn check_optimal_domain(&self, level: &str, r_max: f64) -> Result<(), String> {
+        for (i, p) in self.points.iter().enumerate() {
+            let (px, py) = (p.config.game.pursuer.x, p.config.game.pursuer.y);
+            for (x, y) in self.scoring_starts(i) {
+                let d = fuzzy_core::math::hypot(x - px, y - py);
+                if d > r_max {
+                    return Err(format!(
+                        "the grid covers distances up to {r_max} m, but point {i}'s start \
+                         ({x:.3}, {y:.3}) is {d:.3} m from the pursuer; use a level that covers \
+                         it (0, 1 and 2 cover 18 m)"
+                    ));
+                }
+            }
+        }
+        let _ = level;
+        Ok(())
+    }
+
+    /// Point `index`'s scoring starts: the evaluation starts, then its validation starts.
+    pub fn scoring_starts(&self, index: usize) -> Vec<(f64, f64)> {
+        let mut s = self.eval_starts().to_vec();
+        s.extend(crate::train::validation_starts(
+            &self.points[index].config,
+            self.validation_starts,
+        ));
+        s
     }
 }
 
 impl SweepPlan {
     /// The game every point plays.
     pub fn game(&self) -> PaperGame {
-        match self.target {
-            SweepTarget::Table(t) => t.game,
-            SweepTarget::Game(g) => g,
-        }
+        target_game(&self.target)
     }
 
     /// The evaluation starts: the table's, or the game's paper starts.
@@ -499,6 +567,9 @@ impl SweepPlan {
         }
         // TOML integers are i64: `resolve` keeps seeds within it.
         sweep.insert("seed".into(), toml::Value::Integer(self.seed as i64));
+        if let Some(level) = &self.optimal_level {
+            sweep.insert("optimal_level".into(), toml::Value::String(level.clone()));
+        }
         let mut doc = toml::Table::new();
         doc.insert("sweep".into(), toml::Value::Table(sweep));
         doc.insert("base".into(), toml::Value::Table(self.base.clone()));
@@ -596,6 +667,24 @@ mod tests {
             let msg = req(text).resolve().unwrap_err().to_string();
             assert!(msg.contains(needle), "{text:?}: {msg}");
         }
+    }
+
+    #[test]
+    fn a_listed_point_replaces_a_schedule_of_another_kind_whole() {
+        let plan = req("[sweep]\ngame = 2\n[[points]]\n\"learner.sigma_n\" = { kind = \"constant\", value = 0.3 }\n[[points]]\nlearner.sigma_n.start = 2.0\n")
+            .resolve()
+            .unwrap();
+        assert_eq!(plan.axes, ["learner.sigma_n", "learner.sigma_n.start"]);
+        assert_eq!(
+            plan.points[0].config.learner.sigma_n,
+            fuzzy_core::Schedule::Constant { value: 0.3 }
+        );
+        match plan.points[1].config.learner.sigma_n {
+            fuzzy_core::Schedule::Exponential { start, .. } => assert_eq!(start, 2.0),
+            ref other => panic!("{other:?}"),
+        }
+        let again = req(&plan.resolved_toml()).resolve().unwrap();
+        assert_eq!(again.points, plan.points);
     }
 
     #[test]

@@ -12,6 +12,7 @@
 //! | --- | --- |
 //! | [`grid`] | the grid file, its dotted keys, and the checked plan ([`SweepRequest`], [`SweepPlan`]) |
 //! | [`rows`] | the summary and per-game rows, and `rows.json` / `rows.csv` ([`SweepRow`], [`GameRow`]) |
+//! | [`curve`] | learning curves of a grid: noise-free checkpoints of every trial ([`curve::run_curve`], `rgfacl curve`) |
 //! | this module | running a plan through the runner, and the pieces a Ray driver uses ([`open_sweep`], [`train_trial_units`], [`store_trial_unit`]) |
 //!
 //! **Flow.** [`run_sweep`] opens the folder for the plan (writing `manifest.json`, then
@@ -27,6 +28,7 @@
 //! resolved grid, its point, learner and index alone: the same bytes whatever the thread
 //! count, whether it ran in this process, before a `--resume`, or in a Ray worker.
 
+pub mod curve;
 pub mod grid;
 pub mod rows;
 
@@ -47,7 +49,7 @@ use super::folder::{Manifest, RunFolder, TrialUnit};
 use super::runner::{run_works, Trained, Work};
 use crate::control::{FolderMode, RunControl};
 use crate::output::{write_csv_atomic, write_text_atomic, OutputError};
-use crate::train::{evaluate, validation_starts, Policy, TrainSpec};
+use crate::train::{evaluate, Policy, TrainSpec};
 
 /// Why a sweep could not be set up, run or written.
 #[derive(Debug, thiserror::Error)]
@@ -114,12 +116,7 @@ pub struct TrialKey {
 impl SweepPlan {
     /// Point `index`'s scoring starts: the evaluation starts, then its validation starts.
     fn starts_of(&self, index: usize) -> Vec<(f64, f64)> {
-        let mut s = self.eval_starts().to_vec();
-        s.extend(validation_starts(
-            &self.points[index].config,
-            self.validation_starts,
-        ));
-        s
+        self.scoring_starts(index)
     }
 
     /// The runner's work items, one per point, evaluated from `starts[point]`.
@@ -271,6 +268,8 @@ pub fn run_sweep(
     mode: FolderMode,
     control: &dyn RunControl,
 ) -> Result<SweepRun, SweepError> {
+    // The optimal pursuer's times first: a grid not cached is solved before any training.
+    let optimal = optimal_times(plan, control)?;
     let (folder, _) = open_sweep(plan, out, mode)?;
     let starts: Vec<Vec<(f64, f64)>> = (0..plan.len()).map(|i| plan.starts_of(i)).collect();
     let works = plan.works(&starts);
@@ -279,7 +278,10 @@ pub fn run_sweep(
         points: trained
             .iter()
             .enumerate()
-            .map(|(i, t)| point_result(plan, i, &starts[i], t))
+            .map(|(i, t)| {
+                let opt = optimal.as_ref().map(|o| o[i].as_slice());
+                point_result(plan, i, &starts[i], t, opt)
+            })
             .collect(),
         resumed_trials: trained.iter().flatten().filter(|t| t.resumed).count(),
     };
@@ -293,19 +295,74 @@ pub fn run_sweep(
     Ok(run)
 }
 
+/// The optimal pursuer's capture time from every scoring start of every point
+/// (`[sweep] optimal_level`; `None` without it): the pursuer steering on the level's
+/// upper-value grid (read from the default cache, or solved there first) against the point's
+/// evader law, noise-free, for at most the sweep's `steps`. Points with the same game share a
+/// grid. `control` can stop a solve.
+pub fn optimal_times(
+    plan: &SweepPlan,
+    control: &dyn RunControl,
+) -> Result<Option<Vec<Vec<Option<f64>>>>, SweepError> {
+    let Some(level) = &plan.optimal_level else {
+        return Ok(None);
+    };
+    let dir = crate::optimal::store::default_dir();
+    let law = Policy::Strategy(plan.game().evader_strategy());
+    let mut players: Vec<(String, Policy)> = Vec::new();
+    let mut out = Vec::with_capacity(plan.len());
+    for (i, p) in plan.points.iter().enumerate() {
+        let game = p.config.game();
+        let key = serde_json::to_string(&**game).unwrap_or_default();
+        let player = match players.iter().find(|(k, _)| *k == key) {
+            Some((_, pl)) => pl.clone(),
+            None => {
+                let pl = Policy::from_name(
+                    crate::strategy_name::StrategyName::Optimal,
+                    crate::game::Side::Pursuer,
+                    game,
+                    level,
+                    dir.as_deref(),
+                    &mut |_, _| !control.cancelled(),
+                )
+                .map_err(ExperimentError::from)?;
+                players.push((key, pl.clone()));
+                pl
+            }
+        };
+        out.push(
+            plan.starts_of(i)
+                .into_iter()
+                .map(|s| evaluate(game, &player, &law, s, plan.steps, false).capture_time)
+                .collect(),
+        );
+    }
+    Ok(Some(out))
+}
+
 /// Point `index`'s rows and games: the classical pursuer once, then every learner's trials
 /// (`trained`, in learner then trial order), on the evaluation starts and then the
-/// validation starts (`starts` holds both, in that order).
+/// validation starts (`starts` holds both, in that order). `optimal`: the optimal pursuer's
+/// time from each of `starts` ([`optimal_times`]), for the rows' ratios.
 fn point_result(
     plan: &SweepPlan,
     index: usize,
     starts: &[(f64, f64)],
     trained: &[Trained],
+    optimal: Option<&[Option<f64>]>,
 ) -> PointResult {
+    let cap = plan.steps as f64 * plan.points[index].config.game.dt;
     let cfg = &plan.points[index].config;
     let game = plan.game();
-    let (eval, val) = starts.split_at(plan.eval_starts().len());
+    let n_eval = plan.eval_starts().len();
+    let (eval, val) = starts.split_at(n_eval);
     let sets = [(StartSet::Evaluation, eval), (StartSet::Validation, val)];
+    let opt_of = |set: StartSet| {
+        optimal.map(|o| match set {
+            StartSet::Evaluation => &o[..n_eval],
+            StartSet::Validation => &o[n_eval..],
+        })
+    };
     let mut rows = Vec::new();
     let mut games = Vec::new();
     let cp = Policy::Strategy(game.pursuer_strategy());
@@ -315,7 +372,7 @@ fn point_result(
             .iter()
             .map(|&s| Outcome::from(&evaluate(cfg.game(), &cp, &ce, s, plan.steps, false)))
             .collect::<Vec<_>>()];
-        rows.push(summary("classical", set, &per_trial));
+        rows.push(summary("classical", set, &per_trial, opt_of(set), cap));
         push_games(
             &mut games,
             index,
@@ -339,7 +396,7 @@ fn point_result(
                 })
                 .collect();
             offset += starts.len();
-            rows.push(summary(a.name(), set, &per_trial));
+            rows.push(summary(a.name(), set, &per_trial, opt_of(set), cap));
             push_games(
                 &mut games,
                 index,

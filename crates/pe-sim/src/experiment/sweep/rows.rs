@@ -34,8 +34,15 @@ pub struct SweepRow {
     /// estimator).
     #[serde(flatten)]
     pub summary: CaptureSummary,
+    /// The mean over the games of the capture time divided by the optimal pursuer's from the
+    /// same start (`[sweep] optimal_level`; a game not captured counts at the cap, `steps` x
+    /// T, on either side); `None` without a level.
+    pub ratio_to_optimal: Option<f64>,
     /// Captures of each trial, in trial order (paired comparisons between learners and points).
     pub trial_captures: Vec<usize>,
+    /// Each trial's mean ratio to the optimal pursuer's time over the starts, in trial order
+    /// (empty without a level).
+    pub trial_ratio_to_optimal: Vec<f64>,
 }
 
 /// One point's result: its rows and games.
@@ -123,17 +130,55 @@ fn csv_field(v: &serde_json::Value) -> String {
     }
 }
 
-/// Summary of `per_trial[t][i]` (trial `t`, start `i`).
-pub(super) fn summary(algorithm: &str, starts: StartSet, per_trial: &[Vec<Outcome>]) -> SweepRow {
+/// The ratio of one game's capture time to the optimal pursuer's from its start, a game not
+/// captured (on either side) counting at `cap` (s).
+pub fn ratio_to_optimal(time: Option<f64>, optimal: Option<f64>, cap: f64) -> f64 {
+    time.unwrap_or(cap) / optimal.unwrap_or(cap)
+}
+
+/// Summary of `per_trial[t][i]` (trial `t`, start `i`); `optimal[i]`, the optimal pursuer's
+/// time from start `i` ([`super::optimal_times`]), gives the ratios, a miss counting at `cap`.
+pub(super) fn summary(
+    algorithm: &str,
+    starts: StartSet,
+    per_trial: &[Vec<Outcome>],
+    optimal: Option<&[Option<f64>]>,
+    cap: f64,
+) -> SweepRow {
+    let trial_ratio_to_optimal: Vec<f64> = match optimal {
+        Some(opt) => per_trial
+            .iter()
+            .map(|t| {
+                let sum: f64 = t
+                    .iter()
+                    .zip(opt)
+                    .map(|(o, &v)| ratio_to_optimal(o.capture_time, v, cap))
+                    .sum();
+                sum / t.len().max(1) as f64
+            })
+            .collect(),
+        None => Vec::new(),
+    };
+    let games: usize = per_trial.iter().map(Vec::len).sum();
+    let ratio = (optimal.is_some() && games > 0).then(|| {
+        let sum: f64 = per_trial
+            .iter()
+            .zip(&trial_ratio_to_optimal)
+            .map(|(t, r)| r * t.len() as f64)
+            .sum();
+        sum / games as f64
+    });
     SweepRow {
         algorithm: algorithm.to_string(),
         starts,
         trials: per_trial.len(),
         summary: CaptureSummary::of(per_trial.iter().flatten()),
+        ratio_to_optimal: ratio,
         trial_captures: per_trial
             .iter()
             .map(|t| t.iter().filter(|o| o.captured).count())
             .collect(),
+        trial_ratio_to_optimal,
     }
 }
 
@@ -242,7 +287,13 @@ mod tests {
             capture_time: Some(3.0),
             min_distance: 0.05,
         }];
-        let row = summary("rgfacl", StartSet::Evaluation, &[g.to_vec(), g.to_vec()]);
+        let row = summary(
+            "rgfacl",
+            StartSet::Evaluation,
+            &[g.to_vec(), g.to_vec()],
+            None,
+            150.0,
+        );
         let keys: Vec<String> = ordered_fields(&row).into_iter().map(|(k, _)| k).collect();
         assert_eq!(
             keys,
@@ -261,10 +312,43 @@ mod tests {
                 "capture_time_lo",
                 "capture_time_hi",
                 "mean_min_distance",
-                "trial_captures"
+                "ratio_to_optimal",
+                "trial_captures",
+                "trial_ratio_to_optimal"
             ]
         );
         assert_eq!(row.trial_captures, [1, 1]);
         assert_eq!(row.summary.games, 2);
+        assert_eq!(row.ratio_to_optimal, None);
+        assert!(row.trial_ratio_to_optimal.is_empty());
+    }
+
+    #[test]
+    fn ratios_to_optimal_count_a_miss_at_the_cap() {
+        let hit = |t: f64| Outcome {
+            captured: true,
+            capture_time: Some(t),
+            min_distance: 0.05,
+        };
+        let miss = Outcome {
+            captured: false,
+            capture_time: None,
+            min_distance: 2.0,
+        };
+        // Two starts whose optimal times are 10 s and 20 s (the second not captured by the
+        // optimal pursuer either: the cap, 100 s).
+        let opt = [Some(10.0), None];
+        let per_trial = [vec![hit(12.0), hit(50.0)], vec![miss, miss]];
+        let row = summary(
+            "rgfacl",
+            StartSet::Validation,
+            &per_trial,
+            Some(&opt),
+            100.0,
+        );
+        // Trial 0: (1.2 + 0.5) / 2; trial 1: (10 + 1) / 2.
+        assert_eq!(row.trial_ratio_to_optimal, [0.85, 5.5]);
+        assert_eq!(row.ratio_to_optimal, Some((1.2 + 0.5 + 10.0 + 1.0) / 4.0));
+        assert_eq!(ratio_to_optimal(Some(5.0), Some(10.0), 100.0), 0.5);
     }
 }
