@@ -7,10 +7,12 @@ reads `SWEEP_DIR/rows.json` and `SWEEP_DIR/games.csv` (written by `rgfacl sweep`
 heatmaps (needs matplotlib).
 
 Per point and start set, a trial's outcome is whether its trained pursuer captured from every
-start of the set. RGFACL's trial k and QLFIS's trial k are trained from the same training
-starts (common random numbers), so the outcomes are paired: the exact McNemar test compares
-them, and Holm's correction adjusts the p-values for the number of points. "Better" and
-"worse" mean an adjusted p below 0.05, in the direction of the difference.
+start of the set, and (for a sweep run with `[sweep] optimal_level`) its mean ratio to the
+optimal pursuer's time over the starts. RGFACL's trial k and the other learners' trial k are
+trained from the same training starts (common random numbers), so the outcomes are paired: the
+exact McNemar test compares captures and the paired t test the ratios, RGFACL against QLFIS and
+against FACL, and Holm's correction adjusts each family's p-values for the number of points.
+"Better" and "worse" mean an adjusted p below 0.05, in the direction of the difference.
 """
 
 from __future__ import annotations
@@ -58,53 +60,103 @@ def rate(r: dict[str, Any]) -> str:
     return f"{100 * r['capture_rate']:.0f}% ({100 * r['capture_rate_lo']:.0f}-{100 * r['capture_rate_hi']:.0f})"
 
 
+def paired_t(a: list[float], b: list[float]) -> dict[str, float]:
+    """The paired t test of `a` against `b`; differences all equal give p = 1 (all zero) or 0."""
+    d = [x - y for x, y in zip(a, b)]
+    if len(d) < 2 or max(d) == min(d):
+        return {"mean_diff": d[0] if d else 0.0, "p_value": 1.0 if not d or d[0] == 0 else 0.0}
+    return stats.paired_t_test(a, b)
+
+
+def verdict(q: float, ahead: bool) -> str:
+    if q >= ALPHA:
+        return "-"
+    return "better" if ahead else "worse"
+
+
 def main(folder: Path, prefix: Path) -> None:
     rows, every = load(folder)
     axes = axes_of(rows)
     by = {(r["point"], r["algorithm"], r["starts"]): r for r in rows}
     points = sorted({r["point"] for r in rows})
+    has_ratio = all(r.get("ratio_to_optimal") is not None for r in rows if r["algorithm"] != "classical")
     out = [f"<!-- written by: python scripts/claim_map.py {folder} {prefix} -->", ""]
     summary = []
     for starts in ("evaluation", "validation"):
-        tests = []
+        tests: dict[str, list[tuple[int, dict[str, Any]]]] = defaultdict(list)
         for p in points:
-            a = every[(p, "rgfacl", starts)]
-            b = every[(p, "qlfis", starts)]
-            trials = sorted(a)
-            m = stats.mcnemar_exact([a[t] for t in trials], [b[t] for t in trials])
-            tests.append((p, m))
-        adjusted = stats.holm([m["p_value"] for _, m in tests])
+            for other in ("qlfis", "facl"):
+                if (p, other, starts) not in by:
+                    continue
+                a = every[(p, "rgfacl", starts)]
+                b = every[(p, other, starts)]
+                trials = sorted(a)
+                tests[f"mc-{other}"].append(
+                    (p, stats.mcnemar_exact([a[t] for t in trials], [b[t] for t in trials])))
+                if has_ratio:
+                    ra = by[(p, "rgfacl", starts)]["trial_ratio_to_optimal"]
+                    rb = by[(p, other, starts)]["trial_ratio_to_optimal"]
+                    tests[f"t-{other}"].append((p, paired_t(ra, rb)))
+        holm = {k: dict(zip((p for p, _ in v), stats.holm([m["p_value"] for _, m in v])))
+                for k, v in tests.items()}
+        raw = {k: dict(v) for k, v in tests.items()}
         out += [f"### {starts.capitalize()} starts", "",
-                "Capture rate over games (95 % Wilson interval); McNemar on trials that captured "
-                "from every start: RGFACL only / QLFIS only, exact p, Holm-adjusted p.", "",
-                "| " + " | ".join(axes) + " | RGFACL | QLFIS | FACL | RG only / QL only | p | p (Holm) | verdict |",
-                "|" + "---|" * (len(axes) + 7)]
-        verdicts = defaultdict(int)
+                "Per learner: the capture rate over games (95 % Wilson interval) and, where the sweep "
+                "scored it, the mean ratio to the optimal pursuer's time (a miss counts at the "
+                "cap). RGFACL against QLFIS and against FACL, trial by trial (trial k of each "
+                "learner is trained from the same starts): the exact McNemar test on the trials "
+                "that captured from every start (RGFACL only / other only) and the paired t test on "
+                "the trials' mean ratios; p Holm-adjusted over the map's points, 'better' or "
+                "'worse' at an adjusted p below 0.05, '-' otherwise.", ""]
+        head = axes + ["RGFACL", "QLFIS", "FACL"]
+        if has_ratio:
+            head += ["RGFACL ratio", "QLFIS ratio", "FACL ratio"]
+        head += ["vs QLFIS: RG only / QL only, p, p (Holm)", "captures", "ratio", "vs FACL: captures", "ratio"]
+        out += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+        counts: dict[str, int] = defaultdict(int)
         pattern = []
         per_axis: dict[tuple[str, str], list[tuple[float, float]]] = defaultdict(list)
-        for (p, m), q in zip(tests, adjusted):
+        for p in points:
             r, ql = by[(p, "rgfacl", starts)], by[(p, "qlfis", starts)]
             fa = by.get((p, "facl", starts))
-            if q < ALPHA:
-                v = "RGFACL better" if m["first_only"] > m["second_only"] else "RGFACL worse"
-            else:
-                v = "not distinguishable"
-            verdicts[v] += 1
+            m = raw["mc-qlfis"][p]
+            v = {}
+            for other in ("qlfis", "facl"):
+                if f"mc-{other}" in holm and p in holm[f"mc-{other}"]:
+                    mc = raw[f"mc-{other}"][p]
+                    v[f"mc-{other}"] = verdict(holm[f"mc-{other}"][p], mc["first_only"] > mc["second_only"])
+                if f"t-{other}" in holm and p in holm[f"t-{other}"]:
+                    tt = raw[f"t-{other}"][p]
+                    v[f"t-{other}"] = verdict(holm[f"t-{other}"][p], tt["mean_diff"] < 0)
+            for k, x in v.items():
+                counts[f"{k}:{x}"] += 1
             for k in axes:
                 per_axis[(k, str(short(r[k])))].append(
                     (r["capture_rate"] - ql["capture_rate"], m["p_value"]))
             if (r["capture_rate"] == 1.0 and 0.2 <= ql["capture_rate"] <= 0.5
                     and fa is not None and fa["capture_rate"] == 0.0):
                 pattern.append(p)
-            values = [str(short(r[k])) for k in axes]
-            out.append("| " + " | ".join(values) + f" | {rate(r)} | {rate(ql)} | {rate(fa) if fa else '-'} | "
-                       f"{m['first_only']} / {m['second_only']} | {m['p_value']:.3g} | {q:.3g} | {v} |")
+            cells = [str(short(r[k])) for k in axes] + [rate(r), rate(ql), rate(fa) if fa else "-"]
+            if has_ratio:
+                cells += [f"{x['ratio_to_optimal']:.3f}" if x else "-" for x in (r, ql, fa)]
+            cells += [f"{m['first_only']} / {m['second_only']}, {m['p_value']:.3g}, {holm['mc-qlfis'][p]:.3g}",
+                      v.get("mc-qlfis", "-"), v.get("t-qlfis", "n/a"),
+                      v.get("mc-facl", "-"), v.get("t-facl", "n/a")]
+            out.append("| " + " | ".join(cells) + " |")
         n = len(points)
-        summary.append(f"- {starts} starts: RGFACL significantly better at {verdicts['RGFACL better']} "
-                       f"of {n} points, significantly worse at {verdicts['RGFACL worse']}, not "
-                       f"distinguishable at {verdicts['not distinguishable']}; the paper's pattern "
-                       f"(RGFACL 100 %, QLFIS 20-50 %, FACL 0 %) at "
-                       f"{', '.join(map(str, pattern)) if pattern else 'no point'}.")
+
+        def said(k: str) -> str:
+            return (f"better at {counts[k + ':better']}, worse at {counts[k + ':worse']}, "
+                    f"not distinguishable at {counts[k + ':-']} of {n} points")
+        line = (f"- {starts} starts, RGFACL against QLFIS: captures {said('mc-qlfis')}")
+        if has_ratio:
+            line += f"; ratio to optimal {said('t-qlfis')}"
+        line += f". Against FACL: captures {said('mc-facl')}"
+        if has_ratio:
+            line += f"; ratio {said('t-facl')}"
+        line += (f". The paper's pattern (RGFACL 100 %, QLFIS 20-50 %, FACL 0 %) at "
+                 f"{', '.join(map(str, pattern)) if pattern else 'no point'}.")
+        summary.append(line)
         out += ["", f"Where RGFACL and QLFIS differ ({starts} starts), by the value of each axis: the mean "
                 "over those points of RGFACL's capture rate minus QLFIS's, and the points where the "
                 "unadjusted McNemar p is below 0.05 (RGFACL ahead / behind).", "",

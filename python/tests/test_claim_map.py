@@ -40,10 +40,12 @@ def test_the_map_script_runs_on_a_tiny_grid(tmp_path: Path, monkeypatch: pytest.
     assert len(lines) == 2 * 4  # two start sets x four points
     for line in lines:
         cells = [c.strip() for c in line.strip("|").split("|")]
-        only_rg, only_ql = (int(v) for v in cells[5].split(" / "))
+        counts, p, adjusted = cells[5].split(", ")
+        only_rg, only_ql = (int(v) for v in counts.split(" / "))
         assert only_rg + only_ql <= 3
-        p, adjusted = float(cells[6]), float(cells[7])
-        assert 0.0 <= p <= adjusted <= 1.0
+        assert 0.0 <= float(p) <= float(adjusted) <= 1.0
+        # Verdicts: captures against QLFIS; no ratio without [sweep] optimal_level.
+        assert cells[6] in ("better", "worse", "-") and cells[7] == "n/a"
     assert "### Summary" in text and "of 4 points" in text
     # Two axes: one figure (x = the first axis, y = the second).
     assert sorted(p.name for p in tmp_path.glob("map-*.png")) == ["map-all.png"]

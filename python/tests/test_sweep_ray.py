@@ -51,7 +51,7 @@ validation_starts = 2
 
 [grid]
 "learner.gamma" = [0.8, 0.9]
-"learner.sigma_n.start" = [1.0, 1.5]
+"learner.sigma_n.value" = [0.3, 0.5]
 """
 SLOW_TRIALS = 12
 

@@ -130,10 +130,13 @@ pub struct LearnerConfig {
 
 impl Default for LearnerConfig {
     /// The defaults picked by the sweeps in `docs/hyperparameters.md` (game 2, RGFACL, scored on
-    /// seeded random validation starts, never on the paper's evaluation starts).
+    /// seeded random validation starts, never on the paper's evaluation starts, by the ratio of
+    /// the noise-free trained pursuer's capture time to the optimal pursuer's): the discount
+    /// 0.6, exploration held at 0.3 rad (within the 0.5 rad steering limit), the rates
+    /// decaying by 0.997 per episode.
     fn default() -> Self {
         LearnerConfig {
-            gamma: 0.8,
+            gamma: 0.6,
             alpha: Schedule::Exponential {
                 start: 0.02,
                 decay: 0.997,
@@ -146,12 +149,7 @@ impl Default for LearnerConfig {
                 min: 0.0,
                 hold: 0,
             },
-            sigma_n: Schedule::Exponential {
-                start: 1.5,
-                decay: 0.998,
-                min: 1.0,
-                hold: 0,
-            },
+            sigma_n: Schedule::Constant { value: 0.3 },
             action_clip: None,
             trace_lambda: 0.0,
             actor_rule: ActorRule::Gradient,

@@ -603,15 +603,15 @@ mod tests {
 
     #[test]
     fn full_product_last_axis_fastest_and_dotted_keys_reach_the_config() {
-        let plan = req("[sweep]\ngame = 1\n[grid]\n\"learner.gamma\" = [0.8, 0.9]\nlearner.sigma_n.start = [0.5, 1.0, 1.5]\n")
+        let plan = req("[sweep]\ngame = 1\n[grid]\n\"learner.gamma\" = [0.8, 0.9]\nlearner.sigma_n.value = [0.5, 1.0, 1.5]\n")
             .resolve()
             .unwrap();
         assert_eq!(plan.len(), 6);
-        assert_eq!(plan.axes, ["learner.gamma", "learner.sigma_n.start"]);
+        assert_eq!(plan.axes, ["learner.gamma", "learner.sigma_n.value"]);
         assert_eq!(plan.points[1].config.learner.gamma, 0.8);
         assert_eq!(plan.points[3].config.learner.gamma, 0.9);
         match plan.points[2].config.learner.sigma_n {
-            fuzzy_core::Schedule::Exponential { start, .. } => assert_eq!(start, 1.5),
+            fuzzy_core::Schedule::Constant { value } => assert_eq!(value, 1.5),
             other => panic!("{other:?}"),
         }
         assert_eq!(plan.points[2].params[1].value, serde_json::json!(1.5));
@@ -671,18 +671,25 @@ mod tests {
 
     #[test]
     fn a_listed_point_replaces_a_schedule_of_another_kind_whole() {
-        let plan = req("[sweep]\ngame = 2\n[[points]]\n\"learner.sigma_n\" = { kind = \"constant\", value = 0.3 }\n[[points]]\nlearner.sigma_n.start = 2.0\n")
+        let plan = req("[sweep]\ngame = 2\n[[points]]\n\"learner.sigma_n\" = { kind = \"constant\", value = 0.3 }\n[[points]]\n\"learner.sigma_n\" = { kind = \"exponential\", start = 1.5, decay = 0.998, min = 1.0, hold = 0 }\n[[points]]\nlearner.sigma_n.value = 0.4\n")
             .resolve()
             .unwrap();
-        assert_eq!(plan.axes, ["learner.sigma_n", "learner.sigma_n.start"]);
+        assert_eq!(plan.axes, ["learner.sigma_n", "learner.sigma_n.value"]);
         assert_eq!(
             plan.points[0].config.learner.sigma_n,
             fuzzy_core::Schedule::Constant { value: 0.3 }
         );
         match plan.points[1].config.learner.sigma_n {
-            fuzzy_core::Schedule::Exponential { start, .. } => assert_eq!(start, 2.0),
+            fuzzy_core::Schedule::Exponential { start, min, .. } => {
+                assert_eq!((start, min), (1.5, 1.0))
+            }
             ref other => panic!("{other:?}"),
         }
+        // A field alone sets that field of the base's schedule.
+        assert_eq!(
+            plan.points[2].config.learner.sigma_n,
+            fuzzy_core::Schedule::Constant { value: 0.4 }
+        );
         let again = req(&plan.resolved_toml()).resolve().unwrap();
         assert_eq!(again.points, plan.points);
     }
@@ -697,7 +704,10 @@ mod tests {
         assert_eq!(again, plan);
         assert_eq!(again.resolved_toml(), text);
         // The second point leaves gamma at the base's value, which is its column's value.
-        assert_eq!(plan.points[1].params[0].value, serde_json::json!(0.8));
+        assert_eq!(
+            plan.points[1].params[0].value,
+            serde_json::json!(fuzzy_core::LearnerConfig::default().gamma)
+        );
     }
 
     #[test]
