@@ -63,6 +63,7 @@
 //!           results    TableResult, FigureResult, AllResult; records: Checkpoint, curve_grids
 //!           folder     the run folder; report: text, markdown, REPORT.md
 //!           sweep      SweepRequest -> SweepPlan, run points, rows (rgfacl sweep)
+//! exploit   ExploitRequest::resolve -> ExploitPlan; run_exploit(&plan, &dyn RunControl) // rgfacl exploit
 //! ```
 //!
 //! # Driving the game from a training loop
@@ -100,6 +101,7 @@ pub mod control;
 pub mod dynamics;
 pub mod env;
 pub mod experiment;
+pub mod exploit;
 pub mod game;
 pub mod np_random;
 pub mod optimal;

@@ -9,6 +9,8 @@
 //! Add a subcommand by adding a variant to [`Command`], its `Args` struct and one `run_*`
 //! function.
 
+#[path = "rgfacl/exploit.rs"]
+mod exploit;
 #[path = "rgfacl/optimal.rs"]
 mod optimal;
 #[path = "rgfacl/sweep.rs"]
@@ -75,6 +77,9 @@ enum Command {
     Value(optimal::ValueArgs),
     /// Solve and cache the value and best-response grids, or print the yardstick table.
     Optimal(optimal::OptimalArgs),
+    /// Exploitability, a lower bound: train evaders against a saved pursuer (frozen) and
+    /// report the capture time they force, beside V* and the intelligent evader's time.
+    Exploit(exploit::ExploitArgs),
 }
 
 /// Where a run writes: `--out DIR` (refusing a folder holding another run unless `--force`)
@@ -748,6 +753,7 @@ fn main() -> ExitCode {
         Command::Curve(args) => sweep::run_curve_cmd(args),
         Command::Value(args) => optimal::run_value_cmd(args),
         Command::Optimal(args) => optimal::run_optimal_cmd(args),
+        Command::Exploit(args) => exploit::run_exploit_cmd(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
