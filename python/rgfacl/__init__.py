@@ -24,6 +24,9 @@ environments and plots.
   :func:`play`, the run configuration's ``[evader]`` and the Gymnasium environment);
   :mod:`rgfacl.hj` solves the same game's capture time independently with hj-reachability, as
   a cross-check (``pip install 'rgfacl[hj]'``).
+- :func:`exploit` -- ``rgfacl exploit``: evaders trained against a saved pursuer (frozen); the
+  capture time they force from each start (a lower bound on its exploitability) beside the
+  intelligent evader's and the game's value.
 - :mod:`rgfacl.stats` -- Wilson and t intervals, exact McNemar and paired t tests, Holm.
 - :func:`sweep` -- ``rgfacl sweep``: a grid of run configurations, locally or on a Ray cluster
   (``backend="ray"``, ``pip install 'rgfacl[ray]'``); the rows as a list of dicts
@@ -53,6 +56,7 @@ from rgfacl._core import (
     __version__,
 )
 from rgfacl._core import baird, game_value, game_value_slice
+from rgfacl._exploit import exploit
 from rgfacl._play import game_config, play
 from rgfacl._sweep import sweep
 from rgfacl._train import load_checkpoint, reproduce, run_config, train
@@ -71,6 +75,7 @@ __all__ = [
     "VecGame",
     "__version__",
     "baird",
+    "exploit",
     "game_config",
     "game_value",
     "game_value_slice",

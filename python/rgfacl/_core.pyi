@@ -24,6 +24,7 @@ __all__ = [
     "__version__",
     "baird",
     "check_start_square",
+    "exploit",
     "game_value",
     "game_value_slice",
     "load_checkpoint",
@@ -452,6 +453,19 @@ def reproduce(
     """``rgfacl reproduce --table N``, ``--figure N`` or ``--all``."""
 
 def load_checkpoint(path: str | PathLike[str]) -> dict[str, Any]: ...
+def exploit(
+    controller: str | PathLike[str],
+    episodes: int | None = None,
+    trials: int | None = None,
+    seed: int | None = None,
+    algo: str | None = None,
+    config: RunConfig | None = None,
+    evader_starts: Sequence[tuple[float, float]] | None = None,
+    optimal_level: int | str | None = None,
+    cache_dir: str | PathLike[str] | None = None,
+    steps: int | None = None,
+) -> dict[str, Any]:
+    """``rgfacl exploit --json``: evaders trained against the controller's pursuer (frozen)."""
 
 def baird(
     sweeps: int | None = None,

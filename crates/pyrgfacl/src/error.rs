@@ -44,6 +44,8 @@ pub enum Error {
     /// A sweep that cannot be set up, run or written (a bad grid or point, a folder holding
     /// another sweep).
     Sweep(pe_sim::experiment::sweep::SweepError),
+    /// An exploitability run that cannot be set up or run (a bad setting or controller file).
+    Exploit(pe_sim::exploit::ExploitError),
     /// A bad argument caught by the bindings (shape, name, range), with its message.
     Arg(String),
     /// Already a Python exception; passed through as is.
@@ -124,6 +126,12 @@ impl From<pe_sim::experiment::sweep::SweepError> for Error {
     }
 }
 
+impl From<pe_sim::exploit::ExploitError> for Error {
+    fn from(e: pe_sim::exploit::ExploitError) -> Self {
+        Error::Exploit(e)
+    }
+}
+
 impl From<PyErr> for Error {
     fn from(e: PyErr) -> Self {
         Error::Py(e)
@@ -157,6 +165,14 @@ impl From<Error> for PyErr {
                 experiment_error(e)
             }
             Error::Sweep(e) => PyValueError::new_err(e.to_string()),
+            Error::Exploit(pe_sim::exploit::ExploitError::Experiment(e)) => experiment_error(e),
+            Error::Exploit(pe_sim::exploit::ExploitError::Train(e)) => {
+                experiment_error(ExperimentError::Train(e))
+            }
+            Error::Exploit(e @ pe_sim::exploit::ExploitError::Interrupted) => {
+                PyKeyboardInterrupt::new_err(e.to_string())
+            }
+            Error::Exploit(e) => PyValueError::new_err(e.to_string()),
             Error::Arg(msg) => PyValueError::new_err(msg),
             Error::Py(e) => e,
         }

@@ -18,6 +18,7 @@
 //! | `_core.reproduce` | [`pe_sim::experiment::ReproduceRequest`], [`pe_sim::experiment::run_reproduce`] |
 //! | `_core.sweep_*` | [`pe_sim::experiment::sweep`] (see [`sweep`]) |
 //! | `_core.load_checkpoint` | [`pe_sim::experiment::Checkpoint::load`] |
+//! | `_core.exploit` | [`pe_sim::exploit`] (`rgfacl exploit`) |
 //! | `_core.baird` | [`fuzzy_core::baird::run`] |
 //! | `_core.math` | [`fuzzy_core::math`] |
 //! | `_core.game_value`, `_core.game_value_slice` | [`pe_sim::optimal::api`] |
@@ -38,6 +39,7 @@ pub mod convert;
 pub mod env;
 pub mod error;
 pub mod experiment;
+pub mod exploit;
 pub mod fis;
 pub mod game;
 pub mod math;
@@ -89,5 +91,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sweep::sweep_trials, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_store, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_run, m)?)?;
+    m.add_function(wrap_pyfunction!(exploit::exploit, m)?)?;
     Ok(())
 }
