@@ -789,6 +789,7 @@ mod tests {
             "reproduce",
             "eval",
             "export",
+            "exploit",
             "--game",
             "--algo",
             "--episodes",
