@@ -205,6 +205,36 @@ pub fn solve(
     opponent: Opponent,
     progress: &mut dyn FnMut(usize, f64) -> bool,
 ) -> Result<ValueGrid, String> {
+    solve_from(cfg, spec, opponent, None, progress)
+}
+
+/// The largest change one sweep of the iteration makes to `values` (node values of `spec`'s
+/// grid, s): at most about the tolerance for a solved grid, seconds for values that are not
+/// the game's (how a grid read from a file is checked, [`super::store::load`]).
+pub fn sweep_change(
+    cfg: &CheckedGameConfig,
+    spec: &SolveSpec,
+    opponent: Opponent,
+    values: Vec<f64>,
+) -> Result<f64, String> {
+    let one = SolveSpec {
+        max_sweeps: 1,
+        ..*spec
+    };
+    Ok(
+        solve_from(cfg, &one, opponent, Some(values), &mut |_, _| true)?
+            .stats
+            .residual,
+    )
+}
+
+fn solve_from(
+    cfg: &CheckedGameConfig,
+    spec: &SolveSpec,
+    opponent: Opponent,
+    init: Option<Vec<f64>>,
+    progress: &mut dyn FnMut(usize, f64) -> bool,
+) -> Result<ValueGrid, String> {
     spec.validate(cfg)?;
     if let Opponent::Law(s) = opponent {
         s.check_side(crate::game::Side::Evader)
@@ -247,11 +277,22 @@ pub fn solve(
             .map(|s| model.evader_step_from_origin(s.psi, law_steer(cfg, law, s)))
             .collect(),
     };
-    let mut v: Vec<f64> = (0..grid.len())
-        .map(|n| {
-            (grid.r(n / (nb * np)) - cfg.capture_radius) / (cfg.pursuer.speed + cfg.evader.speed)
-        })
-        .collect();
+    let mut v: Vec<f64> = match init {
+        Some(v) if v.len() == grid.len() => v,
+        Some(v) => {
+            return Err(format!(
+                "{} values for a grid of {} nodes",
+                v.len(),
+                grid.len()
+            ))
+        }
+        None => (0..grid.len())
+            .map(|n| {
+                (grid.r(n / (nb * np)) - cfg.capture_radius)
+                    / (cfg.pursuer.speed + cfg.evader.speed)
+            })
+            .collect(),
+    };
     let mut vg = ValueGrid::new(cfg.clone(), *spec, opponent, grid, Vec::new());
     let r_outer = grid.r_outer();
     // T + V(next) for node `n`, with the node's own share of the interpolation solved for:
