@@ -28,8 +28,8 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use pe_sim::control::{Control, FolderMode};
 use pe_sim::experiment::{
-    run_play, run_reproduce, run_train, Checkpoint, ExperimentError, PlayRequest, Reproduce,
-    ReproduceRequest, ReproduceRun, TrainRequest,
+    check_game3_evader, run_play, run_reproduce, run_train, Checkpoint, ExperimentError,
+    PlayRequest, Reproduce, ReproduceRequest, ReproduceRun, TrainRequest,
 };
 use pe_sim::game::Side;
 use pe_sim::paper::PaperGame;
@@ -106,12 +106,14 @@ impl OutArgs {
     }
 }
 
-/// Set by the first SIGINT / SIGTERM; a second one exits at once.
+/// Set by the first SIGINT / SIGTERM; a second one exits at once. Runs check it between
+/// episodes, grid solves after every sweep.
 static CANCEL: AtomicBool = AtomicBool::new(false);
 
 fn install_signal_handler() {
     let _ = ctrlc::set_handler(|| {
         if CANCEL.swap(true, Ordering::SeqCst) {
+            eprintln!("interrupted again: exiting at once");
             std::process::exit(130);
         }
     });
@@ -396,6 +398,13 @@ impl GameRunArgs {
 
 fn run_play_cmd(args: PlayArgs) -> Result<()> {
     let config = args.common.run_config()?;
+    if args.evader.is_none() {
+        check_game3_evader(
+            args.game
+                .unwrap_or(pe_sim::experiment::request::DEFAULT_PLAY_GAME),
+            &config,
+        )?;
+    }
     let quiet = args.common.quiet;
     let g = &args.game_run;
     g.check_start(
@@ -625,9 +634,15 @@ struct EvalArgs {
 }
 
 fn run_eval_cmd(args: EvalArgs) -> Result<()> {
+    let config = args.common.run_config()?;
+    if let (None, Some(game)) = (args.evader, args.game) {
+        check_game3_evader(game, &config)?;
+    }
     let c = Checkpoint::load(&args.controller)?;
     let game = args.game.unwrap_or(c.game);
-    let config = args.common.run_config()?;
+    if args.evader.is_none() {
+        check_game3_evader(game, &config)?;
+    }
     let named = args.evader.or(config.evader.strategy);
     args.game_run.check_start(&config, [None, named])?;
     let evader = match (game, &c.evader, named) {
@@ -729,6 +744,11 @@ fn main() -> ExitCode {
                 let _ = e.print();
                 return ExitCode::SUCCESS;
             }
+            if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
+                // `rgfacl optimal` alone: its short help (the subcommands), not one long line.
+                eprint!("{}", e.render());
+                return ExitCode::from(2);
+            }
             eprintln!("{}", clap_one_line(&e));
             return ExitCode::from(2);
         }
@@ -749,6 +769,14 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) if e.downcast_ref::<Stopped>().is_some() => {
             eprintln!("{e}");
+            ExitCode::from(130)
+        }
+        Err(e) if e.to_string().contains(pe_sim::optimal::store::INTERRUPTED) => {
+            // A grid solve stopped by Ctrl-C / SIGTERM: nothing was cached.
+            eprintln!(
+                "interrupted: {}",
+                pe_sim::toml_text::one_line(&e.to_string())
+            );
             ExitCode::from(130)
         }
         Err(e) => {

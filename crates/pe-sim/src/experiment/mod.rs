@@ -48,8 +48,8 @@ pub use records::{
 };
 pub use report::{format_cell, report_markdown};
 pub use request::{
-    run_play, run_play_streaming, PlayPlan, PlayReport, PlayRequest, Reproduce, ReproducePlan,
-    ReproduceRequest, RunOptions, TrainPlan, TrainRequest,
+    check_game3_evader, run_play, run_play_streaming, PlayPlan, PlayReport, PlayRequest, Reproduce,
+    ReproducePlan, ReproduceRequest, RunOptions, TrainPlan, TrainRequest,
 };
 pub use results::{
     AllResult, EvalRow, ExperimentResult, FigureResult, FigureRun, PathSummary, TableResult,

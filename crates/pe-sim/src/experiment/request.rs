@@ -191,6 +191,24 @@ pub struct PlayPlan {
     _sealed: Sealed,
 }
 
+/// `Ok` unless `game` is 3 and the configuration names an evader strategy (`[evader]
+/// strategy = ...`): that section is for games 1 and 2 (game 3's evader is classical in
+/// `play`, learned in `train` and `eval`), as `train` says too. Checked by `play` and `eval`
+/// before any grid is solved; an evader given explicitly (`--evader`) is not refused.
+pub fn check_game3_evader(game: PaperGame, config: &RunConfig) -> Result<(), ExperimentError> {
+    match config.evader.strategy {
+        Some(name) if game == PaperGame::Three => {
+            Err(crate::optimal::OptimalError::Unsupported(format!(
+                "evader.strategy = {name:?} applies to games 1 and 2; in game 3 the evader is \
+                 the game's own (classical in play, learned in eval); give the evader \
+                 explicitly (--evader {name}) or remove the [evader] strategy"
+            ))
+            .into())
+        }
+        _ => Ok(()),
+    }
+}
+
 /// `Ok` if an optimal policy of `side` covers the game of `cfg` from `start`.
 fn check_optimal(
     side: Side,
@@ -240,6 +258,9 @@ impl PlayRequest {
     /// Fill the defaults and check everything once.
     pub fn resolve(self) -> Result<PlayPlan, ExperimentError> {
         let game = self.game.unwrap_or(DEFAULT_PLAY_GAME);
+        if self.evader.is_none() {
+            check_game3_evader(game, &self.config)?;
+        }
         let cfg = self.config.game.checked().map_err(PlayError::from)?;
         let pursuer = self
             .pursuer

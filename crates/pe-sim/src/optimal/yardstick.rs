@@ -63,6 +63,31 @@ pub fn played(
 /// A table number, its starts and the index of its evader law's best response.
 type StartSet = (u8, &'static [(f64, f64)], Option<usize>);
 
+/// `Ok` if every start of Tables 2-4 and Figs. 4-9 (the evader's, from the pursuer's
+/// configured pose) is within `spec`'s domain; else the farthest one, named (before any grid
+/// is solved).
+pub fn check_starts(cfg: &CheckedGameConfig, spec: &SolveSpec, level: &str) -> Result<(), String> {
+    let (px, py) = (cfg.pursuer.x, cfg.pursuer.y);
+    let far = TABLE2_STARTS
+        .iter()
+        .chain(TABLE3_STARTS.iter())
+        .chain(std::iter::once(&GAME3_START))
+        .map(|&(x, y)| (fuzzy_core::math::hypot(x - px, y - py), (x, y)))
+        .fold((0.0, (0.0, 0.0)), |a, b| if b.0 > a.0 { b } else { a });
+    let r_max = spec.resolution.r_max;
+    if far.0 > r_max {
+        return Err(format!(
+            "the table's starts are up to {:.3} m apart (the evader start ({}, {})), beyond the \
+             grid of level {} (distance <= {r_max} m); use level 0, 1 or 2 (18 m)",
+            far.0,
+            far.1 .0,
+            far.1 .1,
+            level.trim()
+        ));
+    }
+    Ok(())
+}
+
 /// The rows for every start of Tables 2-4 and Figs. 4-9, solving (or reading from `dir`) the value grids and
 /// the best responses to the simple and intelligent evaders on `spec`'s grid.
 pub fn yardstick(
@@ -71,6 +96,7 @@ pub fn yardstick(
     dir: Option<&Path>,
     progress: &mut dyn FnMut(&str, usize, f64) -> bool,
 ) -> Result<Vec<YardstickRow>, String> {
+    check_starts(cfg, spec, "of this spec")?;
     let [up, lo] = value_grids(cfg, spec, dir, progress)?;
     let spec = *spec;
     let mut br = Vec::new();

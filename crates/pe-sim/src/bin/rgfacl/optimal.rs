@@ -11,7 +11,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use pe_sim::optimal::api::{check_domain, parse_pose, spec_of, value_grids, value_of};
 use pe_sim::optimal::solve::{Opponent, SolveSpec};
-use pe_sim::optimal::store::{default_dir, load_or_solve};
+use pe_sim::optimal::store::{check_dir, default_dir, load_or_solve};
 use pe_sim::optimal::yardstick::{markdown, yardstick};
 use pe_sim::strategy::Strategy;
 use pe_sim::train::RunConfig;
@@ -51,6 +51,10 @@ impl GridArgs {
         let level = self.level.clone().unwrap_or_else(|| "0".into());
         let spec = spec_of(&level).map_err(|e| anyhow!(e))?;
         let dir = self.cache.clone().or_else(default_dir);
+        if let Some(d) = &dir {
+            // A bad --cache is found now, not after minutes of solving.
+            check_dir(d).map_err(|e| anyhow!(e))?;
+        }
         Ok((cfg, level, spec, dir))
     }
 }
@@ -114,7 +118,8 @@ fn reporter(quiet: bool) -> impl FnMut(&str, usize, f64) -> bool {
             "solving {what}: sweep {sweep}, largest change {residual:.2e} s (stops below 1e-6)"
         ));
         bar.tick();
-        true
+        // Ctrl-C / SIGTERM stop the solve after this sweep (nothing is cached).
+        !super::CANCEL.load(std::sync::atomic::Ordering::Relaxed)
     }
 }
 
@@ -207,7 +212,10 @@ pub fn run_optimal_cmd(args: OptimalArgs) -> Result<()> {
             Ok(())
         }
         OptimalCommand::Table { json, grid } => {
-            let (cfg, _, spec, dir) = grid.resolve()?;
+            let (cfg, level, spec, dir) = grid.resolve()?;
+            // Every start of the table within the grid's domain, before any solving.
+            pe_sim::optimal::yardstick::check_starts(&cfg, &spec, &level)
+                .map_err(|e| anyhow!(e))?;
             let rows = yardstick(&cfg, &spec, dir.as_deref(), &mut reporter(grid.quiet))
                 .map_err(|e| anyhow!(e))?;
             if json {
