@@ -270,6 +270,13 @@ impl Manifest {
         Manifest::new(command, opts.seed, &opts.config)
     }
 
+    /// The digest of the manifest with its status aside: the same for every attempt at a run.
+    pub(crate) fn digest(&self) -> String {
+        let mut m = self.clone();
+        m.status = String::new();
+        digest_of(&m)
+    }
+
     /// What differs from `other`, ignoring `status`; empty for the same run.
     fn differences(&self, other: &Manifest) -> Vec<&'static str> {
         let mut d = Vec::new();
@@ -303,8 +310,41 @@ pub const PARTIAL_DIR: &str = ".partial";
 #[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
 pub(crate) struct TrialUnit {
     pub(crate) format: u32,
+    /// What the record is of: checked against its file name, the run's manifest and the trial
+    /// the run expects there before it is resumed (a record without one is refused).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub(crate) key: Option<UnitKey>,
     pub(crate) checkpoint: super::records::Checkpoint,
     pub(crate) curve: Vec<super::records::CurveRow>,
+}
+
+/// The key a trial record holds: the unit it is (its file name, point, learner, trial, seed),
+/// a digest of its resolved configuration and of the run's manifest.
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct UnitKey {
+    /// The file's name in `.partial/`, without `.json`.
+    pub(crate) name: String,
+    /// The work it belongs to (`pointNNNN` in a sweep, the experiment's name; empty for
+    /// `train`).
+    pub(crate) point: String,
+    /// The learner.
+    pub(crate) algorithm: fuzzy_core::Algorithm,
+    /// The trial index.
+    pub(crate) trial: usize,
+    /// The run seed.
+    pub(crate) seed: u64,
+    /// FNV-1a 64 (hex) of the trial's resolved run configuration as JSON.
+    pub(crate) config: String,
+    /// FNV-1a 64 (hex) of the run's manifest (its status aside), set when recorded in a
+    /// folder.
+    pub(crate) manifest: Option<String>,
+}
+
+/// FNV-1a 64 of a value's JSON, as 16 hex digits.
+pub(crate) fn digest_of<T: Serialize>(v: &T) -> String {
+    let text = serde_json::to_string(v).unwrap_or_default();
+    format!("{:016x}", crate::optimal::store::fnv_bytes(text.as_bytes()))
 }
 
 impl TrialUnit {
@@ -444,6 +484,16 @@ impl RunFolder {
                 }
             }
             FolderMode::Force => {
+                // Only a folder of an rgfacl run (its manifest) or an empty one is cleared:
+                // --force never deletes a folder of other files.
+                if exists && !empty && old.is_none() {
+                    return Err(ExperimentError::FolderInUse {
+                        path: dir.to_path_buf(),
+                        why: "it holds files but no manifest.json of an rgfacl run, and --force \
+                              clears only a run folder or an empty one; remove its files \
+                              yourself or use another --out",
+                    });
+                }
                 if exists {
                     clear_dir(dir)?;
                 }
@@ -539,9 +589,36 @@ impl RunFolder {
             Err(source) => return Err(ExperimentError::Read { path, source }),
         };
         let unit = TrialUnit::from_json(&text)
+            .and_then(|u| self.check_key(key, &u).map(|()| u))
             .and_then(|u| check(&u).map(|()| u))
             .map_err(|message| ExperimentError::Checkpoint { path, message })?;
         Ok(Some(unit))
+    }
+
+    /// `Ok` if `unit`'s key names the file `key` and this run's manifest.
+    fn check_key(&self, key: &str, unit: &TrialUnit) -> Result<(), String> {
+        let Some(k) = &unit.key else {
+            return Err(
+                "it holds no key (point, learner, trial, seed, configuration), so it \
+                        cannot be trusted as this trial; remove it to train the trial again"
+                    .into(),
+            );
+        };
+        if k.name != key {
+            return Err(format!(
+                "it is the record of `{}`, not of `{key}` (files renamed or copied?); remove it \
+                 to train the trial again",
+                k.name
+            ));
+        }
+        if k.manifest.as_deref() != Some(self.manifest.digest().as_str()) {
+            return Err(
+                "it was recorded for another run (its manifest digest differs); remove \
+                        it to train the trial again"
+                    .into(),
+            );
+        }
+        Ok(())
     }
 
     /// Whether trial `key` is recorded.
@@ -551,8 +628,18 @@ impl RunFolder {
 
     /// Record the finished trial `key` durably (atomic write, synced).
     pub(crate) fn store_unit(&self, key: &str, unit: &TrialUnit) -> Result<(), ExperimentError> {
+        let mut unit = unit.clone();
+        match &mut unit.key {
+            Some(k) if k.name == key => k.manifest = Some(self.manifest.digest()),
+            _ => {
+                return Err(ExperimentError::Checkpoint {
+                    path: self.unit_path(key),
+                    message: "the trial to record holds another key".into(),
+                })
+            }
+        }
         create_dir(&self.dir.join(PARTIAL_DIR))?;
-        write_json_atomic(&self.unit_path(key), unit)?;
+        write_json_atomic(&self.unit_path(key), &unit)?;
         Ok(())
     }
 

@@ -20,7 +20,7 @@ use rayon::prelude::*;
 use super::catalogue::{Experiment, FigureSpec, Method, TableSpec};
 use super::error::ExperimentError;
 use super::folder;
-use super::folder::{RunFolder, TrialUnit, MANIFEST_FORMAT};
+use super::folder::{RunFolder, TrialUnit, UnitKey, MANIFEST_FORMAT};
 use super::records::CHECKPOINT_VERSION;
 use super::records::{ActorCriticFis, Checkpoint, CurveRow, GameRow, Records, StartSet};
 use super::request::check_work;
@@ -121,6 +121,7 @@ impl Work<'_> {
         };
         Ok(TrialUnit {
             format: MANIFEST_FORMAT,
+            key: Some(self.unit_key(s, trial, seed)),
             checkpoint: Checkpoint {
                 version: CHECKPOINT_VERSION,
                 algorithm: spec.algorithm(),
@@ -134,6 +135,21 @@ impl Work<'_> {
             },
             curve,
         })
+    }
+
+    /// The key of trial `trial` of `self.specs[s]` under `seed` (its manifest digest is set
+    /// when a folder records it).
+    pub(crate) fn unit_key(&self, s: usize, trial: usize, seed: u64) -> UnitKey {
+        let spec = &self.specs[s];
+        UnitKey {
+            name: self.key(s, trial),
+            point: self.name.clone(),
+            algorithm: spec.algorithm(),
+            trial,
+            seed,
+            config: folder::digest_of(spec.config()),
+            manifest: None,
+        }
     }
 
     /// Whether `unit` is trial `trial` of `self.specs[s]` under `seed` (a trial file of
@@ -169,6 +185,29 @@ impl Work<'_> {
                 got.0, got.2, got.1, got.3, got.4, got.5, want.0, want.2, want.1, want.3, want.4,
                 want.5
             ));
+        }
+        let mut want_key = self.unit_key(s, trial, seed);
+        match &unit.key {
+            Some(k) => {
+                want_key.manifest = k.manifest.clone();
+                if *k != want_key {
+                    return Err(format!(
+                        "its key ({} trial {} of `{}`, seed {}, configuration {}) is not that of \
+                         {} trial {} of `{}` (seed {}, configuration {})",
+                        k.algorithm,
+                        k.trial,
+                        k.point,
+                        k.seed,
+                        k.config,
+                        want_key.algorithm,
+                        want_key.trial,
+                        want_key.point,
+                        want_key.seed,
+                        want_key.config
+                    ));
+                }
+            }
+            None => return Err("it holds no key".into()),
         }
         c.validate()
     }

@@ -17,8 +17,8 @@ use super::SweepError;
 use crate::experiment::catalogue::TableSpec;
 use crate::experiment::error::ExperimentError;
 use crate::experiment::request::{
-    at_most, count_in, DEFAULT_EPISODES, DEFAULT_SEED, DEFAULT_TRIALS, MAX_EPISODES,
-    MAX_EVAL_STARTS, MAX_STEPS, MAX_TRIALS,
+    count_in, DEFAULT_EPISODES, DEFAULT_SEED, DEFAULT_TRIALS, MAX_EPISODES, MAX_EVAL_STARTS,
+    MAX_STEPS, MAX_TRIALS,
 };
 use crate::paper::PaperGame;
 use crate::toml_text::describe_error;
@@ -287,7 +287,8 @@ impl SweepRequest {
             }
             .into());
         }
-        let validation_starts = at_most(
+        // At least one: a point's validation rows of no games would say nothing.
+        let validation_starts = count_in(
             "validation_starts",
             s.validation_starts.unwrap_or(DEFAULT_VALIDATION_STARTS),
             MAX_EVAL_STARTS,

@@ -433,6 +433,110 @@ mod tests {
     }
 
     #[test]
+    fn a_trial_record_is_checked_against_its_name_and_the_run_on_resume() {
+        let plan = plan(GRID);
+        let out = scratch("records");
+        let (_, todo) = open_sweep(&plan, &out, FolderMode::New).unwrap();
+        // Record point 0's qlfis trials 0 and 1 and point 1's qlfis trial 0, as an interrupted
+        // attempt would have.
+        let keys: Vec<TrialKey> = todo
+            .iter()
+            .copied()
+            .filter(|k| k.algorithm == fuzzy_core::Algorithm::Qlfis && k.trial < 2)
+            .filter(|k| k.point == 0 || k.trial == 0)
+            .collect();
+        assert_eq!(keys.len(), 3);
+        let texts = train_trial_units(&plan, &keys, &|| {}).unwrap();
+        for (&k, text) in keys.iter().zip(&texts) {
+            store_trial_unit(&plan, &out, k, text).unwrap();
+        }
+        let partial = out.join(crate::experiment::folder::PARTIAL_DIR);
+        let file = |n: &str| partial.join(format!("{n}.json"));
+        let t00 = std::fs::read(file("point0000__qlfis_trial00")).unwrap();
+        let t01 = std::fs::read(file("point0000__qlfis_trial01")).unwrap();
+        let p1 = std::fs::read(file("point0001__qlfis_trial00")).unwrap();
+        let strip_key = {
+            let mut v: serde_json::Value = serde_json::from_slice(&t00).unwrap();
+            v.as_object_mut().unwrap().remove("key");
+            serde_json::to_vec(&v).unwrap()
+        };
+        let other_run = {
+            let mut v: serde_json::Value = serde_json::from_slice(&t00).unwrap();
+            v["key"]["manifest"] = "0000000000000000".into();
+            serde_json::to_vec(&v).unwrap()
+        };
+        for (what, bytes, needle) in [
+            ("trial 01's file", &t01, "not of `point0000__qlfis_trial00`"),
+            ("point 1's file", &p1, "not of `point0000__qlfis_trial00`"),
+            ("no key", &strip_key, "holds no key"),
+            ("another run's", &other_run, "another run"),
+        ] {
+            std::fs::write(file("point0000__qlfis_trial00"), bytes).unwrap();
+            let e = run_sweep(&plan, &out, FolderMode::Resume, &|| {})
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.contains("point0000__qlfis_trial00.json") && e.contains(needle),
+                "{what}: {e}"
+            );
+        }
+        // The right file again: resumed, and the rows are those of an uninterrupted sweep.
+        std::fs::write(file("point0000__qlfis_trial00"), &t00).unwrap();
+        let resumed = run_sweep(&plan, &out, FolderMode::Resume, &|| {}).unwrap();
+        // The refused attempts trained and recorded the other nine trials before they failed.
+        assert_eq!(resumed.resumed_trials, 12);
+        let fresh = scratch("records-fresh");
+        run_sweep(&plan, &fresh, FolderMode::New, &|| {}).unwrap();
+        assert_eq!(
+            std::fs::read(out.join("rows.json")).unwrap(),
+            std::fs::read(fresh.join("rows.json")).unwrap()
+        );
+        for d in [out, fresh] {
+            std::fs::remove_dir_all(d).unwrap();
+        }
+    }
+
+    #[test]
+    fn force_clears_only_a_run_folder_or_an_empty_one() {
+        let plan = plan(GRID);
+        let out = scratch("force");
+        std::fs::create_dir_all(out.join("sub")).unwrap();
+        std::fs::write(out.join("thesis.txt"), "mine").unwrap();
+        std::fs::write(out.join("sub").join("data.csv"), "1,2").unwrap();
+        let e = open_sweep(&plan, &out, FolderMode::Force)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("no manifest.json") && e.contains(&out.display().to_string()),
+            "{e}"
+        );
+        assert_eq!(
+            std::fs::read_to_string(out.join("thesis.txt")).unwrap(),
+            "mine"
+        );
+        assert!(out.join("sub").join("data.csv").is_file());
+        // An empty folder, and a folder of another run, are cleared.
+        let empty = scratch("force-empty");
+        std::fs::create_dir_all(&empty).unwrap();
+        open_sweep(&plan, &empty, FolderMode::Force).unwrap();
+        let other = plan_with_seed(2);
+        open_sweep(&other, &empty, FolderMode::Force).unwrap();
+        for d in [out, empty] {
+            std::fs::remove_dir_all(d).unwrap();
+        }
+    }
+
+    fn plan_with_seed(seed: u64) -> SweepPlan {
+        SweepRequest {
+            text: GRID.into(),
+            seed: Some(seed),
+            ..Default::default()
+        }
+        .resolve()
+        .unwrap()
+    }
+
+    #[test]
     fn trials_trained_elsewhere_and_stored_give_the_same_bytes() {
         let plan = plan(GRID);
         let (local, remote) = (scratch("local"), scratch("remote"));
