@@ -309,6 +309,12 @@ class OptimalPlayer:
         cache_dir: str | PathLike[str] | None = None,
         quiet: bool = False,
     ) -> OptimalPlayer: ...
+    @staticmethod
+    def check_level_distance(
+        side: _Side | str, level: int | str, distance: float, what: str
+    ) -> None:
+        """``ValueError`` unless the grid of ``level`` covers robots ``distance`` m apart
+        (checked before any grid is read or solved)."""
     @property
     def side(self) -> str: ...
     @property

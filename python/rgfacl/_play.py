@@ -56,6 +56,7 @@ def play(
     steps: int | None = None,
     config: PlayConfigLike = None,
     optimal_level: int | str | None = None,
+    cache_dir: str | os.PathLike[str] | None = None,
 ) -> dict[str, Any]:
     """Play one noise-free game, as ``rgfacl play`` does. Every argument left ``None`` takes the
     library's default, the same as the command line's.
@@ -87,6 +88,10 @@ def play(
         configuration's ``evader.optimal_level``, 0. Solved on first use (minutes at 0; a note
         on stderr), then cached as ``rgfacl value`` caches. The game must start within the
         grid's domain (``ValueError`` otherwise).
+    cache_dir:
+        Where an ``"optimal"`` side's grid is cached, as ``rgfacl play --cache`` (default: as
+        ``rgfacl value``: ``$RGFACL_CACHE_DIR``, ``$XDG_CACHE_HOME/rgfacl`` or
+        ``~/.cache/rgfacl``, then ``optimal/``).
 
     Returns
     -------
@@ -111,4 +116,4 @@ def play(
                 f"evader_start must be two numbers (x, y), got {evader_start!r}"
             ) from None
         start = (x, y)
-    return _core.play(game, pursuer, evader, start, steps, cfg, True, optimal_level)
+    return _core.play(game, pursuer, evader, start, steps, cfg, True, optimal_level, cache_dir)

@@ -209,7 +209,9 @@ def sweep(
         raise ValueError(f"backend must be 'local' or 'ray', got {backend!r}")
     if address is not None and backend != "ray":
         raise ValueError("address is for backend='ray' only")
-    if num_cpus is not None and (not isinstance(num_cpus, int) or num_cpus < 1):
+    if num_cpus is not None and (
+        isinstance(num_cpus, bool) or not isinstance(num_cpus, int) or num_cpus < 1
+    ):
         raise ValueError(f"num_cpus must be a whole number >= 1, got {num_cpus!r}")
     if isinstance(max_retries, bool) or not isinstance(max_retries, int) or max_retries < 0:
         raise ValueError(f"max_retries must be a whole number >= 0, got {max_retries!r}")

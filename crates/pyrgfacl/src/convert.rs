@@ -69,10 +69,26 @@ pub fn array_out<'py, T: Element>(
         })
 }
 
+/// `TypeError` if `obj` is a `bool`: `True` and `False` are Python `int`s, but never a count,
+/// a level, a seed or a number here (`level=True` would otherwise be level 1). The one place
+/// the bindings' whole-number conversions ([`whole`], [`count`], [`seed`]) and level names
+/// refuse them.
+pub fn reject_bool(obj: &Bound<'_, PyAny>, name: &str) -> Result<()> {
+    if obj.is_instance_of::<pyo3::types::PyBool>() {
+        return Err(crate::error::Error::Py(
+            pyo3::exceptions::PyTypeError::new_err(format!(
+                "{name} must be a number, not a bool (got {obj})"
+            )),
+        ));
+    }
+    Ok(())
+}
+
 /// A whole-number argument as `i64`. An integer too large for `i64` is a `ValueError` naming the
 /// argument (not the `OverflowError` of the default conversion); a non-integer stays a
 /// `TypeError`.
 pub fn whole(obj: &Bound<'_, PyAny>, name: &str) -> Result<i64> {
+    reject_bool(obj, name)?;
     match obj.extract::<i64>() {
         Ok(v) => Ok(v),
         Err(e) if e.is_instance_of::<PyOverflowError>(obj.py()) => {
@@ -82,7 +98,7 @@ pub fn whole(obj: &Bound<'_, PyAny>, name: &str) -> Result<i64> {
     }
 }
 
-/// A count argument (trials, episodes, steps) as `usize`. Zero passes (the library says why it is
+/// A count argument (trials, episodes, steps) as `usize`; a `bool` is a `TypeError`. Zero passes (the library says why it is
 /// not allowed); a negative or huge integer is a `ValueError` naming the argument.
 pub fn count(obj: &Bound<'_, PyAny>, name: &str) -> Result<usize> {
     let v = whole(obj, name)?;
@@ -91,6 +107,7 @@ pub fn count(obj: &Bound<'_, PyAny>, name: &str) -> Result<usize> {
 
 /// A seed argument: a whole number in `0 ..= 2**64 - 1`, as on the command line.
 pub fn seed(obj: &Bound<'_, PyAny>) -> Result<u64> {
+    reject_bool(obj, "seed")?;
     match obj.extract::<u64>() {
         Ok(v) => Ok(v),
         Err(e) if e.is_instance_of::<PyOverflowError>(obj.py()) => Err(arg(format!(
@@ -102,10 +119,14 @@ pub fn seed(obj: &Bound<'_, PyAny>) -> Result<u64> {
 
 /// Read `obj` (a mapping with the sections and keys of the TOML form, holding numbers, strings,
 /// lists and mappings) into `T` with `T`'s own serde rules; an error names the dotted path of
-/// the key that is wrong (`pursuer.speed`), not a position in some text.
-pub fn from_py<T: serde::de::DeserializeOwned>(obj: &Bound<'_, PyAny>, what: &str) -> Result<T> {
+/// the key that is wrong (`pursuer.speed`), not a position in some text. A `bool` where `T`
+/// holds a number (`{"dt": True}`) is refused, naming its key, as TOML refuses it.
+pub fn from_py<T: serde::de::DeserializeOwned + serde::Serialize>(
+    obj: &Bound<'_, PyAny>,
+    what: &str,
+) -> Result<T> {
     let mut de = pythonize::Depythonizer::from_object(obj);
-    serde_path_to_error::deserialize(&mut de).map_err(|e| {
+    let value: T = serde_path_to_error::deserialize(&mut de).map_err(|e| {
         let path = e.path().to_string();
         let inner = e.into_inner();
         if path == "." || path.is_empty() {
@@ -113,5 +134,58 @@ pub fn from_py<T: serde::de::DeserializeOwned>(obj: &Bound<'_, PyAny>, what: &st
         } else {
             arg(format!("invalid {what}: `{path}`: {inner}"))
         }
-    })
+    })?;
+    if let Ok(read) = serde_json::to_value(&value) {
+        if let Some(path) = bool_for_number(obj, &read, String::new()) {
+            return Err(arg(format!(
+                "invalid {what}: `{path}`: expected a number, found a bool"
+            )));
+        }
+    }
+    Ok(value)
+}
+
+/// The dotted path of a `bool` in `obj` that `read` (what it was read into) holds as a number.
+fn bool_for_number(
+    obj: &Bound<'_, PyAny>,
+    read: &serde_json::Value,
+    path: String,
+) -> Option<String> {
+    use pyo3::types::{PyDict, PyList, PyTuple};
+    let join = |k: &str| {
+        if path.is_empty() {
+            k.to_string()
+        } else {
+            format!("{path}.{k}")
+        }
+    };
+    if obj.is_instance_of::<pyo3::types::PyBool>() {
+        return read.is_number().then_some(path);
+    }
+    if let (Ok(d), serde_json::Value::Object(m)) = (obj.cast::<PyDict>(), read) {
+        for (k, v) in d.iter() {
+            let Ok(k) = k.extract::<String>() else {
+                continue;
+            };
+            if let Some(r) = m.get(&k) {
+                if let Some(p) = bool_for_number(&v, r, join(&k)) {
+                    return Some(p);
+                }
+            }
+        }
+    } else if let serde_json::Value::Array(a) = read {
+        let items: Vec<Bound<'_, PyAny>> = if let Ok(l) = obj.cast::<PyList>() {
+            l.iter().collect()
+        } else if let Ok(t) = obj.cast::<PyTuple>() {
+            t.iter().collect()
+        } else {
+            return None;
+        };
+        for (i, (v, r)) in items.iter().zip(a).enumerate() {
+            if let Some(p) = bool_for_number(v, r, join(&i.to_string())) {
+                return Some(p);
+            }
+        }
+    }
+    None
 }

@@ -17,6 +17,7 @@ pub fn level_name(level: Option<&Bound<'_, PyAny>>) -> Result<String> {
     match level {
         None => Ok("0".to_string()),
         Some(l) => {
+            crate::convert::reject_bool(l, "level")?;
             if let Ok(i) = l.extract::<i64>() {
                 Ok(i.to_string())
             } else if let Ok(s) = l.extract::<String>() {
@@ -26,6 +27,25 @@ pub fn level_name(level: Option<&Bound<'_, PyAny>>) -> Result<String> {
             }
         }
     }
+}
+
+/// Runs `work` (a grid solve) with the GIL released while this thread answers signals
+/// ([`crate::experiment::detached`]): `work` gets a `cancelled()` to stop its solve by (return
+/// `false` from the progress callback), and Ctrl-C raises `KeyboardInterrupt` within about
+/// 0.1 s plus one sweep; the stopped solve writes nothing to the cache.
+pub(crate) fn solving<T, F>(py: Python<'_>, work: F) -> PyResult<T>
+where
+    T: Send,
+    F: FnOnce(&(dyn Fn() -> bool + Sync)) -> T + Send,
+{
+    crate::experiment::detached(
+        py,
+        "",
+        0,
+        false,
+        pe_sim::control::FolderMode::New,
+        |control| work(&|| control.cancelled()),
+    )
 }
 
 /// The progress of a grid solved on first use: one note on stderr when solving starts, then a
@@ -78,18 +98,30 @@ impl OptimalPlayer {
         let cfg = crate::config::checked_game(config.as_deref())?;
         let dir = cache_dir.or_else(default_dir);
         let what = format!("optimal {side}");
-        let inner = py
-            .detach(|| {
-                pe_sim::optimal::OptimalPlayer::load(
-                    &cfg,
-                    side,
-                    &level,
-                    dir.as_deref(),
-                    &mut first_use_note(quiet, &what, &level),
-                )
+        let inner = solving(py, |cancelled| {
+            let mut note = first_use_note(quiet, &what, &level);
+            pe_sim::optimal::OptimalPlayer::load(&cfg, side, &level, dir.as_deref(), &mut |k, r| {
+                note(k, r) && !cancelled()
             })
-            .map_err(|e| arg(e.to_string()))?;
+        })?
+        .map_err(|e| arg(e.to_string()))?;
         Ok(OptimalPlayer { inner, side })
+    }
+
+    /// `ValueError` unless the grid of `level` covers robots `distance` m apart, for the optimal
+    /// player of `side` (`what` names the start in the message); checked before any grid is
+    /// read or solved.
+    #[staticmethod]
+    fn check_level_distance(
+        side: &str,
+        level: &Bound<'_, PyAny>,
+        distance: f64,
+        what: &str,
+    ) -> Result<()> {
+        let side = crate::game::parse_side(side)?;
+        let level = level_name(Some(level))?;
+        pe_sim::optimal::OptimalPlayer::level_covers(&level, side, distance, what)
+            .map_err(|e| arg(e.to_string()))
     }
 
     /// The side this player steers.
@@ -133,6 +165,21 @@ impl OptimalPlayer {
     }
 }
 
+impl OptimalPlayer {
+    /// `ValueError` unless this player steers `side` (`who` names the argument).
+    pub fn check_side(&self, side: pe_sim::game::Side, who: &str) -> Result<()> {
+        if self.side == side {
+            Ok(())
+        } else {
+            Err(arg(format!(
+                "{who} is an OptimalPlayer of the {}; make one with OptimalPlayer({:?}, ...)",
+                self.side,
+                side.to_string()
+            )))
+        }
+    }
+}
+
 /// Three numbers from a Python sequence, or a `ValueError` naming `what`.
 fn pose(what: &str, v: &Bound<'_, PyAny>) -> Result<pe_sim::dynamics::CarState> {
     let xs: Vec<f64> = v.extract().map_err(|_| {
@@ -168,19 +215,18 @@ pub fn game_value<'py>(
     check_domain(&spec, &p, &e).map_err(arg)?;
     let cfg = crate::config::checked_game(config.as_deref())?;
     let dir = cache_dir.or_else(default_dir);
-    let report = py
-        .detach(|| {
-            let mut last = 0usize;
-            let grids = value_grids(&cfg, &spec, dir.as_deref(), &mut |what, k, r| {
-                if !quiet && (k == 1 || k >= last + 50) {
-                    last = k;
-                    eprintln!("rgfacl: solving the {what}: sweep {k}, largest change {r:.2e} s");
-                }
-                true
-            })?;
-            value_of(&grids, &level, &p, &e)
-        })
-        .map_err(arg)?;
+    let report = solving(py, |cancelled| {
+        let mut last = 0usize;
+        let grids = value_grids(&cfg, &spec, dir.as_deref(), &mut |what, k, r| {
+            if !quiet && (k == 1 || k >= last + 50) {
+                last = k;
+                eprintln!("rgfacl: solving the {what}: sweep {k}, largest change {r:.2e} s");
+            }
+            !cancelled()
+        })?;
+        value_of(&grids, &level, &p, &e)
+    })?
+    .map_err(arg)?;
     if details {
         let d = PyDict::new(py);
         d.set_item("value", report.value)?;
@@ -230,27 +276,26 @@ pub fn game_value_slice<'py>(
     let spec = spec_of(&level).map_err(arg)?;
     let cfg = crate::config::checked_game(config.as_deref())?;
     let dir = cache_dir.or_else(default_dir);
-    let values = py
-        .detach(|| -> std::result::Result<Vec<f64>, String> {
-            let grids = value_grids(&cfg, &spec, dir.as_deref(), &mut |what, k, r| {
-                if !quiet && (k == 1 || k % 50 == 0) {
-                    eprintln!("rgfacl: solving the {what}: sweep {k}, largest change {r:.2e} s");
-                }
-                true
-            })?;
-            let mut out = Vec::with_capacity(xs.len() * ys.len());
-            for &y in &ys {
-                for &x in &xs {
-                    let e = pe_sim::dynamics::CarState::new(x, y, evader_heading);
-                    out.push(if check_domain(&spec, &p, &e).is_ok() {
-                        grids[0].value(&p, &e)
-                    } else {
-                        f64::NAN
-                    });
-                }
+    let values = solving(py, |cancelled| -> std::result::Result<Vec<f64>, String> {
+        let grids = value_grids(&cfg, &spec, dir.as_deref(), &mut |what, k, r| {
+            if !quiet && (k == 1 || k % 50 == 0) {
+                eprintln!("rgfacl: solving the {what}: sweep {k}, largest change {r:.2e} s");
             }
-            Ok(out)
-        })
-        .map_err(arg)?;
+            !cancelled()
+        })?;
+        let mut out = Vec::with_capacity(xs.len() * ys.len());
+        for &y in &ys {
+            for &x in &xs {
+                let e = pe_sim::dynamics::CarState::new(x, y, evader_heading);
+                out.push(if check_domain(&spec, &p, &e).is_ok() {
+                    grids[0].value(&p, &e)
+                } else {
+                    f64::NAN
+                });
+            }
+        }
+        Ok(out)
+    })?
+    .map_err(arg)?;
     Ok(crate::convert::array_out(py, &[ys.len(), xs.len()], values)?.into_any())
 }

@@ -35,24 +35,26 @@ fn policy(py: Python<'_>, who: &str, obj: &Bound<'_, PyAny>, grids: &Grids<'_>) 
     if let Ok(fis) = obj.cast::<Fis>() {
         return Ok(Policy::Learned(fis.borrow().inner.clone()));
     }
+    let side: Side = who.parse().map_err(arg)?;
     if let Ok(o) = obj.cast::<crate::optimal::OptimalPlayer>() {
+        o.get().check_side(side, who)?;
         return Ok(Policy::Optimal(o.get().inner.clone()));
     }
-    let side: Side = who.parse().map_err(arg)?;
     match obj.extract::<String>() {
         Ok(name) => {
             let name: StrategyName = name.parse().map_err(arg)?;
             let what = format!("optimal {side}");
-            py.detach(|| {
+            crate::optimal::solving(py, |cancelled| {
+                let mut note = first_use_note(grids.quiet, &what, grids.level);
                 Policy::from_name(
                     name,
                     side,
                     grids.cfg,
                     grids.level,
                     grids.dir,
-                    &mut first_use_note(grids.quiet, &what, grids.level),
+                    &mut |k, r| note(k, r) && !cancelled(),
                 )
-            })
+            })?
             .map_err(|e| arg(e.to_string()))
         }
         Err(_) => Err(Error::Py(PyTypeError::new_err(format!(

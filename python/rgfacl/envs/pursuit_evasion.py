@@ -4,6 +4,7 @@
 
 from __future__ import annotations
 
+import json
 import math
 from typing import Any, SupportsFloat
 
@@ -116,14 +117,7 @@ class PursuitEvasionEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
         self.config = game_config(config)
         self.game_number = paper.number
         self.evader_strategy: _core.Strategy | _core.OptimalPlayer
-        if evader == "optimal":
-            self.evader_strategy = _core.OptimalPlayer(
-                "evader", level=optimal_level, config=self.config
-            )
-        else:
-            self.evader_strategy = _core.Strategy(paper.evader_strategy if evader is None else evader)
-            if not self.evader_strategy.supports("evader"):  # every strategy does today
-                raise ValueError(f"strategy {self.evader_strategy.name!r} cannot steer the evader")
+        # Everything that can be checked is, before an optimal evader's grid is solved.
         steps = paper.episode_steps if max_steps is None else max_steps
         if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) or steps < 1:
             raise ValueError(f"max_steps must be a whole number >= 1, got {steps!r}")
@@ -132,6 +126,22 @@ class PursuitEvasionEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
             start_range, min_start_distance
         )
         self.render_mode = _common.check_render_mode(render_mode)
+        if evader == "optimal":
+            pose = json.loads(self.config.to_json())["pursuer"]
+            px, py = pose["x"], pose["y"]
+            r = start_range
+            farthest = max(math.hypot(sx * r - px, sy * r - py) for sx in (-1, 1) for sy in (-1, 1))
+            _core.OptimalPlayer.check_level_distance(
+                "evader", optimal_level, farthest,
+                f"start_range = {r} (random starts up to {farthest:.3f} m away)",
+            )
+            self.evader_strategy = _core.OptimalPlayer(
+                "evader", level=optimal_level, config=self.config
+            )
+        else:
+            self.evader_strategy = _core.Strategy(paper.evader_strategy if evader is None else evader)
+            if not self.evader_strategy.supports("evader"):  # every strategy does today
+                raise ValueError(f"strategy {self.evader_strategy.name!r} cannot steer the evader")
         # The environment itself (start sampler, truncation, checks) is Rust's GameEnv; an
         # optimal evader is steered here and handed in (step_both), the laws step in Rust.
         law = paper.evader_strategy if isinstance(self.evader_strategy, _core.OptimalPlayer) \
