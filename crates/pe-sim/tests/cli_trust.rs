@@ -111,3 +111,50 @@ fn optimal_alone_prints_its_short_help() {
     );
     assert!(stderr.lines().all(|l| l.len() < 200), "{stderr}");
 }
+
+#[test]
+fn sigint_and_sigterm_stop_a_grid_solve_and_cache_nothing() {
+    // dt = 0.01 s: the `ci` grids take ten times the sweeps, so the solve is still running
+    // when the signal comes (the handler is installed before any work).
+    let d = tmp("signal");
+    let cfg = d.join("fine.toml");
+    std::fs::write(&cfg, "[game]\ndt = 0.01\n").unwrap();
+    for signal in ["-INT", "-TERM"] {
+        let cache = d.join(format!("cache{signal}"));
+        let child = std::process::Command::new(env!("CARGO_BIN_EXE_rgfacl"))
+            .args([
+                "value",
+                "--pursuer=0,0,0",
+                "--evader=2,0,0",
+                "--level",
+                "ci",
+            ])
+            .arg("--config")
+            .arg(&cfg)
+            .arg("--cache")
+            .arg(&cache)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        std::thread::sleep(std::time::Duration::from_secs(1));
+        let pid = child.id().to_string();
+        assert!(std::process::Command::new("kill")
+            .args([signal, &pid])
+            .status()
+            .unwrap()
+            .success());
+        let out = child.wait_with_output().unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(130), "{signal}: {stderr}");
+        assert!(
+            stderr.starts_with("interrupted") && stderr.contains("nothing was written"),
+            "{signal}: {stderr}"
+        );
+        assert!(out.stdout.is_empty());
+        let left: Vec<_> = std::fs::read_dir(&cache)
+            .map(|r| r.filter_map(Result::ok).map(|e| e.file_name()).collect())
+            .unwrap_or_default();
+        assert!(left.is_empty(), "{signal}: left {left:?}");
+    }
+}

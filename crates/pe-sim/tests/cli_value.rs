@@ -9,6 +9,7 @@ use common::{assert_bad_input, rgfacl};
 fn cache() -> String {
     Path::new(env!("CARGO_TARGET_TMPDIR"))
         .join("cli-value-grids")
+        .join("optimal") // as RGFACL_CACHE_DIR=.../cli-value-grids gives (doc_examples.rs)
         .display()
         .to_string()
 }
