@@ -313,12 +313,14 @@ pub fn train<'py>(
     };
     // A configured optimal evader's grid is solved here on first use (a note on stderr).
     let level = req.config.evader.optimal_level.clone();
-    let plan = py.detach(|| {
+    // Ctrl-C while it solves raises KeyboardInterrupt (nothing is cached).
+    let plan = crate::optimal::solving(py, |cancelled| {
+        let mut note = crate::optimal::first_use_note(false, "optimal evader", &level);
         req.resolve_with(
             pe_sim::optimal::store::default_dir().as_deref(),
-            &mut crate::optimal::first_use_note(false, "optimal evader", &level),
+            &mut |k, r| note(k, r) && !cancelled(),
         )
-    })?;
+    })??;
     let label = format!(
         "rgfacl train --algo {} --game {}",
         plan.spec.algorithm(),
