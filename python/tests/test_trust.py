@@ -89,6 +89,13 @@ def test_a_player_is_checked_for_its_side_and_play_takes_cache_dir(cache: Path) 
     assert grids(cache.parent / "default") == []
 
 
+def test_game_3_with_a_configured_evader_is_refused_before_solving(cache: Path) -> None:
+    cfg = rgfacl.run_config({"evader": {"strategy": "optimal", "optimal_level": "ci"}})
+    with pytest.raises(ValueError, match="applies to games 1 and 2"):
+        rgfacl.play(game=3, config=cfg, cache_dir=cache)
+    assert grids(cache.parent) == []
+
+
 def test_start_range_is_checked_before_the_grid_is_solved(cache: Path) -> None:
     # Level 0 would take minutes to solve: the refusal comes first.
     with pytest.raises(ValueError, match="start_range = 1000000000.0"):

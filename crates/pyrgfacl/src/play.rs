@@ -140,6 +140,14 @@ pub fn play<'py>(
         dir: dir.as_deref(),
         quiet,
     };
+    let game = game.map(paper_game).transpose()?;
+    if evader.is_none() {
+        // Game 3 with a configured [evader] strategy: refused, as on the command line.
+        pe_sim::experiment::check_game3_evader(
+            game.unwrap_or(pe_sim::experiment::request::DEFAULT_PLAY_GAME),
+            &run_config,
+        )?;
+    }
     let evader_name = run_config.evader.strategy.map(|n| n.name());
     let evader_default = evader_name.map(|n| pyo3::types::PyString::new(py, n).into_any());
     let evader = evader.or(evader_default.as_ref());
@@ -150,7 +158,7 @@ pub fn play<'py>(
         .map(|e| policy(py, "evader", e, &grids))
         .transpose()?;
     let req = PlayRequest {
-        game: game.map(paper_game).transpose()?,
+        game,
         pursuer,
         evader,
         evader_start,

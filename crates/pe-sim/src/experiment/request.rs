@@ -199,9 +199,11 @@ pub fn check_game3_evader(game: PaperGame, config: &RunConfig) -> Result<(), Exp
     match config.evader.strategy {
         Some(name) if game == PaperGame::Three => {
             Err(crate::optimal::OptimalError::Unsupported(format!(
-                "evader.strategy = {name:?} applies to games 1 and 2; in game 3 the evader is \
+                "evader.strategy = \"{}\" applies to games 1 and 2; in game 3 the evader is \
                  the game's own (classical in play, learned in eval); give the evader \
-                 explicitly (--evader {name}) or remove the [evader] strategy"
+                 explicitly (--evader {}) or remove the [evader] strategy",
+                name.name(),
+                name.name()
             ))
             .into())
         }
