@@ -204,9 +204,22 @@ pub fn load(path: &Path) -> Result<ValueGrid, String> {
         .map_err(|e| bad(format!("its spec: {e}")))?;
     let nodes = PolarGrid::new(grid.spec.resolution, grid.config.capture_radius);
     if grid.grid != nodes {
+        let show = |g: &PolarGrid| {
+            format!(
+                "n_r {}, r_min {}, dr0 {}, growth {}, r_max {}, n_bearing {}, n_psi {}",
+                g.n_r,
+                g.r_min,
+                g.res.dr0,
+                g.res.growth,
+                g.res.r_max,
+                g.res.n_bearing,
+                g.res.n_psi
+            )
+        };
         return Err(bad(format!(
-            "its nodes ({:?}) are not those of its spec ({nodes:?})",
-            grid.grid
+            "its nodes ({}) are not those of its spec and game ({})",
+            show(&grid.grid),
+            show(&nodes)
         )));
     }
     let raw = &body[hl + 1..];
