@@ -773,10 +773,12 @@ fn main() -> ExitCode {
         }
         Err(e) if e.to_string().contains(pe_sim::optimal::store::INTERRUPTED) => {
             // A grid solve stopped by Ctrl-C / SIGTERM: nothing was cached.
-            eprintln!(
-                "interrupted: {}",
-                pe_sim::toml_text::one_line(&e.to_string())
-            );
+            let msg = pe_sim::toml_text::one_line(&e.to_string());
+            if msg.starts_with("interrupted") {
+                eprintln!("{msg}");
+            } else {
+                eprintln!("interrupted: {msg}");
+            }
             ExitCode::from(130)
         }
         Err(e) => {
