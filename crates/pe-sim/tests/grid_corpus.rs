@@ -79,6 +79,9 @@ fn join(first: &[u8], header: &serde_json::Value, values: &[f32], redigest: bool
 
 type Damage = Box<dyn Fn(&Path)>;
 
+/// An edit of a grid file's header and values.
+type Edit = fn(&mut serde_json::Value, &mut Vec<f32>);
+
 #[test]
 fn no_corrupted_grid_file_is_used_and_none_panics_or_hangs() {
     let spec = tiny();
@@ -98,7 +101,7 @@ fn no_corrupted_grid_file_is_used_and_none_panics_or_hangs() {
     // Read back unchanged: the same values, not solved again.
     assert_eq!(attempt(&clean_dir, spec), Some(Ok((truth.clone(), false))));
 
-    let edit = |f: fn(&mut serde_json::Value, &mut Vec<f32>), redigest: bool| -> Damage {
+    let edit = |f: Edit, redigest: bool| -> Damage {
         let raw = raw.clone();
         Box::new(move |p: &Path| {
             let (first, mut h, mut v) = parts(&raw);
@@ -109,7 +112,7 @@ fn no_corrupted_grid_file_is_used_and_none_panics_or_hangs() {
     let bytes = |b: Vec<u8>| -> Damage { Box::new(move |p: &Path| std::fs::write(p, &b).unwrap()) };
     let mut regular: Vec<(String, Damage)> = Vec::new();
     for redigest in [false, true] {
-        let edits: [(&str, fn(&mut serde_json::Value, &mut Vec<f32>)); 11] = [
+        let edits: [(&str, Edit); 11] = [
             ("every value 0.5", |_, v| {
                 v.iter_mut().for_each(|x| *x = 0.5)
             }),

@@ -207,13 +207,7 @@ pub fn load(path: &Path) -> Result<ValueGrid, String> {
         let show = |g: &PolarGrid| {
             format!(
                 "n_r {}, r_min {}, dr0 {}, growth {}, r_max {}, n_bearing {}, n_psi {}",
-                g.n_r,
-                g.r_min,
-                g.res.dr0,
-                g.res.growth,
-                g.res.r_max,
-                g.res.n_bearing,
-                g.res.n_psi
+                g.n_r, g.r_min, g.res.dr0, g.res.growth, g.res.r_max, g.res.n_bearing, g.res.n_psi
             )
         };
         return Err(bad(format!(
@@ -239,7 +233,7 @@ pub fn load(path: &Path) -> Result<ValueGrid, String> {
     let change =
         sweep_change(&grid.config, &grid.spec, grid.opponent, grid.values.clone()).map_err(bad)?;
     let allowed = fixed_point_slack(&grid.spec);
-    if !(change <= allowed) {
+    if change.is_nan() || change > allowed {
         return Err(bad(format!(
             "its values are not the solution of its game (one sweep of the iteration changes \
              them by up to {change:.3e} s, more than {allowed:.0e} s)"
