@@ -22,12 +22,15 @@ fn main() {
     if let Some(r) = std::env::var("RMAX").ok().and_then(|v| v.parse().ok()) {
         spec.resolution.r_max = r;
     }
+    let mut last = usize::MAX;
     let g = solve(
         &Default::default(),
         &spec,
         Opponent::Optimal,
         &mut |k, r| {
-            if k % 50 == 0 {
+            // Polls within a long sweep repeat the count: print each once.
+            if k % 50 == 0 && k != last {
+                last = k;
                 eprintln!("sweep {k} residual {r}");
             }
             true

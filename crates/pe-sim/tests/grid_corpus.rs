@@ -1,8 +1,11 @@
 //! A corpus of corrupted grid files (issue #27): values changed, bits flipped, header fields
 //! edited (with the digest left stale and with it recomputed), truncated, empty, the old format,
-//! another grid's file, a FIFO, a folder, a device. None is used: a damaged regular file is
-//! solved afresh (the same values as a clean solve) and replaced, anything else is refused
-//! with an error naming it; none panics, none blocks. A tiny grid keeps every solve short.
+//! another grid's file, a FIFO, a folder, a device. None is used: every damaged regular file is
+//! refused on read, naming it (one of each kind is also followed through `load_or_solve`:
+//! solved afresh, the same values as a clean solve, and replaced), anything else is refused
+//! with an error naming it, without being opened; none panics, none blocks. A tiny grid keeps
+//! every solve short. `scripts/grid_corpus.py` runs the same kinds of damage through the
+//! binary on the `ci` grid.
 
 use std::path::{Path, PathBuf};
 use std::sync::mpsc;
@@ -159,7 +162,7 @@ fn no_corrupted_grid_file_is_used_and_none_panics_or_hangs() {
     regular.push(("another grid's file".into(), bytes(other_raw.clone())));
     // Bit flips spread over the whole file (first line, header, values).
     let mut state = 27u64;
-    for _ in 0..12 {
+    for _ in 0..24 {
         state = state
             .wrapping_mul(6364136223846793005)
             .wrapping_add(1442695040888963407);
@@ -169,35 +172,49 @@ fn no_corrupted_grid_file_is_used_and_none_panics_or_hangs() {
         regular.push((format!("bit {bit} flipped"), bytes(b)));
     }
 
+    // Every damaged file is refused on read (none panics); a few of them (one of each kind:
+    // a flipped bit, values with a recomputed digest, a truncated file) also go the whole way
+    // through `load_or_solve` (each re-solve costs a second or two in a debug build): solved
+    // afresh, the clean solve's values, and the file replaced by a good one.
+    let mut through_done = [false; 3];
+    let through = [
+        "bit ",
+        "every value 0.5 (digest recomputed)",
+        "truncated by 3 bytes",
+    ];
     let mut used = Vec::new();
     for (i, (name, damage)) in regular.iter().enumerate() {
         let d = dir(&format!("case{i}"));
         std::fs::create_dir_all(&d).unwrap();
         let p = path_in(&d, &cfg, &spec, Opponent::Optimal);
         damage(&p);
-        assert!(
-            load_checked(&p, &cfg, &spec, Opponent::Optimal).is_err(),
-            "{name}: the damaged file reads as the grid"
-        );
-        match attempt(&d, spec) {
-            None => panic!("{name}: hangs"),
-            Some(Err(e)) => panic!("{name}: {e}"),
-            Some(Ok((values, solved))) => {
-                if !solved || values != truth {
-                    used.push(name.clone());
+        let read = std::panic::catch_unwind(|| load_checked(&p, &cfg, &spec, Opponent::Optimal));
+        match read {
+            Err(_) => panic!("{name}: panics"),
+            Ok(Ok(_)) => used.push(name.clone()),
+            Ok(Err(e)) => assert!(e.contains(&p.display().to_string()), "{name}: {e}"),
+        }
+        let kind = through.iter().position(|t| name.starts_with(t));
+        if let Some(k) = kind.filter(|&k| !through_done[k]) {
+            match attempt(&d, spec) {
+                None => panic!("{name}: hangs"),
+                Some(Err(e)) => panic!("{name}: {e}"),
+                Some(Ok((values, solved))) => {
+                    assert!(solved && values == truth, "{name}: used");
                 }
             }
+            assert_eq!(
+                load_checked(&p, &cfg, &spec, Opponent::Optimal)
+                    .map(|g| g.values)
+                    .as_ref(),
+                Ok(&truth),
+                "{name}"
+            );
+            through_done[k] = true;
         }
-        // Replaced by a good file.
-        assert_eq!(
-            load_checked(&p, &cfg, &spec, Opponent::Optimal)
-                .map(|g| g.values)
-                .as_ref(),
-            Ok(&truth),
-            "{name}"
-        );
         let _ = std::fs::remove_dir_all(&d);
     }
+    assert_eq!(through_done, [true; 3]);
     assert!(used.is_empty(), "used: {used:?}");
 
     // Not regular files: refused, naming the path, without opening (a FIFO would block).

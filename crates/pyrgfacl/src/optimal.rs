@@ -54,7 +54,8 @@ pub fn first_use_note(quiet: bool, what: &str, level: &str) -> impl FnMut(usize,
     let (what, level) = (what.to_string(), level.to_string());
     let mut last = 0usize;
     move |k, r| {
-        if !quiet && (k == 1 || k >= last + 50) {
+        // A long sweep repeats its count (the solver's polls): said once.
+        if !quiet && k != last && (k == 1 || k >= last + 50) {
             if k == 1 {
                 eprintln!(
                     "rgfacl: solving the {what}'s grid (level {level}) on first use: seconds at \
@@ -218,7 +219,7 @@ pub fn game_value<'py>(
     let report = solving(py, |cancelled| {
         let mut last = 0usize;
         let grids = value_grids(&cfg, &spec, dir.as_deref(), &mut |what, k, r| {
-            if !quiet && (k == 1 || k >= last + 50) {
+            if !quiet && k != last && (k == 1 || k >= last + 50) {
                 last = k;
                 eprintln!("rgfacl: solving the {what}: sweep {k}, largest change {r:.2e} s");
             }
@@ -277,8 +278,10 @@ pub fn game_value_slice<'py>(
     let cfg = crate::config::checked_game(config.as_deref())?;
     let dir = cache_dir.or_else(default_dir);
     let values = solving(py, |cancelled| -> std::result::Result<Vec<f64>, String> {
+        let mut last = 0usize;
         let grids = value_grids(&cfg, &spec, dir.as_deref(), &mut |what, k, r| {
-            if !quiet && (k == 1 || k % 50 == 0) {
+            if !quiet && k != last && (k == 1 || k % 50 == 0) {
+                last = k;
                 eprintln!("rgfacl: solving the {what}: sweep {k}, largest change {r:.2e} s");
             }
             !cancelled()

@@ -197,8 +197,13 @@ pub fn law_steer(cfg: &CheckedGameConfig, law: Strategy, rel: &Relative) -> f64 
     law.steer(&g, crate::game::Side::Evader)
 }
 
+/// How often a long sweep asks `progress` whether to go on.
+const POLL: std::time::Duration = std::time::Duration::from_millis(50);
+
 /// Solves for the value against `opponent`; `progress(sweep, residual)` is called after each
-/// sweep and may return `false` to stop early.
+/// sweep, and about every 50 ms within a sweep that takes longer (again with the count of
+/// sweeps finished and the last residual, so the same numbers may come more than once); it
+/// may return `false` to stop early (the grid is then unfinished).
 pub fn solve(
     cfg: &CheckedGameConfig,
     spec: &SolveSpec,
@@ -329,10 +334,19 @@ fn solve_from(
     let mut sweeps = 0;
     let mut residual = f64::MAX;
     let mut quiet = 0;
-    while sweeps < spec.max_sweeps {
+    // Within a sweep, `progress` is also asked about every POLL (with the sweeps finished so
+    // far), so that a stop is answered within a fraction of a second on any grid.
+    let mut polled = Instant::now();
+    'sweeps: while sweeps < spec.max_sweeps {
         let order = sweeps % 4;
         let mut change: f64 = 0.0;
         for ii in 0..grid.n_r {
+            if polled.elapsed() >= POLL {
+                polled = Instant::now();
+                if !progress(sweeps, residual) {
+                    break 'sweeps;
+                }
+            }
             let i = if order % 2 == 0 {
                 ii
             } else {
@@ -389,6 +403,7 @@ fn solve_from(
         } else {
             0
         };
+        polled = Instant::now();
         if !progress(sweeps, residual) || quiet >= 2 {
             break;
         }
