@@ -567,6 +567,11 @@ mod tests {
                 "non-empty",
             ),
             ("[sweep]\ngame = 2\nepisodes = 0\n", "episodes"),
+            // Rows of no games would say nothing (issue #27).
+            (
+                "[sweep]\ngame = 2\nvalidation_starts = 0\n",
+                "validation_starts must be a whole number >= 1",
+            ),
             // The limits train and reproduce have (these used to overflow an allocation).
             (
                 "[sweep]\ngame = 2\nepisodes = 4611686018427387904\n",
