@@ -32,7 +32,7 @@ pub fn level_name(level: Option<&Bound<'_, PyAny>>) -> Result<String> {
 /// Runs `work` (a grid solve) with the GIL released while this thread answers signals
 /// ([`crate::experiment::detached`]): `work` gets a `cancelled()` to stop its solve by (return
 /// `false` from the progress callback), and Ctrl-C raises `KeyboardInterrupt` within about
-/// 0.1 s plus one sweep; the stopped solve writes nothing to the cache.
+/// 0.1 s plus one 50 ms poll of the solver; the stopped solve writes nothing to the cache.
 pub(crate) fn solving<T, F>(py: Python<'_>, work: F) -> PyResult<T>
 where
     T: Send,

@@ -107,7 +107,7 @@ impl OutArgs {
 }
 
 /// Set by the first SIGINT / SIGTERM; a second one exits at once. Runs check it between
-/// episodes, grid solves after every sweep.
+/// episodes, grid solves every 50 ms.
 static CANCEL: AtomicBool = AtomicBool::new(false);
 
 fn install_signal_handler() {

@@ -118,7 +118,7 @@ fn reporter(quiet: bool) -> impl FnMut(&str, usize, f64) -> bool {
             "solving {what}: sweep {sweep}, largest change {residual:.2e} s (stops below 1e-6)"
         ));
         bar.tick();
-        // Ctrl-C / SIGTERM stop the solve after this sweep (nothing is cached).
+        // Ctrl-C / SIGTERM stop the solve at its next poll (nothing is cached).
         !super::CANCEL.load(std::sync::atomic::Ordering::Relaxed)
     }
 }
