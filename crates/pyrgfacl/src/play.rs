@@ -35,24 +35,26 @@ fn policy(py: Python<'_>, who: &str, obj: &Bound<'_, PyAny>, grids: &Grids<'_>) 
     if let Ok(fis) = obj.cast::<Fis>() {
         return Ok(Policy::Learned(fis.borrow().inner.clone()));
     }
+    let side: Side = who.parse().map_err(arg)?;
     if let Ok(o) = obj.cast::<crate::optimal::OptimalPlayer>() {
+        o.get().check_side(side, who)?;
         return Ok(Policy::Optimal(o.get().inner.clone()));
     }
-    let side: Side = who.parse().map_err(arg)?;
     match obj.extract::<String>() {
         Ok(name) => {
             let name: StrategyName = name.parse().map_err(arg)?;
             let what = format!("optimal {side}");
-            py.detach(|| {
+            crate::optimal::solving(py, |cancelled| {
+                let mut note = first_use_note(grids.quiet, &what, grids.level);
                 Policy::from_name(
                     name,
                     side,
                     grids.cfg,
                     grids.level,
                     grids.dir,
-                    &mut first_use_note(grids.quiet, &what, grids.level),
+                    &mut |k, r| note(k, r) && !cancelled(),
                 )
-            })
+            })?
             .map_err(|e| arg(e.to_string()))
         }
         Err(_) => Err(Error::Py(PyTypeError::new_err(format!(
@@ -138,6 +140,14 @@ pub fn play<'py>(
         dir: dir.as_deref(),
         quiet,
     };
+    let game = game.map(paper_game).transpose()?;
+    if evader.is_none() {
+        // Game 3 with a configured [evader] strategy: refused, as on the command line.
+        pe_sim::experiment::check_game3_evader(
+            game.unwrap_or(pe_sim::experiment::request::DEFAULT_PLAY_GAME),
+            &run_config,
+        )?;
+    }
     let evader_name = run_config.evader.strategy.map(|n| n.name());
     let evader_default = evader_name.map(|n| pyo3::types::PyString::new(py, n).into_any());
     let evader = evader.or(evader_default.as_ref());
@@ -148,7 +158,7 @@ pub fn play<'py>(
         .map(|e| policy(py, "evader", e, &grids))
         .transpose()?;
     let req = PlayRequest {
-        game: game.map(paper_game).transpose()?,
+        game,
         pursuer,
         evader,
         evader_start,

@@ -197,12 +197,47 @@ pub fn law_steer(cfg: &CheckedGameConfig, law: Strategy, rel: &Relative) -> f64 
     law.steer(&g, crate::game::Side::Evader)
 }
 
+/// How often a long sweep asks `progress` whether to go on.
+const POLL: std::time::Duration = std::time::Duration::from_millis(50);
+
 /// Solves for the value against `opponent`; `progress(sweep, residual)` is called after each
-/// sweep and may return `false` to stop early.
+/// sweep, and about every 50 ms within a sweep that takes longer (again with the count of
+/// sweeps finished and the last residual, so the same numbers may come more than once); it
+/// may return `false` to stop early (the grid is then unfinished).
 pub fn solve(
     cfg: &CheckedGameConfig,
     spec: &SolveSpec,
     opponent: Opponent,
+    progress: &mut dyn FnMut(usize, f64) -> bool,
+) -> Result<ValueGrid, String> {
+    solve_from(cfg, spec, opponent, None, progress)
+}
+
+/// The largest change one sweep of the iteration makes to `values` (node values of `spec`'s
+/// grid, s): at most about the tolerance for a solved grid, seconds for values that are not
+/// the game's (how a grid read from a file is checked, [`super::store::load`]).
+pub fn sweep_change(
+    cfg: &CheckedGameConfig,
+    spec: &SolveSpec,
+    opponent: Opponent,
+    values: Vec<f64>,
+) -> Result<f64, String> {
+    let one = SolveSpec {
+        max_sweeps: 1,
+        ..*spec
+    };
+    Ok(
+        solve_from(cfg, &one, opponent, Some(values), &mut |_, _| true)?
+            .stats
+            .residual,
+    )
+}
+
+fn solve_from(
+    cfg: &CheckedGameConfig,
+    spec: &SolveSpec,
+    opponent: Opponent,
+    init: Option<Vec<f64>>,
     progress: &mut dyn FnMut(usize, f64) -> bool,
 ) -> Result<ValueGrid, String> {
     spec.validate(cfg)?;
@@ -247,11 +282,22 @@ pub fn solve(
             .map(|s| model.evader_step_from_origin(s.psi, law_steer(cfg, law, s)))
             .collect(),
     };
-    let mut v: Vec<f64> = (0..grid.len())
-        .map(|n| {
-            (grid.r(n / (nb * np)) - cfg.capture_radius) / (cfg.pursuer.speed + cfg.evader.speed)
-        })
-        .collect();
+    let mut v: Vec<f64> = match init {
+        Some(v) if v.len() == grid.len() => v,
+        Some(v) => {
+            return Err(format!(
+                "{} values for a grid of {} nodes",
+                v.len(),
+                grid.len()
+            ))
+        }
+        None => (0..grid.len())
+            .map(|n| {
+                (grid.r(n / (nb * np)) - cfg.capture_radius)
+                    / (cfg.pursuer.speed + cfg.evader.speed)
+            })
+            .collect(),
+    };
     let mut vg = ValueGrid::new(cfg.clone(), *spec, opponent, grid, Vec::new());
     let r_outer = grid.r_outer();
     // T + V(next) for node `n`, with the node's own share of the interpolation solved for:
@@ -288,10 +334,19 @@ pub fn solve(
     let mut sweeps = 0;
     let mut residual = f64::MAX;
     let mut quiet = 0;
-    while sweeps < spec.max_sweeps {
+    // Within a sweep, `progress` is also asked about every POLL (with the sweeps finished so
+    // far), so that a stop is answered within a fraction of a second on any grid.
+    let mut polled = Instant::now();
+    'sweeps: while sweeps < spec.max_sweeps {
         let order = sweeps % 4;
         let mut change: f64 = 0.0;
         for ii in 0..grid.n_r {
+            if polled.elapsed() >= POLL {
+                polled = Instant::now();
+                if !progress(sweeps, residual) {
+                    break 'sweeps;
+                }
+            }
             let i = if order % 2 == 0 {
                 ii
             } else {
@@ -348,6 +403,7 @@ pub fn solve(
         } else {
             0
         };
+        polled = Instant::now();
         if !progress(sweeps, residual) || quiet >= 2 {
             break;
         }
