@@ -1,6 +1,6 @@
 """The learning-curve figure of docs/claim.md, from `rgfacl curve`'s CSV:
 
-    python scripts/learning_curves.py CURVE.csv OUT.png [--labels NAME,NAME,...]
+    python scripts/learning_curves.py CURVE.csv OUT.png [--labels "NAME;NAME;..."]
 
 For every (point, learner) it draws, against the training episodes, the mean over the trials of
 the noise-free pursuer's ratio to the optimal pursuer's time on the validation starts (a miss
@@ -41,7 +41,7 @@ def main(argv: list[str]) -> int:
         print(f"error: {a.curve} has no rows with ratio_to_optimal (run the grid with "
               "[sweep] optimal_level)", file=sys.stderr)
         return 2
-    labels = [s for s in a.labels.split(",") if s]
+    labels = [s for s in a.labels.split(";") if s]
     ratio: dict[tuple[int, str], dict[int, list[float]]] = defaultdict(lambda: defaultdict(list))
     rate: dict[tuple[int, str], dict[int, list[float]]] = defaultdict(lambda: defaultdict(list))
     for r in rows:

@@ -450,7 +450,7 @@ impl Environment for PursuitEnv {
 }
 
 /// `v` has `n` values, or the error naming `field`.
-fn check_len(field: &'static str, v: &[f64], n: usize) -> Result<(), LearnerError> {
+pub(crate) fn check_len(field: &'static str, v: &[f64], n: usize) -> Result<(), LearnerError> {
     if v.len() == n {
         Ok(())
     } else {

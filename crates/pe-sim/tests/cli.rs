@@ -262,7 +262,14 @@ fn unknown_toml_key_is_exit_2() {
 
 #[test]
 fn other_bad_arguments_are_exit_2() {
-    assert_bad_input(&[]);
+    // No subcommand: the short help on stderr (not squashed into one line), exit 2.
+    let out = common::rgfacl(&[]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(
+        out.stdout.is_empty() && stderr.contains("Usage: rgfacl <COMMAND>"),
+        "{stderr}"
+    );
     assert_bad_input(&["train", "--bogus"]);
     assert_bad_input(&["train", "--game", "4"]);
     assert_bad_input(&["play", "--game", "4"]);

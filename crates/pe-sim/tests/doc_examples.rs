@@ -57,6 +57,14 @@ const SKIP: &[(&str, &str)] = &[
         "plays on the level-0 grids (the default level): minutes, not in CI",
     ),
     ("value", "the default level 0: minutes to solve, not in CI"),
+    (
+        "curve",
+        "trains a grid's trials for thousands of episodes: minutes",
+    ),
+    (
+        "exploit",
+        "needs a trained run folder (runs/x); cli_exploit.rs runs exploit",
+    ),
 ];
 
 /// The subcommands: a line `rgfacl <word> ...` whose word is not one is prose.
@@ -70,6 +78,8 @@ const SUBCOMMANDS: &[&str] = &[
     "export",
     "value",
     "optimal",
+    "curve",
+    "exploit",
 ];
 
 /// Whether the rule `word` matches the command `cmd` (whole words; `[` anywhere).

@@ -32,6 +32,13 @@ pub(crate) struct SweepArgs {
     #[arg(long, value_name = "DIR")]
     resume: Option<PathBuf>,
 
+    #[command(flatten)]
+    plan: PlanFlags,
+}
+
+/// The flags `sweep` and `curve` share: the grid's trials and seed overridden, and quiet.
+#[derive(Debug, Args)]
+pub(crate) struct PlanFlags {
     /// Trials per learner and point instead of the grid's.
     #[arg(long, value_name = "N", value_parser = parse_count)]
     trials: Option<usize>,
@@ -45,8 +52,18 @@ pub(crate) struct SweepArgs {
     quiet: bool,
 }
 
+impl PlanFlags {
+    /// The grid file `path` read and resolved with these overrides.
+    fn resolve(&self, path: &std::path::Path) -> Result<pe_sim::experiment::sweep::SweepPlan> {
+        let mut req = pe_sim::experiment::sweep::SweepRequest::from_file(path)?;
+        req.trials = self.trials;
+        req.seed = self.seed;
+        Ok(req.resolve()?)
+    }
+}
+
 pub(crate) fn run_sweep_cmd(args: SweepArgs) -> Result<()> {
-    use pe_sim::experiment::sweep::{run_sweep, SweepError, SweepRequest};
+    use pe_sim::experiment::sweep::{run_sweep, SweepError};
     let (dir, mode) = match (args.resume, args.out) {
         (Some(dir), _) => (dir, FolderMode::Resume),
         (None, Some(dir)) if args.force => (dir, FolderMode::Force),
@@ -54,12 +71,10 @@ pub(crate) fn run_sweep_cmd(args: SweepArgs) -> Result<()> {
         (None, None) => unreachable!("clap requires --out or --resume"),
     };
     let grid = args.grid.unwrap_or_else(|| dir.join("grid.toml"));
-    let mut req = SweepRequest::from_file(&grid)?;
-    req.trials = args.trials;
-    req.seed = args.seed;
-    let plan = req.resolve()?;
-    note_optimal_solve(&plan, args.quiet);
-    let bar = progress_bar(plan.total_episodes(), "episodes", args.quiet);
+    let quiet = args.plan.quiet;
+    let plan = args.plan.resolve(&grid)?;
+    note_optimal_solve(&plan, quiet);
+    let bar = progress_bar(plan.total_episodes(), "episodes", quiet);
     let tick = || bar.inc(1);
     let control = Control::new(&tick).with_cancel(&CANCEL).with_folder(mode);
     let run = run_sweep(&plan, &dir, mode, &control);
@@ -68,7 +83,7 @@ pub(crate) fn run_sweep_cmd(args: SweepArgs) -> Result<()> {
         Err(SweepError::Experiment(e)) => return Err(stopped(e, &dir)),
         run => run?,
     };
-    if !args.quiet {
+    if !quiet {
         let trials = plan.len() * plan.algorithms.len() * plan.trials;
         eprintln!(
             "{} points, {} rows; {} of {trials} trials trained now, {} resumed: wrote {}",
@@ -99,17 +114,8 @@ pub(crate) struct CurveArgs {
     #[arg(long, value_name = "FILE.csv")]
     out: PathBuf,
 
-    /// Trials per learner and point instead of the grid's.
-    #[arg(long, value_name = "N", value_parser = parse_count)]
-    trials: Option<usize>,
-
-    /// Run seed instead of the grid's.
-    #[arg(long, value_name = "S")]
-    seed: Option<u64>,
-
-    /// No progress bar and no notes on stderr.
-    #[arg(long)]
-    quiet: bool,
+    #[command(flatten)]
+    plan: PlanFlags,
 }
 
 /// One note on stderr when the grid's optimal pursuer is not cached and will be solved first.
@@ -135,11 +141,9 @@ fn note_optimal_solve(plan: &pe_sim::experiment::sweep::SweepPlan, quiet: bool) 
 
 pub(crate) fn run_curve_cmd(args: CurveArgs) -> Result<()> {
     use pe_sim::experiment::sweep::curve::run_curve;
-    use pe_sim::experiment::sweep::{SweepError, SweepRequest};
-    let mut req = SweepRequest::from_file(&args.grid)?;
-    req.trials = args.trials;
-    req.seed = args.seed;
-    let plan = req.resolve()?;
+    use pe_sim::experiment::sweep::SweepError;
+    let quiet = args.plan.quiet;
+    let plan = args.plan.resolve(&args.grid)?;
     if let Some(parent) = args.out.parent().filter(|p| !p.as_os_str().is_empty()) {
         if !parent.is_dir() {
             anyhow::bail!(
@@ -155,8 +159,8 @@ pub(crate) fn run_curve_cmd(args: CurveArgs) -> Result<()> {
             args.out.display()
         );
     }
-    note_optimal_solve(&plan, args.quiet);
-    let bar = progress_bar(plan.total_episodes(), "episodes", args.quiet);
+    note_optimal_solve(&plan, quiet);
+    let bar = progress_bar(plan.total_episodes(), "episodes", quiet);
     let tick = || bar.inc(1);
     let control = Control::new(&tick).with_cancel(&CANCEL);
     let rows = run_curve(&plan, args.every, &control);
@@ -174,7 +178,7 @@ pub(crate) fn run_curve_cmd(args: CurveArgs) -> Result<()> {
         rows => rows?,
     };
     pe_sim::output::write_csv_atomic(&args.out, rows.iter())?;
-    if !args.quiet {
+    if !quiet {
         eprintln!(
             "{} checkpoint rows: wrote {}",
             rows.len(),
