@@ -218,7 +218,7 @@ def test_a_bad_config_mapping_names_the_key_path(mapping: dict, needle: str) -> 
 @pytest.mark.parametrize("mapping,needle", [
     ({"learner": {"gama": 0.9}}, "`learner.gama`: unknown field `gama`"),
     ({"fis": {"n_mfs": 2.5}}, "`fis.n_mfs`: TypeError: 'float' object cannot be interpreted"),
-    ({"learner": {"sigma_n": {"kind": "constant"}}}, "sigma_n: missing field `value`"),
+    ({"learner": {"sigma_n": {"kind": "exponential"}}}, "sigma_n: missing field `start`"),
     ({"game": {"pursuer": {"x": "a"}}}, "`game.pursuer.x`: TypeError"),
 ])
 def test_a_bad_run_config_mapping_names_the_key_path(mapping: dict, needle: str) -> None:
