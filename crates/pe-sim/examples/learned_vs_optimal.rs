@@ -117,10 +117,18 @@ fn main() {
             };
             let (cl, ml) = summary(&vs_law);
             let (co, mo) = summary(&vs_opt);
-            println!(
-                "| {algo:?} | ({x}, {y}) | {v:.2} | {cl}/{n}, {ml:.2} | {co}/{n}, {mo:.2}, {:+.2} |",
-                mo - v
-            );
+            // No capture: no mean (an empty f64 sum is -0.0).
+            let law = if cl > 0 {
+                format!("{cl}/{n}, {ml:.2}")
+            } else {
+                format!("0/{n}, -")
+            };
+            let opt = if co > 0 {
+                format!("{co}/{n}, {mo:.2}, {:+.2}", mo - v)
+            } else {
+                format!("0/{n}, -, -")
+            };
+            println!("| {algo:?} | ({x}, {y}) | {v:.2} | {law} | {opt} |");
         }
     }
 }
