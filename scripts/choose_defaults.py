@@ -31,7 +31,8 @@ from typing import Any
 def short(v: Any) -> str:
     if isinstance(v, dict) and "kind" in v:
         if v["kind"] == "exponential":
-            return f"{v['start']} x {v['decay']}^e >= {v['min']}"
+            hold = f", held {v['hold']} ep." if v.get("hold") else ""
+            return f"{v['start']} x {v['decay']}^e >= {v['min']}{hold}"
         return f"{v['kind']} {v.get('value', v.get('start'))}"
     return json.dumps(v) if isinstance(v, (dict, list)) else str(v)
 
