@@ -121,7 +121,7 @@ fn sigint_and_sigterm_stop_a_grid_solve_and_cache_nothing() {
     std::fs::write(&cfg, "[game]\ndt = 0.01\n").unwrap();
     for signal in ["-INT", "-TERM"] {
         let cache = d.join(format!("cache{signal}"));
-        let child = std::process::Command::new(env!("CARGO_BIN_EXE_rgfacl"))
+        let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_rgfacl"))
             .args([
                 "value",
                 "--pursuer=0,0,0",
@@ -137,7 +137,21 @@ fn sigint_and_sigterm_stop_a_grid_solve_and_cache_nothing() {
             .stderr(std::process::Stdio::piped())
             .spawn()
             .unwrap();
-        std::thread::sleep(std::time::Duration::from_secs(1));
+        // Signal once the handlers are installed (not after a guessed delay): a signal before
+        // the solve's first poll is seen there, one during the solve at its next.
+        let have_proc = std::path::Path::new("/proc/self/status").is_file();
+        while have_proc
+            && !(common::catches_signal(child.id(), 2) && common::catches_signal(child.id(), 15))
+        {
+            assert!(
+                child.try_wait().unwrap().is_none(),
+                "{signal}: ended before the signal"
+            );
+            std::thread::sleep(std::time::Duration::from_millis(5));
+        }
+        if !have_proc {
+            std::thread::sleep(std::time::Duration::from_secs(1));
+        }
         let pid = child.id().to_string();
         assert!(std::process::Command::new("kill")
             .args([signal, &pid])

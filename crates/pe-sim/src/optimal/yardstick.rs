@@ -192,9 +192,28 @@ pub fn cached_grid(
         .map(|(g, _)| g)
 }
 
-/// The optimal pursuer's capture time against `law` from each of `starts` (the pursuer at its
-/// configured pose, the evader at the start with its configured heading), playing for at most
-/// `steps` steps by lookahead on `level`'s upper-value grid, if that grid is cached in `dir`;
+/// The capture time of `pursuer` (an optimal player) against `law` from each of `starts` (the
+/// pursuer at its configured pose, the evader at the start with its configured heading),
+/// noise-free, for at most `steps` steps: the denominator of every ratio to optimal play (the
+/// sweep's `ratio_to_optimal`, `REPORT.md`'s distance from optimal play).
+pub fn optimal_pursuer_times(
+    cfg: &CheckedGameConfig,
+    pursuer: &OptimalPlayer,
+    law: Strategy,
+    starts: &[(f64, f64)],
+    steps: usize,
+) -> Vec<Option<f64>> {
+    starts
+        .iter()
+        .map(|&start| {
+            let mut g = Game::new(cfg, start);
+            let (mut p, mut e) = (pursuer.clone(), law);
+            play_controllers(&mut g, &mut p, &mut e, steps, false).capture_time
+        })
+        .collect()
+}
+
+/// [`optimal_pursuer_times`] on `level`'s upper-value grid, if that grid is cached in `dir`;
 /// `None` if it is not (nothing is solved: `rgfacl optimal solve --level 0` makes them).
 pub fn cached_optimal_times(
     cfg: &CheckedGameConfig,
@@ -206,21 +225,11 @@ pub fn cached_optimal_times(
 ) -> Option<Vec<Option<f64>>> {
     let spec = super::api::spec_of(level).ok()?;
     let grid = Arc::new(cached_grid(dir, cfg, &spec, Opponent::Optimal)?);
-    Some(
-        starts
-            .iter()
-            .map(|&start| {
-                let mut g = Game::new(cfg, start);
-                let mut law = law;
-                play_controllers(
-                    &mut g,
-                    &mut OptimalPlayer::new(grid.clone()),
-                    &mut law,
-                    steps,
-                    false,
-                )
-                .capture_time
-            })
-            .collect(),
-    )
+    Some(optimal_pursuer_times(
+        cfg,
+        &OptimalPlayer::new(grid),
+        law,
+        starts,
+        steps,
+    ))
 }

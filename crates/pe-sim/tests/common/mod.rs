@@ -38,3 +38,15 @@ pub fn assert_bad_input(args: &[&str]) -> String {
     assert!(!stderr.contains("panicked"), "{args:?}: {stderr:?}");
     stderr
 }
+
+/// Whether process `pid` catches signal number `sig` yet (its handler is installed), from
+/// /proc (`false` where there is no /proc).
+#[allow(dead_code)] // not every test binary sends signals
+pub fn catches_signal(pid: u32, sig: u32) -> bool {
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).unwrap_or_default();
+    status
+        .lines()
+        .find_map(|l| l.strip_prefix("SigCgt:"))
+        .and_then(|m| u64::from_str_radix(m.trim(), 16).ok())
+        .is_some_and(|m| m & (1 << (sig - 1)) != 0)
+}

@@ -13,7 +13,7 @@ use serde::Serialize;
 
 use fuzzy_core::Algorithm;
 
-use super::rows::ratio_to_optimal;
+use super::rows::mean_ratio_to_optimal;
 use super::{optimal_times, SweepError, SweepPlan};
 use crate::control::RunControl;
 use crate::experiment::error::ExperimentError;
@@ -93,14 +93,7 @@ pub fn run_curve(
                     })
                     .collect();
                 let hit: Vec<f64> = times.iter().flatten().copied().collect();
-                let ratio = opt.map(|o| {
-                    let sum: f64 = times
-                        .iter()
-                        .zip(o)
-                        .map(|(&v, &w)| ratio_to_optimal(v, w, cap_of(p)))
-                        .sum();
-                    sum / times.len().max(1) as f64
-                });
+                let ratio = opt.map(|o| mean_ratio_to_optimal(times.iter().copied(), o, cap_of(p)));
                 rows.push(CheckpointRow {
                     point: p,
                     algorithm: a,
@@ -139,17 +132,8 @@ pub fn run_curve(
 
 #[cfg(test)]
 mod tests {
+    use super::super::tests::plan;
     use super::*;
-    use crate::experiment::sweep::SweepRequest;
-
-    fn plan(text: &str) -> SweepPlan {
-        SweepRequest {
-            text: text.into(),
-            ..Default::default()
-        }
-        .resolve()
-        .unwrap()
-    }
 
     #[test]
     fn a_checkpoint_is_the_pursuer_a_shorter_trial_ends_with() {

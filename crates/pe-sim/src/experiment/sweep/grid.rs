@@ -467,7 +467,7 @@ impl SweepRequest {
             base,
         };
         if let Some((level, r_max)) = &optimal_level {
-            plan.check_optimal_domain(level, *r_max).map_err(|m| {
+            plan.check_optimal_domain(*r_max).map_err(|m| {
                 grid_err(&location, format!("[sweep] optimal_level = {level:?}: {m}"))
             })?;
         }
@@ -486,7 +486,7 @@ fn target_game(t: &SweepTarget) -> PaperGame {
 impl SweepPlan {
     /// `Ok` if every scoring start of every point (evaluation and validation) is within the
     /// domain (`r_max`) of the optimal pursuer's grid, checked before any grid is solved.
-    fn check_optimal_domain(&self, level: &str, r_max: f64) -> Result<(), String> {
+    fn check_optimal_domain(&self, r_max: f64) -> Result<(), String> {
         for (i, p) in self.points.iter().enumerate() {
             let (px, py) = (p.config.game.pursuer.x, p.config.game.pursuer.y);
             for (x, y) in self.scoring_starts(i) {
@@ -500,7 +500,6 @@ impl SweepPlan {
                 }
             }
         }
-        let _ = level;
         Ok(())
     }
 

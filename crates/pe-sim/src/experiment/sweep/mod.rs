@@ -48,6 +48,8 @@ use super::error::ExperimentError;
 use super::folder::{Manifest, RunFolder, TrialUnit};
 use super::runner::{run_works, Trained, Work};
 use crate::control::{FolderMode, RunControl};
+use crate::optimal::yardstick::optimal_pursuer_times;
+use crate::optimal::OptimalPlayer;
 use crate::output::{write_csv_atomic, write_text_atomic, OutputError};
 use crate::train::{evaluate, Policy, TrainSpec};
 
@@ -114,11 +116,6 @@ pub struct TrialKey {
 }
 
 impl SweepPlan {
-    /// Point `index`'s scoring starts: the evaluation starts, then its validation starts.
-    fn starts_of(&self, index: usize) -> Vec<(f64, f64)> {
-        self.scoring_starts(index)
-    }
-
     /// The runner's work items, one per point, evaluated from `starts[point]`.
     fn works<'a>(&self, starts: &'a [Vec<(f64, f64)>]) -> Vec<Work<'a>> {
         let game = self.game();
@@ -271,7 +268,7 @@ pub fn run_sweep(
     // The optimal pursuer's times first: a grid not cached is solved before any training.
     let optimal = optimal_times(plan, control)?;
     let (folder, _) = open_sweep(plan, out, mode)?;
-    let starts: Vec<Vec<(f64, f64)>> = (0..plan.len()).map(|i| plan.starts_of(i)).collect();
+    let starts: Vec<Vec<(f64, f64)>> = (0..plan.len()).map(|i| plan.scoring_starts(i)).collect();
     let works = plan.works(&starts);
     let trained = run_works(&works, plan.seed, Some(&folder), control)?;
     let run = SweepRun {
@@ -308,34 +305,34 @@ pub fn optimal_times(
         return Ok(None);
     };
     let dir = crate::optimal::store::default_dir();
-    let law = Policy::Strategy(plan.game().evader_strategy());
-    let mut players: Vec<(String, Policy)> = Vec::new();
+    let law = plan.game().evader_strategy();
+    // Points with the same game share one player (one grid read or solved).
+    let mut players: Vec<(&crate::config::GameConfig, OptimalPlayer)> = Vec::new();
     let mut out = Vec::with_capacity(plan.len());
     for (i, p) in plan.points.iter().enumerate() {
         let game = p.config.game();
-        let key = serde_json::to_string(&**game).unwrap_or_default();
-        let player = match players.iter().find(|(k, _)| *k == key) {
+        let player = match players.iter().find(|(g, _)| *g == &**game) {
             Some((_, pl)) => pl.clone(),
             None => {
-                let pl = Policy::from_name(
-                    crate::strategy_name::StrategyName::Optimal,
-                    crate::game::Side::Pursuer,
+                let pl = OptimalPlayer::load(
                     game,
+                    crate::game::Side::Pursuer,
                     level,
                     dir.as_deref(),
                     &mut |_, _| !control.cancelled(),
                 )
                 .map_err(ExperimentError::from)?;
-                players.push((key, pl.clone()));
+                players.push((game, pl.clone()));
                 pl
             }
         };
-        out.push(
-            plan.starts_of(i)
-                .into_iter()
-                .map(|s| evaluate(game, &player, &law, s, plan.steps, false).capture_time)
-                .collect(),
-        );
+        out.push(optimal_pursuer_times(
+            game,
+            &player,
+            law,
+            &plan.scoring_starts(i),
+            plan.steps,
+        ));
     }
     Ok(Some(out))
 }
@@ -420,7 +417,8 @@ fn point_result(
 mod tests {
     use super::*;
 
-    fn plan(text: &str) -> SweepPlan {
+    /// The plan of a grid file's text (shared with the submodules' tests).
+    pub(super) fn plan(text: &str) -> SweepPlan {
         SweepRequest {
             text: text.into(),
             ..Default::default()

@@ -136,6 +136,21 @@ pub fn ratio_to_optimal(time: Option<f64>, optimal: Option<f64>, cap: f64) -> f6
     time.unwrap_or(cap) / optimal.unwrap_or(cap)
 }
 
+/// The mean over starts of [`ratio_to_optimal`]: `times[i]` is one pursuer's capture time from
+/// start `i`, `optimal[i]` the optimal pursuer's (0 without games).
+pub fn mean_ratio_to_optimal(
+    times: impl ExactSizeIterator<Item = Option<f64>>,
+    optimal: &[Option<f64>],
+    cap: f64,
+) -> f64 {
+    let n = times.len();
+    let sum: f64 = times
+        .zip(optimal)
+        .map(|(t, &v)| ratio_to_optimal(t, v, cap))
+        .sum();
+    sum / n.max(1) as f64
+}
+
 /// Summary of `per_trial[t][i]` (trial `t`, start `i`); `optimal[i]`, the optimal pursuer's
 /// time from start `i` ([`super::optimal_times`]), gives the ratios, a miss counting at `cap`.
 pub(super) fn summary(
@@ -148,14 +163,7 @@ pub(super) fn summary(
     let trial_ratio_to_optimal: Vec<f64> = match optimal {
         Some(opt) => per_trial
             .iter()
-            .map(|t| {
-                let sum: f64 = t
-                    .iter()
-                    .zip(opt)
-                    .map(|(o, &v)| ratio_to_optimal(o.capture_time, v, cap))
-                    .sum();
-                sum / t.len().max(1) as f64
-            })
+            .map(|t| mean_ratio_to_optimal(t.iter().map(|o| o.capture_time), opt, cap))
             .collect(),
         None => Vec::new(),
     };
