@@ -55,7 +55,7 @@
 //! agent.learn(-0.3f64.abs(), &[0.3 + 0.1 * a], false).unwrap();
 //! ```
 
-use crate::math;
+use rgfacl_math as math;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 

@@ -49,7 +49,7 @@
 //! ([`Fis::apply_step`]). [`Fis::eval_grad`] fills a caller-owned gradient slice in one pass; the
 //! FIS owns its scratch buffers, so nothing allocates per call.
 
-use crate::math;
+use rgfacl_math as math;
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 

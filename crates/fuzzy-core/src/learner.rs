@@ -34,7 +34,7 @@
 //! box-space task) wraps one with an actor per action component and adds only its observation
 //! map, action bounds and reward scale.
 
-use crate::math;
+use rgfacl_math as math;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 

@@ -28,7 +28,6 @@ pub mod fis;
 pub mod fll;
 pub mod hyperparams;
 pub mod learner;
-pub mod math;
 pub mod schedule;
 
 pub use agent::{Agent, AgentConfig, AgentError, AgentSpec};

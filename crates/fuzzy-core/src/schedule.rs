@@ -1,7 +1,7 @@
 //! Per-episode schedules for learning rates and exploration (Algorithm 1, step 3: "update the
 //! learning rates α and β"). A schedule is plain data, evaluated at the start of each episode.
 
-use crate::math;
+use rgfacl_math as math;
 use serde::{Deserialize, Serialize};
 
 use crate::error::LearnerError;

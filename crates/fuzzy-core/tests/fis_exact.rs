@@ -22,7 +22,7 @@ fn reference(fis: &Fis, x: &[f64]) -> (f64, Vec<f64>, Vec<f64>) {
             emax = emax.max(mu[j]);
         }
         for j in i * h..(i + 1) * h {
-            mu[j] = fuzzy_core::math::exp(mu[j] - emax);
+            mu[j] = rgfacl_math::exp(mu[j] - emax);
         }
     }
     let mut w = vec![0.0; l];

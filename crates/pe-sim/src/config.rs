@@ -27,7 +27,7 @@
 //! A partial `[pursuer]` or `[evader]` table is filled from *that robot's* paper defaults, not from
 //! a shared robot default.
 
-use fuzzy_core::math;
+use rgfacl_math as math;
 use std::f64::consts::FRAC_PI_2;
 use std::path::{Path, PathBuf};
 

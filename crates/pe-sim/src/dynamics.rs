@@ -36,7 +36,7 @@
 //!
 //! Headings are kept in $(-\pi, \pi]$ by [`wrap_angle`].
 
-use fuzzy_core::math;
+use rgfacl_math as math;
 use std::f64::consts::{PI, TAU};
 
 use serde::{Deserialize, Serialize};

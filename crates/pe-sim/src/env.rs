@@ -32,7 +32,7 @@ use crate::config::{CheckedGameConfig, ConfigError, GameConfig};
 use crate::game::{Game, NonFiniteSteer, Side};
 use crate::np_random::NpRandom;
 use crate::strategy::{Strategy, StrategyError};
-use fuzzy_core::math;
+use rgfacl_math as math;
 
 /// Why an environment (or a batch of them) could not be built, reset or stepped.
 #[derive(Debug, thiserror::Error)]

@@ -77,7 +77,7 @@
 //! | $d_c$ | `capture_radius` | 0.1 | m |
 //! | $\bar d$ | `d_bar` (optional override) | $L_p/\tan u_{p\max} \approx 0.549$ | m |
 
-use fuzzy_core::math;
+use rgfacl_math as math;
 use serde::{Deserialize, Serialize};
 
 use crate::config::{

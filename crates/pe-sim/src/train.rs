@@ -21,7 +21,7 @@
 //! evader's exploration noise; results do not depend on thread count or scheduling.
 
 use fuzzy_core::episode::{self, Environment, Mode, Outcome, RunError};
-use fuzzy_core::math;
+use rgfacl_math as math;
 use fuzzy_core::{ActorCritic, Algorithm, Fis, FisError, LearnerConfig, LearnerError};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;

@@ -1,7 +1,7 @@
 //! Golden digests: the SHA-256 of every result file (all but `timings.json`) that
 //! `rgfacl reproduce --table 2`, `--table 3` and `--figure 9` write at seed 7 with 2 trials,
 //! against `tests/golden/reproduce.sha256`. The arithmetic is the crates' own
-//! (`fuzzy_core::math`), so these bytes are the same on every platform; a change that moves a
+//! (`rgfacl_math`), so these bytes are the same on every platform; a change that moves a
 //! result byte fails here until the digests are rewritten, deliberately, with
 //! `RGFACL_BLESS=1 cargo test -p pe-sim --test golden` and a commit message that says why.
 //!

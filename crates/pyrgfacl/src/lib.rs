@@ -20,7 +20,7 @@
 //! | `_core.load_checkpoint` | [`pe_sim::experiment::Checkpoint::load`] |
 //! | `_core.exploit` | [`pe_sim::exploit`] (`rgfacl exploit`) |
 //! | `_core.baird` | [`fuzzy_core::baird::run`] |
-//! | `_core.math` | [`fuzzy_core::math`] |
+//! | `_core.math` | [`rgfacl_math`] |
 //! | `_core.game_value`, `_core.game_value_slice` | [`pe_sim::optimal::api`] |
 //! | `_core.OptimalPlayer` | [`pe_sim::optimal::OptimalPlayer`] |
 //! | `_core.stats_*` | [`rgfacl_stats`] |

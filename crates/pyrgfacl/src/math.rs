@@ -1,8 +1,8 @@
-//! `rgfacl._core.math`, the binding of [`fuzzy_core::math`]: one of its functions applied
+//! `rgfacl._core.math`, the binding of [`rgfacl_math`]: one of its functions applied
 //! element-wise to an array, so that Python can check the functions against a high-precision
 //! reference (the tests do, with mpmath) and use the very bits the simulation uses.
 
-use fuzzy_core::math as m;
+use rgfacl_math as m;
 use pyo3::prelude::*;
 
 use crate::convert::{array_out, shape_str, take, ArrayIn};

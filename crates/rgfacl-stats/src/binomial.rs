@@ -6,7 +6,7 @@
 //! $\exp\bigl(\ln\binom{n}{k} + k\ln p + (n-k)\ln(1-p)\bigr)$ with the binomial coefficient
 //! from [`ln_gamma`].
 
-use fuzzy_core::math;
+use rgfacl_math as math;
 
 use crate::{ln_gamma, StatsError};
 

@@ -32,7 +32,7 @@
 //! E. B. Wilson (1927), Probable inference, the law of succession, and statistical inference,
 //! *J. Amer. Statist. Assoc.* 22, 209–212.
 //!
-//! **Dependencies.** `fuzzy-core` only for [`fuzzy_core::math`] (`ln`, `ln_1p`, `exp`, `sin`):
+//! **Dependencies.** `fuzzy-core` only for [`rgfacl_math`] (`ln`, `ln_1p`, `exp`, `sin`):
 //! the project's own platform-independent maths, so a p-value's bytes do not depend on the
 //! platform's libm. The arrow points from this crate to the lowest crate of the workspace;
 //! `pe-sim` (the sweep's intervals, the report's capture-rate intervals) and the Python bindings depend on this one.

@@ -5,7 +5,7 @@
 //! $I_x(a, b) = 1 - I_{1-x}(b, a)$ converges fast, with $\ln B(a, b)$ by Stirling's series when an
 //! argument is large.
 
-use fuzzy_core::math;
+use rgfacl_math as math;
 
 use crate::StatsError;
 

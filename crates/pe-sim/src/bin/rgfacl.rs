@@ -367,7 +367,7 @@ impl GameRunArgs {
                 pe_sim::optimal::OptimalPlayer::level_covers(
                     level,
                     side,
-                    fuzzy_core::math::hypot(x - p.x, y - p.y),
+                    rgfacl_math::hypot(x - p.x, y - p.y),
                     &format!("the evader start ({x}, {y})"),
                 )?;
             }

@@ -490,7 +490,7 @@ impl TrainRequest {
                 crate::optimal::OptimalPlayer::level_covers(
                     &config.evader.optimal_level,
                     Side::Evader,
-                    fuzzy_core::math::hypot(x - p.x, y - p.y),
+                    rgfacl_math::hypot(x - p.x, y - p.y),
                     &format!("the evaluation start ({x}, {y})"),
                 )
                 .map_err(PlayError::from)?;

@@ -84,7 +84,7 @@ pub fn value_grids(
 
 /// `Ok` if the poses are no farther apart than the domain of `spec` (checked before solving).
 pub fn check_domain(spec: &SolveSpec, p: &CarState, e: &CarState) -> Result<(), String> {
-    let d = fuzzy_core::math::hypot(e.x - p.x, e.y - p.y);
+    let d = rgfacl_math::hypot(e.x - p.x, e.y - p.y);
     let r_max = spec.resolution.r_max;
     if d > r_max {
         Err(format!(
@@ -123,7 +123,7 @@ pub fn value_of(
 ) -> Result<ValueReport, String> {
     let cfg = &grids[0].config;
     check_domain(&grids[0].spec, p, e)?;
-    let d = fuzzy_core::math::hypot(e.x - p.x, e.y - p.y);
+    let d = rgfacl_math::hypot(e.x - p.x, e.y - p.y);
     let r_max = grids[0].spec.resolution.r_max;
     let fin = |v: f64| v.is_finite().then_some(v);
     Ok(ValueReport {

@@ -10,14 +10,14 @@
 //! pursuer's frame.
 //!
 //! This file holds the solver's few trigonometric calls (the private module `trig`), all taken
-//! from [`fuzzy_core::math`], so that grids are the same bits on every machine.
+//! from [`rgfacl_math`], so that grids are the same bits on every machine.
 
 use crate::config::{CaptureTest, GameConfig};
 use crate::dynamics::{step_car_with, wrap_angle, CarState};
 
 /// The solver's own trigonometric and logarithmic calls, in one place.
 pub(crate) mod trig {
-    use fuzzy_core::math;
+    use rgfacl_math as math;
 
     /// $(\sin a, \cos a)$.
     #[inline]

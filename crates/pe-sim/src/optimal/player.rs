@@ -74,7 +74,7 @@ impl OptimalPlayer {
         evader: &CarState,
         what: &str,
     ) -> Result<(), OptimalError> {
-        let d = fuzzy_core::math::hypot(evader.x - pursuer.x, evader.y - pursuer.y);
+        let d = rgfacl_math::hypot(evader.x - pursuer.x, evader.y - pursuer.y);
         self.check_distance(side, d, what)
     }
 

@@ -73,7 +73,7 @@ pub fn check_starts(cfg: &CheckedGameConfig, spec: &SolveSpec, level: &str) -> R
         .iter()
         .chain(TABLE3_STARTS.iter())
         .chain(std::iter::once(&GAME3_START))
-        .map(|&(x, y)| (fuzzy_core::math::hypot(x - px, y - py), (x, y)))
+        .map(|&(x, y)| (rgfacl_math::hypot(x - px, y - py), (x, y)))
         .fold((0.0, (0.0, 0.0)), |a, b| if b.0 > a.0 { b } else { a });
     let r_max = spec.resolution.r_max;
     if far.0 > r_max {

@@ -490,7 +490,7 @@ impl SweepPlan {
         for (i, p) in self.points.iter().enumerate() {
             let (px, py) = (p.config.game.pursuer.x, p.config.game.pursuer.y);
             for (x, y) in self.scoring_starts(i) {
-                let d = fuzzy_core::math::hypot(x - px, y - py);
+                let d = rgfacl_math::hypot(x - px, y - py);
                 if d > r_max {
                     return Err(format!(
                         "the grid covers distances up to {r_max} m, but point {i}'s start \

@@ -17,7 +17,7 @@ use super::{exp, ln};
 /// ```
 /// use rand::SeedableRng;
 /// let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
-/// let z = fuzzy_core::math::standard_normal(&mut rng);
+/// let z = rgfacl_math::standard_normal(&mut rng);
 /// assert!(z.is_finite());
 /// ```
 pub fn standard_normal<R: RngCore + ?Sized>(rng: &mut R) -> f64 {

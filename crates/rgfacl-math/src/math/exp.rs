@@ -58,7 +58,7 @@ fn core(x: f64) -> f64 {
 /// overflow to `inf` above 709.78, gradual underflow to 0 below -708.4.
 ///
 /// ```
-/// use fuzzy_core::math::exp;
+/// use rgfacl_math::exp;
 /// assert_eq!(exp(0.0), 1.0);
 /// // fdlibm's known case: e rounded up, 1 ulp from the correctly rounded constant.
 /// assert_eq!(exp(1.0).to_bits(), std::f64::consts::E.to_bits() + 1);
@@ -97,7 +97,7 @@ fn exp_outside(x: f64) -> f64 {
 /// Laid out so that the compiler runs the lanes in SIMD registers.
 ///
 /// ```
-/// use fuzzy_core::math::{exp, exp_lanes};
+/// use rgfacl_math::{exp, exp_lanes};
 /// let mut x = [-3.0, -0.5, 0.0, 2.5];
 /// let want = x.map(exp);
 /// exp_lanes(&mut x);

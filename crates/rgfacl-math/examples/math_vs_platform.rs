@@ -1,11 +1,11 @@
 //! How often this platform's maths library (what `f64::exp`, `sin`, ... call) and
-//! `fuzzy_core::math` give different bits, over 10^6 inputs per function in the ranges the game
+//! `rgfacl_math` give different bits, over 10^6 inputs per function in the ranges the game
 //! and the FIS reach. The differences are last-bit ones (both are within 1 ulp); they are why a
 //! result used to depend on the machine.
 //!
-//! `cargo run --release -p fuzzy-core --example math_vs_platform [N]`
+//! `cargo run --release -p rgfacl-math --example math_vs_platform [N]`
 
-use fuzzy_core::math;
+use rgfacl_math as math;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 

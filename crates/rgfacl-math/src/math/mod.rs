@@ -51,7 +51,7 @@ pub use normal::standard_normal;
 /// `f64::powi` calls for a run-time exponent) in its order, so it gives `powi`'s bits.
 ///
 /// ```
-/// use fuzzy_core::math::powi;
+/// use rgfacl_math::powi;
 /// assert_eq!(powi(0.99, 3), 0.99 * 0.99 * 0.99);
 /// assert_eq!(powi(2.0, -2), 0.25);
 /// assert_eq!(powi(5.0, 0), 1.0);

@@ -1,13 +1,13 @@
-//! `fuzzy_core::math`: the lane-wise exponential is the scalar one bit for bit, the special
+//! `rgfacl_math`: the lane-wise exponential is the scalar one bit for bit, the special
 //! values are IEEE's, the normal sampler draws what `rand_distr` draws, `powi` is `f64::powi`,
 //! and a golden digest pins every function's output over a fixed sample of inputs, so that no
 //! change of the module (a constant, a reordered operation, a dependency update) goes unnoticed.
 //! Accuracy against a high-precision reference is checked from Python (`test_math.py`, mpmath).
 //!
-//! After a deliberate change of the module: `RGFACL_BLESS=1 cargo test -p fuzzy-core --test math`
+//! After a deliberate change of the module: `RGFACL_BLESS=1 cargo test -p rgfacl-math --test math`
 //! rewrites `tests/golden/math.sha256`; the commit says why.
 
-use fuzzy_core::math;
+use rgfacl_math as math;
 use proptest::prelude::*;
 use rand::{Rng, RngCore, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -238,7 +238,7 @@ fn golden(name: &str, what: &str, got: &str) {
     assert!(
         got == want,
         "the maths module's {what} changed:\n{got}\nagainst the golden {name}\n{want}\n\
-         (a deliberate change: RGFACL_BLESS=1 cargo test -p fuzzy-core --test math, and say why)"
+         (a deliberate change: RGFACL_BLESS=1 cargo test -p rgfacl-math --test math, and say why)"
     );
 }
 
