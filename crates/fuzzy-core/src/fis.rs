@@ -49,8 +49,8 @@
 //! ([`Fis::apply_step`]). [`Fis::eval_grad`] fills a caller-owned gradient slice in one pass; the
 //! FIS owns its scratch buffers, so nothing allocates per call.
 
-use rgfacl_math as math;
 use nalgebra::DMatrix;
+use rgfacl_math as math;
 use serde::{Deserialize, Serialize};
 
 use crate::error::FisError;

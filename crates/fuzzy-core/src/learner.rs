@@ -34,9 +34,9 @@
 //! box-space task) wraps one with an actor per action component and adds only its observation
 //! map, action bounds and reward scale.
 
-use rgfacl_math as math;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
+use rgfacl_math as math;
 
 use crate::approx::ValueApproximator;
 use crate::error::{FisError, LearnerError};

@@ -443,7 +443,7 @@ impl GameConfig {
 }
 
 /// `value` as TOML text; an error rather than an empty string if it cannot be written.
-pub(crate) fn to_toml<T: Serialize>(value: &T) -> Result<String, ConfigError> {
+pub fn to_toml<T: Serialize>(value: &T) -> Result<String, ConfigError> {
     toml::to_string(value).map_err(|e| ConfigError::TomlWrite(one_line(&e.to_string())))
 }
 

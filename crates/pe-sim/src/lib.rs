@@ -1,6 +1,7 @@
 //! The pursuit-evasion differential game of Awheda & Schwartz (2017), Sections 4 and 6: car-like
 //! kinematics, the classical and evader strategies, the learner's view (observation and reward),
-//! and single games. The `rgfacl` binary is a thin command line over this library.
+//! and single games. The game's value is in `pe-value`; training, the paper's experiments and the
+//! `rgfacl` binary are in `rgfacl-experiment`.
 //!
 //! # Public API
 //!
@@ -44,26 +45,6 @@
 //!           BatchGame::reset(seeds, start, mask), step(&actions, &mut StepOut)  // N games, autoreset
 //! np_random NpRandom::from_seed(u128), uniform(low, high)             // numpy's PCG64 stream
 //! output    write_csv_atomic, write_json_atomic, write_atomic        // temp file + rename
-//! run_config RunConfig { game, learner, evader_learner, fis, starts, evader } // the one TOML layout
-//!           EvaderConfig { strategy: Option<StrategyName>, optimal_level } // `[evader]`
-//! strategy_name StrategyName { Fixed(Strategy), Optimal }            // FromStr + serde
-//! optimal   OptimalPlayer::load(&CheckedGameConfig, Side, level, cache dir, progress) -> Result<_, OptimalError>
-//!           RunConfig::from_toml_str(&str, origin) / from_toml_file(&Path) -> Result<_, TrainError>
-//! train     TrainSpec::new(Algorithm, PaperGame, episodes, steps, RunConfig) -> Result<_, TrainError>
-//!           train_trial(&TrainSpec, seed, trial, &dyn RunControl) -> Result<TrialResult, TrainError>
-//!           PursuitEnv::new(&CheckedRunConfig, evader: Strategy)  // the game as a fuzzy_core::episode::Environment
-//!           evaluate(&CheckedGameConfig, &Policy, &Policy, start, steps, record_path) -> PlayResult
-//!           validation_starts(&RunConfig, n)                        // for choosing settings
-//! control   trait RunControl { episode_done, cancelled, folder_mode }  // any `Fn() + Sync` is one
-//!           Control::new(&progress).with_cancel(&AtomicBool).with_folder(FolderMode::{New, Force, Resume})
-//! experiment (one module per concept; see its docs)
-//!           catalogue  TABLES, FIGURES, Experiment                   // the paper's numbers as data
-//!           request    PlayRequest, TrainRequest, ReproduceRequest   // defaults; resolve() -> plan
-//!           runner     run_play, run_train, run_table, run_figure, run_all, run_reproduce
-//!           results    TableResult, FigureResult, AllResult; records: Checkpoint, curve_grids
-//!           folder     the run folder; report: text, markdown, REPORT.md
-//!           sweep      SweepRequest -> SweepPlan, run points, rows (rgfacl sweep)
-//! exploit   ExploitRequest::resolve -> ExploitPlan; run_exploit(&plan, &dyn RunControl) // rgfacl exploit
 //! ```
 //!
 //! # Driving the game from a training loop
@@ -97,22 +78,15 @@
 
 pub mod batch;
 pub mod config;
-pub mod control;
 pub mod dynamics;
 pub mod env;
-pub mod experiment;
-pub mod exploit;
 pub mod game;
 pub mod np_random;
-pub mod optimal;
 pub mod output;
 pub mod paper;
 pub mod play;
-pub mod run_config;
 pub mod strategy;
-pub mod strategy_name;
 pub mod toml_text;
-pub mod train;
 
 pub use config::{
     CaptureTest, CaptureTime, CheckedGameConfig, ConfigError, GameConfig, Integrator, RewardKind,

@@ -15,9 +15,6 @@ pub enum PlayError {
     /// A strategy was asked to steer a robot it is not defined for.
     #[error(transparent)]
     Strategy(#[from] StrategyError),
-    /// An optimal player could not be set up, or the game starts outside its grid.
-    #[error(transparent)]
-    Optimal(#[from] crate::optimal::OptimalError),
     /// The evader start is not two finite numbers.
     #[error("the evader start must be two finite numbers, found ({x}, {y})")]
     BadStart {

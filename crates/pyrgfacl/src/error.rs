@@ -12,9 +12,9 @@
 
 use std::io::ErrorKind::NotFound;
 
-use pe_sim::experiment::ExperimentError;
 use pyo3::exceptions::{PyFileNotFoundError, PyKeyboardInterrupt, PyValueError};
 use pyo3::PyErr;
+use rgfacl_experiment::ExperimentError;
 
 /// The error type of every fallible binding.
 #[derive(Debug)]
@@ -32,10 +32,10 @@ pub enum Error {
     /// A strategy used for a robot it cannot steer.
     Strategy(pe_sim::strategy::StrategyError),
     /// A pe-sim run configuration that is invalid (a learner, FIS or start setting).
-    Train(pe_sim::train::TrainError),
+    Train(rgfacl_experiment::train::TrainError),
     /// A pe-sim experiment that cannot be set up, run or written (bad run settings, unknown
     /// table or figure, bad TOML, an unreadable checkpoint, an unwritable output folder).
-    Experiment(pe_sim::experiment::ExperimentError),
+    Experiment(rgfacl_experiment::ExperimentError),
     /// A pe-sim batch of games that cannot be built, reset or stepped (bad settings, wrong
     /// lengths, non-finite actions or starts).
     Batch(pe_sim::env::EnvError),
@@ -43,9 +43,9 @@ pub enum Error {
     Agent(fuzzy_core::AgentError),
     /// A sweep that cannot be set up, run or written (a bad grid or point, a folder holding
     /// another sweep).
-    Sweep(pe_sim::experiment::sweep::SweepError),
+    Sweep(rgfacl_experiment::sweep::SweepError),
     /// An exploitability run that cannot be set up or run (a bad setting or controller file).
-    Exploit(pe_sim::exploit::ExploitError),
+    Exploit(rgfacl_experiment::exploit::ExploitError),
     /// A bad argument caught by the bindings (shape, name, range), with its message.
     Arg(String),
     /// Already a Python exception; passed through as is.
@@ -102,14 +102,14 @@ impl From<pe_sim::strategy::StrategyError> for Error {
     }
 }
 
-impl From<pe_sim::train::TrainError> for Error {
-    fn from(e: pe_sim::train::TrainError) -> Self {
+impl From<rgfacl_experiment::train::TrainError> for Error {
+    fn from(e: rgfacl_experiment::train::TrainError) -> Self {
         Error::Train(e)
     }
 }
 
-impl From<pe_sim::experiment::ExperimentError> for Error {
-    fn from(e: pe_sim::experiment::ExperimentError) -> Self {
+impl From<rgfacl_experiment::ExperimentError> for Error {
+    fn from(e: rgfacl_experiment::ExperimentError) -> Self {
         Error::Experiment(e)
     }
 }
@@ -120,14 +120,14 @@ impl From<pe_sim::env::EnvError> for Error {
     }
 }
 
-impl From<pe_sim::experiment::sweep::SweepError> for Error {
-    fn from(e: pe_sim::experiment::sweep::SweepError) -> Self {
+impl From<rgfacl_experiment::sweep::SweepError> for Error {
+    fn from(e: rgfacl_experiment::sweep::SweepError) -> Self {
         Error::Sweep(e)
     }
 }
 
-impl From<pe_sim::exploit::ExploitError> for Error {
-    fn from(e: pe_sim::exploit::ExploitError) -> Self {
+impl From<rgfacl_experiment::exploit::ExploitError> for Error {
+    fn from(e: rgfacl_experiment::exploit::ExploitError) -> Self {
         Error::Exploit(e)
     }
 }
@@ -161,15 +161,17 @@ impl From<Error> for PyErr {
             Error::Experiment(e) => experiment_error(e),
             Error::Batch(e) => PyValueError::new_err(e.to_string()),
             Error::Agent(e) => PyValueError::new_err(e.to_string()),
-            Error::Sweep(pe_sim::experiment::sweep::SweepError::Experiment(e)) => {
+            Error::Sweep(rgfacl_experiment::sweep::SweepError::Experiment(e)) => {
                 experiment_error(e)
             }
             Error::Sweep(e) => PyValueError::new_err(e.to_string()),
-            Error::Exploit(pe_sim::exploit::ExploitError::Experiment(e)) => experiment_error(e),
-            Error::Exploit(pe_sim::exploit::ExploitError::Train(e)) => {
+            Error::Exploit(rgfacl_experiment::exploit::ExploitError::Experiment(e)) => {
+                experiment_error(e)
+            }
+            Error::Exploit(rgfacl_experiment::exploit::ExploitError::Train(e)) => {
                 experiment_error(ExperimentError::Train(e))
             }
-            Error::Exploit(e @ pe_sim::exploit::ExploitError::Interrupted) => {
+            Error::Exploit(e @ rgfacl_experiment::exploit::ExploitError::Interrupted) => {
                 PyKeyboardInterrupt::new_err(e.to_string())
             }
             Error::Exploit(e) => PyValueError::new_err(e.to_string()),
@@ -186,10 +188,9 @@ fn experiment_error(e: ExperimentError) -> PyErr {
         ExperimentError::Read { source, .. } if source.kind() == NotFound => {
             PyFileNotFoundError::new_err(e.to_string())
         }
-        ExperimentError::Train(pe_sim::train::TrainError::Config(pe_sim::ConfigError::Io {
-            source,
-            ..
-        })) if source.kind() == NotFound => PyFileNotFoundError::new_err(e.to_string()),
+        ExperimentError::Train(rgfacl_experiment::train::TrainError::Config(
+            pe_sim::ConfigError::Io { source, .. },
+        )) if source.kind() == NotFound => PyFileNotFoundError::new_err(e.to_string()),
         ExperimentError::Interrupted { .. } => PyKeyboardInterrupt::new_err(e.to_string()),
         _ => PyValueError::new_err(e.to_string()),
     }

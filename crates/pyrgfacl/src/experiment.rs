@@ -1,5 +1,5 @@
 //! `rgfacl._core.train`, `reproduce` and `load_checkpoint`, the bindings of
-//! [`pe_sim::experiment::run_train`], [`pe_sim::experiment::run_reproduce`] and
+//! [`rgfacl_experiment::run_train`], [`rgfacl_experiment::run_reproduce`] and
 //! [`Checkpoint::load`]: the binary's `rgfacl train` and `rgfacl reproduce`, with the GIL
 //! released while they run. Arguments are parsed into the library's request types and nothing
 //! else; the defaults are the library's.
@@ -23,14 +23,14 @@ use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::time::Duration;
 
 use fuzzy_core::Algorithm;
-use pe_sim::experiment::{
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use rgfacl_experiment::{
     curve_grids, run_reproduce, run_train, Checkpoint, CurveRow, ExperimentRun, FigureRun, Records,
     Reproduce, ReproduceRequest, ReproduceRun, TableRun, TrainRequest,
 };
-use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList};
 
-use pe_sim::control::{Control, FolderMode, RunControl};
+use rgfacl_experiment::control::{Control, FolderMode, RunControl};
 
 use crate::convert::{array_out, count, seed as seed_arg, whole};
 use crate::error::{arg, Result};
@@ -316,10 +316,9 @@ pub fn train<'py>(
     // Ctrl-C while it solves raises KeyboardInterrupt (nothing is cached).
     let plan = crate::optimal::solving(py, |cancelled| {
         let mut note = crate::optimal::first_use_note(false, "optimal evader", &level);
-        req.resolve_with(
-            pe_sim::optimal::store::default_dir().as_deref(),
-            &mut |k, r| note(k, r) && !cancelled(),
-        )
+        req.resolve_with(pe_value::store::default_dir().as_deref(), &mut |k, r| {
+            note(k, r) && !cancelled()
+        })
     })??;
     let label = format!(
         "rgfacl train --algo {} --game {}",

@@ -12,17 +12,17 @@
 //! | `_core.GameEnv` | [`pe_sim::env::GameEnv`] |
 //! | `_core.VecGame` | [`pe_sim::batch::BatchGame`] |
 //! | `_core.PaperGame` | [`pe_sim::paper::PaperGame`] |
-//! | `_core.play` | [`pe_sim::experiment::PlayRequest`], [`pe_sim::experiment::run_play`] |
-//! | `_core.RunConfig` | [`pe_sim::run_config::RunConfig`] |
-//! | `_core.train` | [`pe_sim::experiment::TrainRequest`], [`pe_sim::experiment::run_train`] |
-//! | `_core.reproduce` | [`pe_sim::experiment::ReproduceRequest`], [`pe_sim::experiment::run_reproduce`] |
-//! | `_core.sweep_*` | [`pe_sim::experiment::sweep`] (see [`sweep`]) |
-//! | `_core.load_checkpoint` | [`pe_sim::experiment::Checkpoint::load`] |
-//! | `_core.exploit` | [`pe_sim::exploit`] (`rgfacl exploit`) |
+//! | `_core.play` | [`rgfacl_experiment::PlayRequest`], [`rgfacl_experiment::run_play`] |
+//! | `_core.RunConfig` | [`rgfacl_experiment::run_config::RunConfig`] |
+//! | `_core.train` | [`rgfacl_experiment::TrainRequest`], [`rgfacl_experiment::run_train`] |
+//! | `_core.reproduce` | [`rgfacl_experiment::ReproduceRequest`], [`rgfacl_experiment::run_reproduce`] |
+//! | `_core.sweep_*` | [`rgfacl_experiment::sweep`] (see [`sweep`]) |
+//! | `_core.load_checkpoint` | [`rgfacl_experiment::Checkpoint::load`] |
+//! | `_core.exploit` | [`rgfacl_experiment::exploit`] (`rgfacl exploit`) |
 //! | `_core.baird` | [`fuzzy_core::baird::run`] |
 //! | `_core.math` | [`rgfacl_math`] |
-//! | `_core.game_value`, `_core.game_value_slice` | [`pe_sim::optimal::api`] |
-//! | `_core.OptimalPlayer` | [`pe_sim::optimal::OptimalPlayer`] |
+//! | `_core.game_value`, `_core.game_value_slice` | [`pe_value::api`] |
+//! | `_core.OptimalPlayer` | [`pe_value::OptimalPlayer`] |
 //! | `_core.stats_*` | [`rgfacl_stats`] |
 //!
 //! Errors are mapped to Python exceptions in one place, [`error`].

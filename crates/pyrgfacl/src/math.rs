@@ -2,8 +2,8 @@
 //! element-wise to an array, so that Python can check the functions against a high-precision
 //! reference (the tests do, with mpmath) and use the very bits the simulation uses.
 
-use rgfacl_math as m;
 use pyo3::prelude::*;
+use rgfacl_math as m;
 
 use crate::convert::{array_out, shape_str, take, ArrayIn};
 use crate::error::{arg, Result};

@@ -1,14 +1,14 @@
-//! `rgfacl._core.game_value`, the binding of [`pe_sim::optimal::api`]: the game's value of two
+//! `rgfacl._core.game_value`, the binding of [`pe_value::api`]: the game's value of two
 //! poses, from grids solved on first use and cached; and `rgfacl._core.OptimalPlayer`, the
-//! binding of [`pe_sim::optimal::OptimalPlayer`]: either side's optimal strategy.
+//! binding of [`pe_value::OptimalPlayer`]: either side's optimal strategy.
 
 use std::path::PathBuf;
 
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use pe_sim::optimal::api::{check_domain, check_pose, spec_of, value_grids, value_of};
-use pe_sim::optimal::store::default_dir;
+use pe_value::api::{check_domain, check_pose, spec_of, value_grids, value_of};
+use pe_value::store::default_dir;
 
 use crate::error::{arg, Result};
 
@@ -43,7 +43,7 @@ where
         "",
         0,
         false,
-        pe_sim::control::FolderMode::New,
+        rgfacl_experiment::control::FolderMode::New,
         |control| work(&|| control.cancelled()),
     )
 }
@@ -78,7 +78,7 @@ pub fn first_use_note(quiet: bool, what: &str, level: &str) -> impl FnMut(usize,
 #[pyclass(module = "rgfacl._core", name = "OptimalPlayer", frozen)]
 #[derive(Clone)]
 pub struct OptimalPlayer {
-    pub inner: pe_sim::optimal::OptimalPlayer,
+    pub inner: pe_value::OptimalPlayer,
     side: pe_sim::game::Side,
 }
 
@@ -101,7 +101,7 @@ impl OptimalPlayer {
         let what = format!("optimal {side}");
         let inner = solving(py, |cancelled| {
             let mut note = first_use_note(quiet, &what, &level);
-            pe_sim::optimal::OptimalPlayer::load(&cfg, side, &level, dir.as_deref(), &mut |k, r| {
+            pe_value::OptimalPlayer::load(&cfg, side, &level, dir.as_deref(), &mut |k, r| {
                 note(k, r) && !cancelled()
             })
         })?
@@ -121,7 +121,7 @@ impl OptimalPlayer {
     ) -> Result<()> {
         let side = crate::game::parse_side(side)?;
         let level = level_name(Some(level))?;
-        pe_sim::optimal::OptimalPlayer::level_covers(&level, side, distance, what)
+        pe_value::OptimalPlayer::level_covers(&level, side, distance, what)
             .map_err(|e| arg(e.to_string()))
     }
 

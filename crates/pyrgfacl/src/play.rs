@@ -1,13 +1,13 @@
-//! `rgfacl._core.play`, the binding of [`pe_sim::experiment::PlayRequest`] and
-//! [`pe_sim::experiment::run_play`]: one noise-free game between strategies or learned actors,
+//! `rgfacl._core.play`, the binding of [`rgfacl_experiment::PlayRequest`] and
+//! [`rgfacl_experiment::run_play`]: one noise-free game between strategies or learned actors,
 //! with its recorded path as numpy arrays.
 
-use pe_sim::experiment::{run_play, PlayRequest};
 use pe_sim::play::PathRow;
-use pe_sim::train::Policy;
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+use rgfacl_experiment::train::Policy;
+use rgfacl_experiment::{run_play, PlayRequest};
 
 use crate::config::GameConfig;
 use crate::convert::{array_out, count};
@@ -19,7 +19,7 @@ use crate::optimal::{first_use_note, level_name};
 use crate::paper::paper_game;
 use crate::train::RunConfig;
 use pe_sim::game::Side;
-use pe_sim::strategy_name::StrategyName;
+use rgfacl_experiment::strategy_name::StrategyName;
 
 /// Where an `optimal` policy's grid comes from.
 struct Grids<'a> {
@@ -115,7 +115,7 @@ pub fn play<'py>(
     cache_dir: Option<std::path::PathBuf>,
     quiet: bool,
 ) -> Result<Bound<'py, PyDict>> {
-    let mut run_config = pe_sim::run_config::RunConfig::default();
+    let mut run_config = rgfacl_experiment::run_config::RunConfig::default();
     if let Some(c) = config {
         if let Ok(rc) = c.cast::<RunConfig>() {
             run_config = rc.get().inner.clone();
@@ -132,7 +132,7 @@ pub fn play<'py>(
         Some(l) => level_name(Some(l))?,
         None => run_config.evader.optimal_level.clone(),
     };
-    let dir = cache_dir.or_else(pe_sim::optimal::store::default_dir);
+    let dir = cache_dir.or_else(pe_value::store::default_dir);
     let checked = run_config.game.clone().checked()?;
     let grids = Grids {
         cfg: &checked,
@@ -143,8 +143,8 @@ pub fn play<'py>(
     let game = game.map(paper_game).transpose()?;
     if evader.is_none() {
         // Game 3 with a configured [evader] strategy: refused, as on the command line.
-        pe_sim::experiment::check_game3_evader(
-            game.unwrap_or(pe_sim::experiment::request::DEFAULT_PLAY_GAME),
+        rgfacl_experiment::check_game3_evader(
+            game.unwrap_or(rgfacl_experiment::request::DEFAULT_PLAY_GAME),
             &run_config,
         )?;
     }

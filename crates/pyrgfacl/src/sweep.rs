@@ -1,4 +1,4 @@
-//! `rgfacl._core.sweep_*`, the bindings of [`pe_sim::experiment::sweep`]: the pieces
+//! `rgfacl._core.sweep_*`, the bindings of [`rgfacl_experiment::sweep`]: the pieces
 //! `rgfacl.sweep` puts together, for the local backend (one call, [`sweep_run`]) and for the
 //! Ray backend (open the folder, one [`sweep_trials`] per Ray task, store each result, then
 //! [`sweep_run`] on the complete folder, which trains nothing and writes the rows). Every piece
@@ -18,11 +18,11 @@
 use std::path::PathBuf;
 
 use fuzzy_core::Algorithm;
-use pe_sim::control::FolderMode;
-use pe_sim::experiment::sweep::{
+use pyo3::prelude::*;
+use rgfacl_experiment::control::FolderMode;
+use rgfacl_experiment::sweep::{
     open_sweep, run_sweep, store_trial_unit, train_trial_units, SweepPlan, SweepRequest, TrialKey,
 };
-use pyo3::prelude::*;
 
 use crate::experiment::{detached, folder_mode};
 

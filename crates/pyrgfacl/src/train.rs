@@ -1,4 +1,4 @@
-//! `rgfacl._core.RunConfig`, the binding of [`pe_sim::run_config::RunConfig`]: everything a training
+//! `rgfacl._core.RunConfig`, the binding of [`rgfacl_experiment::run_config::RunConfig`]: everything a training
 //! run is configured by (sections `game`, `learner`, `evader_learner`, `fis`, `starts`), the
 //! value of the binary's `--config FILE.toml`, always validated.
 
@@ -16,7 +16,7 @@ use crate::error::{json, Result};
 #[pyclass(module = "rgfacl._core", name = "RunConfig", eq, frozen)]
 #[derive(Clone, PartialEq)]
 pub struct RunConfig {
-    pub inner: pe_sim::run_config::RunConfig,
+    pub inner: rgfacl_experiment::run_config::RunConfig,
 }
 
 #[pymethods]
@@ -25,7 +25,7 @@ impl RunConfig {
     #[new]
     fn py_new() -> Self {
         RunConfig {
-            inner: pe_sim::run_config::RunConfig::default(),
+            inner: rgfacl_experiment::run_config::RunConfig::default(),
         }
     }
 
@@ -34,7 +34,7 @@ impl RunConfig {
     #[staticmethod]
     fn from_toml(text: &str) -> Result<Self> {
         Ok(RunConfig {
-            inner: pe_sim::run_config::RunConfig::from_toml_str(text, None)?,
+            inner: rgfacl_experiment::run_config::RunConfig::from_toml_str(text, None)?,
         })
     }
 
@@ -42,14 +42,14 @@ impl RunConfig {
     #[staticmethod]
     fn from_toml_file(path: PathBuf) -> Result<Self> {
         Ok(RunConfig {
-            inner: pe_sim::run_config::RunConfig::from_toml_file(&path)?,
+            inner: rgfacl_experiment::run_config::RunConfig::from_toml_file(&path)?,
         })
     }
 
     /// Parse JSON with the fields of the TOML form (unknown keys rejected) and validate it.
     #[classmethod]
     fn from_json(_cls: &Bound<'_, PyType>, text: &str) -> Result<Self> {
-        let inner: pe_sim::run_config::RunConfig =
+        let inner: rgfacl_experiment::run_config::RunConfig =
             serde_json::from_str(text).map_err(|e| json("run config", e))?;
         inner.validate()?;
         Ok(RunConfig { inner })
@@ -59,7 +59,8 @@ impl RunConfig {
     /// defaulted) and validate it; an error names the key's path (`learner.gamma`).
     #[classmethod]
     fn from_dict(_cls: &Bound<'_, PyType>, mapping: &Bound<'_, PyAny>) -> Result<Self> {
-        let inner: pe_sim::run_config::RunConfig = crate::convert::from_py(mapping, "run config")?;
+        let inner: rgfacl_experiment::run_config::RunConfig =
+            crate::convert::from_py(mapping, "run config")?;
         inner.validate()?;
         Ok(RunConfig { inner })
     }

@@ -5,9 +5,9 @@
 //!
 //! `cargo run --release -p rgfacl-math --example math_vs_platform [N]`
 
-use rgfacl_math as math;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use rgfacl_math as math;
 
 fn main() {
     let n: usize = match std::env::args().nth(1).map(|a| a.parse()) {

@@ -7,11 +7,11 @@
 //! After a deliberate change of the module: `RGFACL_BLESS=1 cargo test -p rgfacl-math --test math`
 //! rewrites `tests/golden/math.sha256`; the commit says why.
 
-use rgfacl_math as math;
 use proptest::prelude::*;
 use rand::{Rng, RngCore, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
+use rgfacl_math as math;
 use sha2::{Digest, Sha256};
 
 fn same(a: f64, b: f64) -> bool {
