@@ -30,7 +30,16 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-CRATES = ["fuzzy_core", "pe_sim", "rgfacl_stats", "_core", "rgfacl"]
+CRATES = [
+    "rgfacl_math",
+    "fuzzy_core",
+    "pe_sim",
+    "pe_value",
+    "rgfacl_experiment",
+    "rgfacl_stats",
+    "_core",
+    "rgfacl",
+]
 HEADER_TAGS = ["katex.min.js", "contrib/auto-render.min.js", "renderMathInElement"]
 # Formulas whose rendered form is checked on their page, as written in the doc comment.
 PINNED = {

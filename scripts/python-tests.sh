@@ -60,7 +60,7 @@ step "the wheel in a fresh venv without cargo or rustc ($WHEEL_VENV, scripts/whe
 bash scripts/wheel-test.sh "$WHEEL"
 
 step "building the rgfacl binary (cargo, release) for the comparisons in test_train.py"
-cargo build --release --quiet -p pe-sim --bin rgfacl
+cargo build --release --quiet -p rgfacl-cli --bin rgfacl
 
 step "pytest"
 "$VENV/bin/python" -m pytest python/tests -q -p no:cacheprovider

@@ -10,7 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 PYTHON=${PYTHON:-.venv/bin/python}
 RUN=runs/game2
-cargo build --release --quiet -p pe-sim --bin rgfacl
+cargo build --release --quiet -p rgfacl-cli --bin rgfacl
 rm -rf "$RUN"
 target/release/rgfacl train --game 2 --trials 1 --seed 1 --out "$RUN" --quiet
 target/release/rgfacl eval --controller "$RUN/controllers/rgfacl_trial00.json" --evader-start=-9,7 \

@@ -56,7 +56,7 @@ def main() -> None:
     ap.add_argument("--binary", type=Path, default=ROOT / "target" / "release" / "rgfacl")
     args = ap.parse_args()
     if not args.binary.exists():
-        sys.exit(f"no binary at {args.binary}: cargo build --release -p pe-sim --bin rgfacl")
+        sys.exit(f"no binary at {args.binary}: cargo build --release -p rgfacl-cli --bin rgfacl")
     if args.threads is not None:
         # Read by rayon when its pool starts: at the first train() here, in the child's env there.
         os.environ["RAYON_NUM_THREADS"] = str(args.threads)

@@ -2,7 +2,7 @@
 side by side with the Rust ``train_steps`` example (issue 18, item 4; not part of the tests
 or CI).
 
-What it runs is what ``cargo run --release -p pe-sim --example train_steps -- N rgfacl``
+What it runs is what ``cargo run --release -p rgfacl-experiment --example train_steps -- N rgfacl``
 times: game 2 (the pursuer learns, the intelligent evader steers by Eqs. 30-32), evader
 starting at (-9, 7) (Table 3's first start), episodes of at most 3000 steps restarting on
 capture, the library's defaults (``RunConfig::default()``): actor and critic are 2-input,
@@ -39,7 +39,7 @@ too), each from the far start (-9, 7) (no capture in 500 steps) and from the nea
 noise off). The per-step TD errors, actions and poses and the final parameters must agree to
 ``--rtol`` (relative, against max(|rust|, 1e-3)); they are not bit-identical (the FIS divides
 by the widths where the library multiplies by cached reciprocals, and sums in another order;
-the Rust side's exp, sin, cos, tan and atan2 are the crate's own ``fuzzy_core::math`` (fdlibm
+the Rust side's exp, sin, cos, tan and atan2 are the crate's own ``rgfacl_math`` (fdlibm
 algorithms) where numba calls the platform's libm, so single results may differ in the last
 bit).
 "Noise off" is zero draws at the schedule's sigma_n: the library refuses sigma_n = 0 (Eq. 82
@@ -56,7 +56,7 @@ Usage, from the repository root, in a venv of its own
     python3 -m venv .venv-numba
     .venv-numba/bin/pip install -r python/benchmarks/requirements-numba.txt
     VIRTUAL_ENV=$PWD/.venv-numba .venv-numba/bin/maturin develop --release
-    cargo build --release -p pe-sim --example train_steps
+    cargo build --release -p rgfacl-experiment --example train_steps
     .venv-numba/bin/python python/benchmarks/numba_peer.py [--steps N] [--rounds R]
 
 Exits non-zero, saying why, when numba or the module is missing or the check fails.
@@ -500,7 +500,7 @@ def main() -> int:
     binary = find_rust_bin(args.rust_bin)
     if not binary.exists():
         print(f"numba_peer: {binary} not found; build it with "
-              "`cargo build --release -p pe-sim --example train_steps` (or pass --rust-bin)",
+              "`cargo build --release -p rgfacl-experiment --example train_steps` (or pass --rust-bin)",
               file=sys.stderr)
         return 2
     time_numba(10_000, 1)  # warm-up (already compiled by the check)

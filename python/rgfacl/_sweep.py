@@ -1,7 +1,7 @@
 """``rgfacl.sweep``: ``rgfacl sweep`` from Python, on this machine or on a Ray cluster.
 
 Both backends run the same Rust code (:mod:`rgfacl._core`'s ``sweep_*`` functions, the bindings
-of ``pe_sim::experiment::sweep``) and write the same output folder, byte for byte; see
+of ``rgfacl_experiment::sweep``) and write the same output folder, byte for byte; see
 ``docs/sweep.md`` for the grid file, the files and the columns.
 """
 

@@ -7,7 +7,7 @@ Its ``Air3d`` system is this game's relative dynamics: the state ``(x, y, psi)``
 position in the other's frame and their heading difference. Here the frame car is the pursuer
 (Air3d's "evader" and its *control*, which minimises) and the other car is the evader (Air3d's
 "pursuer" and its *disturbance*, which maximises), so the state is exactly the one
-``pe_sim::optimal`` uses: the evader ``x`` ahead of and ``y`` to the left of the pursuer,
+``pe_value`` uses: the evader ``x`` ahead of and ``y`` to the left of the pursuer,
 ``psi = theta_e - theta_p``. Each car's turn rate is bounded by ``V tan(u_max) / L``.
 
 The capture time is computed as a time-to-reach: the backward reachable tube of the capture

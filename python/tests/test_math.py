@@ -1,4 +1,4 @@
-"""Accuracy of ``fuzzy_core::math`` (through ``rgfacl._core.math``) against a high-precision
+"""Accuracy of ``rgfacl_math`` (through ``rgfacl._core.math``) against a high-precision
 reference: at most 1 ulp over 10^6 inputs per function, across the ranges the game and the FIS
 reach and the wide range, plus IEEE special values.
 

@@ -28,7 +28,7 @@ def binary() -> Path:
     for c in candidates:
         if c and Path(c).is_file():
             return Path(c)
-    pytest.skip("the rgfacl binary is not built (cargo build --release -p pe-sim)")
+    pytest.skip("the rgfacl binary is not built (cargo build --release -p rgfacl-cli)")
 
 
 def cli_sweep(out: Path, *extra: str) -> None:

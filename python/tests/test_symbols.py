@@ -1,6 +1,6 @@
 """The release ``rgfacl`` binary and the Python extension take none of their transcendental
 functions from the platform's maths library: every ``exp``, ``sin``, ``cos``, ``tan``,
-``atan2``, ``log``, ``pow`` ... behind a result is ``fuzzy_core::math``'s, the same bits on
+``atan2``, ``log``, ``pow`` ... behind a result is ``rgfacl_math``'s, the same bits on
 every machine. Read off the dynamic symbol table (``nm -D --undefined-only``): a single
 ``f64::exp`` put back anywhere in the crates' code shows up as an ``exp`` import.
 
@@ -56,7 +56,7 @@ def binary() -> Path:
     for c in [os.environ.get("RGFACL_BIN"), str(ROOT / "target" / "release" / "rgfacl")]:
         if c and Path(c).is_file():
             return Path(c)
-    pytest.skip("no release rgfacl binary (cargo build --release -p pe-sim --bin rgfacl)")
+    pytest.skip("no release rgfacl binary (cargo build --release -p rgfacl-cli --bin rgfacl)")
 
 
 def test_the_release_binary_imports_no_maths() -> None:

@@ -1,7 +1,7 @@
 //! The convergence table of `docs/optimal.md`: solve the upper value at one level and print it
 //! at the straight-chase states and the starts of Tables 2 and 3.
 //!
-//!     cargo run --release -p pe-sim --example optimal_convergence -- 0    # level 0, 1 or 2
+//!     cargo run --release -p pe-value --example optimal_convergence -- 0    # level 0, 1 or 2
 //!
 //! `LOWER=1` solves the lower value instead; `TOL=1e-5` sets the tolerance (the table's runs);
 //! `RMAX=24` moves the outer radius (the far-field check).

@@ -103,7 +103,7 @@ fn commands(text: &str) -> Vec<(String, String)> {
     for (i, line) in lines.iter().enumerate() {
         let t = line.trim().trim_start_matches("$ ");
         let args = t
-            .strip_prefix("cargo run --release -p pe-sim --bin rgfacl -- ")
+            .strip_prefix("cargo run --release -p rgfacl-cli --bin rgfacl -- ")
             .or_else(|| t.strip_prefix("rgfacl "));
         if let Some(args) = args {
             // A trailing comment is not part of the command.

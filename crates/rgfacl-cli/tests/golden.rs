@@ -3,7 +3,7 @@
 //! against `tests/golden/reproduce.sha256`. The arithmetic is the crates' own
 //! (`rgfacl_math`), so these bytes are the same on every platform; a change that moves a
 //! result byte fails here until the digests are rewritten, deliberately, with
-//! `RGFACL_BLESS=1 cargo test -p pe-sim --test golden` and a commit message that says why.
+//! `RGFACL_BLESS=1 cargo test -p rgfacl-cli --test golden` and a commit message that says why.
 //!
 //! The same three runs with `--config configs/euler.toml` (the earlier default model) are
 //! checked against `tests/golden/reproduce-euler.sha256`: the digests the earlier default wrote
@@ -120,7 +120,7 @@ fn reproduce_writes_the_golden_bytes() {
     assert!(
         moved.is_empty() && g.len() == w.len(),
         "{} of {} result files moved (first: {:?}); a deliberate change: \
-         RGFACL_BLESS=1 cargo test -p pe-sim --test golden, and say why in the commit",
+         RGFACL_BLESS=1 cargo test -p rgfacl-cli --test golden, and say why in the commit",
         moved.len(),
         w.len(),
         moved.first()

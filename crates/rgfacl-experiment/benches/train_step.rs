@@ -2,7 +2,7 @@
 //! exploration (Algorithm 1, step 6), the intelligent evader's steering, one game step, both
 //! observations, and the learner's update (critic at $s_t$ and $s_{t+1}$, TD error, critic and
 //! actor updates; steps 7-12). Run with
-//! `cargo bench -p pe-sim --bench train_step -- --warm-up-time 1 --measurement-time 3`.
+//! `cargo bench -p rgfacl-experiment --bench train_step -- --warm-up-time 1 --measurement-time 3`.
 
 use std::hint::black_box;
 

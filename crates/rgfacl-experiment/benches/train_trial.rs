@@ -1,7 +1,7 @@
 //! Whole training trials as `rgfacl train` and the reproduction run them (`train_trial`: fresh
 //! learners, random starts, the episode driver), reported per training step. Games 1 and 2
 //! (one learner against a fixed evader) and game 3 (both learn), 10 episodes each. Run with
-//! `cargo bench -p pe-sim --bench train_trial -- --warm-up-time 1 --measurement-time 5`.
+//! `cargo bench -p rgfacl-experiment --bench train_trial -- --warm-up-time 1 --measurement-time 5`.
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use fuzzy_core::Algorithm;

@@ -6,8 +6,8 @@
 //! mean time and mean time minus V*. Trials train in parallel; each is seeded from (1, trial)
 //! alone, so the table does not depend on the thread count.
 //!
-//!     cargo run --release -p pe-sim --example learned_vs_optimal -- 100
-//!     cargo run --release -p pe-sim --example learned_vs_optimal -- 100 --config configs/corner.toml
+//!     cargo run --release -p rgfacl-experiment --example learned_vs_optimal -- 100
+//!     cargo run --release -p rgfacl-experiment --example learned_vs_optimal -- 100 --config configs/corner.toml
 
 use std::path::PathBuf;
 use std::sync::Arc;

@@ -3,7 +3,7 @@
 //! bench the work is the same on every run, so `perf stat -e instructions` or
 //! `valgrind --tool=callgrind` over it count instructions repeatably:
 //!
-//! `cargo run --release -p pe-sim --example train_steps -- [STEPS] [rgfacl|qlfis|facl ...]`
+//! `cargo run --release -p rgfacl-experiment --example train_steps -- [STEPS] [rgfacl|qlfis|facl ...]`
 //!
 //! The last line prints a checksum of the TD errors, so a change that moves results shows up.
 
