@@ -44,6 +44,8 @@
 //! batch     BatchGame::new(EnvSpec { .. }, n)                         // n of them, autoreset
 //!           BatchGame::reset(seeds, start, mask), step(&actions, &mut StepOut)  // N games, autoreset
 //! np_random NpRandom::from_seed(u128), uniform(low, high)             // numpy's PCG64 stream
+//! chauffeur ChauffeurConfig::validate(), ChauffeurGame::{new, reset, step, observe}, // Isaacs' homicidal chauffeur
+//!           ChauffeurPursuer::PurePursuit, ChauffeurEvader::{Radial, Swerve}, play_chauffeur
 //! output    write_csv_atomic, write_json_atomic, write_atomic        // temp file + rename
 //! ```
 //!
@@ -77,6 +79,7 @@
 #![warn(missing_docs)]
 
 pub mod batch;
+pub mod chauffeur;
 pub mod config;
 pub mod dynamics;
 pub mod env;
