@@ -13,6 +13,7 @@
 #![warn(missing_docs)]
 
 pub mod api;
+pub mod chauffeur;
 pub mod error;
 pub mod grid;
 pub mod model;
