@@ -46,6 +46,8 @@
 //! np_random NpRandom::from_seed(u128), uniform(low, high)             // numpy's PCG64 stream
 //! chauffeur ChauffeurConfig::validate(), ChauffeurGame::{new, reset, step, observe}, // Isaacs' homicidal chauffeur
 //!           ChauffeurPursuer::PurePursuit, ChauffeurEvader::{Radial, Swerve}, play_chauffeur
+//! territory TerritoryConfig::validate(), TerritoryGame::{new, reset, step, observe}, // guarding a territory
+//!           Defender::{PurePursuit, Guard}, Invader::{Straight, Flank}, play_territory
 //! output    write_csv_atomic, write_json_atomic, write_atomic        // temp file + rename
 //! ```
 //!
@@ -89,6 +91,7 @@ pub mod output;
 pub mod paper;
 pub mod play;
 pub mod strategy;
+pub mod territory;
 pub mod toml_text;
 
 pub use config::{
