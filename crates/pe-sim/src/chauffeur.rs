@@ -284,7 +284,10 @@ impl ChauffeurGame {
     }
 
     fn compute_distance(&self) -> f64 {
-        math::hypot(self.evader.0 - self.pursuer.x, self.evader.1 - self.pursuer.y)
+        math::hypot(
+            self.evader.0 - self.pursuer.x,
+            self.evader.1 - self.pursuer.y,
+        )
     }
 
     /// One sample: the car turns with command `u` (clamped to $[-1, 1]$), the evader runs along
@@ -536,7 +539,10 @@ mod tests {
         for _ in 0..n {
             p = step_car(&p, 1.0, &cfg);
         }
-        assert!((p.x - 1.0).abs() < 1e-9 && (p.y - 1.0).abs() < 1e-9, "{p:?}");
+        assert!(
+            (p.x - 1.0).abs() < 1e-9 && (p.y - 1.0).abs() < 1e-9,
+            "{p:?}"
+        );
         assert!((p.theta - PI / 2.0).abs() < 1e-9);
     }
 
@@ -563,7 +569,10 @@ mod tests {
         .unwrap();
         assert!(r.captured);
         // Straight ahead: a straight chase, (d - l) / (v_p - v_e) = 5 s, to the sample.
-        assert!((r.capture_time.unwrap() - 5.0).abs() <= cfg.dt + 1e-9, "{r:?}");
+        assert!(
+            (r.capture_time.unwrap() - 5.0).abs() <= cfg.dt + 1e-9,
+            "{r:?}"
+        );
         let mut g = ChauffeurGame::from_relative(&cfg, -1.0, 2.0).unwrap();
         let r = play_chauffeur(
             &mut g,

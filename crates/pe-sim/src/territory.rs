@@ -252,7 +252,9 @@ impl TerritoryGame {
         Ok(TerritoryStep {
             captured: self.is_captured(),
             reached: self.has_reached(),
-            truncated: !self.is_captured() && !self.has_reached() && self.steps >= self.cfg.max_steps,
+            truncated: !self.is_captured()
+                && !self.has_reached()
+                && self.steps >= self.cfg.max_steps,
             payoff,
             reward_invader: (before - payoff) / (self.cfg.invader_speed * h),
         })
@@ -471,16 +473,20 @@ mod tests {
         let cfg = TerritoryConfig::default();
         // The defender far behind: the invader reaches the territory, payoff 0.
         let mut g = TerritoryGame::new(&cfg, (30.0, 0.0), (-3.0, 0.0)).unwrap();
-        let r = play_territory(&mut g, |g| Defender::PurePursuit.heading(g), |g| {
-            Invader::Straight.heading(g)
-        })
+        let r = play_territory(
+            &mut g,
+            |g| Defender::PurePursuit.heading(g),
+            |g| Invader::Straight.heading(g),
+        )
         .unwrap();
         assert!(r.reached && r.payoff == 0.0, "{r:?}");
         // The defender between the invader and the territory: capture, payoff > 0.
         let mut g = TerritoryGame::new(&cfg, (-1.0, 0.0), (-3.0, 0.0)).unwrap();
-        let r = play_territory(&mut g, |g| Defender::PurePursuit.heading(g), |g| {
-            Invader::Straight.heading(g)
-        })
+        let r = play_territory(
+            &mut g,
+            |g| Defender::PurePursuit.heading(g),
+            |g| Invader::Straight.heading(g),
+        )
         .unwrap();
         assert!(r.captured && (r.payoff - 1.5).abs() < 0.1, "{r:?}");
     }

@@ -68,8 +68,16 @@ fn main() {
         max_steps: (400.0 / spec.dt) as usize,
         ..cfg
     };
-    println!("state | V | opt/opt | opt/radial | opt/swerve | pure pursuit/opt | pure pursuit/radial");
-    for (x, y) in [(2.0, 0.5), (0.0, 0.7), (-1.0, 0.0), (-2.0, 0.0), (0.3, -1.5)] {
+    println!(
+        "state | V | opt/opt | opt/radial | opt/swerve | pure pursuit/opt | pure pursuit/radial"
+    );
+    for (x, y) in [
+        (2.0, 0.5),
+        (0.0, 0.7),
+        (-1.0, 0.0),
+        (-2.0, 0.0),
+        (0.3, -1.5),
+    ] {
         let run = |p: &dyn Fn(&ChauffeurGame) -> f64, e: &dyn Fn(&ChauffeurGame) -> f64| {
             let mut g = ChauffeurGame::from_relative(&sim, x, y).expect("a valid start");
             let r = play_chauffeur(&mut g, p, e).expect("finite actions");

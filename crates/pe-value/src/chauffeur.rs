@@ -175,7 +175,10 @@ impl ChauffeurSpec {
             );
         }
         if !(8..=4096).contains(&self.n_bearing) {
-            return bad("n_bearing", format!("must be in 8..=4096, found {}", self.n_bearing));
+            return bad(
+                "n_bearing",
+                format!("must be in 8..=4096, found {}", self.n_bearing),
+            );
         }
         if !(4..=720).contains(&self.evader_dirs) {
             return bad(
@@ -184,7 +187,10 @@ impl ChauffeurSpec {
             );
         }
         if !(self.growth.is_finite() && (0.0..=1.0).contains(&self.growth)) {
-            return bad("growth", format!("must be in [0, 1], found {}", self.growth));
+            return bad(
+                "growth",
+                format!("must be in [0, 1], found {}", self.growth),
+            );
         }
         let n_r = radial_index(self.r_max - cfg.capture_radius, self.dr, self.growth).ceil() + 1.0;
         if n_r * self.n_bearing as f64 > (1u64 << 24) as f64 {
@@ -372,7 +378,11 @@ impl Ctx {
         let (x1, y1) = (m.c * dx + m.s * dy, -m.s * dx + m.c * dy);
         let d1 = math::hypot(x1, y1);
         if d1 <= self.l {
-            let frac = if d0 > d1 { (d0 - self.l) / (d0 - d1) } else { 0.0 };
+            let frac = if d0 > d1 {
+                (d0 - self.l) / (d0 - d1)
+            } else {
+                0.0
+            };
             return self.h * frac.clamp(0.0, 1.0);
         }
         self.h + self.interp_with(v, d1, math::atan2(y1, x1), cautious)
@@ -391,7 +401,9 @@ pub fn solve_chauffeur(
     let (n_r, n_b) = (ctx.n_r, ctx.n_b);
     // From below: the straight-line closing at v_p + v_e is a lower bound on the value.
     let mut v: Vec<f64> = (0..n_r * n_b)
-        .map(|n| radial_offset(n / n_b, ctx.dr, ctx.growth) / (cfg.pursuer_speed + cfg.evader_speed))
+        .map(|n| {
+            radial_offset(n / n_b, ctx.dr, ctx.growth) / (cfg.pursuer_speed + cfg.evader_speed)
+        })
         .collect();
     let dirs: Vec<(f64, f64)> = (0..spec.evader_dirs)
         .map(|k| math::sin_cos(k as f64 * TAU / spec.evader_dirs as f64))

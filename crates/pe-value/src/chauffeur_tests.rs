@@ -71,7 +71,11 @@ fn below_the_capture_condition_states_beside_the_car_escape() {
     let l = cfg.capture_radius;
     for d in [l + 0.05, l + 0.1, l + 0.2] {
         for (x, y) in [(0.0, d), (0.0, -d)] {
-            assert!(v.value(x, y).is_infinite(), "V({x}, {y}) = {}", v.value(x, y));
+            assert!(
+                v.value(x, y).is_infinite(),
+                "V({x}, {y}) = {}",
+                v.value(x, y)
+            );
         }
     }
 }
@@ -90,7 +94,10 @@ fn the_radial_flight_bound_holds_at_50_random_states() {
         let val = v.value(d * c, d * s);
         let bound = (d - cfg.capture_radius) / (cfg.pursuer_speed - cfg.evader_speed);
         worst = worst.max(bound - val);
-        assert!(val >= bound - err, "V = {val} < {bound} - {err} at d = {d}, b = {b}");
+        assert!(
+            val >= bound - err,
+            "V = {val} < {bound} - {err} at d = {d}, b = {b}"
+        );
     }
     eprintln!("radial bound: largest shortfall {worst:.4} s (error bound {err:.3} s)");
 }
@@ -116,7 +123,13 @@ fn play(
 fn saddle_check_by_simulation() {
     let v = capture_value();
     let err = v.error_bound();
-    for (x, y) in [(2.0, 0.5), (0.0, 0.7), (-1.0, 0.0), (-2.0, 0.0), (0.3, -1.5)] {
+    for (x, y) in [
+        (2.0, 0.5),
+        (0.0, 0.7),
+        (-1.0, 0.0),
+        (-2.0, 0.0),
+        (0.3, -1.5),
+    ] {
         let val = v.value(x, y);
         let oo = play(v, x, y, |g| v.pursuer_turn(g), |g| v.evader_heading(g));
         let o_radial = play(
@@ -146,7 +159,10 @@ fn saddle_check_by_simulation() {
         );
         // The one-step lookahead evader loses some of the value where it is discontinuous
         // (Isaacs' barrier): 10% here on the CI grid (docs/suite.md).
-        assert!((oo - val).abs() <= err.max(0.12 * val), "opt vs opt {oo} far from V {val}");
+        assert!(
+            (oo - val).abs() <= err.max(0.12 * val),
+            "opt vs opt {oo} far from V {val}"
+        );
         assert!(o_radial <= val + err && o_swerve <= val + err);
         assert!(pp_o >= val - err);
     }

@@ -20,6 +20,7 @@ pub mod model;
 pub mod player;
 pub mod solve;
 pub mod store;
+pub mod suite_api;
 pub mod territory;
 pub mod value;
 pub mod yardstick;

@@ -93,11 +93,7 @@ pub fn solve_territory(
     Ok(closed_form(cfg, defender, invader))
 }
 
-fn closed_form(
-    cfg: &TerritoryConfig,
-    d: (f64, f64),
-    i: (f64, f64),
-) -> TerritorySolution {
+fn closed_form(cfg: &TerritoryConfig, d: (f64, f64), i: (f64, f64)) -> TerritorySolution {
     let t = cfg.territory;
     let alpha = cfg.invader_speed / cfg.defender_speed;
     let did = math::hypot(d.0 - i.0, d.1 - i.1);
@@ -119,10 +115,7 @@ fn closed_form(
         let tc = math::hypot(t.0 - c.0, t.1 - c.1);
         let dist = (tc - rho).max(0.0);
         let target = if tc > rho {
-            (
-                c.0 + rho * (t.0 - c.0) / tc,
-                c.1 + rho * (t.1 - c.1) / tc,
-            )
+            (c.0 + rho * (t.0 - c.0) / tc, c.1 + rho * (t.1 - c.1) / tc)
         } else {
             t
         };

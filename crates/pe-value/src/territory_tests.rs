@@ -30,7 +30,12 @@ fn closed_form_special_cases() {
     let s = solve_territory(&cfg, (-1.0, 0.0), (-3.0, 0.0)).unwrap();
     assert!((s.value - 1.5).abs() < 1e-12 && (s.target.0 + 2.0).abs() < 1e-12);
     // The invader nearer the territory than the defender: it gets in, value 0.
-    assert_eq!(solve_territory(&cfg, (3.0, 0.0), (-1.0, 0.0)).unwrap().value, 0.0);
+    assert_eq!(
+        solve_territory(&cfg, (3.0, 0.0), (-1.0, 0.0))
+            .unwrap()
+            .value,
+        0.0
+    );
     // A defender twice as fast at the territory's centre, the invader 3 m away: the Apollonius
     // circle meets the axis at 3 - 1 = 2 and 3 + 3 = 6 (|p - I| = |p - D| / 2), value 2 - 0.5.
     let fast = TerritoryConfig {
@@ -56,8 +61,7 @@ fn the_grid_agrees_with_the_closed_form_at_50_random_states() {
             let g = grid_value(&cfg, d, i, &grid).unwrap();
             // Stated error: two node spacings plus 3% of the players' distances to the territory
             // (the 16-heading eikonal's direction error, at most 1 - cos(pi/16) = 1.9%).
-            let err = 2.0 * grid.spacing()
-                + 0.03 * (math::hypot(d.0, d.1) + math::hypot(i.0, i.1));
+            let err = 2.0 * grid.spacing() + 0.03 * (math::hypot(d.0, d.1) + math::hypot(i.0, i.1));
             worst = worst.max((g - exact).abs() / err);
             worst_abs = worst_abs.max((g - exact).abs());
             assert!(
@@ -93,7 +97,10 @@ fn saddle_check_by_simulation() {
             let (d, i) = random_state(&mut rng);
             let v = solve_territory(&cfg, d, i).unwrap().value;
             let oo = play(&cfg, d, i, optimal_defender, optimal_invader);
-            assert!((oo - v).abs() <= err, "opt/opt {oo} vs V {v} from D {d:?} I {i:?}");
+            assert!(
+                (oo - v).abs() <= err,
+                "opt/opt {oo} vs V {v} from D {d:?} I {i:?}"
+            );
             for inv in [Invader::Straight, Invader::Flank] {
                 let p = play(&cfg, d, i, optimal_defender, |g| inv.heading(g));
                 assert!(p >= v - err, "opt defender vs {inv:?}: {p} < V {v}");

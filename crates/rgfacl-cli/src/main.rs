@@ -11,6 +11,7 @@
 
 mod exploit;
 mod optimal;
+mod suite;
 mod sweep;
 
 use std::io::{IsTerminal, Write};
@@ -70,8 +71,9 @@ enum Command {
     Eval(EvalArgs),
     /// Write a saved controller's actor (or critic) as a fuzzylite FLL file.
     Export(ExportArgs),
-    /// The game's value (the capture time under optimal play) of two poses (docs/optimal.md).
-    Value(optimal::ValueArgs),
+    /// The game's value (the capture time under optimal play) of two poses (docs/optimal.md);
+    /// `--game homicidal-chauffeur|guarding-territory` for the suite's other games (docs/suite.md).
+    Value(suite::ValueCmd),
     /// Solve and cache the value and best-response grids, or print the yardstick table.
     Optimal(optimal::OptimalArgs),
     /// Exploitability, a lower bound: train evaders against a saved pursuer (frozen) and
@@ -765,7 +767,7 @@ fn main() -> ExitCode {
         Command::Baird(args) => run_baird_cmd(args),
         Command::Sweep(args) => sweep::run_sweep_cmd(args),
         Command::Curve(args) => sweep::run_curve_cmd(args),
-        Command::Value(args) => optimal::run_value_cmd(args),
+        Command::Value(args) => suite::run_value_cmd(args),
         Command::Optimal(args) => optimal::run_optimal_cmd(args),
         Command::Exploit(args) => exploit::run_exploit_cmd(args),
     };

@@ -22,17 +22,17 @@ pub struct GridArgs {
     /// Grid level: 0 coarse (about 2 x 10^5 nodes), 1 medium, 2 fine, or ci (a 3 m test grid)
     /// [default: 0].
     #[arg(long, value_name = "L", allow_hyphen_values = true)]
-    level: Option<String>,
+    pub(crate) level: Option<String>,
     /// A TOML run configuration; its `[game]` section is the game solved.
     #[arg(long, value_name = "FILE.toml")]
-    config: Option<PathBuf>,
+    pub(crate) config: Option<PathBuf>,
     /// Where grids are cached, used as given [default: $RGFACL_CACHE_DIR, $XDG_CACHE_HOME/rgfacl or
     /// ~/.cache/rgfacl, then optimal/].
     #[arg(long, value_name = "DIR")]
-    cache: Option<PathBuf>,
+    pub(crate) cache: Option<PathBuf>,
     /// No progress on stderr.
     #[arg(long)]
-    quiet: bool,
+    pub(crate) quiet: bool,
 }
 
 impl GridArgs {
@@ -64,15 +64,15 @@ impl GridArgs {
 pub struct ValueArgs {
     /// The pursuer's pose X,Y,THETA (m, m, rad), e.g. `--pursuer=0,0,0`.
     #[arg(long, value_name = "X,Y,TH", allow_hyphen_values = true)]
-    pursuer: String,
+    pub(crate) pursuer: String,
     /// The evader's pose X,Y,THETA, e.g. `--evader=-9,7,0`.
     #[arg(long, value_name = "X,Y,TH", allow_hyphen_values = true)]
-    evader: String,
+    pub(crate) evader: String,
     /// Print one JSON object.
     #[arg(long)]
-    json: bool,
+    pub(crate) json: bool,
     #[command(flatten)]
-    grid: GridArgs,
+    pub(crate) grid: GridArgs,
 }
 
 /// `rgfacl optimal`.

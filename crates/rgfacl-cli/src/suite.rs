@@ -1,0 +1,169 @@
+//! `rgfacl value --game homicidal-chauffeur|guarding-territory`: the values of the suite's other
+//! games (`pe_value::suite_api`); `--game two-cars` (the default) is `rgfacl value` as before
+//! (`optimal.rs`).
+//!
+//! ```text
+//! rgfacl value --game homicidal-chauffeur --pursuer=0,0,0 --evader=-1,0.5 [--level ci]
+//!     [--set evader_speed=0.4 --set capture_radius=0.5] [--config chauffeur.toml] [--json]
+//! rgfacl value --game guarding-territory --pursuer=DX,DY --evader=IX,IY   # defender, invader
+//!     [--set defender_speed=1.5 --set territory=1,2] [--json]
+//! ```
+//!
+//! `--config` is a TOML file of the game's keys (the same keys as `--set`, which is applied over
+//! it). For guarding a territory `--pursuer` is the defender's position and `--evader` the
+//! invader's.
+
+use anyhow::{anyhow, bail, Result};
+use clap::Args;
+
+use pe_sim::dynamics::CarState;
+use pe_value::suite_api::{
+    chauffeur_config, chauffeur_spec, chauffeur_value, territory_config, territory_value, SuiteGame,
+};
+
+use crate::optimal::{run_value_cmd as run_two_cars, ValueArgs};
+
+/// `rgfacl value`, with the game to value.
+#[derive(Debug, Args)]
+pub struct ValueCmd {
+    /// The game: two-cars (the paper's, default), homicidal-chauffeur or guarding-territory.
+    #[arg(long, value_name = "GAME", default_value = "two-cars")]
+    game: String,
+    /// A parameter of the homicidal chauffeur or guarding a territory, KEY=VALUE (repeatable),
+    /// e.g. `--set evader_speed=0.4`, `--set territory=1,2`.
+    #[arg(long = "set", value_name = "KEY=VALUE", allow_hyphen_values = true)]
+    set: Vec<String>,
+    #[command(flatten)]
+    inner: ValueArgs,
+}
+
+/// Runs `rgfacl value`.
+pub fn run_value_cmd(args: ValueCmd) -> Result<()> {
+    let game: SuiteGame = args.game.parse()?;
+    if game == SuiteGame::TwoCars {
+        if !args.set.is_empty() {
+            bail!("--set applies to the homicidal chauffeur and guarding a territory; the game of two cars takes --config");
+        }
+        return run_two_cars(args.inner);
+    }
+    let inner = &args.inner;
+    if inner.grid.cache.is_some() {
+        bail!(
+            "--cache applies to the game of two cars only (the {} is solved in memory)",
+            args.game
+        );
+    }
+    let map = params(inner.grid.config.as_deref(), &args.set)?;
+    let report = match game {
+        SuiteGame::HomicidalChauffeur => {
+            let cfg = chauffeur_config(&map)?;
+            let level = inner.grid.level.clone().unwrap_or_else(|| "0".into());
+            let spec = chauffeur_spec(&level)?;
+            let p = numbers("--pursuer", &inner.pursuer, &[3])?;
+            let e = numbers("--evader", &inner.evader, &[2, 3])?;
+            if !inner.grid.quiet && level != "ci" {
+                eprintln!("rgfacl: solving the homicidal chauffeur's value (about 10 s in a release build)");
+            }
+            chauffeur_value(&cfg, &spec, CarState::new(p[0], p[1], p[2]), (e[0], e[1]))?
+        }
+        SuiteGame::GuardingTerritory => {
+            if inner.grid.level.is_some() {
+                bail!(
+                    "--level does not apply to guarding a territory (its value is in closed form)"
+                );
+            }
+            let cfg = territory_config(&map)?;
+            let d = numbers("--pursuer (the defender)", &inner.pursuer, &[2])?;
+            let i = numbers("--evader (the invader)", &inner.evader, &[2])?;
+            territory_value(&cfg, (d[0], d[1]), (i[0], i[1]))?
+        }
+        SuiteGame::TwoCars => unreachable!("handled above"),
+    };
+    if inner.json {
+        println!("{}", serde_json::to_string(&report)?);
+    } else if report.escapes {
+        println!("value: inf (the evader escapes)");
+    } else if report.error_bound > 0.0 {
+        println!(
+            "value: {:.4} {} (+- {:.3} {})",
+            report.value, report.unit, report.error_bound, report.unit
+        );
+    } else {
+        println!("value: {:.6} {}", report.value, report.unit);
+    }
+    Ok(())
+}
+
+/// Comma-separated finite numbers, as many as one of `counts`.
+fn numbers(what: &str, s: &str, counts: &[usize]) -> Result<Vec<f64>> {
+    let xs: Vec<f64> = s
+        .split(',')
+        .map(|t| t.trim().parse::<f64>())
+        .collect::<std::result::Result<_, _>>()
+        .map_err(|_| anyhow!("{what} must be comma-separated numbers, found `{s}`"))?;
+    if !counts.contains(&xs.len()) {
+        let want: Vec<String> = counts.iter().map(|c| c.to_string()).collect();
+        bail!(
+            "{what} takes {} numbers, found {} in `{s}`",
+            want.join(" or "),
+            xs.len()
+        );
+    }
+    if let Some(x) = xs.iter().find(|x| !x.is_finite()) {
+        bail!("{what} must be finite numbers, found {x}");
+    }
+    Ok(xs)
+}
+
+/// The game's parameters from a TOML file and `--set` pairs, as a JSON map.
+fn params(
+    file: Option<&std::path::Path>,
+    set: &[String],
+) -> Result<serde_json::Map<String, serde_json::Value>> {
+    let mut map = serde_json::Map::new();
+    if let Some(path) = file {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| anyhow!("cannot read config file `{}`: {e}", path.display()))?;
+        for (n, line) in text.lines().enumerate() {
+            let line = line.split('#').next().unwrap_or("").trim();
+            if line.is_empty() {
+                continue;
+            }
+            let (k, v) = line
+                .split_once('=')
+                .ok_or_else(|| anyhow!("{}:{}: expected KEY = VALUE", path.display(), n + 1))?;
+            let v = v.trim().trim_start_matches('[').trim_end_matches(']');
+            map.insert(k.trim().to_string(), value_of(k.trim(), v)?);
+        }
+    }
+    for pair in set {
+        let (k, v) = pair
+            .split_once('=')
+            .ok_or_else(|| anyhow!("--set takes KEY=VALUE, found `{pair}`"))?;
+        map.insert(k.trim().to_string(), value_of(k.trim(), v.trim())?);
+    }
+    Ok(map)
+}
+
+fn value_of(key: &str, v: &str) -> Result<serde_json::Value> {
+    let parts: Vec<&str> = v.split(',').map(str::trim).collect();
+    let num = |t: &str| -> Result<serde_json::Value> {
+        if let Ok(i) = t.parse::<u64>() {
+            return Ok(serde_json::Value::from(i));
+        }
+        let x: f64 = t
+            .parse()
+            .map_err(|_| anyhow!("`{key}` must be a number, found `{t}`"))?;
+        if !x.is_finite() {
+            bail!("`{key}` must be a finite number, found {x}");
+        }
+        Ok(serde_json::Value::from(x))
+    };
+    if parts.len() == 1 {
+        num(parts[0])
+    } else {
+        Ok(serde_json::Value::Array(
+            parts.into_iter().map(num).collect::<Result<_>>()?,
+        ))
+    }
+}
