@@ -504,14 +504,22 @@ def game_value(
     evader: Sequence[float],
     *,
     level: int | str | None = None,
-    config: GameConfig | None = None,
+    config: GameConfig | dict[str, float | tuple[float, float]] | None = None,
     cache_dir: str | PathLike[str] | None = None,
     quiet: bool = False,
     details: bool = False,
+    game: str | None = None,
 ) -> Any:
     """The game's value (s) of two poses ``(x, y, theta)``: ``math.inf`` where the evader
     escapes; with ``details`` the dict ``rgfacl value --json`` prints. Grids are solved on first
-    use and cached (``rgfacl optimal solve``)."""
+    use and cached (``rgfacl optimal solve``).
+
+    ``game="homicidal_chauffeur"``: ``pursuer`` the car's ``(x, y, theta)``, ``evader`` its
+    ``(x, y)``, ``config`` a dict of ``pursuer_speed``, ``turn_radius``, ``evader_speed``,
+    ``capture_radius``; seconds, ``math.inf`` where the evader escapes (``level`` ``"ci"`` or
+    ``0``). ``game="guarding_territory"``: ``pursuer`` the defender's ``(x, y)``, ``evader`` the
+    invader's, ``config`` a dict of ``defender_speed``, ``invader_speed``, ``territory``,
+    ``territory_radius``; metres (closed form). ``docs/suite.md``."""
 
 stats_Z95: float
 

@@ -11,6 +11,10 @@ use pe_value::api::{check_domain, check_pose, spec_of, value_grids, value_of};
 use pe_value::store::default_dir;
 
 use crate::error::{arg, Result};
+use pe_value::suite_api::{
+    chauffeur_config, chauffeur_spec, chauffeur_value, territory_config, territory_value,
+    SuiteError, SuiteGame,
+};
 
 /// A level given as `0`, `1`, `2` or a string (`"ci"`), as the level's name.
 pub fn level_name(level: Option<&Bound<'_, PyAny>>) -> Result<String> {
@@ -197,18 +201,29 @@ fn pose(what: &str, v: &Bound<'_, PyAny>) -> Result<pe_sim::dynamics::CarState> 
 /// (default as `rgfacl value`). With `details`, a dict as `rgfacl value --json` prints
 /// instead. The GIL is released while it solves.
 #[pyfunction]
-#[pyo3(signature = (pursuer, evader, *, level = None, config = None, cache_dir = None, quiet = false, details = false))]
+#[pyo3(signature = (pursuer, evader, *, level = None, config = None, cache_dir = None, quiet = false, details = false, game = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn game_value<'py>(
     py: Python<'py>,
     pursuer: &Bound<'py, PyAny>,
     evader: &Bound<'py, PyAny>,
     level: Option<&Bound<'py, PyAny>>,
-    config: Option<PyRef<'py, crate::config::GameConfig>>,
+    config: Option<&Bound<'py, PyAny>>,
     cache_dir: Option<PathBuf>,
     quiet: bool,
     details: bool,
+    game: Option<String>,
 ) -> Result<Bound<'py, PyAny>> {
+    if let Some(g) = game.as_deref() {
+        let g: SuiteGame = g.parse().map_err(|e: SuiteError| arg(e.to_string()))?;
+        if g != SuiteGame::TwoCars {
+            return suite_game_value(py, pursuer, evader, g, level, config, details);
+        }
+    }
+    let config = config
+        .map(|c| c.extract::<PyRef<'py, crate::config::GameConfig>>())
+        .transpose()
+        .map_err(|_| arg("config must be a GameConfig for the game of two cars"))?;
     let p = pose("pursuer", pursuer)?;
     let e = pose("evader", evader)?;
     let level = level_name(level)?;
@@ -301,4 +316,110 @@ pub fn game_value_slice<'py>(
     })?
     .map_err(arg)?;
     Ok(crate::convert::array_out(py, &[ys.len(), xs.len()], values)?.into_any())
+}
+
+/// `n` numbers (one of `counts`) from a Python sequence, finite, or a `ValueError`.
+fn numbers(what: &str, v: &Bound<'_, PyAny>, counts: &[usize]) -> Result<Vec<f64>> {
+    let xs: Vec<f64> = v
+        .extract()
+        .map_err(|_| arg(format!("{what} must be a sequence of numbers")))?;
+    if !counts.contains(&xs.len()) {
+        return Err(arg(format!(
+            "{what} must have {} numbers, found {}",
+            counts
+                .iter()
+                .map(|c| c.to_string())
+                .collect::<Vec<_>>()
+                .join(" or "),
+            xs.len()
+        )));
+    }
+    if let Some(x) = xs.iter().find(|x| !x.is_finite()) {
+        return Err(arg(format!("{what} must be finite numbers, found {x}")));
+    }
+    Ok(xs)
+}
+
+/// A `dict` of numbers (or pairs of numbers) as a JSON map, bools refused.
+fn config_map(
+    config: Option<&Bound<'_, PyAny>>,
+) -> Result<serde_json::Map<String, serde_json::Value>> {
+    let mut map = serde_json::Map::new();
+    let Some(c) = config else { return Ok(map) };
+    let d = c
+        .cast::<PyDict>()
+        .map_err(|_| arg("config must be a dict for this game"))?;
+    for (k, v) in d.iter() {
+        let key: String = k
+            .extract()
+            .map_err(|_| arg("config keys must be strings"))?;
+        crate::convert::reject_bool(&v, &key)?;
+        let val = if let Ok(i) = v.extract::<u64>() {
+            serde_json::Value::from(i)
+        } else if let Ok(x) = v.extract::<f64>() {
+            if !x.is_finite() {
+                return Err(arg(format!("`{key}` must be a finite number, found {x}")));
+            }
+            serde_json::Value::from(x)
+        } else if let Ok(xs) = v.extract::<Vec<f64>>() {
+            serde_json::Value::from(xs)
+        } else {
+            return Err(arg(format!(
+                "`{key}` must be a number or a pair of numbers"
+            )));
+        };
+        map.insert(key, val);
+    }
+    Ok(map)
+}
+
+/// `game_value(..., game="homicidal_chauffeur" | "guarding_territory")`: the car's pose
+/// `(x, y, theta)` and the evader's `(x, y)`, seconds (`math.inf` on escape); or the defender's
+/// and the invader's `(x, y)`, metres. `config` a dict of the game's keys; `level` `"ci"`, `0`
+/// or `"standard"` for the chauffeur.
+#[allow(clippy::too_many_arguments)]
+fn suite_game_value<'py>(
+    py: Python<'py>,
+    pursuer: &Bound<'py, PyAny>,
+    evader: &Bound<'py, PyAny>,
+    game: SuiteGame,
+    level: Option<&Bound<'py, PyAny>>,
+    config: Option<&Bound<'py, PyAny>>,
+    details: bool,
+) -> Result<Bound<'py, PyAny>> {
+    let map = config_map(config)?;
+    let report = match game {
+        SuiteGame::HomicidalChauffeur => {
+            let cfg = chauffeur_config(&map).map_err(|e| arg(e.to_string()))?;
+            let spec = chauffeur_spec(&level_name(level)?).map_err(|e| arg(e.to_string()))?;
+            let p = numbers("pursuer", pursuer, &[3])?;
+            let e = numbers("evader", evader, &[2, 3])?;
+            let pose = pe_sim::dynamics::CarState::new(p[0], p[1], p[2]);
+            py.detach(|| chauffeur_value(&cfg, &spec, pose, (e[0], e[1])))
+        }
+        SuiteGame::GuardingTerritory => {
+            if level.is_some() {
+                return Err(arg(
+                    "level does not apply to guarding_territory (closed form)",
+                ));
+            }
+            let cfg = territory_config(&map).map_err(|e| arg(e.to_string()))?;
+            let d = numbers("pursuer (the defender)", pursuer, &[2])?;
+            let i = numbers("evader (the invader)", evader, &[2])?;
+            territory_value(&cfg, (d[0], d[1]), (i[0], i[1]))
+        }
+        SuiteGame::TwoCars => return Err(arg("internal: two_cars is game_value's own")),
+    }
+    .map_err(|e| arg(e.to_string()))?;
+    if details {
+        let d = PyDict::new(py);
+        d.set_item("value", report.value)?;
+        d.set_item("escapes", report.escapes)?;
+        d.set_item("error_bound", report.error_bound)?;
+        d.set_item("unit", report.unit)?;
+        d.set_item("method", report.method)?;
+        Ok(d.into_any())
+    } else {
+        Ok(pyo3::types::PyFloat::new(py, report.value).into_any())
+    }
 }

@@ -74,6 +74,9 @@ enum Command {
     /// The game's value (the capture time under optimal play) of two poses (docs/optimal.md);
     /// `--game homicidal-chauffeur|guarding-territory` for the suite's other games (docs/suite.md).
     Value(suite::ValueCmd),
+    /// The learners on the homicidal chauffeur and guarding a territory, scored as ratios to
+    /// the value (docs/suite.md).
+    Suite(suite::SuiteArgs),
     /// Solve and cache the value and best-response grids, or print the yardstick table.
     Optimal(optimal::OptimalArgs),
     /// Exploitability, a lower bound: train evaders against a saved pursuer (frozen) and
@@ -768,6 +771,7 @@ fn main() -> ExitCode {
         Command::Sweep(args) => sweep::run_sweep_cmd(args),
         Command::Curve(args) => sweep::run_curve_cmd(args),
         Command::Value(args) => suite::run_value_cmd(args),
+        Command::Suite(args) => suite::run_suite_cmd(args),
         Command::Optimal(args) => optimal::run_optimal_cmd(args),
         Command::Exploit(args) => exploit::run_exploit_cmd(args),
     };

@@ -167,3 +167,73 @@ fn value_of(key: &str, v: &str) -> Result<serde_json::Value> {
         ))
     }
 }
+
+/// `rgfacl suite`.
+#[derive(Debug, Args)]
+pub struct SuiteArgs {
+    /// Independent learners per game, role and algorithm.
+    #[arg(long, default_value_t = 100)]
+    trials: usize,
+    /// Training episodes per learner.
+    #[arg(long, default_value_t = 100)]
+    episodes: usize,
+    /// Fixed evaluation starts per game (the same for every learner).
+    #[arg(long, default_value_t = 10)]
+    eval_starts: usize,
+    /// Base seed.
+    #[arg(long, default_value_t = 2017)]
+    seed: u64,
+    /// The chauffeur's grid level: ci (default, seconds) or standard (about 10 s more).
+    #[arg(long, default_value = "ci")]
+    level: String,
+    /// Write the markdown table here too (it is always printed).
+    #[arg(long, value_name = "FILE.md")]
+    out: Option<std::path::PathBuf>,
+    /// Write every per-trial score as JSON here.
+    #[arg(long, value_name = "FILE.json")]
+    json: Option<std::path::PathBuf>,
+    /// No progress on stderr.
+    #[arg(long)]
+    quiet: bool,
+}
+
+/// Runs `rgfacl suite`: the learners on the homicidal chauffeur and guarding a territory,
+/// scored as ratios to the value (docs/suite.md).
+pub fn run_suite_cmd(args: SuiteArgs) -> Result<()> {
+    use rgfacl_experiment::suite::{markdown, run_suite, SuiteSettings};
+    let settings = SuiteSettings {
+        trials: args.trials,
+        episodes: args.episodes,
+        eval_starts: args.eval_starts,
+        seed: args.seed,
+        chauffeur_level: args.level.clone(),
+    };
+    let quiet = args.quiet;
+    let table = run_suite(&settings, |line| {
+        if !quiet {
+            eprintln!("rgfacl suite: {line}");
+        }
+    })?;
+    let md = markdown(&table);
+    print!("{md}");
+    if let Some(p) = &args.out {
+        write_text(p, &md)?;
+    }
+    if let Some(p) = &args.json {
+        let text = serde_json::to_string_pretty(&table)?;
+        write_text(p, &text)?;
+    }
+    Ok(())
+}
+
+fn write_text(p: &std::path::Path, text: &str) -> Result<()> {
+    use std::io::Write;
+    pe_sim::output::write_atomic(p, |w| {
+        w.write_all(text.as_bytes())
+            .map_err(|source| pe_sim::output::OutputError::Io {
+                path: p.to_path_buf(),
+                source,
+            })
+    })
+    .map_err(|e| anyhow!("{e}"))
+}

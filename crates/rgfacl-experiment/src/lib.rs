@@ -50,6 +50,7 @@ pub mod results;
 pub mod run_config;
 pub mod runner;
 pub mod strategy_name;
+pub mod suite;
 pub mod summary;
 pub mod sweep;
 pub mod train;
