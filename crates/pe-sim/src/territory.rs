@@ -9,7 +9,9 @@
 //! $\rho_T = 0$). The game ends when the defender comes within the capture radius $l$ of the
 //! invader, or when the invader reaches the territory, or after `max_steps` samples. The payoff
 //! (the invader's cost, the defender's gain) is the distance from the invader to the territory at
-//! the end, $P = \max(0, |I - T| - \rho_T)$: 0 when the invader reaches it. Whether the
+//! the end, $P = \max(0, |I - T| - \rho_T)$: 0 when the invader reaches it. Capture is tested
+//! continuously (both run straight over a sample, so the closest approach is exact); a
+//! capturing sample stops both at the moment of capture. Whether the
 //! Schwartz group's papers use a disc, a line or a region is not checked here; a disc keeps the
 //! closed-form value (`pe-value`'s `territory` module) bounded for equal speeds.
 //!
@@ -240,12 +242,41 @@ impl TerritoryGame {
         let before = self.payoff();
         let h = self.cfg.dt;
         if !self.is_over() {
+            let (d0, i0) = (self.defender, self.invader);
             let (s, c) = math::sin_cos(phi_d);
-            self.defender.0 += self.cfg.defender_speed * h * c;
-            self.defender.1 += self.cfg.defender_speed * h * s;
+            let vd = (
+                self.cfg.defender_speed * h * c,
+                self.cfg.defender_speed * h * s,
+            );
             let (s, c) = math::sin_cos(phi_i);
-            self.invader.0 += self.cfg.invader_speed * h * c;
-            self.invader.1 += self.cfg.invader_speed * h * s;
+            let vi = (
+                self.cfg.invader_speed * h * c,
+                self.cfg.invader_speed * h * s,
+            );
+            // Both run straight over the sample, so their separation is linear in time: capture
+            // is tested at its closest approach, not only at the sample's end (an invader could
+            // otherwise pass through the defender between samples).
+            let r0 = (i0.0 - d0.0, i0.1 - d0.1);
+            let dr = (vi.0 - vd.0, vi.1 - vd.1);
+            let dd = dr.0 * dr.0 + dr.1 * dr.1;
+            let mut t = if dd > 0.0 {
+                (-(r0.0 * dr.0 + r0.1 * dr.1) / dd).clamp(0.0, 1.0)
+            } else {
+                1.0
+            };
+            if math::hypot(r0.0 + t * dr.0, r0.1 + t * dr.1) > self.cfg.capture_radius {
+                t = 1.0;
+            } else {
+                // The first time within the capture radius: |r0 + t dr| = l.
+                let b = r0.0 * dr.0 + r0.1 * dr.1;
+                let c0 = r0.0 * r0.0 + r0.1 * r0.1 - self.cfg.capture_radius.powi(2);
+                let disc = (b * b - dd * c0).max(0.0);
+                if dd > 0.0 {
+                    t = ((-b - disc.sqrt()) / dd).clamp(0.0, t);
+                }
+            }
+            self.defender = (d0.0 + t * vd.0, d0.1 + t * vd.1);
+            self.invader = (i0.0 + t * vi.0, i0.1 + t * vi.1);
             self.steps += 1;
         }
         let payoff = self.payoff();
@@ -300,7 +331,8 @@ impl TerritoryGame {
     }
     /// Whether the defender is within $l$ (and the invader had not reached the territory).
     pub fn is_captured(&self) -> bool {
-        self.distance() <= self.cfg.capture_radius && !self.has_reached()
+        // The relative tolerance keeps a capture placed exactly on the circle by `step`.
+        self.distance() <= self.cfg.capture_radius * (1.0 + 1e-9) && !self.has_reached()
     }
     /// Whether the invader is in the territory.
     pub fn has_reached(&self) -> bool {
@@ -489,6 +521,19 @@ mod tests {
         )
         .unwrap();
         assert!(r.captured && (r.payoff - 1.5).abs() < 0.1, "{r:?}");
+    }
+
+    #[test]
+    fn an_invader_cannot_pass_through_the_defender_between_samples() {
+        let cfg = TerritoryConfig {
+            dt: 0.5,
+            ..TerritoryConfig::default()
+        };
+        // Head-on at 2 m/s closing, 0.5 s samples: 1 m per sample, capture radius 0.05 m.
+        let mut g = TerritoryGame::new(&cfg, (-1.0, 0.0), (-1.7, 0.0)).unwrap();
+        let out = g.step(std::f64::consts::PI, 0.0).unwrap();
+        assert!(out.captured, "{out:?}");
+        assert!((g.distance() - 0.05).abs() < 1e-9, "{}", g.distance());
     }
 
     #[test]

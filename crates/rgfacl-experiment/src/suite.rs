@@ -264,14 +264,16 @@ pub struct SuiteRow {
     pub game: &'static str,
     /// The role learned.
     pub role: Role,
-    /// The algorithm.
-    pub algorithm: Algorithm,
-    /// Per-trial scores (mean ratio to the value over the evaluation starts).
+    /// `RGFACL`, `QLFIS`, `FACL`, or a reference player: `optimal` (the value's own player in
+    /// the learner's seat) or the fixed strategy named.
+    pub learner: String,
+    /// Per-trial scores (mean ratio to the value over the evaluation starts); one for a
+    /// reference player (deterministic).
     pub scores: Vec<f64>,
     /// Mean score.
     pub mean: f64,
-    /// 95% confidence interval of the mean (Student t).
-    pub ci95: (f64, f64),
+    /// 95% confidence interval of the mean (Student t); `None` for a reference player.
+    pub ci95: Option<(f64, f64)>,
     /// Two-sided p-value of the paired t test against RGFACL on the same trials (`None` for
     /// RGFACL itself, or where the differences are all equal).
     pub p_vs_rgfacl: Option<f64>,
@@ -316,6 +318,92 @@ fn make_env(
             }
         }
     })
+}
+
+/// A reference player in the learner's seat.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Reference {
+    /// The value's own optimal player.
+    Optimal,
+    /// The literature's fixed strategy: pure pursuit or radial flight (the chauffeur), pure
+    /// pursuit or a straight run (the territory).
+    Fixed,
+}
+
+/// The reference player's action in the learner's units (the car's turn, the evader's heading
+/// relative to the car, a heading).
+fn reference_action(env: &SuiteEnv, reference: Reference) -> f64 {
+    use pe_sim::chauffeur::{ChauffeurEvader, ChauffeurPursuer};
+    use pe_sim::territory::{Defender, Invader};
+    match (env, reference) {
+        (SuiteEnv::Chauffeur { value, game, role }, r) => match (role, r) {
+            (Role::Pursuer, Reference::Optimal) => value.pursuer_turn(game),
+            (Role::Pursuer, Reference::Fixed) => ChauffeurPursuer::PurePursuit.turn(game),
+            (Role::Evader, r) => {
+                let phi = if r == Reference::Optimal {
+                    value.evader_heading(game)
+                } else {
+                    ChauffeurEvader::Radial.heading(game)
+                };
+                pe_sim::dynamics::wrap_angle(phi - game.pursuer().theta)
+            }
+        },
+        (SuiteEnv::Territory { game, role }, r) => match (role, r) {
+            (Role::Pursuer, Reference::Optimal) => optimal_defender(game),
+            (Role::Pursuer, Reference::Fixed) => Defender::PurePursuit.heading(game),
+            (Role::Evader, Reference::Optimal) => optimal_invader(game),
+            (Role::Evader, Reference::Fixed) => Invader::Straight.heading(game),
+        },
+    }
+}
+
+/// The reference player's name and mean ratio over the evaluation starts.
+fn reference_score(
+    env: &mut SuiteEnv,
+    reference: Reference,
+    eval_seeds: &[u64],
+) -> Result<(&'static str, f64), String> {
+    let name = match (&*env, reference) {
+        (_, Reference::Optimal) => "optimal",
+        (
+            SuiteEnv::Chauffeur {
+                role: Role::Pursuer,
+                ..
+            },
+            _,
+        ) => "pure pursuit",
+        (SuiteEnv::Chauffeur { .. }, _) => "radial flight",
+        (
+            SuiteEnv::Territory {
+                role: Role::Pursuer,
+                ..
+            },
+            _,
+        ) => "pure pursuit",
+        (SuiteEnv::Territory { .. }, _) => "straight run",
+    };
+    let mut obs = vec![
+        0.0;
+        if matches!(env, SuiteEnv::Chauffeur { .. }) {
+            2
+        } else {
+            4
+        }
+    ];
+    let mut total = 0.0;
+    for &s in eval_seeds {
+        env.reset(s, &mut obs)?;
+        let v = env.value();
+        loop {
+            let a = reference_action(env, reference);
+            let o = env.step(&[a], &mut obs)?;
+            if o.terminated || o.truncated {
+                break;
+            }
+        }
+        total += env.ratio(v);
+    }
+    Ok((name, total / eval_seeds.len() as f64))
 }
 
 /// One trial: train a learner, return its mean ratio over the evaluation starts.
@@ -394,17 +482,31 @@ pub fn run_suite(
                 let row = SuiteRow {
                     game,
                     role,
-                    algorithm,
+                    learner: format!("{algorithm:?}").to_uppercase(),
                     mean: mi.mean,
-                    ci95: (mi.interval.lo, mi.interval.hi),
+                    ci95: Some((mi.interval.lo, mi.interval.hi)),
                     scores,
                     p_vs_rgfacl,
                 };
                 progress(&format!(
-                    "{game} {role:?} {algorithm:?}: mean ratio {:.3}",
-                    row.mean
+                    "{game} {role:?} {}: mean ratio {:.3}",
+                    row.learner, row.mean
                 ));
                 block.push(row);
+            }
+            for reference in [Reference::Optimal, Reference::Fixed] {
+                let mut env = make_env(game, role, &value).map_err(SuiteRunError::Run)?;
+                let (name, score) = reference_score(&mut env, reference, &eval_seeds)
+                    .map_err(SuiteRunError::Run)?;
+                block.push(SuiteRow {
+                    game,
+                    role,
+                    learner: name.into(),
+                    mean: score,
+                    ci95: None,
+                    scores: vec![score],
+                    p_vs_rgfacl: None,
+                });
             }
             rows.extend(block);
         }
@@ -421,6 +523,10 @@ pub fn markdown(t: &SuiteTable) -> String {
         "| game | role | algorithm | mean ratio to the value | 95% CI | paired t vs RGFACL (p) |\n|---|---|---|---|---|---|\n",
     );
     for r in &t.rows {
+        let ci = r
+            .ci95
+            .map(|(lo, hi)| format!("[{lo:.3}, {hi:.3}]"))
+            .unwrap_or_else(|| "(reference)".into());
         let role = match (r.game, r.role) {
             ("homicidal_chauffeur", Role::Pursuer) => "pursuer",
             ("homicidal_chauffeur", Role::Evader) => "evader",
@@ -428,12 +534,10 @@ pub fn markdown(t: &SuiteTable) -> String {
             (_, Role::Evader) => "invader",
         };
         s.push_str(&format!(
-            "| {} | {role} | {:?} | {:.3} | [{:.3}, {:.3}] | {} |\n",
+            "| {} | {role} | {} | {:.3} | {ci} | {} |\n",
             r.game,
-            r.algorithm,
+            r.learner,
             r.mean,
-            r.ci95.0,
-            r.ci95.1,
             r.p_vs_rgfacl
                 .map(|p| format!("{p:.3}"))
                 .unwrap_or_else(|| "-".into())
@@ -455,13 +559,22 @@ mod tests {
             ..SuiteSettings::default()
         };
         let t = run_suite(&settings, |_| {}).unwrap();
-        assert_eq!(t.rows.len(), 12);
+        assert_eq!(t.rows.len(), 20);
         for r in &t.rows {
-            assert_eq!(r.scores.len(), 2);
+            let n = if r.ci95.is_some() { 2 } else { 1 };
+            assert_eq!(r.scores.len(), n);
             assert!(r.scores.iter().all(|s| s.is_finite() && *s >= 0.0), "{r:?}");
         }
         let md = markdown(&t);
-        assert_eq!(md.lines().count(), 14);
+        assert_eq!(md.lines().count(), 22);
+        // The optimal player in the territory's seats scores about 1 by construction.
+        for r in t
+            .rows
+            .iter()
+            .filter(|r| r.learner == "optimal" && r.game == "guarding_territory")
+        {
+            assert!((r.mean - 1.0).abs() < 0.1, "{r:?}");
+        }
         let bad = SuiteSettings {
             trials: 1,
             ..settings
