@@ -520,7 +520,7 @@ pub fn run_suite(
 /// The table as markdown.
 pub fn markdown(t: &SuiteTable) -> String {
     let mut s = String::from(
-        "| game | role | algorithm | mean ratio to the value | 95% CI | paired t vs RGFACL (p) |\n|---|---|---|---|---|---|\n",
+        "| game | role | learner | mean ratio to the value | 95% CI | paired t vs RGFACL (p) |\n|---|---|---|---|---|---|\n",
     );
     for r in &t.rows {
         let ci = r
