@@ -71,11 +71,9 @@ enum Command {
     Eval(EvalArgs),
     /// Write a saved controller's actor (or critic) as a fuzzylite FLL file.
     Export(ExportArgs),
-    /// The game's value (the capture time under optimal play) of two poses (docs/optimal.md);
-    /// `--game homicidal-chauffeur|guarding-territory` for the suite's other games (docs/suite.md).
+    /// The game's value (the capture time under optimal play) of two poses (docs/optimal.md).
     Value(suite::ValueCmd),
-    /// The learners on the homicidal chauffeur and guarding a territory, scored as ratios to
-    /// the value (docs/suite.md).
+    /// The learners on the suite's other games, scored as ratios to the value (docs/suite.md).
     Suite(suite::SuiteArgs),
     /// Solve and cache the value and best-response grids, or print the yardstick table.
     Optimal(optimal::OptimalArgs),
