@@ -5,8 +5,9 @@ use std::path::Path;
 
 use serde::Serialize;
 
+use crate::level::GridLevel;
 use crate::solve::{Opponent, SolveSpec};
-use crate::store::load_or_solve;
+use crate::store::{load_or_solve, StoreError};
 use crate::value::ValueGrid;
 use pe_sim::config::CheckedGameConfig;
 use pe_sim::dynamics::CarState;
@@ -15,49 +16,87 @@ use pe_sim::dynamics::CarState;
 const MAX_COORD: f64 = 1e4;
 const MAX_HEADING: f64 = 1e3;
 
+/// A pose that is not three finite numbers within range.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PoseError {
+    /// Not three numbers.
+    #[error("{what} must be three numbers x, y, theta, found {found}")]
+    Count {
+        /// Which pose (`--pursuer`, `pursuer`).
+        what: String,
+        /// How many numbers were given.
+        found: usize,
+    },
+    /// A number is NaN or infinite.
+    #[error("{what} must be finite numbers, found {values:?}")]
+    NotFinite {
+        /// Which pose.
+        what: String,
+        /// The numbers given.
+        values: Vec<f64>,
+    },
+    /// A coordinate beyond 10 km or a heading beyond 1000 rad.
+    #[error("{what} must have |x|, |y| <= 10000 m and |theta| <= 1000 rad, found {values:?}")]
+    TooLarge {
+        /// Which pose.
+        what: String,
+        /// The numbers given.
+        values: Vec<f64>,
+    },
+    /// Text that is not three numbers separated by commas.
+    #[error("{what} must be X,Y,THETA (three numbers separated by commas), found `{text}`")]
+    Parse {
+        /// Which pose.
+        what: String,
+        /// The text given.
+        text: String,
+    },
+}
+
+/// Two poses farther apart than the solved domain.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("the robots are {distance:.3} m apart, beyond the solved domain (distance <= {r_max} m)")]
+pub struct DomainError {
+    /// Their distance (m).
+    pub distance: f64,
+    /// The domain's outer radius (m).
+    pub r_max: f64,
+}
+
 /// Checks one pose given as three numbers `[x, y, theta]`.
-pub fn check_pose(what: &str, v: &[f64]) -> Result<CarState, String> {
+pub fn check_pose(what: &str, v: &[f64]) -> Result<CarState, PoseError> {
     if v.len() != 3 {
-        return Err(format!(
-            "{what} must be three numbers x, y, theta, found {}",
-            v.len()
-        ));
+        return Err(PoseError::Count {
+            what: what.into(),
+            found: v.len(),
+        });
     }
     if !v.iter().all(|x| x.is_finite()) {
-        return Err(format!("{what} must be finite numbers, found {v:?}"));
+        return Err(PoseError::NotFinite {
+            what: what.into(),
+            values: v.to_vec(),
+        });
     }
     if v[0].abs() > MAX_COORD || v[1].abs() > MAX_COORD || v[2].abs() > MAX_HEADING {
-        return Err(format!(
-            "{what} must have |x|, |y| <= 10000 m and |theta| <= 1000 rad, found {v:?}"
-        ));
+        return Err(PoseError::TooLarge {
+            what: what.into(),
+            values: v.to_vec(),
+        });
     }
     Ok(CarState::new(v[0], v[1], v[2]))
 }
 
 /// Parses `X,Y,TH` (three finite numbers separated by commas).
-pub fn parse_pose(what: &str, s: &str) -> Result<CarState, String> {
+pub fn parse_pose(what: &str, s: &str) -> Result<CarState, PoseError> {
     let parts: Vec<&str> = s.split(',').collect();
     let mut v = Vec::with_capacity(3);
     for p in &parts {
-        v.push(p.trim().parse::<f64>().map_err(|_| {
-            format!("{what} must be X,Y,THETA (three numbers separated by commas), found `{s}`")
+        v.push(p.trim().parse::<f64>().map_err(|_| PoseError::Parse {
+            what: what.into(),
+            text: s.into(),
         })?);
     }
     check_pose(what, &v)
-}
-
-/// The grid of a level name: `0` coarse (the default), `1` medium, `2` fine (all covering the
-/// paper's starts, 18 m), or `ci`, the 3 m test grid.
-pub fn spec_of(level: &str) -> Result<SolveSpec, String> {
-    match level.trim() {
-        "0" => Ok(SolveSpec::paper(0)),
-        "1" => Ok(SolveSpec::paper(1)),
-        "2" => Ok(SolveSpec::paper(2)),
-        "ci" => Ok(SolveSpec::ci()),
-        other => Err(format!(
-            "level must be 0 (coarse), 1 (medium), 2 (fine) or ci (the 3 m test grid), found `{other}`"
-        )),
-    }
 }
 
 /// The two grids of the game's value: the upper value (the pursuer chooses first within a
@@ -67,12 +106,9 @@ pub fn value_grids(
     spec: &SolveSpec,
     dir: Option<&Path>,
     progress: &mut dyn FnMut(&str, usize, f64) -> bool,
-) -> Result<[ValueGrid; 2], String> {
+) -> Result<[ValueGrid; 2], StoreError> {
     let spec = *spec;
-    let lower = SolveSpec {
-        evader_first: true,
-        ..spec
-    };
+    let lower = spec.lower();
     let (up, _) = load_or_solve(dir, cfg, &spec, Opponent::Optimal, &mut |k, r| {
         progress("upper value", k, r)
     })?;
@@ -83,13 +119,11 @@ pub fn value_grids(
 }
 
 /// `Ok` if the poses are no farther apart than the domain of `spec` (checked before solving).
-pub fn check_domain(spec: &SolveSpec, p: &CarState, e: &CarState) -> Result<(), String> {
+pub fn check_domain(spec: &SolveSpec, p: &CarState, e: &CarState) -> Result<(), DomainError> {
     let d = rgfacl_math::hypot(e.x - p.x, e.y - p.y);
     let r_max = spec.resolution.r_max;
     if d > r_max {
-        Err(format!(
-            "the robots are {d:.3} m apart, beyond the solved domain (distance <= {r_max} m)"
-        ))
+        Err(DomainError { distance: d, r_max })
     } else {
         Ok(())
     }
@@ -108,7 +142,7 @@ pub struct ValueReport {
     /// Distance between the robots (m).
     pub distance: f64,
     /// Grid level used.
-    pub level: String,
+    pub level: GridLevel,
     /// Outer radius of the solved domain (m).
     pub r_max: f64,
 }
@@ -117,10 +151,10 @@ pub struct ValueReport {
 /// domain are refused.
 pub fn value_of(
     grids: &[ValueGrid; 2],
-    level: &str,
+    level: GridLevel,
     p: &CarState,
     e: &CarState,
-) -> Result<ValueReport, String> {
+) -> Result<ValueReport, DomainError> {
     let cfg = &grids[0].config;
     check_domain(&grids[0].spec, p, e)?;
     let d = rgfacl_math::hypot(e.x - p.x, e.y - p.y);
@@ -132,7 +166,7 @@ pub fn value_of(
         straight_chase_bound: ((d - cfg.capture_radius) / (cfg.pursuer.speed - cfg.evader.speed))
             .max(0.0),
         distance: d,
-        level: level.to_string(),
+        level,
         r_max,
     })
 }
@@ -151,9 +185,7 @@ mod tests {
             "", "1,2", "1,2,3,4", "a,b,c", "nan,0,0", "0,inf,0", "1e5,0,0", "0,0,2e3", "1;2;3",
         ] {
             let e = parse_pose("pursuer", bad).unwrap_err();
-            assert!(e.starts_with("pursuer must"), "{bad:?}: {e}");
+            assert!(e.to_string().starts_with("pursuer must"), "{bad:?}: {e}");
         }
-        assert!(spec_of("3").is_err() && spec_of("-1").is_err() && spec_of("").is_err());
-        assert_eq!(spec_of("2"), Ok(SolveSpec::paper(2)));
     }
 }

@@ -3,19 +3,43 @@
 
 use pe_sim::game::Side;
 
+use crate::level::LevelError;
+use crate::solve::Opponent;
+use crate::store::StoreError;
+
 /// An optimal player's setup error; every message is one line naming the problem.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum OptimalError {
     /// Not one of the levels `0`, `1`, `2`, `ci`.
     #[error("optimal_level: {0}")]
-    Level(String),
-    /// Solving, caching or reading a grid failed, or the grid is for another game.
-    #[error("the optimal {side}'s grid: {message}")]
+    Level(#[from] LevelError),
+    /// Solving, caching or reading a grid failed.
+    #[error("the optimal {side}'s grid: {source}")]
     Grid {
         /// The side the grid was for.
         side: Side,
         /// What went wrong.
-        message: String,
+        source: StoreError,
+    },
+    /// The grid was solved for another game configuration than the one played.
+    #[error(
+        "the optimal {side}'s grid: the optimal player's grid was solved for a different game \
+         configuration"
+    )]
+    OtherGame {
+        /// The side asked for.
+        side: Side,
+    },
+    /// The optimal evader was given a best-response grid.
+    #[error(
+        "the optimal {side}'s grid: the optimal evader needs the game's value grid, not the best \
+         response to `{opponent}`"
+    )]
+    NotTheValue {
+        /// The side asked for.
+        side: Side,
+        /// The grid's opponent.
+        opponent: Opponent,
     },
     /// The robots start farther apart than the grid covers.
     #[error(

@@ -28,34 +28,56 @@ pub struct Resolution {
     pub n_psi: usize,
 }
 
+/// Why a [`Resolution`] is not usable.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum GridError {
+    /// `dr0`, `growth` or `r_max` is not a finite number > 0.
+    #[error("`{name}` must be a finite number > 0, found {found}")]
+    NotPositive {
+        /// The field.
+        name: &'static str,
+        /// Its value.
+        found: f64,
+    },
+    /// The domain ends within two radial steps of the capture circle.
+    #[error("`r_max` must exceed the capture radius by two radial steps, found {r_max}")]
+    RMaxTooSmall {
+        /// The outer radius given (m).
+        r_max: f64,
+    },
+    /// Fewer than 8 bearing or heading nodes.
+    #[error("`n_bearing` and `n_psi` must be at least 8")]
+    TooFewAngles,
+    /// More than $2^{26}$ nodes.
+    #[error("the grid would have {nodes} nodes (limit 2^26)")]
+    TooManyNodes {
+        /// The node count the resolution gives.
+        nodes: usize,
+    },
+}
+
 impl Resolution {
     /// Checks the numbers: finite and positive, at least 8 nodes per angle, at most
     /// $2^{26}$ nodes in all.
-    pub fn validate(&self, capture_radius: f64) -> Result<(), String> {
+    pub fn validate(&self, capture_radius: f64) -> Result<(), GridError> {
         for (name, v) in [
             ("dr0", self.dr0),
             ("growth", self.growth),
             ("r_max", self.r_max),
         ] {
             if !(v.is_finite() && v > 0.0) {
-                return Err(format!("`{name}` must be a finite number > 0, found {v}"));
+                return Err(GridError::NotPositive { name, found: v });
             }
         }
         if self.r_max <= capture_radius + 2.0 * self.dr0 {
-            return Err(format!(
-                "`r_max` must exceed the capture radius by two radial steps, found {}",
-                self.r_max
-            ));
+            return Err(GridError::RMaxTooSmall { r_max: self.r_max });
         }
         if self.n_bearing < 8 || self.n_psi < 8 {
-            return Err("`n_bearing` and `n_psi` must be at least 8".into());
+            return Err(GridError::TooFewAngles);
         }
         let g = PolarGrid::new(*self, capture_radius);
         if g.len() > 1 << 26 {
-            return Err(format!(
-                "the grid would have {} nodes (limit 2^26)",
-                g.len()
-            ));
+            return Err(GridError::TooManyNodes { nodes: g.len() });
         }
         Ok(())
     }

@@ -15,6 +15,7 @@
 pub mod api;
 pub mod error;
 pub mod grid;
+pub mod level;
 pub mod model;
 pub mod player;
 pub mod solve;
@@ -23,7 +24,8 @@ pub mod value;
 pub mod yardstick;
 
 pub use error::OptimalError;
-pub use grid::{PolarGrid, Resolution};
+pub use grid::{GridError, PolarGrid, Resolution};
+pub use level::{GridLevel, LevelError};
 pub use model::{Next, Relative, RelativeModel};
 pub use player::OptimalPlayer;
 pub use solve::{solve, Opponent, SolveSpec, SolveStats};

@@ -1,7 +1,7 @@
 //! The optimal strategies as players: steer by one-step lookahead on a solved grid.
 //!
 //! [`OptimalPlayer::load`] builds the player of one side at a grid level (`0`, `1`, `2`, `ci`),
-//! reading its grid from the cache or solving it there first (see [`super::store`]): the
+//! reading its grid from the cache or solving it there first (see [`crate::store`]): the
 //! pursuer steers on the upper-value grid, the evader on the lower-value grid.
 //!
 //! **The domain.** A grid covers distances up to its outer radius `r_max` (18 m at levels 0-2,
@@ -13,10 +13,10 @@
 use std::path::Path;
 use std::sync::Arc;
 
-use crate::api::spec_of;
 use crate::error::OptimalError;
+use crate::level::GridLevel;
 use crate::model::Relative;
-use crate::solve::{Opponent, SolveSpec};
+use crate::solve::Opponent;
 use crate::store::load_or_solve;
 use crate::value::ValueGrid;
 use pe_sim::config::CheckedGameConfig;
@@ -48,20 +48,15 @@ impl OptimalPlayer {
     pub fn load(
         cfg: &CheckedGameConfig,
         side: Side,
-        level: &str,
+        level: GridLevel,
         dir: Option<&Path>,
         progress: &mut dyn FnMut(usize, f64) -> bool,
     ) -> Result<Self, OptimalError> {
-        let spec = spec_of(level).map_err(OptimalError::Level)?;
-        let spec = SolveSpec {
-            evader_first: side == Side::Evader,
-            ..spec
-        };
-        let grid_err = |message: String| OptimalError::Grid { side, message };
-        let (grid, _) =
-            load_or_solve(dir, cfg, &spec, Opponent::Optimal, progress).map_err(grid_err)?;
+        let spec = level.spec().for_side(side);
+        let (grid, _) = load_or_solve(dir, cfg, &spec, Opponent::Optimal, progress)
+            .map_err(|source| OptimalError::Grid { side, source })?;
         let player = OptimalPlayer::new(Arc::new(grid));
-        player.check_game(cfg, side).map_err(grid_err)?;
+        player.check_game(cfg, side)?;
         Ok(player)
     }
 
@@ -97,23 +92,24 @@ impl OptimalPlayer {
     /// [`Self::check_distance`] before any grid is loaded or solved: `Ok` if the grid of
     /// `level` covers robots `distance` apart.
     pub fn level_covers(
-        level: &str,
+        level: GridLevel,
         side: Side,
         distance: f64,
         what: &str,
     ) -> Result<(), OptimalError> {
-        let spec = spec_of(level).map_err(OptimalError::Level)?;
-        covers(level.trim(), spec.resolution.r_max, side, distance, what)
+        covers(
+            level.name(),
+            level.spec().resolution.r_max,
+            side,
+            distance,
+            what,
+        )
     }
 
     /// The grid's level name (`0`, `1`, `2`, `ci`), or `custom`.
     pub fn level(&self) -> String {
-        let mut spec = self.grid.spec;
-        spec.evader_first = false;
-        ["0", "1", "2", "ci"]
-            .into_iter()
-            .find(|l| spec_of(l).is_ok_and(|s| s == spec))
-            .unwrap_or("custom")
+        GridLevel::of_spec(&self.grid.spec)
+            .map_or("custom", GridLevel::name)
             .to_string()
     }
 
@@ -124,17 +120,19 @@ impl OptimalPlayer {
 
     /// `Ok` if this player can steer `side` in games of `cfg`: the grid was solved for `cfg`,
     /// and for the evader it is the game's value (not a best response).
-    pub fn check_game(&self, cfg: &pe_sim::config::GameConfig, side: Side) -> Result<(), String> {
+    pub fn check_game(
+        &self,
+        cfg: &pe_sim::config::GameConfig,
+        side: Side,
+    ) -> Result<(), OptimalError> {
         if !same_game(&self.grid.config, cfg) {
-            return Err(
-                "the optimal player's grid was solved for a different game configuration".into(),
-            );
+            return Err(OptimalError::OtherGame { side });
         }
         if side == Side::Evader && self.grid.opponent != Opponent::Optimal {
-            return Err(format!(
-                "the optimal evader needs the game's value grid, not the best response to `{}`",
-                self.grid.opponent
-            ));
+            return Err(OptimalError::NotTheValue {
+                side,
+                opponent: self.grid.opponent,
+            });
         }
         Ok(())
     }

@@ -22,7 +22,7 @@ use std::time::Instant;
 
 use serde::{Deserialize, Serialize};
 
-use crate::grid::{PolarGrid, Resolution};
+use crate::grid::{GridError, PolarGrid, Resolution};
 use crate::model::{trig, Next, Relative, RelativeModel};
 use crate::value::ValueGrid;
 use pe_sim::config::CheckedGameConfig;
@@ -123,26 +123,46 @@ impl SolveSpec {
     }
 
     /// Checks the numbers.
-    pub fn validate(&self, cfg: &CheckedGameConfig) -> Result<(), String> {
+    pub fn validate(&self, cfg: &CheckedGameConfig) -> Result<(), SolveError> {
         self.resolution.validate(cfg.capture_radius)?;
         for (name, n) in [
             ("pursuer_controls", self.pursuer_controls),
             ("evader_controls", self.evader_controls),
         ] {
             if n < 3 || n % 2 == 0 || n > 41 {
-                return Err(format!("`{name}` must be odd and in 3..=41, found {n}"));
+                return Err(SolveError::Controls { name, found: n });
             }
         }
-        if !(self.tolerance.is_finite() && self.tolerance > 0.0) {
-            return Err(format!("`tolerance` must be > 0, found {}", self.tolerance));
-        }
-        if !(self.v_cap.is_finite() && self.v_cap > 0.0) {
-            return Err(format!("`v_cap` must be > 0, found {}", self.v_cap));
+        for (name, v) in [("tolerance", self.tolerance), ("v_cap", self.v_cap)] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(SolveError::NotPositive { name, found: v });
+            }
         }
         if cfg.pursuer.speed <= cfg.evader.speed {
-            return Err("the solver needs a pursuer faster than the evader".into());
+            return Err(SolveError::SlowPursuer);
         }
         Ok(())
+    }
+
+    /// The same grid for the *lower* value: the evader chooses first within a sample
+    /// (max-min). What the optimal evader plays on, and the second grid of `rgfacl value`.
+    pub fn lower(self) -> Self {
+        SolveSpec {
+            evader_first: true,
+            ..self
+        }
+    }
+
+    /// The spec the optimal player of `side` steers by: the upper value for the pursuer, the
+    /// lower value ([`SolveSpec::lower`]) for the evader.
+    pub fn for_side(self, side: pe_sim::game::Side) -> Self {
+        match side {
+            pe_sim::game::Side::Pursuer => SolveSpec {
+                evader_first: false,
+                ..self
+            },
+            pe_sim::game::Side::Evader => self.lower(),
+        }
     }
 }
 
@@ -209,7 +229,7 @@ pub fn solve(
     spec: &SolveSpec,
     opponent: Opponent,
     progress: &mut dyn FnMut(usize, f64) -> bool,
-) -> Result<ValueGrid, String> {
+) -> Result<ValueGrid, SolveError> {
     solve_from(cfg, spec, opponent, None, progress)
 }
 
@@ -221,7 +241,7 @@ pub fn sweep_change(
     spec: &SolveSpec,
     opponent: Opponent,
     values: Vec<f64>,
-) -> Result<f64, String> {
+) -> Result<f64, SolveError> {
     let one = SolveSpec {
         max_sweeps: 1,
         ..*spec
@@ -233,83 +253,160 @@ pub fn sweep_change(
     )
 }
 
-fn solve_from(
-    cfg: &CheckedGameConfig,
-    spec: &SolveSpec,
+/// Why a grid could not be solved.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SolveError {
+    /// The grid's resolution is not usable ([`Resolution::validate`]).
+    #[error(transparent)]
+    Grid(#[from] GridError),
+    /// A control count is even, below 3 or above 41.
+    #[error("`{name}` must be odd and in 3..=41, found {found}")]
+    Controls {
+        /// `pursuer_controls` or `evader_controls`.
+        name: &'static str,
+        /// The count given.
+        found: usize,
+    },
+    /// A positive number of the spec (`tolerance`, `v_cap`) is not.
+    #[error("`{name}` must be > 0, found {found}")]
+    NotPositive {
+        /// `tolerance` or `v_cap`.
+        name: &'static str,
+        /// The number given.
+        found: f64,
+    },
+    /// The evader is at least as fast as the pursuer: there is no finite capture time to solve for.
+    #[error("the solver needs a pursuer faster than the evader")]
+    SlowPursuer,
+    /// The fixed law cannot steer the evader.
+    #[error("{0}")]
+    Law(String),
+    /// Initial values of another length than the grid's node count.
+    #[error("{found} values for a grid of {nodes} nodes")]
+    Values {
+        /// Values given.
+        found: usize,
+        /// Nodes of the grid.
+        nodes: usize,
+    },
+}
+
+/// What every sweep reads: the grid, its nodes as relative states, both sides' controls and
+/// the moves they give (each computed once, before the first sweep).
+struct Problem<'a> {
+    cfg: &'a CheckedGameConfig,
+    spec: &'a SolveSpec,
     opponent: Opponent,
-    init: Option<Vec<f64>>,
-    progress: &mut dyn FnMut(usize, f64) -> bool,
-) -> Result<ValueGrid, String> {
-    spec.validate(cfg)?;
-    if let Opponent::Law(s) = opponent {
-        s.check_side(pe_sim::game::Side::Evader)
-            .map_err(|e| e.to_string())?;
-    }
-    let start = Instant::now();
-    let model = RelativeModel::new(cfg);
-    let grid = PolarGrid::new(spec.resolution, cfg.capture_radius);
-    let (nb, np) = (spec.resolution.n_bearing, spec.resolution.n_psi);
-    let dt = cfg.dt;
-    let far_slope = 1.0 / (cfg.pursuer.speed - cfg.evader.speed);
-    let up = controls(cfg.pursuer.max_steer, spec.pursuer_controls);
-    let ue = controls(cfg.evader.max_steer, spec.evader_controls);
-    let p_steps: Vec<(CarState, (f64, f64))> = up
-        .iter()
-        .map(|&u| {
-            let p = model.pursuer_step(u);
-            (p, trig::sin_cos(p.theta))
-        })
-        .collect();
-    let nodes: Vec<Relative> = (0..grid.len())
-        .map(|n| {
-            let (i, j, k) = (n / (nb * np), (n / np) % nb, n % np);
-            Relative::from_polar(grid.r(i), grid.bearing(j), grid.psi(k))
-        })
-        .collect();
-    // The evader's moves from each node: per heading node for the optimal evader, per node for
-    // a fixed law.
-    let e_moves: Vec<CarState> = match opponent {
-        Opponent::Optimal => (0..np)
-            .flat_map(|k| {
-                let psi = nodes[k].psi;
-                let model = &model;
-                ue.iter()
-                    .map(move |&u| model.evader_step_from_origin(psi, u))
-            })
-            .collect(),
-        Opponent::Law(law) => nodes
-            .iter()
-            .map(|s| model.evader_step_from_origin(s.psi, law_steer(cfg, law, s)))
-            .collect(),
-    };
-    let mut v: Vec<f64> = match init {
-        Some(v) if v.len() == grid.len() => v,
-        Some(v) => {
-            return Err(format!(
-                "{} values for a grid of {} nodes",
-                v.len(),
-                grid.len()
-            ))
+    model: RelativeModel,
+    grid: PolarGrid,
+    /// The pursuer's moves from the origin, with the sine and cosine of their headings.
+    p_steps: Vec<(CarState, (f64, f64))>,
+    /// The evader's control count.
+    n_ue: usize,
+    nodes: Vec<Relative>,
+    /// The evader's moves from each node: per heading node for the optimal evader, per node
+    /// for a fixed law.
+    e_moves: Vec<CarState>,
+    far_slope: f64,
+    r_outer: f64,
+}
+
+impl<'a> Problem<'a> {
+    /// Checks the spec and the opponent and computes what the sweeps share.
+    fn new(
+        cfg: &'a CheckedGameConfig,
+        spec: &'a SolveSpec,
+        opponent: Opponent,
+    ) -> Result<Self, SolveError> {
+        spec.validate(cfg)?;
+        if let Opponent::Law(s) = opponent {
+            s.check_side(pe_sim::game::Side::Evader)
+                .map_err(|e| SolveError::Law(e.to_string()))?;
         }
-        None => (0..grid.len())
-            .map(|n| {
-                (grid.r(n / (nb * np)) - cfg.capture_radius)
-                    / (cfg.pursuer.speed + cfg.evader.speed)
+        let model = RelativeModel::new(cfg);
+        let grid = PolarGrid::new(spec.resolution, cfg.capture_radius);
+        let (nb, np) = (spec.resolution.n_bearing, spec.resolution.n_psi);
+        let far_slope = 1.0 / (cfg.pursuer.speed - cfg.evader.speed);
+        let up = controls(cfg.pursuer.max_steer, spec.pursuer_controls);
+        let ue = controls(cfg.evader.max_steer, spec.evader_controls);
+        let p_steps: Vec<(CarState, (f64, f64))> = up
+            .iter()
+            .map(|&u| {
+                let p = model.pursuer_step(u);
+                (p, trig::sin_cos(p.theta))
             })
-            .collect(),
-    };
-    let mut vg = ValueGrid::new(cfg.clone(), *spec, opponent, grid, Vec::new());
-    let r_outer = grid.r_outer();
-    // T + V(next) for node `n`, with the node's own share of the interpolation solved for:
-    // the fixed point of V = T + w V(n) + rest is (T + rest) / (1 - w). That has the same fixed
-    // point as the plain update (it is on the same side of V for every pair of controls) and
-    // converges far faster where a sample moves the state by a small part of a cell.
-    let q = |v: &[f64], n: usize, s: &Relative, p: usize, e: &CarState| -> f64 {
-        match model.combine(s, &p_steps[p].0, p_steps[p].1, e) {
+            .collect();
+        let nodes: Vec<Relative> = (0..grid.len())
+            .map(|n| {
+                let (i, j, k) = (n / (nb * np), (n / np) % nb, n % np);
+                Relative::from_polar(grid.r(i), grid.bearing(j), grid.psi(k))
+            })
+            .collect();
+        let e_moves: Vec<CarState> = match opponent {
+            Opponent::Optimal => (0..np)
+                .flat_map(|k| {
+                    let psi = nodes[k].psi;
+                    let model = &model;
+                    ue.iter()
+                        .map(move |&u| model.evader_step_from_origin(psi, u))
+                })
+                .collect(),
+            Opponent::Law(law) => nodes
+                .iter()
+                .map(|s| model.evader_step_from_origin(s.psi, law_steer(cfg, law, s)))
+                .collect(),
+        };
+        let r_outer = grid.r_outer();
+        Ok(Problem {
+            cfg,
+            spec,
+            opponent,
+            model,
+            grid,
+            p_steps,
+            n_ue: ue.len(),
+            nodes,
+            e_moves,
+            far_slope,
+            r_outer,
+        })
+    }
+
+    /// The first values: `init` if given (of the grid's length), else the straight-approach
+    /// bound $(r - d_c)/(V_p + V_e)$.
+    fn initial_values(&self, init: Option<Vec<f64>>) -> Result<Vec<f64>, SolveError> {
+        let (cfg, grid) = (self.cfg, &self.grid);
+        let (nb, np) = (self.spec.resolution.n_bearing, self.spec.resolution.n_psi);
+        match init {
+            Some(v) if v.len() == grid.len() => Ok(v),
+            Some(v) => Err(SolveError::Values {
+                found: v.len(),
+                nodes: grid.len(),
+            }),
+            None => Ok((0..grid.len())
+                .map(|n| {
+                    (grid.r(n / (nb * np)) - cfg.capture_radius)
+                        / (cfg.pursuer.speed + cfg.evader.speed)
+                })
+                .collect()),
+        }
+    }
+
+    /// T + V(next) for node `n`, pursuer control `p` and evader move `e`, with the node's own
+    /// share of the interpolation solved for: the fixed point of V = T + w V(n) + rest is
+    /// (T + rest) / (1 - w). That has the same fixed point as the plain update (it is on the
+    /// same side of V for every pair of controls) and converges far faster where a sample
+    /// moves the state by a small part of a cell.
+    fn q(&self, v: &[f64], n: usize, s: &Relative, p: usize, e: &CarState) -> f64 {
+        let dt = self.cfg.dt;
+        match self
+            .model
+            .combine(s, &self.p_steps[p].0, self.p_steps[p].1, e)
+        {
             Next::Captured => dt,
             Next::At(s2) => {
                 let r = s2.distance();
-                let st = grid.stencil(r, s2.bearing(), s2.psi);
+                let st = self.grid.stencil(r, s2.bearing(), s2.psi);
                 let mut rest = dt;
                 let mut own = 0.0;
                 for c in 0..8 {
@@ -320,32 +417,71 @@ fn solve_from(
                         rest += st.w[c] * v[m];
                     }
                 }
-                if r > r_outer {
-                    rest += (r - r_outer) * far_slope;
+                if r > self.r_outer {
+                    rest += (r - self.r_outer) * self.far_slope;
                 }
                 if own >= 1.0 - 1e-12 {
-                    spec.v_cap
+                    self.spec.v_cap
                 } else {
-                    (rest / (1.0 - own)).min(spec.v_cap)
+                    (rest / (1.0 - own)).min(self.spec.v_cap)
                 }
             }
         }
-    };
-    let mut sweeps = 0;
-    let mut residual = f64::MAX;
-    let mut quiet = 0;
-    // Within a sweep, `progress` is also asked about every POLL (with the sweeps finished so
-    // far), so that a stop is answered within a fraction of a second on any grid.
-    let mut polled = Instant::now();
-    'sweeps: while sweeps < spec.max_sweeps {
+    }
+
+    /// The discrete Isaacs equation at node `n` (heading node `k`): min over the pursuer of
+    /// max over the evader, or max-min when the evader chooses first, or the min against the
+    /// law's move; capped at `v_cap`.
+    fn node_value(&self, v: &[f64], n: usize, k: usize) -> f64 {
+        let s = &self.nodes[n];
+        let n_up = self.p_steps.len();
+        let moves = &self.e_moves[k * self.n_ue..(k + 1) * self.n_ue];
+        let mut best = f64::INFINITY;
+        if self.spec.evader_first && self.opponent == Opponent::Optimal {
+            best = f64::NEG_INFINITY;
+            for e in moves {
+                let mut least = f64::INFINITY;
+                for p in 0..n_up {
+                    least = least.min(self.q(v, n, s, p, e));
+                    if least <= best {
+                        break;
+                    }
+                }
+                best = best.max(least);
+            }
+        }
+        for p in 0..n_up {
+            if self.spec.evader_first && self.opponent == Opponent::Optimal {
+                break;
+            }
+            let val = match self.opponent {
+                Opponent::Optimal => {
+                    let mut worst = f64::NEG_INFINITY;
+                    for e in moves {
+                        worst = worst.max(self.q(v, n, s, p, e));
+                        if worst >= best {
+                            break;
+                        }
+                    }
+                    worst
+                }
+                Opponent::Law(_) => self.q(v, n, s, p, &self.e_moves[n]),
+            };
+            best = best.min(val);
+        }
+        best.min(self.spec.v_cap)
+    }
+
+    /// One Gauss-Seidel sweep in the radial and bearing order of `sweeps % 4`: the largest
+    /// change, or `None` if `poll` (asked about every [`POLL`]) said stop part-way.
+    fn sweep(&self, v: &mut [f64], sweeps: usize, poll: &mut dyn FnMut() -> bool) -> Option<f64> {
+        let grid = &self.grid;
+        let (nb, np) = (self.spec.resolution.n_bearing, self.spec.resolution.n_psi);
         let order = sweeps % 4;
         let mut change: f64 = 0.0;
         for ii in 0..grid.n_r {
-            if polled.elapsed() >= POLL {
-                polled = Instant::now();
-                if !progress(sweeps, residual) {
-                    break 'sweeps;
-                }
+            if !poll() {
+                return None;
             }
             let i = if order % 2 == 0 {
                 ii
@@ -356,46 +492,45 @@ fn solve_from(
                 let j = if order < 2 { jj } else { nb - 1 - jj };
                 for k in 0..np {
                     let n = grid.index(i, j, k);
-                    let s = &nodes[n];
-                    let mut best = f64::INFINITY;
-                    if spec.evader_first && opponent == Opponent::Optimal {
-                        best = f64::NEG_INFINITY;
-                        for e in &e_moves[k * ue.len()..(k + 1) * ue.len()] {
-                            let mut least = f64::INFINITY;
-                            for p in 0..up.len() {
-                                least = least.min(q(&v, n, s, p, e));
-                                if least <= best {
-                                    break;
-                                }
-                            }
-                            best = best.max(least);
-                        }
-                    }
-                    for p in 0..up.len() {
-                        if spec.evader_first && opponent == Opponent::Optimal {
-                            break;
-                        }
-                        let val = match opponent {
-                            Opponent::Optimal => {
-                                let mut worst = f64::NEG_INFINITY;
-                                for e in &e_moves[k * ue.len()..(k + 1) * ue.len()] {
-                                    worst = worst.max(q(&v, n, s, p, e));
-                                    if worst >= best {
-                                        break;
-                                    }
-                                }
-                                worst
-                            }
-                            Opponent::Law(_) => q(&v, n, s, p, &e_moves[n]),
-                        };
-                        best = best.min(val);
-                    }
-                    let new = best.min(spec.v_cap);
+                    let new = self.node_value(v, n, k);
                     change = change.max((new - v[n]).abs());
                     v[n] = new;
                 }
             }
         }
+        Some(change)
+    }
+}
+
+fn solve_from(
+    cfg: &CheckedGameConfig,
+    spec: &SolveSpec,
+    opponent: Opponent,
+    init: Option<Vec<f64>>,
+    progress: &mut dyn FnMut(usize, f64) -> bool,
+) -> Result<ValueGrid, SolveError> {
+    let start = Instant::now();
+    let problem = Problem::new(cfg, spec, opponent)?;
+    let mut v = problem.initial_values(init)?;
+    let grid = problem.grid;
+    let mut sweeps = 0;
+    let mut residual = f64::MAX;
+    let mut quiet = 0;
+    // Within a sweep, `progress` is also asked about every POLL (with the sweeps finished so
+    // far), so that a stop is answered within a fraction of a second on any grid.
+    let mut polled = Instant::now();
+    while sweeps < spec.max_sweeps {
+        let mut poll = || {
+            if polled.elapsed() >= POLL {
+                polled = Instant::now();
+                progress(sweeps, residual)
+            } else {
+                true
+            }
+        };
+        let Some(change) = problem.sweep(&mut v, sweeps, &mut poll) else {
+            break;
+        };
         sweeps += 1;
         residual = change;
         quiet = if change < spec.tolerance {
@@ -408,7 +543,7 @@ fn solve_from(
             break;
         }
     }
-    vg.values = v;
+    let mut vg = ValueGrid::new(cfg.clone(), *spec, opponent, grid, v);
     vg.stats = SolveStats {
         sweeps,
         residual,

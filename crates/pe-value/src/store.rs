@@ -23,7 +23,7 @@ use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
 use crate::grid::PolarGrid;
-use crate::solve::{solve, sweep_change, Opponent, SolveSpec};
+use crate::solve::{solve, sweep_change, Opponent, SolveError, SolveSpec};
 use crate::value::ValueGrid;
 use pe_sim::config::{CheckedGameConfig, GameConfig};
 
@@ -40,6 +40,74 @@ const MAX_FILE: u64 = 1 << 30;
 
 /// The message of a solve stopped by its `progress` callback (see [`load_or_solve`]).
 pub const INTERRUPTED: &str = "interrupted while solving; nothing was written to the cache";
+
+/// Why a grid could not be read, written, solved or cached; every message is one line naming
+/// the file or folder.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum StoreError {
+    /// A path that is not a regular file (a folder, a FIFO, a device).
+    #[error("{} is not a regular file (a {kind}); remove it or use another --cache folder", path.display())]
+    NotRegular {
+        /// The path.
+        path: PathBuf,
+        /// `folder` or `FIFO, socket or device`.
+        kind: &'static str,
+    },
+    /// Reading failed (or there is no such file).
+    #[error("cannot read {}: {message}", path.display())]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// The system's reason.
+        message: String,
+    },
+    /// The file was read but fails a check (digest, header, nodes, values, fixed point, key).
+    #[error("{} is not a usable grid file: {why}", path.display())]
+    Unusable {
+        /// The file.
+        path: PathBuf,
+        /// The check that failed.
+        why: String,
+    },
+    /// The cache folder is a file.
+    #[error("the cache folder {} is not a folder", path.display())]
+    NotAFolder {
+        /// The path.
+        path: PathBuf,
+    },
+    /// The cache folder cannot be made.
+    #[error("cannot create the cache folder {}: {message}", path.display())]
+    CreateFolder {
+        /// The folder.
+        path: PathBuf,
+        /// The system's reason.
+        message: String,
+    },
+    /// The cache folder is not writable.
+    #[error("cannot write in the cache folder {}: {message}", path.display())]
+    NotWritable {
+        /// The folder.
+        path: PathBuf,
+        /// The system's reason.
+        message: String,
+    },
+    /// Writing the file failed.
+    #[error("{0}")]
+    Write(String),
+    /// The grid could not be solved.
+    #[error(transparent)]
+    Solve(#[from] SolveError),
+    /// The solve was stopped by its `progress` callback (Ctrl-C); nothing was written.
+    #[error("{}", INTERRUPTED)]
+    Interrupted,
+}
+
+fn read_err(path: &Path, e: impl std::fmt::Display) -> StoreError {
+    StoreError::Read {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    }
+}
 
 /// The default cache directory (see the module docs), or `None` when no variable names one.
 pub fn default_dir() -> Option<PathBuf> {
@@ -104,8 +172,8 @@ fn first_line(digest: u64) -> String {
 
 /// Writes `grid` to `path` (through a temporary file and a rename), with the digest of its
 /// header and values.
-pub fn save(grid: &ValueGrid, path: &Path) -> Result<(), String> {
-    let mut body = serde_json::to_vec(grid).map_err(|e| e.to_string())?;
+pub fn save(grid: &ValueGrid, path: &Path) -> Result<(), StoreError> {
+    let mut body = serde_json::to_vec(grid).map_err(|e| StoreError::Write(e.to_string()))?;
     body.push(b'\n');
     body.reserve(grid.values.len() * 4);
     for v in &grid.values {
@@ -113,8 +181,10 @@ pub fn save(grid: &ValueGrid, path: &Path) -> Result<(), String> {
     }
     let first = first_line(fnv_bytes(&body));
     if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
-        std::fs::create_dir_all(parent)
-            .map_err(|e| format!("cannot create the cache folder {}: {e}", parent.display()))?;
+        std::fs::create_dir_all(parent).map_err(|e| StoreError::CreateFolder {
+            path: parent.to_path_buf(),
+            message: e.to_string(),
+        })?;
     }
     pe_sim::output::write_atomic(path, |w| {
         w.write_all(first.as_bytes())
@@ -124,26 +194,25 @@ pub fn save(grid: &ValueGrid, path: &Path) -> Result<(), String> {
                 source,
             })
     })
-    .map_err(|e| e.to_string())
+    .map_err(|e| StoreError::Write(e.to_string()))
 }
 
 /// `Ok(true)` if `path` is a regular file (following symbolic links), `Ok(false)` if nothing
 /// is there, and an error naming it if it is anything else (a folder, a FIFO, a device), which
 /// is never opened, so never blocks.
-pub fn regular_file(path: &Path) -> Result<bool, String> {
+pub fn regular_file(path: &Path) -> Result<bool, StoreError> {
     match std::fs::metadata(path) {
         Ok(m) if m.is_file() => Ok(true),
-        Ok(m) => Err(format!(
-            "{} is not a regular file (a {}); remove it or use another --cache folder",
-            path.display(),
-            if m.is_dir() {
+        Ok(m) => Err(StoreError::NotRegular {
+            path: path.to_path_buf(),
+            kind: if m.is_dir() {
                 "folder"
             } else {
                 "FIFO, socket or device"
-            }
-        )),
+            },
+        }),
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(false),
-        Err(e) => Err(format!("cannot read {}: {e}", path.display())),
+        Err(e) => Err(read_err(path, e)),
     }
 }
 
@@ -152,18 +221,21 @@ pub fn regular_file(path: &Path) -> Result<bool, String> {
 /// value finite and within its bounds, and the values a fixed point of the iteration (one
 /// sweep changes them by no more than a hundred tolerances, [`sweep_change`]; this costs one
 /// sweep, a small part of a solve). Only a regular file is opened.
-pub fn load(path: &Path) -> Result<ValueGrid, String> {
-    let bad = |what: String| format!("{} is not a usable grid file: {what}", path.display());
+pub fn load(path: &Path) -> Result<ValueGrid, StoreError> {
+    let bad = |why: String| StoreError::Unusable {
+        path: path.to_path_buf(),
+        why,
+    };
     if !regular_file(path)? {
-        return Err(format!("cannot read {}: no such file", path.display()));
+        return Err(read_err(path, "no such file"));
     }
-    let f =
-        std::fs::File::open(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-    let meta = f
-        .metadata()
-        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let f = std::fs::File::open(path).map_err(|e| read_err(path, e))?;
+    let meta = f.metadata().map_err(|e| read_err(path, e))?;
     if !meta.is_file() {
-        return Err(format!("{} is not a regular file", path.display()));
+        return Err(StoreError::NotRegular {
+            path: path.to_path_buf(),
+            kind: "FIFO, socket or device",
+        });
     }
     if meta.len() > MAX_FILE {
         return Err(bad(format!("{} bytes, more than 1 GiB", meta.len())));
@@ -171,7 +243,7 @@ pub fn load(path: &Path) -> Result<ValueGrid, String> {
     let mut bytes = Vec::with_capacity(meta.len() as usize);
     f.take(MAX_FILE)
         .read_to_end(&mut bytes)
-        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        .map_err(|e| read_err(path, e))?;
     let nl = bytes
         .iter()
         .position(|&b| b == b'\n')
@@ -230,8 +302,8 @@ pub fn load(path: &Path) -> Result<ValueGrid, String> {
         .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]) as f64)
         .collect();
     check_values(&grid).map_err(bad)?;
-    let change =
-        sweep_change(&grid.config, &grid.spec, grid.opponent, grid.values.clone()).map_err(bad)?;
+    let change = sweep_change(&grid.config, &grid.spec, grid.opponent, grid.values.clone())
+        .map_err(|e| bad(e.to_string()))?;
     let allowed = fixed_point_slack(&grid.spec);
     if change.is_nan() || change > allowed {
         return Err(bad(format!(
@@ -251,7 +323,7 @@ fn fixed_point_slack(spec: &SolveSpec) -> f64 {
 /// Every value finite and within its bounds: no less than the straight-approach bound
 /// $(r - d_c)/(V_p + V_e)$ less one sample (the robots cannot close faster), no more than
 /// `v_cap`.
-pub fn check_values(grid: &ValueGrid) -> Result<(), String> {
+fn check_values(grid: &ValueGrid) -> Result<(), String> {
     let cfg = &grid.config;
     let g = &grid.grid;
     let per_ring = g.res.n_bearing * g.res.n_psi;
@@ -277,13 +349,13 @@ pub fn load_checked(
     cfg: &GameConfig,
     spec: &SolveSpec,
     opponent: Opponent,
-) -> Result<ValueGrid, String> {
+) -> Result<ValueGrid, StoreError> {
     let g = load(path)?;
     if key(&g.config, &g.spec, g.opponent) != key(cfg, spec, opponent) {
-        return Err(format!(
-            "{} is not a usable grid file: it holds another grid (game, spec or opponent)",
-            path.display()
-        ));
+        return Err(StoreError::Unusable {
+            path: path.to_path_buf(),
+            why: "it holds another grid (game, spec or opponent)".into(),
+        });
     }
     Ok(g)
 }
@@ -291,17 +363,18 @@ pub fn load_checked(
 /// `Ok` if `dir` is (or can be made) a folder this process can write in: created if missing,
 /// then a file is made and removed there. Called before any solving starts, so that a bad
 /// `--cache` is found in a moment, not after minutes of work.
-pub fn check_dir(dir: &Path) -> Result<(), String> {
+pub fn check_dir(dir: &Path) -> Result<(), StoreError> {
     match std::fs::metadata(dir) {
         Ok(m) if !m.is_dir() => {
-            return Err(format!(
-                "the cache folder {} is not a folder",
-                dir.display()
-            ))
+            return Err(StoreError::NotAFolder {
+                path: dir.to_path_buf(),
+            })
         }
         Ok(_) => {}
-        Err(_) => std::fs::create_dir_all(dir)
-            .map_err(|e| format!("cannot create the cache folder {}: {e}", dir.display()))?,
+        Err(_) => std::fs::create_dir_all(dir).map_err(|e| StoreError::CreateFolder {
+            path: dir.to_path_buf(),
+            message: e.to_string(),
+        })?,
     }
     let probe = dir.join(format!(".rgfacl-write-test-{}", std::process::id()));
     std::fs::OpenOptions::new()
@@ -309,7 +382,10 @@ pub fn check_dir(dir: &Path) -> Result<(), String> {
         .create(true)
         .truncate(true)
         .open(&probe)
-        .map_err(|e| format!("cannot write in the cache folder {}: {e}", dir.display()))?;
+        .map_err(|e| StoreError::NotWritable {
+            path: dir.to_path_buf(),
+            message: e.to_string(),
+        })?;
     let _ = std::fs::remove_file(&probe);
     Ok(())
 }
@@ -327,7 +403,7 @@ pub fn load_or_solve(
     spec: &SolveSpec,
     opponent: Opponent,
     progress: &mut dyn FnMut(usize, f64) -> bool,
-) -> Result<(ValueGrid, bool), String> {
+) -> Result<(ValueGrid, bool), StoreError> {
     let path = dir.map(|d| path_in(d, cfg, spec, opponent));
     if let (Some(d), Some(p)) = (dir, &path) {
         check_dir(d)?;
@@ -345,7 +421,7 @@ pub fn load_or_solve(
         go
     })?;
     if stopped {
-        return Err(INTERRUPTED.into());
+        return Err(StoreError::Interrupted);
     }
     // The file keeps f32 values: use the solved grid as it will be read back, so that the
     // first use (solving) and every later one (reading) play the same games, bit for bit.
@@ -398,6 +474,7 @@ mod tests {
         };
         assert!(load_checked(&path, &cfg, &other, Opponent::Optimal)
             .unwrap_err()
+            .to_string()
             .contains("another grid"));
         // Another opponent or a moved start pose: another file, or the same one.
         assert_ne!(
@@ -420,14 +497,17 @@ mod tests {
             .collect();
         let bad = ValueGrid::new(cfg.clone(), spec, Opponent::Optimal, grid, wrong);
         save(&bad, &path).unwrap();
-        assert!(load(&path).unwrap_err().contains("not the solution"));
+        assert!(load(&path)
+            .unwrap_err()
+            .to_string()
+            .contains("not the solution"));
         // A truncated file is refused with a message.
         save(&g, &path).unwrap();
         let bytes = std::fs::read(&path).unwrap();
         std::fs::write(&path, &bytes[..bytes.len() - 3]).unwrap();
-        assert!(load(&path).unwrap_err().contains("digest"));
+        assert!(load(&path).unwrap_err().to_string().contains("digest"));
         std::fs::write(&path, b"not json\n").unwrap();
-        assert!(load(&path).unwrap_err().contains("first line"));
+        assert!(load(&path).unwrap_err().to_string().contains("first line"));
         let _ = std::fs::remove_dir_all(&dir);
     }
 }

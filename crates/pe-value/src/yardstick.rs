@@ -7,9 +7,10 @@ use std::sync::Arc;
 use serde::Serialize;
 
 use crate::api::value_grids;
+use crate::level::GridLevel;
 use crate::player::OptimalPlayer;
 use crate::solve::{Opponent, SolveSpec};
-use crate::store::load_or_solve;
+use crate::store::{load_or_solve, StoreError};
 use crate::value::ValueGrid;
 use pe_sim::config::CheckedGameConfig;
 use pe_sim::dynamics::CarState;
@@ -64,10 +65,39 @@ pub fn played(
 /// A table number, its starts and the index of its evader law's best response.
 type StartSet = (u8, &'static [(f64, f64)], Option<usize>);
 
+/// Why the yardstick could not be computed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum YardstickError {
+    /// A start of the paper's tables is beyond the grid's domain.
+    #[error(
+        "the table's starts are up to {distance:.3} m apart (the evader start ({}, {})), beyond \
+         the grid of level {level} (distance <= {r_max} m); use level 0, 1 or 2 (18 m)",
+        start.0,
+        start.1
+    )]
+    StartsOutOfDomain {
+        /// The farthest start's distance (m).
+        distance: f64,
+        /// That start.
+        start: (f64, f64),
+        /// The grid's level name.
+        level: String,
+        /// The grid's outer radius (m).
+        r_max: f64,
+    },
+    /// A grid could not be read or solved.
+    #[error(transparent)]
+    Store(#[from] StoreError),
+}
+
 /// `Ok` if every start of Tables 2-4 and Figs. 4-9 (the evader's, from the pursuer's
 /// configured pose) is within `spec`'s domain; else the farthest one, named (before any grid
 /// is solved).
-pub fn check_starts(cfg: &CheckedGameConfig, spec: &SolveSpec, level: &str) -> Result<(), String> {
+pub fn check_starts(
+    cfg: &CheckedGameConfig,
+    spec: &SolveSpec,
+    level: &str,
+) -> Result<(), YardstickError> {
     let (px, py) = (cfg.pursuer.x, cfg.pursuer.y);
     let far = TABLE2_STARTS
         .iter()
@@ -77,14 +107,12 @@ pub fn check_starts(cfg: &CheckedGameConfig, spec: &SolveSpec, level: &str) -> R
         .fold((0.0, (0.0, 0.0)), |a, b| if b.0 > a.0 { b } else { a });
     let r_max = spec.resolution.r_max;
     if far.0 > r_max {
-        return Err(format!(
-            "the table's starts are up to {:.3} m apart (the evader start ({}, {})), beyond the \
-             grid of level {} (distance <= {r_max} m); use level 0, 1 or 2 (18 m)",
-            far.0,
-            far.1 .0,
-            far.1 .1,
-            level.trim()
-        ));
+        return Err(YardstickError::StartsOutOfDomain {
+            distance: far.0,
+            start: far.1,
+            level: level.trim().to_string(),
+            r_max,
+        });
     }
     Ok(())
 }
@@ -96,7 +124,7 @@ pub fn yardstick(
     spec: &SolveSpec,
     dir: Option<&Path>,
     progress: &mut dyn FnMut(&str, usize, f64) -> bool,
-) -> Result<Vec<YardstickRow>, String> {
+) -> Result<Vec<YardstickRow>, YardstickError> {
     check_starts(cfg, spec, "of this spec")?;
     let [up, lo] = value_grids(cfg, spec, dir, progress)?;
     let spec = *spec;
@@ -217,13 +245,13 @@ pub fn optimal_pursuer_times(
 /// `None` if it is not (nothing is solved: `rgfacl optimal solve --level 0` makes them).
 pub fn cached_optimal_times(
     cfg: &CheckedGameConfig,
-    level: &str,
+    level: GridLevel,
     dir: &Path,
     law: Strategy,
     starts: &[(f64, f64)],
     steps: usize,
 ) -> Option<Vec<Option<f64>>> {
-    let spec = super::api::spec_of(level).ok()?;
+    let spec = level.spec();
     let grid = Arc::new(cached_grid(dir, cfg, &spec, Opponent::Optimal)?);
     Some(optimal_pursuer_times(
         cfg,

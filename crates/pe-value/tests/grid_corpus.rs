@@ -14,7 +14,7 @@ use std::time::Duration;
 use pe_sim::config::CheckedGameConfig;
 use pe_value::grid::Resolution;
 use pe_value::solve::{Opponent, SolveSpec};
-use pe_value::store::{fnv_bytes, load_checked, load_or_solve, path_in, INTERRUPTED};
+use pe_value::store::{fnv_bytes, load_checked, load_or_solve, path_in, StoreError, INTERRUPTED};
 
 fn tiny() -> SolveSpec {
     SolveSpec {
@@ -46,6 +46,7 @@ fn attempt(d: &Path, spec: SolveSpec) -> Option<Result<(Vec<f64>, bool), String>
         let r = std::panic::catch_unwind(|| {
             load_or_solve(Some(&d), &cfg, &spec, Opponent::Optimal, &mut |_, _| true)
                 .map(|(g, solved)| (g.values, solved))
+                .map_err(|e| e.to_string())
         })
         .unwrap_or_else(|_| Err("PANIC".into()));
         let _ = tx.send(r);
@@ -192,7 +193,10 @@ fn no_corrupted_grid_file_is_used_and_none_panics_or_hangs() {
         match read {
             Err(_) => panic!("{name}: panics"),
             Ok(Ok(_)) => used.push(name.clone()),
-            Ok(Err(e)) => assert!(e.contains(&p.display().to_string()), "{name}: {e}"),
+            Ok(Err(e)) => assert!(
+                e.to_string().contains(&p.display().to_string()),
+                "{name}: {e}"
+            ),
         }
         let kind = through.iter().position(|t| name.starts_with(t));
         if let Some(k) = kind.filter(|&k| !through_done[k]) {
@@ -281,14 +285,16 @@ fn a_bad_cache_folder_is_refused_before_solving_and_an_interrupted_solve_writes_
             sweeps += 1;
             true
         })
-        .unwrap_err();
+        .unwrap_err()
+        .to_string();
         assert!(e.contains(what), "{}: {e}", d.display());
         assert_eq!(sweeps, 0, "{}: solved before refusing", d.display());
     }
     // Stopped by its progress callback (as Ctrl-C does): an error, and no file.
     let d = base.join("cache");
     let e = load_or_solve(Some(&d), &cfg, &spec, Opponent::Optimal, &mut |k, _| k < 2).unwrap_err();
-    assert_eq!(e, INTERRUPTED);
+    assert_eq!(e, StoreError::Interrupted);
+    assert_eq!(e.to_string(), INTERRUPTED);
     let left: Vec<_> = std::fs::read_dir(&d).unwrap().collect();
     assert!(left.is_empty(), "{left:?}");
     let _ = std::fs::remove_dir_all(&base);

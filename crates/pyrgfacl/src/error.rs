@@ -32,7 +32,7 @@ pub enum Error {
     /// A strategy used for a robot it cannot steer.
     Strategy(pe_sim::strategy::StrategyError),
     /// A pe-sim run configuration that is invalid (a learner, FIS or start setting).
-    Train(rgfacl_experiment::train::TrainError),
+    Train(rgfacl_experiment::trial::TrainError),
     /// A pe-sim experiment that cannot be set up, run or written (bad run settings, unknown
     /// table or figure, bad TOML, an unreadable checkpoint, an unwritable output folder).
     Experiment(rgfacl_experiment::ExperimentError),
@@ -56,8 +56,8 @@ pub enum Error {
 pub type Result<T> = std::result::Result<T, Error>;
 
 /// A `ValueError` for a bad argument, with the given message.
-pub fn arg(msg: impl Into<String>) -> Error {
-    Error::Arg(msg.into())
+pub fn arg(msg: impl std::fmt::Display) -> Error {
+    Error::Arg(msg.to_string())
 }
 
 impl From<fuzzy_core::FisError> for Error {
@@ -102,8 +102,8 @@ impl From<pe_sim::strategy::StrategyError> for Error {
     }
 }
 
-impl From<rgfacl_experiment::train::TrainError> for Error {
-    fn from(e: rgfacl_experiment::train::TrainError) -> Self {
+impl From<rgfacl_experiment::trial::TrainError> for Error {
+    fn from(e: rgfacl_experiment::trial::TrainError) -> Self {
         Error::Train(e)
     }
 }
@@ -188,7 +188,7 @@ fn experiment_error(e: ExperimentError) -> PyErr {
         ExperimentError::Read { source, .. } if source.kind() == NotFound => {
             PyFileNotFoundError::new_err(e.to_string())
         }
-        ExperimentError::Train(rgfacl_experiment::train::TrainError::Config(
+        ExperimentError::Train(rgfacl_experiment::trial::TrainError::Config(
             pe_sim::ConfigError::Io { source, .. },
         )) if source.kind() == NotFound => PyFileNotFoundError::new_err(e.to_string()),
         ExperimentError::Interrupted { .. } => PyKeyboardInterrupt::new_err(e.to_string()),

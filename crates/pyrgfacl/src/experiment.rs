@@ -312,10 +312,10 @@ pub fn train<'py>(
         config: config.map(|c| c.inner.clone()).unwrap_or_default(),
     };
     // A configured optimal evader's grid is solved here on first use (a note on stderr).
-    let level = req.config.evader.optimal_level.clone();
+    let level = req.config.evader.optimal_level;
     // Ctrl-C while it solves raises KeyboardInterrupt (nothing is cached).
     let plan = crate::optimal::solving(py, |cancelled| {
-        let mut note = crate::optimal::first_use_note(false, "optimal evader", &level);
+        let mut note = crate::optimal::first_use_note(false, "optimal evader", level);
         req.resolve_with(pe_value::store::default_dir().as_deref(), &mut |k, r| {
             note(k, r) && !cancelled()
         })

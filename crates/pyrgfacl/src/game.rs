@@ -17,14 +17,14 @@ pub fn parse_side(side: &str) -> Result<Side> {
 
 /// A start the library accepts (two finite numbers within +-10 km), or its error.
 pub fn check_start(start: (f64, f64)) -> Result<(f64, f64)> {
-    Ok(rgfacl_experiment::request::check_start(
+    Ok(rgfacl_experiment::limits::check_start(
         "evader_start",
         start,
     )?)
 }
 
 fn check_pose(what: &str, p: (f64, f64, f64)) -> Result<CarState> {
-    let bound = rgfacl_experiment::request::MAX_START_COORD;
+    let bound = rgfacl_experiment::limits::MAX_START_COORD;
     if p.0.is_finite()
         && p.1.is_finite()
         && p.2.is_finite()

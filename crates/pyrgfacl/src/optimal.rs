@@ -7,24 +7,27 @@ use std::path::PathBuf;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use pe_value::api::{check_domain, check_pose, spec_of, value_grids, value_of};
+use pe_value::api::{check_domain, check_pose, value_grids, value_of};
 use pe_value::store::default_dir;
+use pe_value::GridLevel;
 
 use crate::error::{arg, Result};
 
-/// A level given as `0`, `1`, `2` or a string (`"ci"`), as the level's name.
-pub fn level_name(level: Option<&Bound<'_, PyAny>>) -> Result<String> {
+/// A level given as `0`, `1`, `2` or a string (`"ci"`); `None` is level 0.
+pub fn grid_level(level: Option<&Bound<'_, PyAny>>) -> Result<GridLevel> {
     match level {
-        None => Ok("0".to_string()),
+        None => Ok(GridLevel::default()),
         Some(l) => {
             crate::convert::reject_bool(l, "level")?;
-            if let Ok(i) = l.extract::<i64>() {
-                Ok(i.to_string())
+            let name = if let Ok(i) = l.extract::<i64>() {
+                i.to_string()
             } else if let Ok(s) = l.extract::<String>() {
-                Ok(s)
+                s
             } else {
-                Err(arg("level must be 0, 1, 2 or \"ci\""))
-            }
+                return Err(arg("level must be 0, 1, 2 or \"ci\""));
+            };
+            name.parse::<GridLevel>()
+                .map_err(|e| arg(pe_value::OptimalError::from(e)))
         }
     }
 }
@@ -50,8 +53,8 @@ where
 
 /// The progress of a grid solved on first use: one note on stderr when solving starts, then a
 /// line every 50 sweeps; nothing when `quiet`.
-pub fn first_use_note(quiet: bool, what: &str, level: &str) -> impl FnMut(usize, f64) -> bool {
-    let (what, level) = (what.to_string(), level.to_string());
+pub fn first_use_note(quiet: bool, what: &str, level: GridLevel) -> impl FnMut(usize, f64) -> bool {
+    let what = what.to_string();
     let mut last = 0usize;
     move |k, r| {
         // A long sweep repeats its count (the solver's polls): said once.
@@ -95,17 +98,17 @@ impl OptimalPlayer {
         quiet: bool,
     ) -> Result<Self> {
         let side = crate::game::parse_side(side)?;
-        let level = level_name(level)?;
+        let level = grid_level(level)?;
         let cfg = crate::config::checked_game(config.as_deref())?;
         let dir = cache_dir.or_else(default_dir);
         let what = format!("optimal {side}");
         let inner = solving(py, |cancelled| {
-            let mut note = first_use_note(quiet, &what, &level);
-            pe_value::OptimalPlayer::load(&cfg, side, &level, dir.as_deref(), &mut |k, r| {
+            let mut note = first_use_note(quiet, &what, level);
+            pe_value::OptimalPlayer::load(&cfg, side, level, dir.as_deref(), &mut |k, r| {
                 note(k, r) && !cancelled()
             })
         })?
-        .map_err(|e| arg(e.to_string()))?;
+        .map_err(arg)?;
         Ok(OptimalPlayer { inner, side })
     }
 
@@ -120,9 +123,8 @@ impl OptimalPlayer {
         what: &str,
     ) -> Result<()> {
         let side = crate::game::parse_side(side)?;
-        let level = level_name(Some(level))?;
-        pe_value::OptimalPlayer::level_covers(&level, side, distance, what)
-            .map_err(|e| arg(e.to_string()))
+        let level = grid_level(Some(level))?;
+        pe_value::OptimalPlayer::level_covers(level, side, distance, what).map_err(arg)
     }
 
     /// The side this player steers.
@@ -211,8 +213,8 @@ pub fn game_value<'py>(
 ) -> Result<Bound<'py, PyAny>> {
     let p = pose("pursuer", pursuer)?;
     let e = pose("evader", evader)?;
-    let level = level_name(level)?;
-    let spec = spec_of(&level).map_err(arg)?;
+    let level = grid_level(level)?;
+    let spec = level.spec();
     check_domain(&spec, &p, &e).map_err(arg)?;
     let cfg = crate::config::checked_game(config.as_deref())?;
     let dir = cache_dir.or_else(default_dir);
@@ -224,8 +226,9 @@ pub fn game_value<'py>(
                 eprintln!("rgfacl: solving the {what}: sweep {k}, largest change {r:.2e} s");
             }
             !cancelled()
-        })?;
-        value_of(&grids, &level, &p, &e)
+        })
+        .map_err(|e| e.to_string())?;
+        value_of(&grids, level, &p, &e).map_err(|e| e.to_string())
     })?
     .map_err(arg)?;
     if details {
@@ -234,7 +237,7 @@ pub fn game_value<'py>(
         d.set_item("lower", report.lower)?;
         d.set_item("straight_chase_bound", report.straight_chase_bound)?;
         d.set_item("distance", report.distance)?;
-        d.set_item("level", report.level)?;
+        d.set_item("level", report.level.name())?;
         d.set_item("r_max", report.r_max)?;
         Ok(d.into_any())
     } else {
@@ -273,8 +276,7 @@ pub fn game_value_slice<'py>(
     for &x in xs.iter().chain(&ys) {
         check_pose("a slice point", &[x, 0.0, evader_heading]).map_err(arg)?;
     }
-    let level = level_name(level)?;
-    let spec = spec_of(&level).map_err(arg)?;
+    let spec = grid_level(level)?.spec();
     let cfg = crate::config::checked_game(config.as_deref())?;
     let dir = cache_dir.or_else(default_dir);
     let values = solving(py, |cancelled| -> std::result::Result<Vec<f64>, String> {
@@ -285,7 +287,8 @@ pub fn game_value_slice<'py>(
                 eprintln!("rgfacl: solving the {what}: sweep {k}, largest change {r:.2e} s");
             }
             !cancelled()
-        })?;
+        })
+        .map_err(|e| e.to_string())?;
         let mut out = Vec::with_capacity(xs.len() * ys.len());
         for &y in &ys {
             for &x in &xs {

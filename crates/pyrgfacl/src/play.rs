@@ -6,8 +6,8 @@ use pe_sim::play::PathRow;
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use rgfacl_experiment::train::Policy;
-use rgfacl_experiment::{run_play, PlayRequest};
+use rgfacl_experiment::policy::Policy;
+use rgfacl_experiment::{run_play, PlayRequest, Player, Solving};
 
 use crate::config::GameConfig;
 use crate::convert::{array_out, count};
@@ -15,48 +15,25 @@ use crate::error::arg;
 use crate::error::{Error, Result};
 use crate::experiment::json_dict;
 use crate::fis::Fis;
-use crate::optimal::{first_use_note, level_name};
+use crate::optimal::{first_use_note, grid_level};
 use crate::paper::paper_game;
 use crate::train::RunConfig;
 use pe_sim::game::Side;
 use rgfacl_experiment::strategy_name::StrategyName;
 
 /// Where an `optimal` policy's grid comes from.
-struct Grids<'a> {
-    cfg: &'a pe_sim::CheckedGameConfig,
-    level: &'a str,
-    dir: Option<&'a std::path::Path>,
-    quiet: bool,
-}
-
-/// A strategy name (`optimal` included), an `OptimalPlayer` or a `Fis` (a learned actor,
-/// steering `u = Z(delta, delta_dot)`).
-fn policy(py: Python<'_>, who: &str, obj: &Bound<'_, PyAny>, grids: &Grids<'_>) -> Result<Policy> {
+/// A side of `play`: a strategy name (`str`), an `OptimalPlayer` of that side, or a `Fis`.
+fn player(who: &str, obj: &Bound<'_, PyAny>) -> Result<Player> {
     if let Ok(fis) = obj.cast::<Fis>() {
-        return Ok(Policy::Learned(fis.borrow().inner.clone()));
+        return Ok(Player::Given(Policy::Learned(fis.borrow().inner.clone())));
     }
     let side: Side = who.parse().map_err(arg)?;
     if let Ok(o) = obj.cast::<crate::optimal::OptimalPlayer>() {
         o.get().check_side(side, who)?;
-        return Ok(Policy::Optimal(o.get().inner.clone()));
+        return Ok(Player::Given(Policy::Optimal(o.get().inner.clone())));
     }
     match obj.extract::<String>() {
-        Ok(name) => {
-            let name: StrategyName = name.parse().map_err(arg)?;
-            let what = format!("optimal {side}");
-            crate::optimal::solving(py, |cancelled| {
-                let mut note = first_use_note(grids.quiet, &what, grids.level);
-                Policy::from_name(
-                    name,
-                    side,
-                    grids.cfg,
-                    grids.level,
-                    grids.dir,
-                    &mut |k, r| note(k, r) && !cancelled(),
-                )
-            })?
-            .map_err(|e| arg(e.to_string()))
-        }
+        Ok(name) => Ok(Player::Named(name.parse::<StrategyName>().map_err(arg)?)),
         Err(_) => Err(Error::Py(PyTypeError::new_err(format!(
             "{who} must be a strategy name (str), an OptimalPlayer or a Fis, got {}",
             obj.get_type().name()?
@@ -64,7 +41,25 @@ fn policy(py: Python<'_>, who: &str, obj: &Bound<'_, PyAny>, grids: &Grids<'_>) 
     }
 }
 
-/// Reads one column of a path row.
+/// One note per grid solved on first use, each side's own; nothing when `quiet`.
+fn solve_notes(quiet: bool) -> impl FnMut(Solving, usize, f64) -> bool {
+    type Note = Box<dyn FnMut(usize, f64) -> bool + Send>;
+    let mut current: Option<(Side, Note)> = None;
+    move |s: Solving, k, r| match &mut current {
+        Some((side, note)) if *side == s.side => note(k, r),
+        _ => {
+            let mut note: Note = Box::new(first_use_note(
+                quiet,
+                &format!("optimal {}", s.side),
+                s.level,
+            ));
+            let go = note(k, r);
+            current = Some((s.side, note));
+            go
+        }
+    }
+}
+
 type Column = fn(&PathRow) -> f64;
 
 /// A recorded path as a dict of float64 arrays `t, x_p, y_p, theta_p, x_e, y_e, theta_e, d`,
@@ -128,45 +123,23 @@ pub fn play<'py>(
             ))));
         }
     }
-    let level = match optimal_level {
-        Some(l) => level_name(Some(l))?,
-        None => run_config.evader.optimal_level.clone(),
-    };
-    let dir = cache_dir.or_else(pe_value::store::default_dir);
-    let checked = run_config.game.clone().checked()?;
-    let grids = Grids {
-        cfg: &checked,
-        level: &level,
-        dir: dir.as_deref(),
-        quiet,
-    };
-    let game = game.map(paper_game).transpose()?;
-    if evader.is_none() {
-        // Game 3 with a configured [evader] strategy: refused, as on the command line.
-        rgfacl_experiment::check_game3_evader(
-            game.unwrap_or(rgfacl_experiment::request::DEFAULT_PLAY_GAME),
-            &run_config,
-        )?;
-    }
-    let evader_name = run_config.evader.strategy.map(|n| n.name());
-    let evader_default = evader_name.map(|n| pyo3::types::PyString::new(py, n).into_any());
-    let evader = evader.or(evader_default.as_ref());
-    let pursuer = pursuer
-        .map(|p| policy(py, "pursuer", p, &grids))
-        .transpose()?;
-    let evader = evader
-        .map(|e| policy(py, "evader", e, &grids))
-        .transpose()?;
     let req = PlayRequest {
-        game,
-        pursuer,
-        evader,
+        game: game.map(paper_game).transpose()?,
+        pursuer: pursuer.map(|p| player("pursuer", p)).transpose()?,
+        evader: evader.map(|e| player("evader", e)).transpose()?,
         evader_start,
         steps: steps.map(|s| count(s, "steps")).transpose()?,
         config: run_config,
+        optimal_level: optimal_level.map(|l| grid_level(Some(l))).transpose()?,
+        cache_dir,
         record_path,
     };
-    let plan = req.resolve()?;
+    // An optimal player's grid is solved here on first use, the GIL released; Ctrl-C raises
+    // KeyboardInterrupt (nothing is cached).
+    let plan = crate::optimal::solving(py, |cancelled| {
+        let mut note = solve_notes(quiet);
+        req.resolve_with(&mut |s, k, r| note(s, k, r) && !cancelled())
+    })??;
     let report = py.detach(|| run_play(&plan));
     let d = json_dict(py, serde_json::to_string(&report))?;
     d.set_item("path", path_dict(py, &report.result.path)?)?;

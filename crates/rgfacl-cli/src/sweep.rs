@@ -6,7 +6,7 @@ use anyhow::Result;
 use clap::Args;
 use rgfacl_experiment::control::{Control, FolderMode};
 
-use super::{parse_count, progress_bar, stopped, CANCEL};
+use crate::common::{parse_count, progress_bar, stopped, Stopped, CANCEL};
 
 #[derive(Debug, Args)]
 #[command(group(clap::ArgGroup::new("folder").required(true).args(["out", "resume"])))]
@@ -121,13 +121,10 @@ pub(crate) struct CurveArgs {
 /// One note on stderr when the grid's optimal pursuer is not cached and will be solved first.
 fn note_optimal_solve(plan: &rgfacl_experiment::sweep::SweepPlan, quiet: bool) {
     use pe_value::solve::Opponent;
-    let (Some(level), Some(point), false) = (&plan.optimal_level, plan.points.first(), quiet)
-    else {
+    let (Some(level), Some(point), false) = (plan.optimal_level, plan.points.first(), quiet) else {
         return;
     };
-    let Ok(spec) = pe_value::api::spec_of(level) else {
-        return;
-    };
+    let spec = level.spec();
     let cached = pe_value::store::default_dir().is_some_and(|d| {
         pe_value::store::path_in(&d, point.config.game(), &spec, Opponent::Optimal).is_file()
     });
@@ -167,7 +164,7 @@ pub(crate) fn run_curve_cmd(args: CurveArgs) -> Result<()> {
     bar.finish_and_clear();
     let rows = match rows {
         Err(SweepError::Experiment(rgfacl_experiment::ExperimentError::Interrupted { .. })) => {
-            return Err(super::Stopped(format!(
+            return Err(Stopped(format!(
                 "interrupted: nothing was written to {}",
                 args.out.display()
             ))

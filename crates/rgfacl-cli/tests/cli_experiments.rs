@@ -9,7 +9,7 @@ use std::process::Output;
 mod common;
 use common::{assert_bad_input, rgfacl, rgfacl_env};
 
-use rgfacl_experiment::train::evaluate;
+use rgfacl_experiment::policy::evaluate;
 use rgfacl_experiment::Checkpoint;
 
 /// A fresh, empty scratch directory under cargo's per-target temporary directory.

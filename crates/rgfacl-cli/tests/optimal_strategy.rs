@@ -13,8 +13,9 @@ use fuzzy_core::Algorithm;
 use pe_sim::game::Side;
 use pe_sim::paper::PaperGame;
 use pe_value::OptimalError;
-use rgfacl_experiment::strategy_name::StrategyName;
-use rgfacl_experiment::train::{train_trial, Policy, RunConfig, TrainSpec};
+use rgfacl_experiment::policy::Policy;
+use rgfacl_experiment::run_config::RunConfig;
+use rgfacl_experiment::trial::{train_trial, TrainSpec};
 
 fn tmp(name: &str) -> PathBuf {
     Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("optimal-strategy-{name}"))
@@ -231,7 +232,7 @@ fn bad_optimal_input_is_one_error_line() {
     let line = assert_bad_input(&["play", "--evader", "optimum"]);
     assert!(line.contains("optimal"), "{line}");
     let line = assert_bad_input(&["play", "--evader", "optimal", "--optimal-level", "3"]);
-    assert!(line.contains("optimal_level"), "{line}");
+    assert!(line.contains("--optimal-level"), "{line}");
     let line = assert_bad_input(&[
         "play",
         "--evader",
@@ -270,7 +271,7 @@ fn bad_optimal_input_is_one_error_line() {
         "[evader]\nstrategy = \"optimal\"\noptimal_level = \"fine\"\n",
     );
     let line = assert_bad_input(&["train", "--config", &bad_level, "--quiet"]);
-    assert!(line.contains("evader.optimal_level"), "{line}");
+    assert!(line.contains("optimal_level = \"fine\""), "{line}");
     let bad_name = write_config("bad-name.toml", "[evader]\nstrategy = \"best\"\n");
     let line = assert_bad_input(&["train", "--config", &bad_name, "--quiet"]);
     assert!(line.contains("unknown strategy \"best\""), "{line}");
@@ -306,21 +307,14 @@ fn the_library_names_and_checks_the_optimal_evader() {
     cfg.starts.max_distance = 3.5;
     let e = spec(cfg).unwrap_err();
     assert!(e.to_string().contains("starts.max_distance = 3.5"), "{e}");
-    let e = Policy::from_name(
-        StrategyName::Optimal,
-        Side::Evader,
-        &Default::default(),
-        "9",
-        Some(&dir),
-        &mut |_, _| true,
-    )
-    .unwrap_err();
-    assert!(matches!(e, OptimalError::Level(_)), "{e}");
+    // A level that is not one is refused where it is parsed.
+    let e = "9".parse::<pe_value::GridLevel>().unwrap_err();
+    assert!(matches!(OptimalError::from(e), OptimalError::Level(_)));
     let e = Policy::from_name(
         "simple".parse().unwrap(),
         Side::Pursuer,
         &Default::default(),
-        "ci",
+        pe_value::GridLevel::Ci,
         Some(&dir),
         &mut |_, _| true,
     )

@@ -11,7 +11,7 @@ use fuzzy_core::{ActorCritic, Algorithm};
 use pe_sim::game::{Game, Side};
 use pe_sim::paper::{PaperGame, TABLE3_STARTS};
 use pe_sim::strategy::Strategy;
-use rgfacl_experiment::train::RunConfig;
+use rgfacl_experiment::run_config::RunConfig;
 
 fn bench_train_step(c: &mut Criterion, algorithm: Algorithm) {
     let cfg = RunConfig::default();

@@ -6,7 +6,8 @@
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use fuzzy_core::Algorithm;
 use pe_sim::paper::PaperGame;
-use rgfacl_experiment::train::{train_trial, RunConfig, TrainSpec};
+use rgfacl_experiment::run_config::RunConfig;
+use rgfacl_experiment::trial::{train_trial, TrainSpec};
 
 fn bench_trial(c: &mut Criterion, algorithm: Algorithm, game: PaperGame) {
     let spec = TrainSpec::new(

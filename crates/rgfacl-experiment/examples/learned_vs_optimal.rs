@@ -22,7 +22,9 @@ use pe_value::api::value_grids;
 use pe_value::store::default_dir;
 use pe_value::yardstick::played;
 use pe_value::{OptimalPlayer, SolveSpec};
-use rgfacl_experiment::train::{train_trial, Policy, RunConfig, TrainSpec};
+use rgfacl_experiment::policy::Policy;
+use rgfacl_experiment::run_config::RunConfig;
+use rgfacl_experiment::trial::{train_trial, TrainSpec};
 
 /// `[TRIALS] [--config FILE.toml]`: trials per learner (default 20) and a run configuration
 /// (default: the defaults). Bad arguments end the program with a one-line message.

@@ -13,7 +13,7 @@ use fuzzy_core::{ActorCritic, Algorithm};
 use pe_sim::game::{Game, Side};
 use pe_sim::paper::{PaperGame, TABLE3_STARTS};
 use pe_sim::strategy::Strategy;
-use rgfacl_experiment::train::RunConfig;
+use rgfacl_experiment::run_config::RunConfig;
 
 fn run(algorithm: Algorithm, n: u64) -> Result<(f64, f64), Box<dyn std::error::Error>> {
     let cfg = RunConfig::default();

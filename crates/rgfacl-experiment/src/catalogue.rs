@@ -8,7 +8,7 @@ use fuzzy_core::Algorithm;
 use serde::{Deserialize, Serialize};
 
 use super::error::ExperimentError;
-use super::request::RunOptions;
+use crate::reproduce::RunOptions;
 use pe_sim::paper::{
     PaperGame, GAME3_START, TABLE2_CLASSICAL_CAPTURE_TIMES, TABLE2_STARTS, TABLE3_STARTS,
 };

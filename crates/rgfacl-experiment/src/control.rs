@@ -1,7 +1,7 @@
 //! How a long run is driven from outside: progress ticks, cancellation, and what to do with an
 //! output folder that already holds files.
 //!
-//! Every runner and [`crate::train::train_trial`] take a `&dyn RunControl`. A plain closure
+//! Every runner and [`crate::trial::train_trial`] take a `&dyn RunControl`. A plain closure
 //! `&|| bar.inc(1)` is one (it ticks and never cancels); [`Control`] adds a shared cancel flag
 //! (set by a signal handler, or by the Python bindings on `KeyboardInterrupt`) and the folder
 //! policy ([`FolderMode`]). Runs check the flag between episodes and before starting a trial,

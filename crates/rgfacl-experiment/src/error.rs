@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use fuzzy_core::Algorithm;
 
-use crate::train::TrainError;
+use crate::trial::TrainError;
 use pe_sim::output::OutputError;
 use pe_sim::paper::UnknownGame;
 use pe_sim::play::PlayError;
@@ -61,6 +61,17 @@ pub enum ExperimentError {
     /// A game number the paper does not have.
     #[error(transparent)]
     Game(#[from] UnknownGame),
+    /// Game 3 asked of a controller without a learned evader.
+    #[error(
+        "game 3 needs a game-3 controller (one with a learned evader); `{}` is from game {game}",
+        path.display()
+    )]
+    NoLearnedEvader {
+        /// The controller.
+        path: PathBuf,
+        /// Its game.
+        game: pe_sim::paper::PaperGame,
+    },
     /// A file could not be read.
     #[error("cannot read `{}`: {source}", path.display())]
     Read {

@@ -24,9 +24,10 @@ use super::catalogue::Experiment;
 use super::error::ExperimentError;
 use super::records::Records;
 use super::report::report_markdown;
-use super::request::{RunOptions, TrainPlan};
 use super::results::{AllResult, FigureRun, TableRun};
-use crate::train::RunConfig;
+use crate::reproduce::RunOptions;
+use crate::run_config::RunConfig;
+use crate::train::TrainPlan;
 use pe_sim::output::{write_csv_atomic, write_json_atomic, write_text_atomic};
 use pe_sim::paper::PaperGame;
 

@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use super::catalogue::Method;
 use super::error::ExperimentError;
-use crate::train::Policy;
+use crate::policy::Policy;
 use pe_sim::paper::PaperGame;
 
 /// Which starts an evaluation game was played from.

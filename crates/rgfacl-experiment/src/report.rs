@@ -3,12 +3,14 @@
 
 use std::fmt::Write as _;
 
+use pe_value::GridLevel;
+
 use super::catalogue::{game_description, Method};
 use super::error::ExperimentError;
-use super::request::RunOptions;
 use super::results::{
     AllResult, EvalRow, ExperimentResult, FigureResult, PathSummary, TableResult,
 };
+use crate::reproduce::RunOptions;
 
 fn fmt_start((x, y): (f64, f64)) -> String {
     format!("({x}, {y})")
@@ -171,7 +173,7 @@ impl TableResult {
 }
 
 /// The level of the optimal pursuer that `REPORT.md`'s ratios divide by.
-pub const REPORT_OPTIMAL_LEVEL: &str = "0";
+pub const REPORT_OPTIMAL_LEVEL: GridLevel = GridLevel::Coarse;
 
 impl TableResult {
     /// The distance from optimal play, as markdown: per method and start, the mean capture

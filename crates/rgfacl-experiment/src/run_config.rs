@@ -14,9 +14,10 @@ use fuzzy_core::{Fis, LearnerConfig};
 use serde::{Deserialize, Serialize};
 
 use crate::strategy_name::StrategyName;
-use crate::train::TrainError;
+use crate::trial::TrainError;
 use pe_sim::config::{read_config_file, to_toml, CheckedGameConfig, ConfigError, GameConfig};
 use pe_sim::toml_text::describe_error;
+use pe_value::GridLevel;
 
 /// How the initial actor and critic FIS are laid out (the paper: 2 inputs, 3 Gaussian MFs each,
 /// 9 rules; it gives no initial values). Means spread evenly over each range, neighbours
@@ -103,24 +104,16 @@ impl Default for StartConfig {
 /// `$XDG_CACHE_HOME/rgfacl`, else `~/.cache/rgfacl`, then `optimal/`) or solved there on first
 /// use: seconds at `ci`, about 2-3 minutes at level 0. Training and evaluation starts must lie
 /// within the grid's domain ([`pe_value::OptimalPlayer::check_start`]).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct EvaderConfig {
     /// The evader's strategy (default: the game's).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub strategy: Option<StrategyName>,
     /// The optimal players' grid level: `0`, `1`, `2` or `ci`.
-    pub optimal_level: String,
+    pub optimal_level: GridLevel,
 }
 
-impl Default for EvaderConfig {
-    fn default() -> Self {
-        EvaderConfig {
-            strategy: None,
-            optimal_level: "0".into(),
-        }
-    }
-}
 
 impl EvaderConfig {
     /// Whether nothing is set (the section is then left out of a written file, so that run
@@ -193,11 +186,6 @@ impl RunConfig {
             l.clone().check()?;
         }
         self.fis.build(0.0)?;
-        pe_value::api::spec_of(&self.evader.optimal_level).map_err(|_| TrainError::Setting {
-            field: "evader.optimal_level",
-            value: format!("{:?}", self.evader.optimal_level),
-            expected: "must be 0 (coarse), 1 (medium), 2 (fine) or ci (the 3 m test grid)",
-        })?;
         let s = &self.starts;
         if !(s.min_distance.is_finite() && s.min_distance > self.game.capture_radius) {
             return Err(TrainError::Setting {

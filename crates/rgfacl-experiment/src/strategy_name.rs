@@ -1,6 +1,6 @@
 //! Strategy names as the command line, the run configuration and Python give them: one of the
 //! fixed [`Strategy`]s of Eqs. 28-32, or `optimal`, either side's optimal player on a solved
-//! value grid ([`pe_value::OptimalPlayer`]; built by [`crate::train::Policy::from_name`]).
+//! value grid ([`pe_value::OptimalPlayer`]; built by [`crate::policy::Policy::from_name`]).
 
 use serde::{Deserialize, Serialize};
 

@@ -3,7 +3,7 @@
 
 use super::results::eval_row;
 use super::*;
-use crate::train::RunConfig;
+use crate::run_config::RunConfig;
 use fuzzy_core::{Algorithm, Fis};
 use pe_sim::paper::{PaperGame, TABLE2_CLASSICAL_CAPTURE_TIMES};
 use pe_sim::play::PlayResult;
@@ -149,7 +149,7 @@ fn bad_settings_are_errors_naming_the_setting() {
 fn play_requests_check_policies_and_starts() {
     let fis3 = Fis::grid(&[(-1.0, 1.0), (-1.0, 1.0), (-1.0, 1.0)], 2, 0.0).unwrap();
     let r = PlayRequest {
-        pursuer: Some(crate::train::Policy::Learned(fis3)),
+        pursuer: Some(crate::policy::Policy::Learned(fis3).into()),
         ..PlayRequest::default()
     };
     let e = r.resolve().unwrap_err().to_string();
@@ -164,9 +164,9 @@ fn play_requests_check_policies_and_starts() {
         .to_string()
         .contains("evader_start"));
     let r = PlayRequest {
-        pursuer: Some(crate::train::Policy::Strategy(
-            pe_sim::strategy::Strategy::SimpleEvader,
-        )),
+        pursuer: Some(
+            crate::policy::Policy::Strategy(pe_sim::strategy::Strategy::SimpleEvader).into(),
+        ),
         ..PlayRequest::default()
     };
     assert!(r.resolve().is_err());

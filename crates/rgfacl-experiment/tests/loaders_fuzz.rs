@@ -6,7 +6,7 @@ use std::sync::OnceLock;
 
 use pe_sim::config::GameConfig;
 use proptest::prelude::*;
-use rgfacl_experiment::train::RunConfig;
+use rgfacl_experiment::run_config::RunConfig;
 use rgfacl_experiment::Checkpoint;
 
 /// A valid checkpoint, from a one-episode training run.
@@ -79,7 +79,7 @@ proptest! {
             // Whatever loads is a checkpoint that passes its own checks and can be played.
             prop_assert!(c.validate().is_ok());
             let (p, e) = c.policies();
-            let _ = rgfacl_experiment::train::evaluate(&Default::default(), &p, &e, (-5.0, 9.0), 20, false);
+            let _ = rgfacl_experiment::policy::evaluate(&Default::default(), &p, &e, (-5.0, 9.0), 20, false);
         }
     }
 

@@ -3,7 +3,9 @@
 use fuzzy_core::Algorithm;
 use pe_sim::paper::PaperGame;
 use pe_sim::strategy::Strategy;
-use rgfacl_experiment::train::{evaluate, train_trial, Policy, RunConfig, TrainSpec};
+use rgfacl_experiment::policy::{evaluate, Policy};
+use rgfacl_experiment::run_config::RunConfig;
+use rgfacl_experiment::trial::{train_trial, TrainSpec};
 
 fn spec(algorithm: Algorithm, game: PaperGame, episodes: usize) -> TrainSpec {
     TrainSpec::new(
@@ -22,7 +24,7 @@ fn same_seed_same_trial_is_bit_identical_and_other_trials_differ() {
     let a = train_trial(&s, 7, 0, &|| {}).unwrap();
     let b = train_trial(&s, 7, 0, &|| {}).unwrap();
     let c = train_trial(&s, 7, 1, &|| {}).unwrap();
-    let bits = |r: &rgfacl_experiment::train::TrialResult| {
+    let bits = |r: &rgfacl_experiment::trial::TrialResult| {
         let mut v: Vec<u64> = r
             .pursuer
             .actor()

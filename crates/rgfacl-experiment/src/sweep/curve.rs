@@ -4,7 +4,7 @@
 //! checkpoint gives a row: the games captured and the mean ratio to the optimal pursuer's time
 //! ([`super::optimal_times`], when the grid sets `[sweep] optimal_level`).
 //!
-//! Watching a trial changes nothing ([`crate::train::train_trial_observed`]): the pursuer at
+//! Watching a trial changes nothing ([`crate::trial::train_trial_observed`]): the pursuer at
 //! checkpoint `e` of a 3000-episode curve is the pursuer a trial of `e` episodes ends with, so
 //! one run gives what a sweep at every episode count would.
 
@@ -17,9 +17,8 @@ use super::rows::mean_ratio_to_optimal;
 use super::{optimal_times, SweepError, SweepPlan};
 use crate::control::RunControl;
 use crate::error::ExperimentError;
-use crate::train::{
-    evaluate, train_trial_observed, validation_starts, Policy, TrainError, TrainSpec,
-};
+use crate::policy::{evaluate, Policy};
+use crate::trial::{train_trial_observed, validation_starts, TrainError, TrainSpec};
 
 /// The most checkpoints one curve may have per trial (a typo guard on `every`).
 pub const MAX_CHECKPOINTS: usize = 10_000;

@@ -12,15 +12,15 @@ use std::path::{Path, PathBuf};
 use fuzzy_core::Algorithm;
 use serde::Deserialize;
 
+use pe_value::GridLevel;
+
 use super::rows::Param;
 use super::SweepError;
 use crate::catalogue::TableSpec;
 use crate::error::ExperimentError;
-use crate::request::{
-    count_in, DEFAULT_EPISODES, DEFAULT_SEED, DEFAULT_TRIALS, MAX_EPISODES, MAX_EVAL_STARTS,
-    MAX_STEPS, MAX_TRIALS,
-};
-use crate::train::{CheckedRunConfig, RunConfig};
+use crate::limits::{count_in, DEFAULT_SEED, MAX_EPISODES, MAX_EVAL_STARTS, MAX_STEPS, MAX_TRIALS};
+use crate::run_config::{CheckedRunConfig, RunConfig};
+use crate::train::{DEFAULT_EPISODES, DEFAULT_TRIALS};
 use pe_sim::paper::PaperGame;
 use pe_sim::toml_text::describe_error;
 
@@ -121,12 +121,12 @@ pub struct SweepPlan {
     pub trials: usize,
     /// The run seed.
     pub seed: u64,
-    /// Validation starts per point ([`validation_starts`](crate::train::validation_starts)).
+    /// Validation starts per point ([`validation_starts`](crate::trial::validation_starts)).
     pub validation_starts: usize,
     /// The grid level (`0`, `1`, `2`, `ci`) of the optimal pursuer whose capture time from
     /// each start is the denominator of the rows' `ratio_to_optimal`; `None`: no ratio (the
     /// column is empty). Games 1 and 2 only; every start is within the level's domain.
-    pub optimal_level: Option<String>,
+    pub optimal_level: Option<GridLevel>,
     /// The grid's axes: every dotted key a point sets, in order of first appearance.
     pub axes: Vec<String>,
     /// The points, in index order (full product: the last axis varies fastest).
@@ -304,9 +304,10 @@ impl SweepRequest {
         let optimal_level = match s.optimal_level {
             None => None,
             Some(level) => {
-                let level = level.trim().to_string();
-                let spec = pe_value::api::spec_of(&level)
+                let level: GridLevel = level
+                    .parse()
                     .map_err(|e| grid_err(&location, format!("[sweep] optimal_level: {e}")))?;
+                let spec = level.spec();
                 if target_game(&target) == PaperGame::Three {
                     return Err(grid_err(
                         &location,
@@ -461,14 +462,17 @@ impl SweepRequest {
             trials,
             seed,
             validation_starts,
-            optimal_level: optimal_level.as_ref().map(|(l, _)| l.clone()),
+            optimal_level: optimal_level.map(|(l, _)| l),
             axes,
             points,
             base,
         };
         if let Some((level, r_max)) = &optimal_level {
             plan.check_optimal_domain(*r_max).map_err(|m| {
-                grid_err(&location, format!("[sweep] optimal_level = {level:?}: {m}"))
+                grid_err(
+                    &location,
+                    format!("[sweep] optimal_level = {:?}: {m}", level.name()),
+                )
             })?;
         }
         Ok(plan)
@@ -506,7 +510,7 @@ impl SweepPlan {
     /// Point `index`'s scoring starts: the evaluation starts, then its validation starts.
     pub fn scoring_starts(&self, index: usize) -> Vec<(f64, f64)> {
         let mut s = self.eval_starts().to_vec();
-        s.extend(crate::train::validation_starts(
+        s.extend(crate::trial::validation_starts(
             &self.points[index].config,
             self.validation_starts,
         ));
@@ -568,7 +572,10 @@ impl SweepPlan {
         // TOML integers are i64: `resolve` keeps seeds within it.
         sweep.insert("seed".into(), toml::Value::Integer(self.seed as i64));
         if let Some(level) = &self.optimal_level {
-            sweep.insert("optimal_level".into(), toml::Value::String(level.clone()));
+            sweep.insert(
+                "optimal_level".into(),
+                toml::Value::String(level.to_string()),
+            );
         }
         let mut doc = toml::Table::new();
         doc.insert("sweep".into(), toml::Value::Table(sweep));

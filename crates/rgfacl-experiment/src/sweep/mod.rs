@@ -23,7 +23,7 @@
 //! points in flight; `--resume DIR` reruns only the rest.
 //!
 //! **Determinism.** Trial `k` of every learner at every point is trained with `(seed, k)`
-//! ([`crate::train::train_trial`]), so learners and points are compared on the same training
+//! ([`crate::trial::train_trial`]), so learners and points are compared on the same training
 //! starts and exploration streams (paired comparisons), and a trial is a function of the
 //! resolved grid, its point, learner and index alone: the same bytes whatever the thread
 //! count, whether it ran in this process, before a `--resume`, or in a Ray worker.
@@ -46,9 +46,10 @@ use rows::{push_games, summary, Outcome};
 use super::catalogue::Method;
 use super::error::ExperimentError;
 use super::folder::{Manifest, RunFolder, TrialUnit};
-use super::runner::{run_works, Trained, Work};
 use crate::control::{FolderMode, RunControl};
-use crate::train::{evaluate, Policy, TrainSpec};
+use crate::policy::{evaluate, Policy};
+use crate::trial::TrainSpec;
+use crate::work::{run_works, Trained, Work};
 use pe_sim::output::{write_csv_atomic, write_text_atomic, OutputError};
 use pe_value::yardstick::optimal_pursuer_times;
 use pe_value::OptimalPlayer;
@@ -301,7 +302,7 @@ pub fn optimal_times(
     plan: &SweepPlan,
     control: &dyn RunControl,
 ) -> Result<Option<Vec<Vec<Option<f64>>>>, SweepError> {
-    let Some(level) = &plan.optimal_level else {
+    let Some(level) = plan.optimal_level else {
         return Ok(None);
     };
     let dir = pe_value::store::default_dir();

@@ -5,16 +5,17 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::time::Instant;
 
-use anyhow::{anyhow, Result};
+use anyhow::Result;
 use clap::{Args, Subcommand};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use pe_sim::strategy::Strategy;
-use pe_value::api::{check_domain, parse_pose, spec_of, value_grids, value_of};
+use pe_value::api::{check_domain, parse_pose, value_grids, value_of};
 use pe_value::solve::{Opponent, SolveSpec};
 use pe_value::store::{check_dir, default_dir, load_or_solve};
 use pe_value::yardstick::{markdown, yardstick};
-use rgfacl_experiment::train::RunConfig;
+use pe_value::GridLevel;
+use rgfacl_experiment::run_config::RunConfig;
 
 /// Flags shared by the value commands.
 #[derive(Debug, Args)]
@@ -22,7 +23,7 @@ pub struct GridArgs {
     /// Grid level: 0 coarse (about 2 x 10^5 nodes), 1 medium, 2 fine, or ci (a 3 m test grid)
     /// [default: 0].
     #[arg(long, value_name = "L", allow_hyphen_values = true)]
-    level: Option<String>,
+    level: Option<GridLevel>,
     /// A TOML run configuration; its `[game]` section is the game solved.
     #[arg(long, value_name = "FILE.toml")]
     config: Option<PathBuf>,
@@ -40,7 +41,7 @@ impl GridArgs {
         &self,
     ) -> Result<(
         pe_sim::config::CheckedGameConfig,
-        String,
+        GridLevel,
         SolveSpec,
         Option<PathBuf>,
     )> {
@@ -48,12 +49,12 @@ impl GridArgs {
             Some(p) => RunConfig::from_toml_file(p)?.game.checked()?,
             None => Default::default(),
         };
-        let level = self.level.clone().unwrap_or_else(|| "0".into());
-        let spec = spec_of(&level).map_err(|e| anyhow!(e))?;
+        let level = self.level.unwrap_or_default();
+        let spec = level.spec();
         let dir = self.cache.clone().or_else(default_dir);
         if let Some(d) = &dir {
             // A bad --cache is found now, not after minutes of solving.
-            check_dir(d).map_err(|e| anyhow!(e))?;
+            check_dir(d)?;
         }
         Ok((cfg, level, spec, dir))
     }
@@ -119,7 +120,7 @@ fn reporter(quiet: bool) -> impl FnMut(&str, usize, f64) -> bool {
         ));
         bar.tick();
         // Ctrl-C / SIGTERM stop the solve at its next poll (nothing is cached).
-        !super::CANCEL.load(std::sync::atomic::Ordering::Relaxed)
+        !crate::common::CANCEL.load(std::sync::atomic::Ordering::Relaxed)
     }
 }
 
@@ -144,13 +145,12 @@ pub fn first_use_progress(quiet: bool, what: &str, level: &str) -> impl FnMut(us
 }
 
 pub fn run_value_cmd(args: ValueArgs) -> Result<()> {
-    let p = parse_pose("--pursuer", &args.pursuer).map_err(|e| anyhow!(e))?;
-    let e = parse_pose("--evader", &args.evader).map_err(|e| anyhow!(e))?;
+    let p = parse_pose("--pursuer", &args.pursuer)?;
+    let e = parse_pose("--evader", &args.evader)?;
     let (cfg, level, spec, dir) = args.grid.resolve()?;
-    check_domain(&spec, &p, &e).map_err(|e| anyhow!(e))?;
-    let grids = value_grids(&cfg, &spec, dir.as_deref(), &mut reporter(args.grid.quiet))
-        .map_err(|e| anyhow!(e))?;
-    let report = value_of(&grids, &level, &p, &e).map_err(|e| anyhow!(e))?;
+    check_domain(&spec, &p, &e)?;
+    let grids = value_grids(&cfg, &spec, dir.as_deref(), &mut reporter(args.grid.quiet))?;
+    let report = value_of(&grids, level, &p, &e)?;
     if args.json {
         println!("{}", serde_json::to_string(&report)?);
     } else {
@@ -171,10 +171,7 @@ pub fn run_optimal_cmd(args: OptimalArgs) -> Result<()> {
     match args.command {
         OptimalCommand::Solve(grid) => {
             let (cfg, _, spec, dir) = grid.resolve()?;
-            let lower = SolveSpec {
-                evader_first: true,
-                ..spec
-            };
+            let lower = spec.lower();
             let mut progress = reporter(grid.quiet);
             for (name, spec, opponent) in [
                 ("upper value", spec, Opponent::Optimal),
@@ -194,8 +191,7 @@ pub fn run_optimal_cmd(args: OptimalArgs) -> Result<()> {
                 let (g, solved) =
                     load_or_solve(dir.as_deref(), &cfg, &spec, opponent, &mut |k, r| {
                         progress(name, k, r)
-                    })
-                    .map_err(|e| anyhow!(e))?;
+                    })?;
                 println!(
                     "{name}: {} nodes, {} sweeps, residual {:.1e} s, {} in {:.1} s",
                     g.stats.nodes,
@@ -214,9 +210,8 @@ pub fn run_optimal_cmd(args: OptimalArgs) -> Result<()> {
         OptimalCommand::Table { json, grid } => {
             let (cfg, level, spec, dir) = grid.resolve()?;
             // Every start of the table within the grid's domain, before any solving.
-            pe_value::yardstick::check_starts(&cfg, &spec, &level).map_err(|e| anyhow!(e))?;
-            let rows = yardstick(&cfg, &spec, dir.as_deref(), &mut reporter(grid.quiet))
-                .map_err(|e| anyhow!(e))?;
+            pe_value::yardstick::check_starts(&cfg, &spec, level.name())?;
+            let rows = yardstick(&cfg, &spec, dir.as_deref(), &mut reporter(grid.quiet))?;
             if json {
                 println!("{}", serde_json::to_string(&rows)?);
             } else {

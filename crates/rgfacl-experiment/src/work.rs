@@ -1,0 +1,349 @@
+//! The trial engine every runner shares: a [`Work`] is one list of jobs (one trained and
+//! evaluated trial each) run in parallel with rayon, written to the run folder's `.partial/`
+//! as each finishes, and collected in job order, so nothing depends on the thread count.
+
+use rayon::prelude::*;
+
+use crate::catalogue::Method;
+use crate::control::RunControl;
+use crate::error::ExperimentError;
+use crate::folder;
+use crate::folder::{RunFolder, TrialUnit, UnitKey, MANIFEST_FORMAT};
+use crate::policy::{evaluate, Policy};
+use crate::records::CHECKPOINT_VERSION;
+use crate::records::{ActorCriticFis, Checkpoint, CurveRow, GameRow, Records, StartSet};
+use crate::results::{eval_row, EvalRow};
+use crate::trial::{train_trial, TrainError, TrainSpec};
+use pe_sim::play::PlayResult;
+
+/// A trained and evaluated trial.
+pub(crate) struct Trained {
+    pub(crate) trial: usize,
+    pub(crate) checkpoint: Checkpoint,
+    pub(crate) curve: Vec<CurveRow>,
+    /// The evaluation games, one per start of the work, in order.
+    pub(crate) evals: Vec<PlayResult>,
+    /// Whether the trial was read from `.partial/` (trained by an earlier attempt) rather
+    /// than trained now.
+    pub(crate) resumed: bool,
+}
+
+/// The work of one experiment (or one sweep point): `trials` trials of each spec, evaluated
+/// from `starts`.
+pub(crate) struct Work<'a> {
+    /// Names this work's trials in `.partial/` (the experiment's name, `pointNNNN` for a sweep
+    /// point; empty for `train`).
+    pub(crate) name: String,
+    pub(crate) specs: Vec<TrainSpec>,
+    pub(crate) trials: usize,
+    pub(crate) starts: &'a [(f64, f64)],
+    pub(crate) record_paths: bool,
+    /// Whether the learning curves are kept (a sweep writes none, so its trial files stay
+    /// small).
+    pub(crate) record_curves: bool,
+}
+
+impl Work<'_> {
+    fn jobs(&self) -> impl Iterator<Item = (&Self, usize, usize)> + '_ {
+        (0..self.specs.len()).flat_map(move |s| (0..self.trials).map(move |t| (self, s, t)))
+    }
+
+    /// The name of trial `trial` of `self.specs[s]` in `.partial/`.
+    pub(crate) fn key(&self, s: usize, trial: usize) -> String {
+        let algorithm = self.specs[s].algorithm();
+        if self.name.is_empty() {
+            format!("{algorithm}_trial{trial:02}")
+        } else {
+            format!("{}__{algorithm}_trial{trial:02}", self.name)
+        }
+    }
+
+    /// Train trial `trial` of `self.specs[s]` (no folder involved): what it learned and, if
+    /// kept, its learning curve.
+    pub(crate) fn train_unit(
+        &self,
+        s: usize,
+        trial: usize,
+        seed: u64,
+        control: &dyn RunControl,
+    ) -> Result<TrialUnit, ExperimentError> {
+        let spec = &self.specs[s];
+        let r = train_trial(spec, seed, trial, control).map_err(|source| match source {
+            TrainError::Interrupted => ExperimentError::Interrupted {
+                finished: 0,
+                total: 0,
+            },
+            source => ExperimentError::Trial {
+                within: self.name.clone(),
+                algorithm: spec.algorithm(),
+                trial,
+                source,
+            },
+        })?;
+        let pair = |l: &fuzzy_core::ActorCritic| ActorCriticFis {
+            actor: l.actor().clone(),
+            critic: l.critic.approx.clone(),
+        };
+        let curve = if self.record_curves {
+            r.curve
+                .iter()
+                .map(|c| CurveRow {
+                    algorithm: spec.algorithm(),
+                    trial,
+                    episode: c.episode,
+                    captured: c.captured,
+                    capture_time: c.capture_time,
+                    steps: c.steps,
+                    return_pursuer: c.return_pursuer,
+                    mean_abs_td: c.mean_abs_td,
+                })
+                .collect()
+        } else {
+            Vec::new()
+        };
+        Ok(TrialUnit {
+            format: MANIFEST_FORMAT,
+            key: Some(self.unit_key(s, trial, seed)),
+            checkpoint: Checkpoint {
+                version: CHECKPOINT_VERSION,
+                algorithm: spec.algorithm(),
+                game: spec.game(),
+                trial,
+                seed,
+                episodes: spec.episodes(),
+                steps: spec.steps(),
+                pursuer: pair(&r.pursuer),
+                evader: r.evader.as_ref().map(pair),
+            },
+            curve,
+        })
+    }
+
+    /// The key of trial `trial` of `self.specs[s]` under `seed` (its manifest digest is set
+    /// when a folder records it).
+    pub(crate) fn unit_key(&self, s: usize, trial: usize, seed: u64) -> UnitKey {
+        let spec = &self.specs[s];
+        UnitKey {
+            name: self.key(s, trial),
+            point: self.name.clone(),
+            algorithm: spec.algorithm(),
+            trial,
+            seed,
+            config: folder::digest_of(spec.config()),
+            manifest: None,
+        }
+    }
+
+    /// Whether `unit` is trial `trial` of `self.specs[s]` under `seed` (a trial file of
+    /// `.partial/`, or one a Ray worker sends back): learner, game, trial, seed, episodes and
+    /// steps agree, and the controllers are valid.
+    pub(crate) fn check_unit(
+        &self,
+        s: usize,
+        trial: usize,
+        seed: u64,
+        unit: &TrialUnit,
+    ) -> Result<(), String> {
+        let spec = &self.specs[s];
+        let c = &unit.checkpoint;
+        if unit.format != MANIFEST_FORMAT {
+            return Err(format!(
+                "trial file format {} (this rgfacl writes {MANIFEST_FORMAT})",
+                unit.format
+            ));
+        }
+        let want = (
+            spec.algorithm(),
+            spec.game(),
+            trial,
+            seed,
+            spec.episodes(),
+            spec.steps(),
+        );
+        let got = (c.algorithm, c.game, c.trial, c.seed, c.episodes, c.steps);
+        if want != got {
+            return Err(format!(
+                "it is {} trial {} of game {} (seed {}, {} x {}), expected {} trial {} of game {} (seed {}, {} x {})",
+                got.0, got.2, got.1, got.3, got.4, got.5, want.0, want.2, want.1, want.3, want.4,
+                want.5
+            ));
+        }
+        let mut want_key = self.unit_key(s, trial, seed);
+        match &unit.key {
+            Some(k) => {
+                want_key.manifest = k.manifest.clone();
+                if *k != want_key {
+                    return Err(format!(
+                        "its key ({} trial {} of `{}`, seed {}, configuration {}) is not that of \
+                         {} trial {} of `{}` (seed {}, configuration {})",
+                        k.algorithm,
+                        k.trial,
+                        k.point,
+                        k.seed,
+                        k.config,
+                        want_key.algorithm,
+                        want_key.trial,
+                        want_key.point,
+                        want_key.seed,
+                        want_key.config
+                    ));
+                }
+            }
+            None => return Err("it holds no key".into()),
+        }
+        c.validate()
+    }
+}
+
+/// Train (or, resuming, load) and evaluate one trial of `work.specs[s]`; with a folder, the
+/// trained trial is recorded in `.partial/` before it is evaluated.
+fn run_job(
+    work: &Work<'_>,
+    s: usize,
+    trial: usize,
+    seed: u64,
+    folder: Option<&RunFolder>,
+    control: &dyn RunControl,
+) -> Result<Trained, ExperimentError> {
+    let spec = &work.specs[s];
+    let key = work.key(s, trial);
+    let loaded = match folder {
+        Some(f) => f.load_unit(&key, |u| work.check_unit(s, trial, seed, u))?,
+        None => None,
+    };
+    let resumed = loaded.is_some();
+    let unit = match loaded {
+        Some(u) => {
+            for _ in 0..spec.episodes() {
+                control.episode_done();
+            }
+            u
+        }
+        None => {
+            if control.cancelled() {
+                return Err(ExperimentError::Interrupted {
+                    finished: 0,
+                    total: 0,
+                });
+            }
+            let unit = work.train_unit(s, trial, seed, control)?;
+            if let Some(f) = folder {
+                f.store_unit(&key, &unit)?;
+            }
+            unit
+        }
+    };
+    // The evaluation games are a function of the controllers, so a resumed trial replays them
+    // exactly from its checkpoint.
+    let (p, e) = unit.checkpoint.policies();
+    // The configured evader of games 1 and 2 (`[evader]`), the game's strategy by default.
+    let e = match e {
+        Policy::Learned(_) => e,
+        _ => spec.evader_policy(),
+    };
+    let cfg = spec.config().game();
+    let evals = work
+        .starts
+        .iter()
+        .map(|&st| evaluate(cfg, &p, &e, st, spec.steps(), work.record_paths))
+        .collect();
+    Ok(Trained {
+        trial,
+        checkpoint: unit.checkpoint,
+        curve: unit.curve,
+        evals,
+        resumed,
+    })
+}
+
+/// Every job of every work item, in parallel; results per work item in (spec, trial) order,
+/// whatever the thread count. The first failing job in that order wins, except that an
+/// interruption is reported as such, with the count of trials that finished.
+pub(crate) fn run_works(
+    works: &[Work<'_>],
+    seed: u64,
+    folder: Option<&RunFolder>,
+    control: &dyn RunControl,
+) -> Result<Vec<Vec<Trained>>, ExperimentError> {
+    crate::control::cap_threads();
+    let jobs: Vec<(&Work<'_>, usize, usize)> = works.iter().flat_map(Work::jobs).collect();
+    let done = jobs
+        .par_iter()
+        .map(|&(w, s, t)| run_job(w, s, t, seed, folder, control))
+        .collect::<Vec<_>>();
+    let is_interrupt = |r: &Result<Trained, ExperimentError>| {
+        matches!(r, Err(ExperimentError::Interrupted { .. }))
+    };
+    if done.iter().any(is_interrupt) {
+        if let Some(pos) = done.iter().position(|r| r.is_err() && !is_interrupt(r)) {
+            let mut done = done;
+            return Err(done
+                .swap_remove(pos)
+                .err()
+                .unwrap_or(ExperimentError::Interrupted {
+                    finished: 0,
+                    total: 0,
+                }));
+        }
+        return Err(ExperimentError::Interrupted {
+            finished: done.iter().filter(|r| r.is_ok()).count(),
+            total: done.len(),
+        });
+    }
+    let mut done = done.into_iter();
+    works
+        .iter()
+        .map(|w| {
+            done.by_ref()
+                .take(w.specs.len() * w.trials)
+                .collect::<Result<Vec<_>, _>>()
+        })
+        .collect()
+}
+
+/// The row of an evaluation game of a table, `train` or a figure (no sweep point; the
+/// evaluation starts).
+pub(crate) fn trial_row(
+    method: Method,
+    trial: Option<usize>,
+    start: (usize, (f64, f64)),
+    r: &PlayResult,
+) -> GameRow {
+    GameRow::of(None, method, StartSet::Evaluation, trial, start, r)
+}
+
+/// Rows, trial rows, curves and checkpoints of trained learners: rows in (learner, start)
+/// order, trial rows in (learner, trial, start) order. `trained` holds `specs.len()` blocks of
+/// trials, one per spec.
+pub(crate) fn learner_records(
+    specs: &[TrainSpec],
+    trained: Vec<Trained>,
+    starts: &[(f64, f64)],
+    paper: impl Fn(Method, usize) -> Option<super::catalogue::PaperCell>,
+    rows: &mut Vec<EvalRow>,
+    records: &mut Records,
+) {
+    let per_spec = trained.len() / specs.len().max(1);
+    for (spec, mine) in specs.iter().zip(trained.chunks(per_spec.max(1))) {
+        let m: Method = spec.algorithm().into();
+        for (i, &st) in starts.iter().enumerate() {
+            rows.push(eval_row(
+                m,
+                st,
+                mine.iter().map(|t| &t.evals[i]),
+                paper(m, i),
+            ));
+        }
+        for t in mine {
+            for (i, &st) in starts.iter().enumerate() {
+                records
+                    .trials
+                    .push(trial_row(m, Some(t.trial), (i, st), &t.evals[i]));
+            }
+        }
+    }
+    for t in trained {
+        records.curves.extend(t.curve);
+        records.checkpoints.push(t.checkpoint);
+    }
+}
