@@ -8,21 +8,12 @@ from collections.abc import Mapping
 from typing import Any, Union
 
 from rgfacl import _core
+from rgfacl._paths import _toml_path
 
 ConfigLike = Union[_core.GameConfig, Mapping[str, Any], str, "os.PathLike[str]", None]
 PlayConfigLike = Union[
     _core.RunConfig, _core.GameConfig, Mapping[str, Any], str, "os.PathLike[str]", None
 ]
-
-
-def _toml_path(config: object) -> str | None:
-    """The file a config argument names: an ``os.PathLike``, or a one-line ``str`` ending in
-    ``.toml`` (no TOML text looks like that); ``None`` for anything else."""
-    if isinstance(config, os.PathLike):
-        return os.fspath(config)
-    if isinstance(config, str) and "\n" not in config and config.strip().endswith(".toml"):
-        return config.strip()
-    return None
 
 
 def game_config(config: ConfigLike = None) -> _core.GameConfig:

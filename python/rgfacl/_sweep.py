@@ -16,7 +16,7 @@ from os import PathLike
 from typing import Any, Literal
 
 from rgfacl import _core
-from rgfacl._play import _toml_path
+from rgfacl._paths import _toml_path
 
 Backend = Literal["local", "ray"]
 

@@ -8,7 +8,7 @@ from collections.abc import Iterable, Mapping
 from typing import Any, Union
 
 from rgfacl import _core
-from rgfacl._play import _toml_path
+from rgfacl._paths import _toml_path
 
 RunConfigLike = Union[_core.RunConfig, Mapping[str, Any], str, "os.PathLike[str]", None]
 PathArg = Union[str, "os.PathLike[str]", None]
