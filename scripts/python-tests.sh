@@ -12,7 +12,7 @@
 #    that rgfacl.train and rgfacl.reproduce give its JSON and files (RGFACL_BIN overrides it);
 # 4. pytest runs python/tests (the notebook in examples/ included), then mypy's stubtest checks
 #    python/rgfacl/_core.pyi against the built module and mypy checks python/rgfacl;
-#    then scripts/api-docs.py builds the API reference into site/ (git-ignored), failing on a
+#    then scripts/api_docs.py builds the API reference into site/ (git-ignored), failing on a
 #    public name without a docstring, a broken cross-reference or any pdoc/nbconvert warning;
 # 5. the fuzzylite cross-check: .venv-fll gets pyfuzzylite with numpy<2 and the same wheel, and
 #    runs python/tests/test_fll.py. RGFACL_FLL_CHECK=0 skips it, =1 makes a failure to install
@@ -70,7 +70,7 @@ step "stubtest (python/rgfacl/_core.pyi against the built module) and mypy (pyth
 "$VENV/bin/python" -m mypy --config-file pyproject.toml
 
 step "API reference (pdoc, notebooks by nbconvert) into site/, warnings as errors"
-"$VENV/bin/python" scripts/api-docs.py --out site
+"$VENV/bin/python" scripts/api_docs.py --out site
 
 case "${RGFACL_FLL_CHECK:-auto}" in
   0) step "fuzzylite cross-check skipped (RGFACL_FLL_CHECK=0)" ;;

@@ -1,25 +1,16 @@
-"""scripts/api-docs.py's checks: a public name without a docstring and a cross-reference that
-names nothing are problems; the package itself has none."""
+"""The API reference's checks (rgfacl._docs, run by scripts/api_docs.py): a public name without a
+docstring and a cross-reference that names nothing are problems; the package itself has none."""
 
 from __future__ import annotations
 
-import importlib.util
 import sys
 from pathlib import Path
-from types import ModuleType
 
 import pytest
 
+from rgfacl import _docs as api
+
 pdoc_doc = pytest.importorskip("pdoc.doc")
-SCRIPT = Path(__file__).resolve().parents[2] / "scripts" / "api-docs.py"
-
-
-def _script() -> ModuleType:
-    spec = importlib.util.spec_from_file_location("api_docs", SCRIPT)
-    assert spec is not None and spec.loader is not None
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
 
 
 def test_checker_flags_missing_docstrings_and_broken_references(
@@ -45,7 +36,6 @@ def test_checker_flags_missing_docstrings_and_broken_references(
         "        pass\n"
     )
     monkeypatch.syspath_prepend(str(tmp_path))
-    api = _script()
     problems = api.check({"fakemod_api": pdoc_doc.Module.from_name("fakemod_api")})
     sys.modules.pop("fakemod_api", None)
     assert sorted(problems) == sorted([
@@ -58,7 +48,6 @@ def test_checker_flags_missing_docstrings_and_broken_references(
 
 
 def test_package_has_no_problems() -> None:
-    api = _script()
     names = api.public_modules()
     assert {"rgfacl", "rgfacl.plot", "rgfacl.envs.pursuit_evasion", "rgfacl.agent"} <= set(names)
     assert not any("._" in n for n in names)
