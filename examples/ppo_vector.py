@@ -4,7 +4,7 @@ next-step autoreset.
 
 Not part of the tests and not run by CI: it needs PyTorch (``pip install torch``), which the
 project does not depend on. From the repository root, after ``pip install .`` (or
-``bash scripts/python-tests.sh``) in an environment that also has torch:
+``bash scripts/python_tests.sh``) in an environment that also has torch:
 
     python examples/ppo_vector.py --num-envs 64 --total-timesteps 2000000
 

@@ -26,6 +26,6 @@ RUSTDOCFLAGS="-D warnings --html-in-header $PWD/docs/katex-header.html" \
 python3 scripts/check_doc_maths.py target/doc
 
 if [ -f pyproject.toml ] && [ -d python/tests ]; then
-  bash scripts/python-tests.sh
+  bash scripts/python_tests.sh
 fi
 step "all checks passed"

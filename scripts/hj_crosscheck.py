@@ -1,6 +1,6 @@
 """Cross-check rgfacl's game value against hj-reachability (rgfacl.hj; docs/optimal.md, Error).
 
-Needs the extra rgfacl[hj] (a venv like .venv-hj of scripts/python-tests.sh, with the wheel):
+Needs the extra rgfacl[hj] (a venv like .venv-hj of scripts/python_tests.sh, with the wheel):
 
     .venv-hj/bin/python scripts/hj_crosscheck.py --half-width 8 --spacing 0.2 --n-psi 48 \
         --horizon 7 --level 0 --out runs/hj/h8-s0.2.json

@@ -1,4 +1,4 @@
-"""The wheel test's two halves (run by scripts/wheel-test.sh).
+"""The wheel test's two halves (run by scripts/wheel_test.sh).
 
     python scripts/wheel_check.py contents WHEEL [PACKAGE_DIR]
         The wheel holds every file of the package source (default python/rgfacl: each .py,

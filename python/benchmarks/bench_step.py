@@ -6,7 +6,7 @@
 3. a pure-Python implementation of the same step (Eq. 27 for both cars, wrap, distance, deltas,
    rates, reward), checked against the binding first.
 
-Run from the repository root after ``bash scripts/python-tests.sh`` (which builds the wheel):
+Run from the repository root after ``bash scripts/python_tests.sh`` (which builds the wheel):
 
     .venv/bin/python python/benchmarks/bench_step.py [--steps N] [--repeats R]
 

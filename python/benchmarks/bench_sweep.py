@@ -10,7 +10,7 @@
 Every run writes a fresh temporary folder; the rows of every run are checked to be the same
 bytes. Each figure is the best of R wall-clock runs, the variants run in turn within each repeat
 so that a slow spell of a shared machine does not favour one. Run from the repository root, Ray
-in ``.venv-ray`` (scripts/python-tests.sh makes it), the rest anywhere ``rgfacl`` is installed:
+in ``.venv-ray`` (scripts/python_tests.sh makes it), the rest anywhere ``rgfacl`` is installed:
 
     .venv-ray/bin/python python/benchmarks/bench_sweep.py [--repeats R] [--points P]
         [--episodes E] [--trials T] [--no-ray] [--ray-niceness N]

@@ -13,7 +13,7 @@ Each is the best of R wall-clock runs; the three are run in turn within each rep
 slow spell of a shared machine does not favour one of them. The rows of (1) are checked against
 the binary's JSON first, so both did the same work. ``--threads N`` sets ``RAYON_NUM_THREADS``
 for both (default: rayon's, one thread per CPU). Run from the repository root after ``bash
-scripts/python-tests.sh`` (which builds the wheel and the release binary):
+scripts/python_tests.sh`` (which builds the wheel and the release binary):
 
     .venv/bin/python python/benchmarks/bench_train.py [--repeats R] [--threads N] [--trials N] [--episodes N]
 """

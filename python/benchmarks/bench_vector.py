@@ -11,7 +11,7 @@ Both run the paper's game 2 (intelligent evader, 3000-step episodes, random star
 from the same seed with the same uniformly random actions, generated before timing. One
 env-step is one game advanced by one sample, so a vector step of N games counts N.
 
-Run from the repository root after ``bash scripts/python-tests.sh`` (which builds the wheel):
+Run from the repository root after ``bash scripts/python_tests.sh`` (which builds the wheel):
 
     .venv/bin/python python/benchmarks/bench_vector.py [--sizes 64 1024] [--steps S] [--repeats R]
 

@@ -14,7 +14,7 @@ import rgfacl
 if os.environ.get("RGFACL_REQUIRE_FUZZYLITE") == "1":
     import fuzzylite as fl
 else:
-    fl = pytest.importorskip("fuzzylite", reason="pyfuzzylite is not installed (see scripts/python-tests.sh)")
+    fl = pytest.importorskip("fuzzylite", reason="pyfuzzylite is not installed (see scripts/python_tests.sh)")
 
 
 def fuzzylite_outputs(text: str, names: list[str], output: str, xs: np.ndarray) -> np.ndarray:

@@ -2,7 +2,7 @@
 HJI solver on a Cartesian grid) agrees with rgfacl.game_value's semi-Lagrangian polar grid
 inside the box, and the same comparison fails when the roles or the speeds are wrong.
 
-The solves run in the separate environment .venv-hj (jax; scripts/python-tests.sh); they are
+The solves run in the separate environment .venv-hj (jax; scripts/python_tests.sh); they are
 skipped where hj_reachability is not importable, unless RGFACL_REQUIRE_HJ=1. The argument checks
 and the ImportError without the extra run in the main environment too."""
 
@@ -20,7 +20,7 @@ from rgfacl import hj
 HAVE_HJ = importlib.util.find_spec("hj_reachability") is not None
 needs_hj = pytest.mark.skipif(
     not HAVE_HJ and os.environ.get("RGFACL_REQUIRE_HJ") != "1",
-    reason="hj-reachability is not installed (the extra rgfacl[hj]; see scripts/python-tests.sh)",
+    reason="hj-reachability is not installed (the extra rgfacl[hj]; see scripts/python_tests.sh)",
 )
 
 # The CI-sized comparison: the 3 m test grid of rgfacl (level "ci") against a coarse hj box.

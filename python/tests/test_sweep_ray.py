@@ -9,7 +9,7 @@ with no CPUs and two one-CPU worker nodes, joined by address):
     recorded are not run again, and the bytes are the local ones;
 (c) joining by address: ``address=`` in (a), ``RAY_ADDRESS`` in (b).
 
-Runs in the separate environment .venv-ray (scripts/python-tests.sh); skipped where Ray is not
+Runs in the separate environment .venv-ray (scripts/python_tests.sh); skipped where Ray is not
 importable, unless RGFACL_REQUIRE_RAY=1."""
 
 from __future__ import annotations
@@ -33,7 +33,7 @@ if os.environ.get("RGFACL_REQUIRE_RAY") == "1":
     import ray
     from ray.cluster_utils import Cluster
 else:
-    ray = pytest.importorskip("ray", reason="Ray is not installed (see scripts/python-tests.sh)")
+    ray = pytest.importorskip("ray", reason="Ray is not installed (see scripts/python_tests.sh)")
     from ray.cluster_utils import Cluster
 
 from test_sweep import GRID, cli_sweep, same_files  # noqa: E402

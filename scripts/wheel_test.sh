@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The wheel as a new user without a Rust toolchain gets it (run by scripts/python-tests.sh):
-#   bash scripts/wheel-test.sh [WHEEL]      (without WHEEL: maturin build --release first)
+# The wheel as a new user without a Rust toolchain gets it (run by scripts/python_tests.sh):
+#   bash scripts/wheel_test.sh [WHEEL]      (without WHEEL: maturin build --release first)
 # 1. the wheel holds every file of python/rgfacl and the abi3 extension (scripts/wheel_check.py
 #    contents); that check is first shown to fail on copies of the wheel without a module file
 #    and without the extension; the sdist (maturin sdist) holds the crates and the package;

@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # The Python half of scripts/check.sh; also runnable alone:
-#   bash scripts/python-tests.sh
+#   bash scripts/python_tests.sh
 # 1. .venv (made with `python3 -m venv` if missing) gets the test dependencies of
 #    python/requirements-test.txt;
 # 2. maturin builds the extension module from source into a wheel (release profile), which is
 #    installed into .venv;
 #    the wheel (tagged cp39-abi3: one for every CPython >= 3.9) is checked to hold every module
 #    file and the extension, then installed into a fresh .venv-wheel with no cargo or rustc on
-#    the PATH and smoke-tested there (scripts/wheel-test.sh);
+#    the PATH and smoke-tested there (scripts/wheel_test.sh);
 # 3. cargo builds the release `rgfacl` binary, which python/tests/test_train.py runs to check
 #    that rgfacl.train and rgfacl.reproduce give its JSON and files (RGFACL_BIN overrides it);
 # 4. pytest runs python/tests (the notebook in examples/ included), then mypy's stubtest checks
@@ -56,8 +56,8 @@ WHEEL=$(ls "$WHEELS"/rgfacl-*.whl)
 # The wheel's own dependencies (numpy, gymnasium) are test dependencies already.
 "$VENV/bin/python" -m pip check >/dev/null || "$VENV/bin/python" -m pip check
 
-step "the wheel in a fresh venv without cargo or rustc ($WHEEL_VENV, scripts/wheel-test.sh)"
-bash scripts/wheel-test.sh "$WHEEL"
+step "the wheel in a fresh venv without cargo or rustc ($WHEEL_VENV, scripts/wheel_test.sh)"
+bash scripts/wheel_test.sh "$WHEEL"
 
 step "building the rgfacl binary (cargo, release) for the comparisons in test_train.py"
 cargo build --release --quiet -p pe-sim --bin rgfacl

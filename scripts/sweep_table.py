@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Markdown tables of sweep rows (rgfacl sweep's DIR/rows.json), for docs/hyperparameters.md.
 
-    python3 scripts/sweep-table.py DIR [--starts validation] [--algorithm NAME ...]
-    python3 scripts/sweep-table.py DIR1 DIR2 ... --by-seed [--starts validation] [--algorithm NAME]
+    python3 scripts/sweep_table.py DIR [--starts validation] [--algorithm NAME ...]
+    python3 scripts/sweep_table.py DIR1 DIR2 ... --by-seed [--starts validation] [--algorithm NAME]
 
 One DIR: one line per row kept (the grid's axes, the method, the capture rate with its 95 %
 Wilson interval, the mean capture time). Several DIRs of the same grid run with other seeds

@@ -3,9 +3,9 @@
 # the library's defaults (game 2, 200 episodes x 3000 steps) and seed 1, then played noise-free
 # against the intelligent evader from (-9, 7) and animated with every 2nd step a frame (real
 # time, 10 frames/s; 1 + ceil(steps / 2) frames):
-#   bash scripts/readme-gif.sh
+#   bash scripts/readme_gif.sh
 # Needs the Rust toolchain and rgfacl importable by $PYTHON (default .venv/bin/python, which
-# scripts/python-tests.sh sets up).
+# scripts/python_tests.sh sets up).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PYTHON=${PYTHON:-.venv/bin/python}
