@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The Python half of scripts/check.sh; also runnable alone:
 #   bash scripts/python_tests.sh
-# 1. .venv (made with `python3 -m venv` if missing) gets the test dependencies of
-#    python/requirements-test.txt;
+# 1. .venv (made with `python3 -m venv` if missing) gets maturin and the test dependencies: the
+#    lines of pyproject.toml's [build-system] requires and extra `test`, as printed by
+#    scripts/extras.py (pip installs them into a venv made before as into a new one: it keeps
+#    what already satisfies them and installs what a changed pin asks for);
 # 2. maturin builds the extension module from source into a wheel (release profile), which is
 #    installed into .venv;
 #    the wheel (tagged cp39-abi3: one for every CPython >= 3.9) is checked to hold every module
@@ -14,14 +16,16 @@
 #    python/rgfacl/_core.pyi against the built module and mypy checks python/rgfacl;
 #    then scripts/api_docs.py builds the API reference into site/ (git-ignored), failing on a
 #    public name without a docstring, a broken cross-reference or any pdoc/nbconvert warning;
-# 5. the fuzzylite cross-check: .venv-fll gets pyfuzzylite with numpy<2 and the same wheel, and
+# 5. the fuzzylite cross-check: .venv-fll gets the extras `fll` (pyfuzzylite with numpy<2) and
+#    `pytest`, and the same wheel, and
 #    runs python/tests/test_fll.py. RGFACL_FLL_CHECK=0 skips it, =1 makes a failure to install
 #    pyfuzzylite an error (by default such a failure is reported and the check skipped);
-# 6. the Ray backend check: .venv-ray gets Ray and the wheel, and runs test_sweep_ray.py
+# 6. the Ray backend check: .venv-ray gets the extras `ray` and `pytest`, and the wheel, and runs
+#    test_sweep_ray.py
 #    (RGFACL_RAY_CHECK=0|1|auto as RGFACL_FLL_CHECK);
 # 7. the hj-reachability cross-check of rgfacl.game_value: .venv-hj gets the extra rgfacl[hj]
-#    (python/requirements-hj.txt: hj-reachability, jax on the CPU, about 860 MB; a new venv took
-#    201 s with a cold pip cache, 54 s with a warm one) and the wheel, and runs
+#    (hj-reachability, jax on the CPU, about 860 MB; a new venv took 201 s with a cold pip
+#    cache, 54 s with a warm one) and `pytest`, and the wheel, and runs
 #    python/tests/test_hj.py (about 1 minute, 37 s of CPU).
 #    RGFACL_HJ_CHECK=0|1|auto as RGFACL_FLL_CHECK.
 set -euo pipefail
@@ -37,6 +41,13 @@ WHEELS=target/wheels/rgfacl-python-tests
 PIP_FLAGS=(--quiet --disable-pip-version-check --no-input)
 export PIP_NO_PYTHON_VERSION_WARNING=1 MPLBACKEND=Agg
 
+# REQS: the requirement lines of the named extras of pyproject.toml (scripts/extras.py).
+extras() {
+  local out
+  out=$("$PYTHON" scripts/extras.py "$@") || exit 1
+  mapfile -t REQS <<<"$out"
+}
+
 make_venv() {
   if [ ! -x "$1/bin/python" ]; then
     step "creating $1"
@@ -46,7 +57,8 @@ make_venv() {
 
 step "python test environment ($VENV)"
 make_venv "$VENV"
-"$VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" -r python/requirements-test.txt
+extras build-system test
+"$VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" "${REQS[@]}"
 
 step "building the extension module (maturin, release)"
 rm -rf "$WHEELS"
@@ -77,7 +89,8 @@ case "${RGFACL_FLL_CHECK:-auto}" in
   *)
     step "fuzzylite cross-check ($FLL_VENV: pyfuzzylite, numpy<2)"
     make_venv "$FLL_VENV"
-    if "$FLL_VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" -r python/requirements-fll.txt; then
+    extras fll pytest
+    if "$FLL_VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" "${REQS[@]}"; then
       "$FLL_VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" --force-reinstall --no-deps "$WHEEL"
       RGFACL_REQUIRE_FUZZYLITE=1 "$FLL_VENV/bin/python" -m pytest python/tests/test_fll.py -q -p no:cacheprovider
     elif [ "${RGFACL_FLL_CHECK:-auto}" = 1 ]; then
@@ -93,7 +106,8 @@ case "${RGFACL_RAY_CHECK:-auto}" in
   *)
     step "Ray backend check ($RAY_VENV: ray, the wheel, test_sweep_ray.py)"
     make_venv "$RAY_VENV"
-    if "$RAY_VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" -r python/requirements-ray.txt; then
+    extras ray pytest
+    if "$RAY_VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" "${REQS[@]}"; then
       # The wheel's dependencies (numpy, gymnasium) first, then the wheel itself afresh.
       "$RAY_VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" "$WHEEL"
       "$RAY_VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" --force-reinstall --no-deps "$WHEEL"
@@ -111,7 +125,8 @@ case "${RGFACL_HJ_CHECK:-auto}" in
   *)
     step "hj-reachability cross-check ($HJ_VENV: hj-reachability, jax, the wheel, test_hj.py)"
     make_venv "$HJ_VENV"
-    if "$HJ_VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" -r python/requirements-hj.txt; then
+    extras hj pytest
+    if "$HJ_VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" "${REQS[@]}"; then
       # The wheel's dependencies (numpy, gymnasium) first, then the wheel itself afresh.
       "$HJ_VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" "$WHEEL"
       "$HJ_VENV/bin/python" -m pip install "${PIP_FLAGS[@]}" --force-reinstall --no-deps "$WHEEL"

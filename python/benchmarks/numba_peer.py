@@ -51,10 +51,10 @@ alternately ``--rounds`` times; each prints ns/step. The machine may be shared a
 the script reports min and median of each and the range of the per-round ratios.
 
 Usage, from the repository root, in a venv of its own
-(``python/benchmarks/requirements-numba.txt``)::
+(pyproject.toml's extra ``numba`` and maturin, its [build-system] requires)::
 
     python3 -m venv .venv-numba
-    .venv-numba/bin/pip install -r python/benchmarks/requirements-numba.txt
+    .venv-numba/bin/pip install $(python3 scripts/extras.py numba build-system)
     VIRTUAL_ENV=$PWD/.venv-numba .venv-numba/bin/maturin develop --release
     cargo build --release -p pe-sim --example train_steps
     .venv-numba/bin/python python/benchmarks/numba_peer.py [--steps N] [--rounds R]
@@ -92,14 +92,14 @@ try:
     import numpy as np
 except ImportError:  # pragma: no cover
     sys.exit("numba_peer: numpy is not installed "
-             "(pip install -r python/benchmarks/requirements-numba.txt)")
+             "(pip install $(python3 scripts/extras.py numba build-system))")
 try:
     import numba
     from numba import njit
 except ImportError:
     sys.exit(
         "numba_peer: numba is not installed; this benchmark needs it "
-        "(pip install -r python/benchmarks/requirements-numba.txt, in a venv of its own)"
+        "(pip install $(python3 scripts/extras.py numba build-system), in a venv of its own)"
     )
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -58,8 +58,8 @@ BANDS: tuple[tuple[float, float], ...] = ((0.5, 1.0), (1.0, 2.0), (2.0, 3.0), (3
 
 _INSTALL = (
     "rgfacl.hj needs hj-reachability and jax, the optional extra rgfacl[hj]: "
-    "pip install 'rgfacl[hj]' (or -r python/requirements-hj.txt, as scripts/python_tests.sh "
-    "does in .venv-hj)"
+    "pip install 'rgfacl[hj]' (or pip install $(python3 scripts/extras.py hj) from a checkout, "
+    "as scripts/python_tests.sh does in .venv-hj)"
 )
 
 

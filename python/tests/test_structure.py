@@ -1,4 +1,5 @@
-"""The package's structure: no import cycle between the modules of python/rgfacl.
+"""The package's structure: no import cycle between the modules of python/rgfacl; and
+scripts/extras.py, which reads the pins of the test environments from pyproject.toml.
 
 Every module of the package is parsed with ``ast`` (nothing is imported), and each of its
 imports of the package (``import rgfacl.x``, ``from rgfacl.x import y``, relative imports; at
@@ -11,9 +12,17 @@ edge (it would make every submodule a cycle with its package).
 from __future__ import annotations
 
 import ast
+import os
+import re
+import subprocess
+import sys
 from pathlib import Path
 
-PACKAGE_DIR = Path(__file__).resolve().parents[2] / "python" / "rgfacl"
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+PACKAGE_DIR = ROOT / "python" / "rgfacl"
+EXTRAS = ROOT / "scripts" / "extras.py"
 PACKAGE = PACKAGE_DIR.name
 
 
@@ -127,3 +136,33 @@ def test_relative_and_function_level_imports_are_edges(tmp_path: Path) -> None:
 def test_no_import_cycle_in_the_package() -> None:
     cycle = find_cycle(import_graph())
     assert cycle is None, "import cycle: " + " -> ".join(cycle or [])
+
+
+def _extras(*names: str, reader: str | None = None) -> list[str]:
+    env = {k: v for k, v in os.environ.items() if k != "RGFACL_EXTRAS_READER"}
+    if reader:
+        env["RGFACL_EXTRAS_READER"] = reader
+    out = subprocess.run([sys.executable, str(EXTRAS), *names], capture_output=True, text=True,
+                         env=env, check=True)
+    return out.stdout.splitlines()
+
+
+def test_the_extras_script_prints_the_pins_of_pyproject() -> None:
+    """scripts/extras.py (what the test venvs get): self-references expanded, each line once,
+    the same lines from its fallback reader (Pythons without tomllib) as from tomllib."""
+    tomllib = pytest.importorskip("tomllib")
+    data = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))
+    table = data["project"]["optional-dependencies"]
+    test = _extras("build-system", "test")
+    assert test[0] == data["build-system"]["requires"][0] and test[0].startswith("maturin")
+    assert not any(line.startswith("rgfacl") for line in test) and len(test) == len(set(test))
+    for extra in ("pytest", "pettingzoo", "plot", "docs"):
+        assert set(table[extra]) <= set(test)
+    names = {re.split(r"[<>=!~ \[]", line)[0] for line in test}
+    assert {"pytest", "mpmath", "gmpy2", "moviepy", "pdoc", "nbconvert", "maturin"} <= names
+    assert "fuzzylite" not in " ".join(test)  # numpy<2: its own venv
+    for extra in [*table, "build-system"]:
+        assert _extras(extra, reader="fallback") == _extras(extra), extra
+    bad = subprocess.run([sys.executable, str(EXTRAS), "no-such-extra"], capture_output=True,
+                         text=True)
+    assert bad.returncode == 2 and "no extra 'no-such-extra'" in bad.stderr
