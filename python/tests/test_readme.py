@@ -21,7 +21,7 @@ SHRINK = [
     ('rgfacl.reproduce(all=True, out="runs/paper")',
      'rgfacl.reproduce(all=True, out="runs/paper", trials=1, _episodes=1, _steps=20)'),
     ("num_envs=1024", "num_envs=8"),
-    ('"configs/sweeps/test-2x2.toml"', repr(str(ROOT / "configs" / "sweeps" / "test-2x2.toml"))),
+    ('"configs/sweeps/game2-gamma.toml"', repr(str(ROOT / "tests" / "fixtures" / "sweep-2x2.toml"))),
     ("total_episodes=1200, seed=0, eval_every=100", "total_episodes=2, seed=0, eval_every=1"),
     ("eval_episodes=10", "eval_episodes=1"),
     ("pursuer=actor)", "pursuer=actor, steps=20)"),

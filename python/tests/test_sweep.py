@@ -16,7 +16,7 @@ import rgfacl
 from rgfacl import _core, plot
 
 ROOT = Path(__file__).resolve().parents[2]
-GRID = ROOT / "configs" / "sweeps" / "test-2x2.toml"
+GRID = ROOT / "tests" / "fixtures" / "sweep-2x2.toml"
 FILES = ("manifest.json", "grid.toml", "rows.json", "rows.csv", "games.csv")
 
 

@@ -17,7 +17,7 @@ import pytest
 
 import rgfacl
 
-GRID = str(Path(__file__).resolve().parents[2] / "configs" / "sweeps" / "test-2x2.toml")
+GRID = str(Path(__file__).resolve().parents[2] / "tests" / "fixtures" / "sweep-2x2.toml")
 
 
 def grids(d: Path) -> list[str]:
