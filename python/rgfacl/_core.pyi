@@ -11,8 +11,8 @@ __all__ = [
     "DEFAULT_EVAL_SEED",
     "DEFAULT_MIN_START_DISTANCE",
     "DEFAULT_START_RANGE",
+    "Agent",
     "Fis",
-    "FuzzyAgent",
     "Game",
     "GameConfig",
     "GameEnv",
@@ -109,7 +109,7 @@ class Fis:
     __hash__: None  # type: ignore[assignment]
 
 @final
-class FuzzyAgent:
+class Agent:
     """Fuzzy actor-critic agent for box spaces (Rust ``fuzzy_core::agent::Agent``) with the
     library's episode loop; :class:`rgfacl.FuzzyActorCritic` wraps it."""
 
@@ -122,7 +122,7 @@ class FuzzyAgent:
         act_high: ArrayLike,
         config: str | None = None,
         seed: int | None = None,
-    ) -> FuzzyAgent: ...
+    ) -> Agent: ...
     def spec_json(self) -> str: ...
     @property
     def n_obs(self) -> int: ...
@@ -161,7 +161,7 @@ class FuzzyAgent:
     ) -> _F64: ...
     def to_json(self) -> str: ...
     @classmethod
-    def from_json(cls, text: str) -> FuzzyAgent: ...
+    def from_json(cls, text: str) -> Agent: ...
     def __reduce__(self) -> tuple[Any, tuple[str]]: ...
 
 @final

@@ -39,7 +39,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from rgfacl import _core
-from rgfacl._core import Fis, FuzzyAgent
+from rgfacl._core import Agent, Fis
 
 __all__ = ["FuzzyActorCritic", "TRANSFORMS", "pendulum_angle"]
 
@@ -229,7 +229,7 @@ class FuzzyActorCritic:
         a_low, a_high = self._act_range(env, act_low, act_high)
         o_low, o_high = self._obs_range(env, obs_low, obs_high)
         cfg = _config_json(config, n_mfs, input_scale, reward_scale, premise_ratio, noise_scale)
-        self._core = FuzzyAgent(algo, o_low, o_high, a_low, a_high, config=cfg, seed=seed)
+        self._core = Agent(algo, o_low, o_high, a_low, a_high, config=cfg, seed=seed)
         self.history: dict[str, Any] = {}
 
     # -- spaces ---------------------------------------------------------------------------
@@ -393,7 +393,7 @@ class FuzzyActorCritic:
         return self._core.critic
 
     @property
-    def core(self) -> FuzzyAgent:
+    def core(self) -> Agent:
         """The native agent (``act`` / ``observe`` for a hand-written loop)."""
         return self._core
 
@@ -450,7 +450,7 @@ class FuzzyActorCritic:
             raise ValueError(f"saved obs_transform {name!r} is unknown")
         self._transform_name = name
         self.obs_transform = None if name is None else TRANSFORMS[name]
-        self._core = FuzzyAgent.from_json(json.dumps(state["agent"]))
+        self._core = Agent.from_json(json.dumps(state["agent"]))
         self.history = {}
         return self
 

@@ -1,4 +1,4 @@
-//! One step of a batch of games ([`pe_sim::batch::BatchGame::step`]): for each game the
+//! One step of a batch of games ([`pe_sim::vec_game::VecGame::step`]): for each game the
 //! intelligent evader's steering, both cars integrated, capture test, reward, truncation and,
 //! after an episode ends, the autoreset with a random start. Reported per batch; divide by the
 //! size for one env-step. Run with
@@ -7,10 +7,10 @@
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use pe_sim::batch::{BatchGame, StepOut};
 use pe_sim::config::GameConfig;
 use pe_sim::env::EnvSpec;
 use pe_sim::strategy::Strategy;
+use pe_sim::vec_game::{StepOut, VecGame};
 
 fn batch_step(c: &mut Criterion) {
     let mut group = c.benchmark_group("batch_step");
@@ -22,7 +22,7 @@ fn batch_step(c: &mut Criterion) {
             start_range: 10.0,
             min_start_distance: 2.0,
         };
-        let mut batch = BatchGame::new(spec, n).expect("valid spec");
+        let mut batch = VecGame::new(spec, n).expect("valid spec");
         let seeds: Vec<Option<u128>> = (0..n as u128).map(Some).collect();
         batch.reset(Some(&seeds), None, None).expect("valid seeds");
         // A fixed pseudo-random steering pattern in [-0.5, 0.5].

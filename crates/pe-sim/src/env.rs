@@ -8,7 +8,7 @@
 //!
 //! Everything an environment needs is here once: the start sampler, the truncation rule, the
 //! checks and the defaults ([`DEFAULT_START_RANGE`], [`DEFAULT_MIN_START_DISTANCE`]).
-//! [`crate::batch::BatchGame`] vectorises [`GameEnv`]; the Python environments wrap it
+//! [`crate::vec_game::VecGame`] vectorises [`GameEnv`]; the Python environments wrap it
 //! (`rgfacl._core.GameEnv`).
 //!
 //! The paper's training loop does not run on this environment, on purpose:

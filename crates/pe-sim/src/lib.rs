@@ -41,8 +41,8 @@
 //! paper     PaperGame { One, Two, Three }, TABLE2_STARTS, TABLE3_STARTS, GAME3_START, ...
 //! env       GameEnv::new(EnvSpec { game, evader, max_steps, start_range, min_start_distance })
 //!           GameEnv::seed(u128), reset(start), step(u_p), step_both(u_p, u_e)    // one environment
-//! batch     BatchGame::new(EnvSpec { .. }, n)                         // n of them, autoreset
-//!           BatchGame::reset(seeds, start, mask), step(&actions, &mut StepOut)  // N games, autoreset
+//! vec_game  VecGame::new(EnvSpec { .. }, n)                         // n of them, autoreset
+//!           VecGame::reset(seeds, start, mask), step(&actions, &mut StepOut)  // N games, autoreset
 //! np_random NpRandom::from_seed(u128), uniform(low, high)             // numpy's PCG64 stream
 //! output    write_csv_atomic, write_json_atomic, write_atomic        // temp file + rename
 //! ```
@@ -76,7 +76,6 @@
 
 #![warn(missing_docs)]
 
-pub mod batch;
 pub mod config;
 pub mod dynamics;
 pub mod env;
@@ -87,6 +86,7 @@ pub mod paper;
 pub mod play;
 pub mod strategy;
 pub mod toml_text;
+pub mod vec_game;
 
 pub use config::{
     CaptureTest, CaptureTime, CheckedGameConfig, ConfigError, GameConfig, Integrator, RewardKind,

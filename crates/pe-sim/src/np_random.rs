@@ -3,7 +3,7 @@
 //!
 //! The Gymnasium environment draws its random evader starts from `env.np_random`, which
 //! Gymnasium builds as `Generator(PCG64(SeedSequence(seed)))`. The batched game
-//! ([`crate::batch`]) runs many environments without calling back into Python, so it needs the
+//! ([`crate::vec_game`]) runs many environments without calling back into Python, so it needs the
 //! same numbers from the same seed: [`NpRandom::from_seed`] gives a generator whose
 //! [`NpRandom::uniform`] returns exactly what `np.random.default_rng(seed).uniform(low, high)`
 //! returns, one call after another.

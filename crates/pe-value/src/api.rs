@@ -149,7 +149,7 @@ pub struct ValueReport {
 
 /// The value of two poses on grids from [`value_grids`]; poses farther apart than the solved
 /// domain are refused.
-pub fn value_of(
+pub fn game_value(
     grids: &[ValueGrid; 2],
     level: GridLevel,
     p: &CarState,

@@ -1,4 +1,4 @@
-//! `rgfacl._core.FuzzyAgent`, the binding of [`fuzzy_core::agent::Agent`] and of the episode
+//! `rgfacl._core.Agent`, the binding of [`fuzzy_core::agent::Agent`] and of the episode
 //! driver [`fuzzy_core::episode`]. A Python environment (anything with Gymnasium's `reset(seed=)`
 //! and `step(action)`) is adapted to [`Environment`] here, so the act / step / learn / evaluate
 //! loop is the library's, run from Rust; per step it costs one call of `env.step` plus the
@@ -7,7 +7,7 @@
 //! Settings cross as JSON (`config`): an [`AgentConfig`] object whose keys replace the defaults
 //! one by one (and, inside `"learner"`, key by key).
 
-use fuzzy_core::agent::{Agent, AgentConfig, AgentSpec, AgentState};
+use fuzzy_core::agent::{AgentConfig, AgentSpec, AgentState};
 use fuzzy_core::episode::{self, Environment, LearnOptions, Mode, Outcome, RunError};
 use fuzzy_core::Algorithm;
 use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
@@ -19,10 +19,10 @@ use crate::error::{arg, json, Error, Result};
 use crate::fis::Fis;
 
 /// A fuzzy actor-critic agent for box observation and action spaces.
-#[pyclass(module = "rgfacl._core", name = "FuzzyAgent")]
+#[pyclass(module = "rgfacl._core", name = "Agent")]
 #[derive(Clone)]
-pub struct FuzzyAgent {
-    inner: Agent,
+pub struct Agent {
+    inner: fuzzy_core::Agent,
 }
 
 fn vec1(a: &ArrayIn<'_>, name: &str) -> Result<Vec<f64>> {
@@ -171,7 +171,7 @@ fn seeds_from(obj: &Bound<'_, PyAny>, name: &str) -> Result<Vec<u64>> {
     Ok(out)
 }
 
-impl FuzzyAgent {
+impl Agent {
     fn fis_list(&self, which: Option<usize>) -> Result<Vec<Fis>> {
         let fis: Vec<fuzzy_core::Fis> = match which {
             None => vec![self.inner.critic().clone()],
@@ -199,8 +199,8 @@ impl FuzzyAgent {
 }
 
 #[pymethods]
-impl FuzzyAgent {
-    /// `FuzzyAgent(algorithm, obs_low, obs_high, act_low, act_high, config=None, seed=0)`.
+impl Agent {
+    /// `Agent(algorithm, obs_low, obs_high, act_low, act_high, config=None, seed=0)`.
     /// `config` is a JSON object of agent settings (see the Rust `AgentConfig`).
     #[new]
     #[pyo3(signature = (algorithm, obs_low, obs_high, act_low, act_high, config = None, seed = None))]
@@ -224,8 +224,8 @@ impl FuzzyAgent {
             act_high: vec1(&act_high, "act_high")?,
             config: merged_config(config)?,
         };
-        Ok(FuzzyAgent {
-            inner: Agent::new(
+        Ok(Agent {
+            inner: fuzzy_core::Agent::new(
                 spec,
                 seed.map(crate::convert::seed).transpose()?.unwrap_or(0),
             )?,
@@ -450,7 +450,7 @@ impl FuzzyAgent {
     }
 
     /// The whole agent (spec, parameters, episode count, noise position) as JSON, every float
-    /// exact; `FuzzyAgent.from_json` reads it back.
+    /// exact; `Agent.from_json` reads it back.
     fn to_json(&self) -> Result<String> {
         serde_json::to_string(&self.inner.state()).map_err(|e| json("agent", e))
     }
@@ -459,8 +459,8 @@ impl FuzzyAgent {
     #[classmethod]
     fn from_json(_cls: &Bound<'_, PyType>, text: &str) -> Result<Self> {
         let state: AgentState = serde_json::from_str(text).map_err(|e| json("agent", e))?;
-        Ok(FuzzyAgent {
-            inner: Agent::from_state(state)?,
+        Ok(Agent {
+            inner: fuzzy_core::Agent::from_state(state)?,
         })
     }
 
@@ -476,7 +476,7 @@ impl FuzzyAgent {
     fn __repr__(&self) -> String {
         let s = self.inner.spec();
         format!(
-            "FuzzyAgent({}, n_obs={}, n_actions={}, n_mfs={}, episodes={})",
+            "Agent({}, n_obs={}, n_actions={}, n_mfs={}, episodes={})",
             s.algorithm,
             self.inner.n_obs(),
             self.inner.n_actions(),

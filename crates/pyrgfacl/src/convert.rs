@@ -11,6 +11,7 @@ use numpy::{
 };
 use pyo3::exceptions::PyOverflowError;
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 
 use crate::error::{arg, Result};
 
@@ -188,4 +189,23 @@ fn bool_for_number(
         }
     }
     None
+}
+
+/// A result serialised as the binary prints it with `--json` (`serde_json::to_string`), read
+/// back by Python's `json.loads`.
+pub(crate) fn json_value(
+    py: Python<'_>,
+    text: serde_json::Result<String>,
+) -> Result<Bound<'_, PyAny>> {
+    let text = text.map_err(|e| arg(format!("internal error: cannot serialise a result: {e}")))?;
+    Ok(py.import("json")?.call_method1("loads", (text,))?)
+}
+
+pub(crate) fn json_dict(
+    py: Python<'_>,
+    text: serde_json::Result<String>,
+) -> Result<Bound<'_, PyDict>> {
+    Ok(json_value(py, text)?
+        .cast_into::<PyDict>()
+        .map_err(PyErr::from)?)
 }

@@ -1,30 +1,34 @@
-//! Python bindings (`rgfacl._core`) for `fuzzy-core`, `pe-sim` and `rgfacl-stats`. Bindings
+//! Python bindings (`rgfacl._core`) for `rgfacl-math`, `fuzzy-core`, `pe-sim`, `pe-value`,
+//! `rgfacl-experiment` and `rgfacl-stats`. Bindings
 //! only: each class converts its arguments, calls the library and converts the result back;
 //! names mirror the Rust ones one to one:
 //!
-//! | Python | Rust |
-//! |---|---|
-//! | `_core.Fis` | [`fuzzy_core::Fis`] |
-//! | `_core.FuzzyAgent` | [`fuzzy_core::agent::Agent`], [`fuzzy_core::episode`] |
-//! | `_core.GameConfig` | [`pe_sim::config::GameConfig`] |
-//! | `_core.Game` | [`pe_sim::game::Game`] |
-//! | `_core.Strategy` | [`pe_sim::strategy::Strategy`] |
-//! | `_core.GameEnv` | [`pe_sim::env::GameEnv`] |
-//! | `_core.VecGame` | [`pe_sim::batch::BatchGame`] |
-//! | `_core.PaperGame` | [`pe_sim::paper::PaperGame`] |
-//! | `_core.play` | [`rgfacl_experiment::PlayRequest`], [`rgfacl_experiment::run_play`] |
-//! | `_core.RunConfig` | [`rgfacl_experiment::run_config::RunConfig`] |
-//! | `_core.train` | [`rgfacl_experiment::TrainRequest`], [`rgfacl_experiment::run_train`] |
-//! | `_core.reproduce` | [`rgfacl_experiment::ReproduceRequest`], [`rgfacl_experiment::run_reproduce`] |
-//! | `_core.sweep_*` | [`rgfacl_experiment::sweep`] (see [`sweep`]) |
-//! | `_core.load_checkpoint` | [`rgfacl_experiment::Checkpoint::load`] |
-//! | `_core.exploit` | [`rgfacl_experiment::exploit`] (`rgfacl exploit`) |
-//! | `_core.baird` | [`fuzzy_core::baird::run`] |
-//! | `_core.math` | [`rgfacl_math`] |
-//! | `_core.game_value`, `_core.game_value_slice` | [`pe_value::api`] |
-//! | `_core.OptimalPlayer` | [`pe_value::OptimalPlayer`] |
-//! | `_core.stats_*` | [`rgfacl_stats`] |
+//! | Python | Rust | file |
+//! |---|---|---|
+//! | `_core.Fis` | [`fuzzy_core::Fis`] | `fis.rs` |
+//! | `_core.Agent` | [`fuzzy_core::agent::Agent`], [`fuzzy_core::episode`] | `agent.rs` |
+//! | `_core.baird` | [`fuzzy_core::baird::run`] | `baird.rs` |
+//! | `_core.math` | [`rgfacl_math`] | `math.rs` |
+//! | `_core.GameConfig` | [`pe_sim::config::GameConfig`] | `config.rs` |
+//! | `_core.Game` | [`pe_sim::game::Game`] | `game.rs` |
+//! | `_core.Strategy` | [`pe_sim::strategy::Strategy`] | `strategy.rs` |
+//! | `_core.GameEnv` | [`pe_sim::env::GameEnv`] | `env.rs` |
+//! | `_core.VecGame` | [`pe_sim::vec_game::VecGame`] | `vec_game.rs` |
+//! | `_core.PaperGame` | [`pe_sim::paper::PaperGame`] | `paper.rs` |
+//! | `_core.OptimalPlayer` | [`pe_value::OptimalPlayer`] (`pe_value::player`) | `player.rs` |
+//! | `_core.game_value`, `_core.game_value_slice` | [`pe_value::api`] | `api.rs` |
+//! | levels `0`, `1`, `2`, `"ci"` | [`pe_value::GridLevel`] (`pe_value::level`) | `level.rs` |
+//! | `_core.RunConfig` | [`rgfacl_experiment::run_config::RunConfig`] | `run_config.rs` |
+//! | `_core.play` | [`rgfacl_experiment::play`] ([`rgfacl_experiment::PlayRequest`], [`rgfacl_experiment::run_play`]) | `play.rs` |
+//! | `_core.train` | [`rgfacl_experiment::train`] ([`rgfacl_experiment::TrainRequest`], [`rgfacl_experiment::run_train`]) | `train.rs` |
+//! | `_core.reproduce` | [`rgfacl_experiment::reproduce`] ([`rgfacl_experiment::ReproduceRequest`], [`rgfacl_experiment::run_reproduce`]) | `reproduce.rs` |
+//! | `_core.load_checkpoint` | [`rgfacl_experiment::Checkpoint::load`] ([`rgfacl_experiment::records`]) | `records.rs` |
+//! | `_core.sweep_*` | [`rgfacl_experiment::sweep`] | `sweep.rs` |
+//! | `_core.exploit` | [`rgfacl_experiment::exploit`] | `exploit.rs` |
+//! | runs with the GIL released, Ctrl-C | [`rgfacl_experiment::control`] | `control.rs` |
+//! | `_core.stats_*` | [`rgfacl_stats`] | `stats.rs` |
 //!
+//! A Python class's Rust twin has its name, in the file named after the Rust module.
 //! Errors are mapped to Python exceptions in one place, [`error`].
 //!
 //! Built by maturin from the repository's `pyproject.toml` (`pip install .`), which also turns on
@@ -33,24 +37,29 @@
 use pyo3::prelude::*;
 
 pub mod agent;
+pub mod api;
 pub mod baird;
 pub mod config;
+pub mod control;
 pub mod convert;
 pub mod env;
 pub mod error;
-pub mod experiment;
 pub mod exploit;
 pub mod fis;
 pub mod game;
+pub mod level;
 pub mod math;
-pub mod optimal;
 pub mod paper;
 pub mod play;
+pub mod player;
+pub mod records;
+pub mod reproduce;
+pub mod run_config;
 pub mod stats;
 pub mod strategy;
 pub mod sweep;
 pub mod train;
-pub mod vector;
+pub mod vec_game;
 
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -66,25 +75,25 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
         "DEFAULT_EVAL_EPISODES",
         fuzzy_core::episode::DEFAULT_EVAL_EPISODES,
     )?;
-    m.add_function(wrap_pyfunction!(vector::check_start_square, m)?)?;
+    m.add_function(wrap_pyfunction!(vec_game::check_start_square, m)?)?;
     m.add_class::<fis::Fis>()?;
-    m.add_class::<agent::FuzzyAgent>()?;
+    m.add_class::<agent::Agent>()?;
     m.add_class::<config::GameConfig>()?;
     m.add_class::<game::Game>()?;
     m.add_class::<strategy::Strategy>()?;
     m.add_class::<paper::PaperGame>()?;
-    m.add_class::<train::RunConfig>()?;
+    m.add_class::<run_config::RunConfig>()?;
     m.add_class::<env::GameEnv>()?;
-    m.add_class::<vector::VecGame>()?;
+    m.add_class::<vec_game::VecGame>()?;
     m.add_function(wrap_pyfunction!(play::play, m)?)?;
-    m.add_function(wrap_pyfunction!(experiment::train, m)?)?;
-    m.add_function(wrap_pyfunction!(experiment::reproduce, m)?)?;
-    m.add_function(wrap_pyfunction!(experiment::load_checkpoint, m)?)?;
+    m.add_function(wrap_pyfunction!(train::train, m)?)?;
+    m.add_function(wrap_pyfunction!(reproduce::reproduce, m)?)?;
+    m.add_function(wrap_pyfunction!(records::load_checkpoint, m)?)?;
     m.add_function(wrap_pyfunction!(baird::baird, m)?)?;
     m.add_function(wrap_pyfunction!(math::math, m)?)?;
-    m.add_function(wrap_pyfunction!(optimal::game_value, m)?)?;
-    m.add_class::<optimal::OptimalPlayer>()?;
-    m.add_function(wrap_pyfunction!(optimal::game_value_slice, m)?)?;
+    m.add_function(wrap_pyfunction!(api::game_value, m)?)?;
+    m.add_class::<player::OptimalPlayer>()?;
+    m.add_function(wrap_pyfunction!(api::game_value_slice, m)?)?;
     stats::register(m)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_plan, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_open, m)?)?;

@@ -10,14 +10,15 @@ use rgfacl_experiment::policy::Policy;
 use rgfacl_experiment::{run_play, PlayRequest, Player, Solving};
 
 use crate::config::GameConfig;
+use crate::control::first_use_note;
+use crate::convert::json_dict;
 use crate::convert::{array_out, count};
 use crate::error::arg;
 use crate::error::{Error, Result};
-use crate::experiment::json_dict;
 use crate::fis::Fis;
-use crate::optimal::{first_use_note, grid_level};
+use crate::level::grid_level;
 use crate::paper::paper_game;
-use crate::train::RunConfig;
+use crate::run_config::RunConfig;
 use pe_sim::game::Side;
 use rgfacl_experiment::strategy_name::StrategyName;
 
@@ -28,7 +29,7 @@ fn player(who: &str, obj: &Bound<'_, PyAny>) -> Result<Player> {
         return Ok(Player::Given(Policy::Learned(fis.borrow().inner.clone())));
     }
     let side: Side = who.parse().map_err(arg)?;
-    if let Ok(o) = obj.cast::<crate::optimal::OptimalPlayer>() {
+    if let Ok(o) = obj.cast::<crate::player::OptimalPlayer>() {
         o.get().check_side(side, who)?;
         return Ok(Player::Given(Policy::Optimal(o.get().inner.clone())));
     }
@@ -136,7 +137,7 @@ pub fn play<'py>(
     };
     // An optimal player's grid is solved here on first use, the GIL released; Ctrl-C raises
     // KeyboardInterrupt (nothing is cached).
-    let plan = crate::optimal::solving(py, |cancelled| {
+    let plan = crate::control::solving(py, |cancelled| {
         let mut note = solve_notes(quiet);
         req.resolve_with(&mut |s, k, r| note(s, k, r) && !cancelled())
     })??;

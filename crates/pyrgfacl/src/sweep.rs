@@ -24,7 +24,7 @@ use rgfacl_experiment::sweep::{
     open_sweep, run_sweep, store_trial_unit, train_trial_units, SweepPlan, SweepRequest, TrialKey,
 };
 
-use crate::experiment::{detached, folder_mode};
+use crate::control::{detached, folder_mode};
 
 use crate::convert::{count, seed as seed_arg};
 use crate::error::{arg, Result};

@@ -1,100 +1,89 @@
-//! `rgfacl._core.RunConfig`, the binding of [`rgfacl_experiment::run_config::RunConfig`]: everything a training
-//! run is configured by (sections `game`, `learner`, `evader_learner`, `fis`, `starts`), the
-//! value of the binary's `--config FILE.toml`, always validated.
+//! `rgfacl._core.train`, the binding of [`rgfacl_experiment::train`]
+//! ([`rgfacl_experiment::TrainRequest`], [`rgfacl_experiment::run_train`]): the binary's
+//! `rgfacl train`, with the GIL released while it runs (`reproduce` is its sibling,
+//! [`crate::reproduce`]). Arguments are parsed into the library's request types and nothing
+//! else; the defaults are the library's.
+//!
+//! A run comes back as one dict. Its first keys are the binary's `--json` output, made by
+//! serialising the same Rust result with `serde_json` and reading it with Python's `json`, so
+//! keys and values are those of the binary for the same arguments, bit for bit. Then:
+//!
+//! | key | what |
+//! |---|---|
+//! | `text` | the binary's text output (the table, or the figure summary) |
+//! | `curves` | `{algo: {"capture_time", "return", "mean_abs_td", "steps", "captured"}}`, arrays of shape `(trials, episodes)`; `capture_time` NaN without capture (`curves.csv`) |
+//! | `trial_rows` | one dict per evaluation game (`trials.csv`) |
+//! | `controllers` | one dict per trained trial ([`crate::records::checkpoint_dict`]; `controllers/*.json`) |
+//! | `learned_paths`, `classical_path` | figures only: path dicts ([`crate::play::path_dict`]) |
+//!
+//! (`trial_rows`, not `trials`: `trials` is the binary's trial count.)
 
 use std::path::PathBuf;
 
+use fuzzy_core::Algorithm;
 use pyo3::prelude::*;
-use pyo3::types::{PyTuple, PyType};
+use pyo3::types::PyDict;
+use rgfacl_experiment::{run_train, TrainRequest};
 
-use crate::config::GameConfig;
-use crate::error::{json, Result};
+use crate::control::{detached, folder_mode};
+use crate::convert::{count, seed as seed_arg};
+use crate::error::{arg, Result};
+use crate::paper::paper_game;
+use crate::records::table_run_dict;
+use crate::run_config::RunConfig;
 
-/// A run configuration: game constants, learner settings, the evader's learner settings (game
-/// 3), the initial FIS layout and the training starts. `RunConfig()` is the default every run
-/// uses without `--config`.
-#[pyclass(module = "rgfacl._core", name = "RunConfig", eq, frozen)]
-#[derive(Clone, PartialEq)]
-pub struct RunConfig {
-    pub inner: rgfacl_experiment::run_config::RunConfig,
-}
-
-#[pymethods]
-impl RunConfig {
-    /// The defaults (docs/hyperparameters.md).
-    #[new]
-    fn py_new() -> Self {
-        RunConfig {
-            inner: rgfacl_experiment::run_config::RunConfig::default(),
-        }
-    }
-
-    /// Parse TOML text as `--config` does (unknown keys rejected, missing keys defaulted, errors
-    /// with line and column) and validate it.
-    #[staticmethod]
-    fn from_toml(text: &str) -> Result<Self> {
-        Ok(RunConfig {
-            inner: rgfacl_experiment::run_config::RunConfig::from_toml_str(text, None)?,
+/// `rgfacl train`: train `algo` on `game` for `trials` independent trials (in parallel) and
+/// evaluate each trained pursuer, noise-free, from `eval_starts`. Every argument left `None`
+/// takes the library's default ([`TrainRequest`]). With `out`, writes the run folder there as
+/// the binary does (`config.toml`, `controllers/`, `curves.csv`, `trials.csv`, `result.json`);
+/// without it nothing is written.
+#[pyfunction]
+#[pyo3(signature = (algo = None, game = None, episodes = None, steps = None, trials = None,
+                    seed = None, config = None, eval_starts = None, out = None, progress = false,
+                    force = false, resume = false))]
+#[allow(clippy::too_many_arguments)]
+pub fn train<'py>(
+    py: Python<'py>,
+    algo: Option<&str>,
+    game: Option<&Bound<'py, PyAny>>,
+    episodes: Option<&Bound<'py, PyAny>>,
+    steps: Option<&Bound<'py, PyAny>>,
+    trials: Option<&Bound<'py, PyAny>>,
+    seed: Option<&Bound<'py, PyAny>>,
+    config: Option<&RunConfig>,
+    eval_starts: Option<Vec<(f64, f64)>>,
+    out: Option<PathBuf>,
+    progress: bool,
+    force: bool,
+    resume: bool,
+) -> Result<Bound<'py, PyDict>> {
+    let mode = folder_mode(force, resume)?;
+    let req = TrainRequest {
+        algorithm: algo.map(str::parse::<Algorithm>).transpose().map_err(arg)?,
+        game: game.map(paper_game).transpose()?,
+        episodes: episodes.map(|e| count(e, "episodes")).transpose()?,
+        steps: steps.map(|s| count(s, "steps")).transpose()?,
+        trials: trials.map(|t| count(t, "trials")).transpose()?,
+        seed: seed.map(seed_arg).transpose()?,
+        eval_starts,
+        config: config.map(|c| c.inner.clone()).unwrap_or_default(),
+    };
+    // A configured optimal evader's grid is solved here on first use (a note on stderr).
+    let level = req.config.evader.optimal_level;
+    // Ctrl-C while it solves raises KeyboardInterrupt (nothing is cached).
+    let plan = crate::control::solving(py, |cancelled| {
+        let mut note = crate::control::first_use_note(false, "optimal evader", level);
+        req.resolve_with(pe_value::store::default_dir().as_deref(), &mut |k, r| {
+            note(k, r) && !cancelled()
         })
-    }
-
-    /// Read a TOML file as `--config FILE.toml` does; errors name the file, line and column.
-    #[staticmethod]
-    fn from_toml_file(path: PathBuf) -> Result<Self> {
-        Ok(RunConfig {
-            inner: rgfacl_experiment::run_config::RunConfig::from_toml_file(&path)?,
-        })
-    }
-
-    /// Parse JSON with the fields of the TOML form (unknown keys rejected) and validate it.
-    #[classmethod]
-    fn from_json(_cls: &Bound<'_, PyType>, text: &str) -> Result<Self> {
-        let inner: rgfacl_experiment::run_config::RunConfig =
-            serde_json::from_str(text).map_err(|e| json("run config", e))?;
-        inner.validate()?;
-        Ok(RunConfig { inner })
-    }
-
-    /// Read a mapping with the sections of the TOML form (unknown keys rejected, missing keys
-    /// defaulted) and validate it; an error names the key's path (`learner.gamma`).
-    #[classmethod]
-    fn from_dict(_cls: &Bound<'_, PyType>, mapping: &Bound<'_, PyAny>) -> Result<Self> {
-        let inner: rgfacl_experiment::run_config::RunConfig =
-            crate::convert::from_py(mapping, "run config")?;
-        inner.validate()?;
-        Ok(RunConfig { inner })
-    }
-
-    /// The resolved configuration as TOML (what a run writes to its `config.toml`).
-    fn to_toml(&self) -> Result<String> {
-        Ok(self.inner.to_toml_string()?)
-    }
-
-    /// The configuration as JSON text (floats exact).
-    fn to_json(&self) -> Result<String> {
-        serde_json::to_string(&self.inner).map_err(|e| json("run config", e))
-    }
-
-    /// The game constants (a copy).
-    #[getter]
-    fn game(&self) -> GameConfig {
-        GameConfig {
-            inner: self.inner.game.clone(),
-        }
-    }
-
-    /// Pickle through the JSON form.
-    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> Result<Bound<'py, PyTuple>> {
-        let py = slf.py();
-        let from_json = slf.get_type().getattr("from_json")?;
-        let args = PyTuple::new(py, [slf.get().to_json()?])?;
-        Ok(PyTuple::new(py, [from_json, args.into_any()])?)
-    }
-
-    fn __repr__(&self) -> String {
-        format!(
-            "RunConfig.from_json('{}')",
-            self.to_json().unwrap_or_default()
-        )
-    }
+    })??;
+    let label = format!(
+        "rgfacl train --algo {} --game {}",
+        plan.spec.algorithm(),
+        plan.spec.game()
+    );
+    let run = detached(py, &label, plan.total_episodes(), progress, mode, |c| {
+        run_train(&plan, out.as_deref(), c)
+    })??;
+    table_run_dict(py, run)
 }

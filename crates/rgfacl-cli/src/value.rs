@@ -10,7 +10,7 @@ use clap::{Args, Subcommand};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use pe_sim::strategy::Strategy;
-use pe_value::api::{check_domain, parse_pose, value_grids, value_of};
+use pe_value::api::{check_domain, game_value, parse_pose, value_grids};
 use pe_value::solve::{Opponent, SolveSpec};
 use pe_value::store::{check_dir, default_dir, load_or_solve};
 use pe_value::yardstick::{markdown, yardstick};
@@ -150,7 +150,7 @@ pub fn run_value_cmd(args: ValueArgs) -> Result<()> {
     let (cfg, level, spec, dir) = args.grid.resolve()?;
     check_domain(&spec, &p, &e)?;
     let grids = value_grids(&cfg, &spec, dir.as_deref(), &mut reporter(args.grid.quiet))?;
-    let report = value_of(&grids, level, &p, &e)?;
+    let report = game_value(&grids, level, &p, &e)?;
     if args.json {
         println!("{}", serde_json::to_string(&report)?);
     } else {

@@ -1,4 +1,4 @@
-//! `rgfacl._core.VecGame`, the binding of [`pe_sim::batch::BatchGame`]: `num_envs` games with
+//! `rgfacl._core.VecGame`, the binding of [`pe_sim::vec_game::VecGame`]: `num_envs` games with
 //! the evader's fixed strategy, per-game seeds and autoreset, advanced in one call with the GIL
 //! released. `rgfacl.envs.PursuitEvasionVectorEnv` is the Gymnasium vector environment over it.
 //!
@@ -6,7 +6,7 @@
 //! out are fresh numpy arrays, never views of one another or of the game.
 
 use numpy::{PyArray1, PyUntypedArrayMethods};
-use pe_sim::batch::{BatchGame, StepOut};
+use pe_sim::vec_game::StepOut;
 use pyo3::exceptions::PyOverflowError;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
@@ -21,7 +21,7 @@ use crate::error::{arg, Result};
 /// from each game's own numpy-compatible random stream (`reset(seeds=...)`).
 #[pyclass(module = "rgfacl._core", name = "VecGame")]
 pub struct VecGame {
-    inner: BatchGame,
+    inner: pe_sim::vec_game::VecGame,
     out: StepOut,
 }
 
@@ -71,7 +71,7 @@ impl VecGame {
         let spec =
             crate::env::env_spec(config, evader, max_steps, start_range, min_start_distance)?;
         Ok(VecGame {
-            inner: BatchGame::new(spec, n)?,
+            inner: pe_sim::vec_game::VecGame::new(spec, n)?,
             out: StepOut::new(n),
         })
     }

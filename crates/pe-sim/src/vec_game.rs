@@ -1,15 +1,15 @@
 //! Many games advanced together: the core of the native vector environment
 //! (`rgfacl.envs.PursuitEvasionVectorEnv`).
 //!
-//! [`BatchGame`] holds `n` independent [`GameEnv`]s, each what one Gymnasium
+//! [`VecGame`] holds `n` independent [`GameEnv`]s, each what one Gymnasium
 //! `rgfacl/PursuitEvasion-v0` environment is (the start sampler, the truncation, the checks and
-//! the defaults live there, once). [`BatchGame::step`] advances all of them in one call and
+//! the defaults live there, once). [`VecGame::step`] advances all of them in one call and
 //! writes the results into caller-owned buffers ([`StepOut`]); nothing is allocated per step.
 //!
 //! ## Autoreset
 //!
 //! As Gymnasium's vector environments do by default (autoreset *next step*): a game whose
-//! episode ended in one [`BatchGame::step`] is reset by the next call instead of being stepped;
+//! episode ended in one [`VecGame::step`] is reset by the next call instead of being stepped;
 //! its action is ignored, its observation is the new episode's first one, its reward 0 and it is
 //! neither terminated nor truncated. [`StepOut::reset`] tells which games were reset that way.
 //!
@@ -21,7 +21,7 @@
 use crate::env::{EnvError, EnvSpec, GameEnv};
 use crate::game::{Game, Side};
 
-/// What one [`BatchGame::step`] produced, one entry per game (`obs` has two per game,
+/// What one [`VecGame::step`] produced, one entry per game (`obs` has two per game,
 /// $[\delta_p, \dot\delta_p]$ in game order). Reused from step to step.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct StepOut {
@@ -76,13 +76,13 @@ impl StepOut {
 
 /// `n` games of the same [`EnvSpec`], each with its own random stream, stepped together.
 #[derive(Debug, Clone)]
-pub struct BatchGame {
+pub struct VecGame {
     envs: Vec<GameEnv>,
     /// The episode ended at the last step: the next step resets the game.
     pending_reset: Vec<bool>,
 }
 
-impl BatchGame {
+impl VecGame {
     /// `n` games; each evader at the config's evader start until the first reset.
     pub fn new(spec: EnvSpec, n: usize) -> Result<Self, EnvError> {
         let env = GameEnv::new(spec)?;
@@ -124,7 +124,7 @@ impl BatchGame {
         self.envs.iter().map(GameEnv::game)
     }
 
-    /// Whether game `i`'s episode has ended, so that the next [`BatchGame::step`] resets it.
+    /// Whether game `i`'s episode has ended, so that the next [`VecGame::step`] resets it.
     #[inline]
     pub fn pending_reset(&self, i: usize) -> bool {
         self.pending_reset[i]
@@ -302,7 +302,7 @@ mod tests {
     fn matches_independent_games_through_autoresets() {
         let spec = spec(25);
         let n = 5;
-        let mut batch = BatchGame::new(spec.clone(), n).unwrap();
+        let mut batch = VecGame::new(spec.clone(), n).unwrap();
         let seeds: Vec<Option<u128>> = (0..n as u128).map(|i| Some(40 + i)).collect();
         let starts = batch.reset(Some(&seeds), None, None).unwrap();
         let mut singles: Vec<Single> = (0..n).map(|i| Single::new(&spec, 40 + i as u128)).collect();
@@ -349,7 +349,7 @@ mod tests {
             evader: Strategy::SimpleEvader,
             ..spec(3000)
         };
-        let mut batch = BatchGame::new(simple, 2).unwrap();
+        let mut batch = VecGame::new(simple, 2).unwrap();
         // Game 0 starts just ahead of the pursuer, running straight away at half its speed:
         // caught within a few steps.
         batch
@@ -377,7 +377,7 @@ mod tests {
     #[test]
     fn the_same_seeds_give_the_same_starts() {
         let draw = |seed: u128| {
-            let mut b = BatchGame::new(spec(10), 3).unwrap();
+            let mut b = VecGame::new(spec(10), 3).unwrap();
             b.reset(
                 Some(&[Some(seed), Some(seed + 1), Some(seed + 2)]),
                 None,
@@ -393,7 +393,7 @@ mod tests {
 
     #[test]
     fn a_reset_mask_leaves_the_other_games_alone() {
-        let mut b = BatchGame::new(spec(10), 3).unwrap();
+        let mut b = VecGame::new(spec(10), 3).unwrap();
         b.reset(Some(&[Some(1), Some(2), Some(3)]), None, None)
             .unwrap();
         let mut out = StepOut::new(3);
@@ -411,13 +411,13 @@ mod tests {
     fn bad_arguments_are_errors() {
         let ok = spec(10);
         assert!(matches!(
-            BatchGame::new(ok.clone(), 0),
+            VecGame::new(ok.clone(), 0),
             Err(EnvError::NoGames)
         ));
         let bad = |f: fn(&mut EnvSpec)| {
             let mut s = ok.clone();
             f(&mut s);
-            BatchGame::new(s, 1).unwrap_err()
+            VecGame::new(s, 1).unwrap_err()
         };
         assert!(matches!(bad(|s| s.max_steps = 0), EnvError::ZeroMaxSteps));
         assert!(matches!(
@@ -430,7 +430,7 @@ mod tests {
         ));
         assert!(matches!(bad(|s| s.game.dt = -1.0), EnvError::Config(_)));
 
-        let mut b = BatchGame::new(ok, 2).unwrap();
+        let mut b = VecGame::new(ok, 2).unwrap();
         let mut out = StepOut::new(2);
         let e = b.step(&[0.0], &mut out).unwrap_err();
         assert_eq!(
