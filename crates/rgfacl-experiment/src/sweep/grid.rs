@@ -215,7 +215,7 @@ fn to_json(v: &toml::Value) -> serde_json::Value {
 
 impl SweepRequest {
     /// Check everything once: the `[sweep]` settings, the base configuration, and every
-    /// point's configuration.
+    /// point's configuration, in that order (each step below names what it checks).
     pub fn resolve(self) -> Result<SweepPlan, SweepError> {
         let location = self
             .origin
@@ -226,26 +226,7 @@ impl SweepRequest {
             grid_err(loc.unwrap_or_else(|| location.clone()), message)
         })?;
         let s = file.sweep;
-
-        // What each point runs.
-        let target = match (s.table, s.game) {
-            (Some(_), Some(_)) => {
-                return Err(grid_err(
-                    &location,
-                    "[sweep] sets both `table` and `game`: give one",
-                ))
-            }
-            (Some(n), None) => SweepTarget::Table(TableSpec::get(n)?),
-            (None, Some(g)) => {
-                SweepTarget::Game(PaperGame::from_number(g).map_err(ExperimentError::from)?)
-            }
-            (None, None) => {
-                return Err(grid_err(
-                    &location,
-                    "[sweep] must say what each point runs: `table = 2|3|4` or `game = 1|2|3`",
-                ))
-            }
-        };
+        let target = target_of(&s, &location)?;
         let (d_episodes, d_steps, d_trials, d_algos) = match target {
             SweepTarget::Table(t) => (t.episodes, t.steps, t.trials, t.learners.to_vec()),
             SweepTarget::Game(g) => (
@@ -257,26 +238,7 @@ impl SweepRequest {
         };
         let algorithms = match s.algorithms {
             None => d_algos,
-            Some(names) => {
-                let mut seen = BTreeSet::new();
-                let mut out = Vec::new();
-                for n in names {
-                    let a: Algorithm = n
-                        .parse()
-                        .map_err(|e| grid_err(&location, format!("[sweep] algorithms: {e}")))?;
-                    if !seen.insert(a.name()) {
-                        return Err(grid_err(
-                            &location,
-                            format!("[sweep] algorithms lists `{n}` twice"),
-                        ));
-                    }
-                    out.push(a);
-                }
-                if out.is_empty() {
-                    return Err(grid_err(&location, "[sweep] algorithms is empty"));
-                }
-                out
-            }
+            Some(names) => algorithms_of(names, &location)?,
         };
         let episodes = count_in("episodes", s.episodes.unwrap_or(d_episodes), MAX_EPISODES)?;
         let steps = count_in("steps", s.steps.unwrap_or(d_steps), MAX_STEPS)?;
@@ -300,160 +262,16 @@ impl SweepRequest {
             s.validation_starts.unwrap_or(DEFAULT_VALIDATION_STARTS),
             MAX_EVAL_STARTS,
         )?;
-
-        let optimal_level = match s.optimal_level {
-            None => None,
-            Some(level) => {
-                let level: GridLevel = level
-                    .parse()
-                    .map_err(|e| grid_err(&location, format!("[sweep] optimal_level: {e}")))?;
-                let spec = level.spec();
-                if target_game(&target) == PaperGame::Three {
-                    return Err(grid_err(
-                        &location,
-                        "[sweep] optimal_level: game 3's evader learns, so there is no optimal \
-                         pursuer's time to compare with; use it with games 1 and 2 (tables 2-4)",
-                    ));
-                }
-                Some((level, spec.resolution.r_max))
-            }
-        };
-
-        // The base configuration.
-        let base_cfg = match (s.base, file.base) {
-            (Some(_), Some(_)) => {
-                return Err(grid_err(
-                    &location,
-                    "both `[sweep] base = FILE` and a `[base]` section: give one",
-                ))
-            }
-            (Some(p), None) => {
-                let dir = self
-                    .origin
-                    .as_deref()
-                    .and_then(Path::parent)
-                    .unwrap_or(Path::new(""));
-                RunConfig::from_toml_file(&dir.join(p))
-                    .map_err(|e| grid_err(&location, format!("base: {e}")))?
-            }
-            (None, Some(t)) => {
-                let cfg: RunConfig = toml::Value::Table(t)
-                    .try_into()
-                    .map_err(|e| grid_err(&location, format!("[base]: {e}")))?;
-                cfg.validate()
-                    .map_err(|e| grid_err(&location, format!("[base]: {e}")))?;
-                cfg
-            }
-            (None, None) => RunConfig::default(),
-        };
+        let optimal_level = optimal_level_of(s.optimal_level, &target, &location)?;
+        let base_cfg = base_config(s.base, file.base, self.origin.as_deref(), &location)?;
         let base = config_table(&base_cfg)?;
-
-        // The points' overrides.
-        let overrides: Vec<Vec<(String, toml::Value)>> = match (file.grid, file.points) {
-            (Some(_), Some(_)) => {
-                return Err(grid_err(
-                    &location,
-                    "both `[grid]` and `[[points]]`: give one",
-                ))
-            }
-            (Some(g), None) => {
-                let mut axes = Vec::new();
-                flatten("", &g, &mut axes);
-                let mut lists = Vec::new();
-                for (k, v) in axes {
-                    match v {
-                        toml::Value::Array(a) if !a.is_empty() => lists.push((k, a)),
-                        _ => {
-                            return Err(grid_err(
-                                &location,
-                                format!("[grid] `{k}` must be a non-empty list of values"),
-                            ))
-                        }
-                    }
-                }
-                let total = lists
-                    .iter()
-                    .try_fold(1usize, |n, (_, a)| n.checked_mul(a.len()))
-                    .filter(|&n| n <= MAX_POINTS)
-                    .ok_or_else(|| {
-                        grid_err(
-                            &location,
-                            format!("[grid] has more than {MAX_POINTS} points"),
-                        )
-                    })?;
-                (0..total)
-                    .map(|mut i| {
-                        let mut o = vec![(String::new(), toml::Value::Boolean(false)); lists.len()];
-                        for (j, (k, a)) in lists.iter().enumerate().rev() {
-                            o[j] = (k.clone(), a[i % a.len()].clone());
-                            i /= a.len();
-                        }
-                        o
-                    })
-                    .collect()
-            }
-            (None, Some(ps)) => {
-                if ps.is_empty() || ps.len() > MAX_POINTS {
-                    return Err(grid_err(
-                        &location,
-                        format!("[[points]] must list 1 to {MAX_POINTS} points"),
-                    ));
-                }
-                ps.iter()
-                    .map(|p| {
-                        let mut o = Vec::new();
-                        flatten("", p, &mut o);
-                        o
-                    })
-                    .collect()
-            }
-            (None, None) => vec![Vec::new()],
-        };
-        let mut axes: Vec<String> = Vec::new();
-        for o in &overrides {
-            for (k, _) in o {
-                if !axes.contains(k) {
-                    axes.push(k.clone());
-                }
-            }
-        }
-
-        // Every point's configuration, checked before anything runs.
-        let mut points = Vec::with_capacity(overrides.len());
-        for (index, o) in overrides.into_iter().enumerate() {
-            let fail = |message: String| SweepError::Point {
-                index,
-                params: describe_overrides(&o),
-                message,
-            };
-            let mut t = base.clone();
-            for (k, v) in &o {
-                set_dotted(&mut t, k, v.clone()).map_err(&fail)?;
-            }
-            let config: RunConfig = toml::Value::Table(t)
-                .try_into()
-                .map_err(|e: toml::de::Error| fail(pe_sim::toml_text::one_line(e.message())))?;
-            let config = config.checked().map_err(|e| fail(e.to_string()))?;
-            if let Some(name) = config.evader.strategy {
-                return Err(fail(format!(
-                    "evader.strategy = {name:?}: sweeps play the paper's evaders; the [evader] \
-                     section is for train"
-                )));
-            }
-            let resolved = config_table(&config)?;
-            let params = axes
-                .iter()
-                .map(|k| Param {
-                    key: k.clone(),
-                    value: get_dotted(&resolved, k).map_or(serde_json::Value::Null, to_json),
-                })
-                .collect();
-            points.push(SweepPoint {
-                overrides: o,
-                config,
-                params,
-            });
-        }
+        let overrides = point_overrides(file.grid, file.points, &location)?;
+        let axes = axes_of(&overrides);
+        let points = overrides
+            .into_iter()
+            .enumerate()
+            .map(|(index, o)| point(index, o, &base, &axes))
+            .collect::<Result<Vec<_>, _>>()?;
         let plan = SweepPlan {
             target,
             algorithms,
@@ -462,21 +280,237 @@ impl SweepRequest {
             trials,
             seed,
             validation_starts,
-            optimal_level: optimal_level.map(|(l, _)| l),
+            optimal_level,
             axes,
             points,
             base,
         };
-        if let Some((level, r_max)) = &optimal_level {
-            plan.check_optimal_domain(*r_max).map_err(|m| {
-                grid_err(
-                    &location,
-                    format!("[sweep] optimal_level = {:?}: {m}", level.name()),
-                )
-            })?;
+        if let Some(level) = optimal_level {
+            plan.check_optimal_domain(level.spec().resolution.r_max)
+                .map_err(|m| {
+                    grid_err(
+                        &location,
+                        format!("[sweep] optimal_level = {:?}: {m}", level.name()),
+                    )
+                })?;
         }
         Ok(plan)
     }
+}
+
+/// What each point runs: `table = 2|3|4` or `game = 1|2|3`, exactly one.
+fn target_of(s: &SweepSection, location: &str) -> Result<SweepTarget, SweepError> {
+    match (s.table, s.game) {
+        (Some(_), Some(_)) => Err(grid_err(
+            location,
+            "[sweep] sets both `table` and `game`: give one",
+        )),
+        (Some(n), None) => Ok(SweepTarget::Table(TableSpec::get(n)?)),
+        (None, Some(g)) => Ok(SweepTarget::Game(
+            PaperGame::from_number(g).map_err(ExperimentError::from)?,
+        )),
+        (None, None) => Err(grid_err(
+            location,
+            "[sweep] must say what each point runs: `table = 2|3|4` or `game = 1|2|3`",
+        )),
+    }
+}
+
+/// `[sweep] algorithms`: known names, none twice, at least one.
+fn algorithms_of(names: Vec<String>, location: &str) -> Result<Vec<Algorithm>, SweepError> {
+    let mut seen = BTreeSet::new();
+    let mut out = Vec::new();
+    for n in names {
+        let a: Algorithm = n
+            .parse()
+            .map_err(|e| grid_err(location, format!("[sweep] algorithms: {e}")))?;
+        if !seen.insert(a.name()) {
+            return Err(grid_err(
+                location,
+                format!("[sweep] algorithms lists `{n}` twice"),
+            ));
+        }
+        out.push(a);
+    }
+    if out.is_empty() {
+        return Err(grid_err(location, "[sweep] algorithms is empty"));
+    }
+    Ok(out)
+}
+
+/// `[sweep] optimal_level`: a level, and games 1 and 2 only (game 3's evader learns).
+fn optimal_level_of(
+    level: Option<String>,
+    target: &SweepTarget,
+    location: &str,
+) -> Result<Option<GridLevel>, SweepError> {
+    let Some(level) = level else {
+        return Ok(None);
+    };
+    let level: GridLevel = level
+        .parse()
+        .map_err(|e| grid_err(location, format!("[sweep] optimal_level: {e}")))?;
+    if target_game(target) == PaperGame::Three {
+        return Err(grid_err(
+            location,
+            "[sweep] optimal_level: game 3's evader learns, so there is no optimal \
+             pursuer's time to compare with; use it with games 1 and 2 (tables 2-4)",
+        ));
+    }
+    Ok(Some(level))
+}
+
+/// The base configuration: `[sweep] base = FILE` (relative to the grid file), a `[base]`
+/// section, or the defaults; not both.
+fn base_config(
+    file: Option<String>,
+    section: Option<toml::Table>,
+    origin: Option<&Path>,
+    location: &str,
+) -> Result<RunConfig, SweepError> {
+    match (file, section) {
+        (Some(_), Some(_)) => Err(grid_err(
+            location,
+            "both `[sweep] base = FILE` and a `[base]` section: give one",
+        )),
+        (Some(p), None) => {
+            let dir = origin.and_then(Path::parent).unwrap_or(Path::new(""));
+            RunConfig::from_toml_file(&dir.join(p))
+                .map_err(|e| grid_err(location, format!("base: {e}")))
+        }
+        (None, Some(t)) => {
+            let cfg: RunConfig = toml::Value::Table(t)
+                .try_into()
+                .map_err(|e| grid_err(location, format!("[base]: {e}")))?;
+            cfg.validate()
+                .map_err(|e| grid_err(location, format!("[base]: {e}")))?;
+            Ok(cfg)
+        }
+        (None, None) => Ok(RunConfig::default()),
+    }
+}
+
+/// Every point's overrides, in index order: the full product of `[grid]`'s lists (the last
+/// axis varies fastest), or the `[[points]]` as listed, or one point of no overrides.
+fn point_overrides(
+    grid: Option<toml::Table>,
+    listed: Option<Vec<toml::Table>>,
+    location: &str,
+) -> Result<Vec<Vec<(String, toml::Value)>>, SweepError> {
+    match (grid, listed) {
+        (Some(_), Some(_)) => Err(grid_err(
+            location,
+            "both `[grid]` and `[[points]]`: give one",
+        )),
+        (Some(g), None) => {
+            let mut axes = Vec::new();
+            flatten("", &g, &mut axes);
+            let mut lists = Vec::new();
+            for (k, v) in axes {
+                match v {
+                    toml::Value::Array(a) if !a.is_empty() => lists.push((k, a)),
+                    _ => {
+                        return Err(grid_err(
+                            location,
+                            format!("[grid] `{k}` must be a non-empty list of values"),
+                        ))
+                    }
+                }
+            }
+            let total = lists
+                .iter()
+                .try_fold(1usize, |n, (_, a)| n.checked_mul(a.len()))
+                .filter(|&n| n <= MAX_POINTS)
+                .ok_or_else(|| {
+                    grid_err(
+                        location,
+                        format!("[grid] has more than {MAX_POINTS} points"),
+                    )
+                })?;
+            Ok((0..total)
+                .map(|mut i| {
+                    let mut o = vec![(String::new(), toml::Value::Boolean(false)); lists.len()];
+                    for (j, (k, a)) in lists.iter().enumerate().rev() {
+                        o[j] = (k.clone(), a[i % a.len()].clone());
+                        i /= a.len();
+                    }
+                    o
+                })
+                .collect())
+        }
+        (None, Some(ps)) => {
+            if ps.is_empty() || ps.len() > MAX_POINTS {
+                return Err(grid_err(
+                    location,
+                    format!("[[points]] must list 1 to {MAX_POINTS} points"),
+                ));
+            }
+            Ok(ps
+                .iter()
+                .map(|p| {
+                    let mut o = Vec::new();
+                    flatten("", p, &mut o);
+                    o
+                })
+                .collect())
+        }
+        (None, None) => Ok(vec![Vec::new()]),
+    }
+}
+
+/// Every dotted key a point sets, in order of first appearance.
+fn axes_of(overrides: &[Vec<(String, toml::Value)>]) -> Vec<String> {
+    let mut axes: Vec<String> = Vec::new();
+    for o in overrides {
+        for (k, _) in o {
+            if !axes.contains(k) {
+                axes.push(k.clone());
+            }
+        }
+    }
+    axes
+}
+
+/// Point `index`: the base with its overrides, checked as a run configuration (the paper's
+/// evaders only), with its parameters read back from the resolved configuration.
+fn point(
+    index: usize,
+    o: Vec<(String, toml::Value)>,
+    base: &toml::Table,
+    axes: &[String],
+) -> Result<SweepPoint, SweepError> {
+    let fail = |message: String| SweepError::Point {
+        index,
+        params: describe_overrides(&o),
+        message,
+    };
+    let mut t = base.clone();
+    for (k, v) in &o {
+        set_dotted(&mut t, k, v.clone()).map_err(&fail)?;
+    }
+    let config: RunConfig = toml::Value::Table(t)
+        .try_into()
+        .map_err(|e: toml::de::Error| fail(pe_sim::toml_text::one_line(e.message())))?;
+    let config = config.checked().map_err(|e| fail(e.to_string()))?;
+    if let Some(name) = config.evader.strategy {
+        return Err(fail(format!(
+            "evader.strategy = {name:?}: sweeps play the paper's evaders; the [evader] \
+             section is for train"
+        )));
+    }
+    let resolved = config_table(&config)?;
+    let params = axes
+        .iter()
+        .map(|k| Param {
+            key: k.clone(),
+            value: get_dotted(&resolved, k).map_or(serde_json::Value::Null, to_json),
+        })
+        .collect();
+    Ok(SweepPoint {
+        overrides: o,
+        config,
+        params,
+    })
 }
 
 /// The game a target plays.
