@@ -7,7 +7,7 @@ use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rgfacl_experiment::policy::Policy;
-use rgfacl_experiment::{run_play, PlayRequest, Player, Solving};
+use rgfacl_experiment::{run_play, GameRun, PlayRequest, Player, Solving};
 
 use crate::config::GameConfig;
 use crate::control::first_use_note;
@@ -128,12 +128,14 @@ pub fn play<'py>(
         game: game.map(paper_game).transpose()?,
         pursuer: pursuer.map(|p| player("pursuer", p)).transpose()?,
         evader: evader.map(|e| player("evader", e)).transpose()?,
-        evader_start,
-        steps: steps.map(|s| count(s, "steps")).transpose()?,
-        config: run_config,
-        optimal_level: optimal_level.map(|l| grid_level(Some(l))).transpose()?,
-        cache_dir,
-        record_path,
+        run: GameRun {
+            evader_start,
+            steps: steps.map(|s| count(s, "steps")).transpose()?,
+            config: run_config,
+            optimal_level: optimal_level.map(|l| grid_level(Some(l))).transpose()?,
+            cache_dir,
+            record_path,
+        },
     };
     // An optimal player's grid is solved here on first use, the GIL released; Ctrl-C raises
     // KeyboardInterrupt (nothing is cached).

@@ -8,9 +8,10 @@ use pe_sim::game::Side;
 use pe_sim::paper::PaperGame;
 use pe_sim::play::parse_point;
 use pe_value::GridLevel;
+use rgfacl_experiment::run_config::RunConfig;
 use rgfacl_experiment::strategy_name::StrategyName;
 use rgfacl_experiment::{
-    run_play, run_play_to_csv, EvalRequest, PlayPlan, PlayReport, PlayRequest, Solving,
+    run_play, run_play_to_csv, EvalRequest, GameRun, PlayPlan, PlayReport, PlayRequest, Solving,
 };
 use std::path::{Path, PathBuf};
 
@@ -68,6 +69,20 @@ struct GameRunArgs {
     cache: Option<PathBuf>,
 }
 
+impl GameRunArgs {
+    /// The library's settings of the game, with the run configuration `config`.
+    fn into_run(self, config: RunConfig) -> GameRun {
+        GameRun {
+            evader_start: self.evader_start,
+            steps: self.steps,
+            config,
+            optimal_level: self.optimal_level,
+            cache_dir: self.cache,
+            record_path: self.path.is_some(),
+        }
+    }
+}
+
 /// One note per grid solved on first use (the pursuer's and the evader's may both be), then a
 /// spinner; nothing with `quiet`.
 fn solve_notes(quiet: bool) -> impl FnMut(Solving, usize, f64) -> bool {
@@ -88,30 +103,25 @@ fn solve_notes(quiet: bool) -> impl FnMut(Solving, usize, f64) -> bool {
     }
 }
 
-/// Play `plan`; with `path`, stream the trajectory to that CSV file.
-fn play_to(plan: &PlayPlan, path: Option<&Path>) -> Result<PlayReport> {
-    Ok(match path {
-        Some(p) => run_play_to_csv(plan, p)?,
-        None => run_play(plan),
-    })
-}
-
 pub fn run_play_cmd(args: PlayArgs) -> Result<()> {
-    let g = args.game_run;
+    let path = args.game_run.path.clone();
     let req = PlayRequest {
         game: args.game,
         pursuer: args.pursuer.map(Into::into),
         evader: args.evader.map(Into::into),
-        evader_start: g.evader_start,
-        steps: g.steps,
-        config: args.common.run_config()?,
-        optimal_level: g.optimal_level,
-        cache_dir: g.cache,
-        record_path: g.path.is_some(),
+        run: args.game_run.into_run(args.common.run_config()?),
     };
     let plan = req.resolve_with(&mut solve_notes(args.common.quiet))?;
-    let report = play_to(&plan, g.path.as_deref())?;
-    print_out(args.common.json, &report, || report.render_text())
+    play_and_print(&plan, path.as_deref(), args.common.json)
+}
+
+/// Play `plan` (streaming its path to `path`, if given) and print the report.
+fn play_and_print(plan: &PlayPlan, path: Option<&Path>, json: bool) -> Result<()> {
+    let report: PlayReport = match path {
+        Some(p) => run_play_to_csv(plan, p)?,
+        None => run_play(plan),
+    };
+    print_out(json, &report, || report.render_text())
 }
 
 #[derive(Debug, Args)]
@@ -140,19 +150,13 @@ pub struct EvalArgs {
 }
 
 pub fn run_eval_cmd(args: EvalArgs) -> Result<()> {
-    let g = args.game_run;
+    let path = args.game_run.path.clone();
     let req = EvalRequest {
         controller: args.controller,
         game: args.game,
         evader: args.evader,
-        evader_start: g.evader_start,
-        steps: g.steps,
-        config: args.common.run_config()?,
-        optimal_level: g.optimal_level,
-        cache_dir: g.cache,
-        record_path: g.path.is_some(),
+        run: args.game_run.into_run(args.common.run_config()?),
     };
     let plan = req.resolve_with(&mut solve_notes(args.common.quiet))?;
-    let report = play_to(&plan, g.path.as_deref())?;
-    print_out(args.common.json, &report, || report.render_text())
+    play_and_print(&plan, path.as_deref(), args.common.json)
 }

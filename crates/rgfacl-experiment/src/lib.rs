@@ -75,8 +75,8 @@ pub use catalogue::{
 pub use error::ExperimentError;
 pub use folder::Timings;
 pub use play::{
-    check_game3_evader, run_play, run_play_streaming, run_play_to_csv, EvalRequest, PlayPlan,
-    PlayReport, PlayRequest, Player, Solving,
+    check_game3_evader, run_play, run_play_streaming, run_play_to_csv, EvalRequest, GameRun,
+    PlayPlan, PlayReport, PlayRequest, Player, Solving,
 };
 pub use records::{
     curve_grids, ActorCriticFis, Checkpoint, CurveGrid, CurveRow, GameRow, Records, StartSet,

@@ -78,16 +78,10 @@ pub struct Solving {
 /// nothing is cached).
 pub type SolveProgress<'a> = &'a mut dyn FnMut(Solving, usize, f64) -> bool;
 
-/// What `play` plays: one noise-free game between two players. `None` fields take the
+/// The settings of one noise-free game that `play` and `eval` share. `None` fields take the
 /// defaults of the module table.
 #[derive(Debug, Clone, Default)]
-pub struct PlayRequest {
-    /// The paper's game: sets the default strategies and step limit.
-    pub game: Option<PaperGame>,
-    /// Who steers the pursuer.
-    pub pursuer: Option<Player>,
-    /// Who steers the evader.
-    pub evader: Option<Player>,
+pub struct GameRun {
     /// The evader's start (m).
     pub evader_start: Option<(f64, f64)>,
     /// Most steps to play.
@@ -101,6 +95,20 @@ pub struct PlayRequest {
     pub cache_dir: Option<PathBuf>,
     /// Record the trajectory.
     pub record_path: bool,
+}
+
+/// What `play` plays: one noise-free game between two players. `None` fields take the
+/// defaults of the module table.
+#[derive(Debug, Clone, Default)]
+pub struct PlayRequest {
+    /// The paper's game: sets the default strategies and step limit.
+    pub game: Option<PaperGame>,
+    /// Who steers the pursuer.
+    pub pursuer: Option<Player>,
+    /// Who steers the evader.
+    pub evader: Option<Player>,
+    /// The start, the step limit, the configuration, the grids and the path.
+    pub run: GameRun,
 }
 
 /// A checked [`PlayRequest`].
@@ -194,27 +202,26 @@ impl PlayRequest {
     /// [`PlayRequest::resolve`], telling `progress` about every grid solved on first use.
     pub fn resolve_with(self, progress: SolveProgress<'_>) -> Result<PlayPlan, ExperimentError> {
         let game = self.game.unwrap_or(DEFAULT_PLAY_GAME);
+        let run = self.run;
         if self.evader.is_none() {
-            check_game3_evader(game, &self.config)?;
+            check_game3_evader(game, &run.config)?;
         }
         let pursuer = self
             .pursuer
             .unwrap_or(Player::Named(StrategyName::Fixed(game.pursuer_strategy())));
-        let evader = match (self.evader, self.config.evader.strategy) {
+        let evader = match (self.evader, run.config.evader.strategy) {
             (Some(e), _) => e,
             (None, Some(name)) => Player::Named(name),
             (None, None) => Player::Named(StrategyName::Fixed(game.evader_strategy())),
         };
-        let level = self
-            .optimal_level
-            .unwrap_or(self.config.evader.optimal_level);
+        let level = run.optimal_level.unwrap_or(run.config.evader.optimal_level);
         let (x, y) = check_start(
             "evader_start",
-            self.evader_start
-                .unwrap_or((self.config.game.evader.x, self.config.game.evader.y)),
+            run.evader_start
+                .unwrap_or((run.config.game.evader.x, run.config.game.evader.y)),
         )?;
         // An optimal side's start is checked against its level before the grid is solved.
-        let p = &self.config.game.pursuer;
+        let p = &run.config.game.pursuer;
         for (player, side) in [(&pursuer, Side::Pursuer), (&evader, Side::Evader)] {
             if *player == Player::Named(StrategyName::Optimal) {
                 OptimalPlayer::level_covers(
@@ -225,12 +232,8 @@ impl PlayRequest {
                 )?;
             }
         }
-        let cfg = self
-            .config
-            .game
-            .checked()
-            .map_err(pe_sim::PlayError::from)?;
-        let dir = self.cache_dir.or_else(pe_value::store::default_dir);
+        let cfg = run.config.game.checked().map_err(pe_sim::PlayError::from)?;
+        let dir = run.cache_dir.or_else(pe_value::store::default_dir);
         let mut policy = |player: Player, side: Side| -> Result<Policy, ExperimentError> {
             match player {
                 Player::Given(p) => Ok(p),
@@ -256,11 +259,11 @@ impl PlayRequest {
             evader_start: start,
             steps: count_in(
                 "steps",
-                self.steps.unwrap_or(game.episode_steps()),
+                run.steps.unwrap_or(game.episode_steps()),
                 MAX_STEPS,
             )?,
             config: cfg,
-            record_path: self.record_path,
+            record_path: run.record_path,
             _sealed: Sealed,
         })
     }
@@ -274,20 +277,10 @@ pub struct EvalRequest {
     pub controller: PathBuf,
     /// The game (default: the controller's).
     pub game: Option<PaperGame>,
-    /// The evader instead of the game's (a name; `optimal` on the request's level).
+    /// The evader instead of the game's (a name; `optimal` on the run's level).
     pub evader: Option<StrategyName>,
-    /// The evader's start (m).
-    pub evader_start: Option<(f64, f64)>,
-    /// Most steps to play.
-    pub steps: Option<usize>,
-    /// The run configuration (its `game` and `evader` sections).
-    pub config: RunConfig,
-    /// The grid level of an `optimal` evader.
-    pub optimal_level: Option<GridLevel>,
-    /// Where an `optimal` evader's grid is cached.
-    pub cache_dir: Option<PathBuf>,
-    /// Record the trajectory.
-    pub record_path: bool,
+    /// The start, the step limit, the configuration, the grids and the path.
+    pub run: GameRun,
 }
 
 impl EvalRequest {
@@ -300,14 +293,18 @@ impl EvalRequest {
     /// [`EvalRequest::resolve`], telling `progress` about every grid solved on first use.
     pub fn resolve_with(self, progress: SolveProgress<'_>) -> Result<PlayPlan, ExperimentError> {
         if let (None, Some(game)) = (self.evader, self.game) {
-            check_game3_evader(game, &self.config)?;
+            check_game3_evader(game, &self.run.config)?;
         }
         let c = Checkpoint::load(&self.controller)?;
         let game = self.game.unwrap_or(c.game);
         if self.evader.is_none() {
-            check_game3_evader(game, &self.config)?;
+            check_game3_evader(game, &self.run.config)?;
         }
-        let evader = match (game, &c.evader, self.evader.or(self.config.evader.strategy)) {
+        let evader = match (
+            game,
+            &c.evader,
+            self.evader.or(self.run.config.evader.strategy),
+        ) {
             (_, _, Some(n)) => Player::Named(n),
             (PaperGame::Three, Some(e), None) => Player::Given(Policy::Learned(e.actor.clone())),
             (PaperGame::Three, None, None) => {
@@ -322,12 +319,7 @@ impl EvalRequest {
             game: Some(game),
             pursuer: Some(Player::Given(Policy::Learned(c.pursuer.actor.clone()))),
             evader: Some(evader),
-            evader_start: self.evader_start,
-            steps: self.steps,
-            config: self.config,
-            optimal_level: self.optimal_level,
-            cache_dir: self.cache_dir,
-            record_path: self.record_path,
+            run: self.run,
         }
         .resolve_with(progress)
     }

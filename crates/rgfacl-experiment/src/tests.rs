@@ -155,7 +155,10 @@ fn play_requests_check_policies_and_starts() {
     let e = r.resolve().unwrap_err().to_string();
     assert!(e.contains("pursuer") && e.contains("3 inputs"), "{e}");
     let r = PlayRequest {
-        evader_start: Some((1e308, 0.0)),
+        run: crate::play::GameRun {
+            evader_start: Some((1e308, 0.0)),
+            ..Default::default()
+        },
         ..PlayRequest::default()
     };
     assert!(r
