@@ -89,10 +89,7 @@ type Edit = fn(&mut serde_json::Value, &mut Vec<f32>);
 #[test]
 fn no_corrupted_grid_file_is_used_and_none_panics_or_hangs() {
     let spec = tiny();
-    let lower = SolveSpec {
-        evader_first: true,
-        ..spec
-    };
+    let lower = spec.lower();
     let cfg = CheckedGameConfig::default();
     let clean_dir = dir("clean");
     let (truth, solved) = attempt(&clean_dir, spec).unwrap().unwrap();

@@ -31,13 +31,7 @@ fn solved(which: usize) -> Arc<ValueGrid> {
             let spec = SolveSpec::ci();
             let (spec, o) = match which {
                 0 => (spec, Opponent::Optimal),
-                1 => (
-                    SolveSpec {
-                        evader_first: true,
-                        ..spec
-                    },
-                    Opponent::Optimal,
-                ),
+                1 => (spec.lower(), Opponent::Optimal),
                 _ => (spec, Opponent::Law(Strategy::SimpleEvader)),
             };
             Arc::new(solve(&cfg.clone().checked().unwrap(), &spec, o, &mut |_, _| true).unwrap())
