@@ -98,6 +98,12 @@ pub enum FisError {
         /// the value found
         value: f64,
     },
+    /// A [`crate::Tuned`] name that is neither `"all"` nor `"consequents"`.
+    #[error("tuned must be \"all\" or \"consequents\", got {found:?}")]
+    UnknownTuned {
+        /// the name given
+        found: String,
+    },
 }
 
 /// What can go wrong when configuring or running a learner.
@@ -143,5 +149,90 @@ pub enum LearnerError {
         what: &'static str,
         /// its value
         value: f64,
+    },
+}
+
+/// What can go wrong when reading the hyperparameters of [`crate::hyperparams`]: an algorithm
+/// name, or a learner configuration given in part.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum HyperparamsError {
+    /// An [`crate::Algorithm`] name that is none of the three.
+    #[error("unknown algorithm '{found}': expected one of rgfacl, qlfis, facl")]
+    UnknownAlgorithm {
+        /// the name given
+        found: String,
+    },
+    /// A schedule of the configuration (`alpha`, `beta` or `sigma_n`) that cannot be read.
+    #[error("{field}: {source}")]
+    Schedule {
+        /// which schedule
+        field: &'static str,
+        /// what is wrong with it
+        source: ScheduleError,
+    },
+}
+
+/// What can go wrong when reading a [`crate::Schedule`] given in part over a base schedule.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ScheduleError {
+    /// A field the schedule's kind needs, given neither here nor by a base of the same kind.
+    #[error("missing field `{field}` for kind = \"{kind}\"")]
+    MissingField {
+        /// the field missing
+        field: &'static str,
+        /// the schedule's kind
+        kind: String,
+    },
+    /// A field of another kind of schedule.
+    #[error("field `{field}` does not belong to kind = \"{kind}\"")]
+    StrayField {
+        /// the field given
+        field: &'static str,
+        /// the schedule's kind
+        kind: String,
+    },
+    /// A kind that is none of the three.
+    #[error("unknown schedule kind `{kind}`: expected constant, exponential or linear")]
+    UnknownKind {
+        /// the kind given
+        kind: String,
+    },
+}
+
+/// What can go wrong when writing a FIS as fuzzylite FLL ([`crate::fll`]).
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum FllError {
+    /// An engine name holding a line break.
+    #[error("the engine name must be a single line")]
+    MultiLineEngine,
+    /// Not one input name per FIS input.
+    #[error("input_names has {names} names, the FIS has {inputs} inputs")]
+    InputCount {
+        /// the number of names given
+        names: usize,
+        /// the number of FIS inputs
+        inputs: usize,
+    },
+    /// A name that is not an FLL identifier.
+    #[error("{what} {name:?} is not a valid FLL name: use ASCII letters, digits and '_', not starting with a digit")]
+    BadName {
+        /// what the name is for (`input name`, `output name`)
+        what: String,
+        /// the name given
+        name: String,
+    },
+    /// A name that is a word of FLL's rule grammar.
+    #[error("{what} {name:?} is a word of the FLL rule grammar; choose another name")]
+    ReservedName {
+        /// what the name is for (`input name`, `output name`)
+        what: String,
+        /// the name given
+        name: String,
+    },
+    /// A variable name given twice.
+    #[error("variable name {name:?} is used twice")]
+    DuplicateName {
+        /// the name
+        name: String,
     },
 }

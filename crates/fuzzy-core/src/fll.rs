@@ -19,6 +19,7 @@
 
 use std::fmt::Write as _;
 
+use crate::error::FllError;
 use crate::Fis;
 
 /// Words of FLL's rule grammar (and its hedges) that cannot name a variable.
@@ -40,21 +41,23 @@ const RESERVED: &[&str] = &[
 
 /// Names a variable may take: an identifier of ASCII letters, digits and `_`, not starting with a
 /// digit, not a grammar word.
-pub fn check_name(what: &str, name: &str) -> Result<(), String> {
+pub fn check_name(what: &str, name: &str) -> Result<(), FllError> {
     let mut chars = name.chars();
     let ok_start = chars
         .next()
         .is_some_and(|c| c.is_ascii_alphabetic() || c == '_');
     let ok_rest = chars.all(|c| c.is_ascii_alphanumeric() || c == '_');
     if !(ok_start && ok_rest) {
-        return Err(format!(
-            "{what} {name:?} is not a valid FLL name: use ASCII letters, digits and '_', not starting with a digit"
-        ));
+        return Err(FllError::BadName {
+            what: what.to_string(),
+            name: name.to_string(),
+        });
     }
     if RESERVED.contains(&name) {
-        return Err(format!(
-            "{what} {name:?} is a word of the FLL rule grammar; choose another name"
-        ));
+        return Err(FllError::ReservedName {
+            what: what.to_string(),
+            name: name.to_string(),
+        });
     }
     Ok(())
 }
@@ -62,16 +65,20 @@ pub fn check_name(what: &str, name: &str) -> Result<(), String> {
 /// Write `fis` as an FLL engine called `engine`, with input variables `inputs` (one per FIS
 /// input), output variable `output`, MF terms `mf0..mf{h-1}` per input and consequent terms
 /// `k0..k{L-1}`, one rule per consequent in the FIS's rule order (first input slowest).
-pub fn to_fll(fis: &Fis, engine: &str, inputs: &[String], output: &str) -> Result<String, String> {
+pub fn to_fll(
+    fis: &Fis,
+    engine: &str,
+    inputs: &[String],
+    output: &str,
+) -> Result<String, FllError> {
     if engine.contains(['\n', '\r']) {
-        return Err("the engine name must be a single line".into());
+        return Err(FllError::MultiLineEngine);
     }
     if inputs.len() != fis.n_inputs() {
-        return Err(format!(
-            "input_names has {} names, the FIS has {} inputs",
-            inputs.len(),
-            fis.n_inputs()
-        ));
+        return Err(FllError::InputCount {
+            names: inputs.len(),
+            inputs: fis.n_inputs(),
+        });
     }
     for name in inputs {
         check_name("input name", name)?;
@@ -79,7 +86,7 @@ pub fn to_fll(fis: &Fis, engine: &str, inputs: &[String], output: &str) -> Resul
     check_name("output name", output)?;
     for (i, a) in inputs.iter().enumerate() {
         if inputs[..i].contains(a) || a == output {
-            return Err(format!("variable name {a:?} is used twice"));
+            return Err(FllError::DuplicateName { name: a.clone() });
         }
     }
     let (n, h) = (fis.n_inputs(), fis.n_mfs());

@@ -7,7 +7,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::LearnerError;
+use crate::error::{HyperparamsError, LearnerError};
 use crate::fis::Tuned;
 use crate::schedule::{Schedule, SchedulePatch};
 
@@ -81,15 +81,15 @@ impl std::fmt::Display for Algorithm {
 }
 
 impl std::str::FromStr for Algorithm {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
+    type Err = HyperparamsError;
+    fn from_str(s: &str) -> Result<Self, HyperparamsError> {
         match s {
             "rgfacl" => Ok(Algorithm::Rgfacl),
             "qlfis" => Ok(Algorithm::Qlfis),
             "facl" => Ok(Algorithm::Facl),
-            other => Err(format!(
-                "unknown algorithm '{other}': expected one of rgfacl, qlfis, facl"
-            )),
+            other => Err(HyperparamsError::UnknownAlgorithm {
+                found: other.to_string(),
+            }),
         }
     }
 }
@@ -171,11 +171,14 @@ struct LearnerPatch {
 }
 
 impl LearnerPatch {
-    fn apply(self, base: LearnerConfig) -> Result<LearnerConfig, String> {
-        let schedule = |name: &str, patch: Option<SchedulePatch>, base: Schedule| match patch {
-            Some(p) => p.apply(base).map_err(|e| format!("{name}: {e}")),
-            None => Ok(base),
-        };
+    fn apply(self, base: LearnerConfig) -> Result<LearnerConfig, HyperparamsError> {
+        let schedule =
+            |field: &'static str, patch: Option<SchedulePatch>, base: Schedule| match patch {
+                Some(p) => p
+                    .apply(base)
+                    .map_err(|source| HyperparamsError::Schedule { field, source }),
+                None => Ok(base),
+            };
         Ok(LearnerConfig {
             gamma: self.gamma.unwrap_or(base.gamma),
             alpha: schedule("alpha", self.alpha, base.alpha)?,

@@ -31,7 +31,7 @@ pub mod learner;
 pub mod schedule;
 
 pub use agent::{Agent, AgentConfig, AgentError, AgentSpec};
-pub use error::{FisError, LearnerError};
+pub use error::{FisError, FllError, HyperparamsError, LearnerError, ScheduleError};
 pub use fis::{Fis, FisSpec, Tuned};
 pub use hyperparams::{ActorRule, Algorithm, CriticGradient, LearnerConfig};
 pub use learner::{ActorCritic, Critic};

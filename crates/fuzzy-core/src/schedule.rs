@@ -4,7 +4,7 @@
 use rgfacl_math as math;
 use serde::{Deserialize, Serialize};
 
-use crate::error::LearnerError;
+use crate::error::{LearnerError, ScheduleError};
 
 /// A value as a function of the episode index $e = 0, 1, \dots$
 ///
@@ -165,7 +165,7 @@ pub(crate) struct SchedulePatch {
 }
 
 impl SchedulePatch {
-    pub(crate) fn apply(self, base: Schedule) -> Result<Schedule, String> {
+    pub(crate) fn apply(self, base: Schedule) -> Result<Schedule, ScheduleError> {
         let base_kind = match base {
             Schedule::Constant { .. } => "constant",
             Schedule::Exponential { .. } => "exponential",
@@ -173,9 +173,12 @@ impl SchedulePatch {
         };
         let kind = self.kind.as_deref().unwrap_or(base_kind);
         let same = kind == base_kind;
-        let need = |v: Option<f64>, from_base: Option<f64>, name: &str| {
+        let need = |v: Option<f64>, from_base: Option<f64>, field: &'static str| {
             v.or(if same { from_base } else { None })
-                .ok_or_else(|| format!("missing field `{name}` for kind = \"{kind}\""))
+                .ok_or_else(|| ScheduleError::MissingField {
+                    field,
+                    kind: kind.to_string(),
+                })
         };
         let (b_value, b_start, b_decay, b_min, b_end, b_eps, b_hold) = match base {
             Schedule::Constant { value } => (Some(value), None, None, None, None, None, None),
@@ -209,10 +212,11 @@ impl SchedulePatch {
             ),
         };
         let hold = || self.hold.or(if same { b_hold } else { None }).unwrap_or(0);
-        let stray = |fields: &[(&str, bool)]| match fields.iter().find(|(_, set)| *set) {
-            Some((name, _)) => Err(format!(
-                "field `{name}` does not belong to kind = \"{kind}\""
-            )),
+        let stray = |fields: &[(&'static str, bool)]| match fields.iter().find(|(_, set)| *set) {
+            Some(&(field, _)) => Err(ScheduleError::StrayField {
+                field,
+                kind: kind.to_string(),
+            }),
             None => Ok(()),
         };
         match kind {
@@ -251,7 +255,10 @@ impl SchedulePatch {
                 let episodes = self
                     .episodes
                     .or(if same { b_eps } else { None })
-                    .ok_or_else(|| format!("missing field `episodes` for kind = \"{kind}\""))?;
+                    .ok_or_else(|| ScheduleError::MissingField {
+                        field: "episodes",
+                        kind: kind.to_string(),
+                    })?;
                 Ok(Schedule::Linear {
                     start: need(self.start, b_start, "start")?,
                     end: need(self.end, b_end, "end")?,
@@ -259,9 +266,9 @@ impl SchedulePatch {
                     hold: hold(),
                 })
             }
-            other => Err(format!(
-                "unknown schedule kind `{other}`: expected constant, exponential or linear"
-            )),
+            other => Err(ScheduleError::UnknownKind {
+                kind: other.to_string(),
+            }),
         }
     }
 }

@@ -86,6 +86,9 @@ pub enum EnvError {
         /// The y given.
         y: f64,
     },
+    /// A (deserialised) environment whose game configuration is not its spec's.
+    #[error("the game's configuration is not the environment's")]
+    ConfigMismatch,
 }
 
 /// The half-width $R$ of the square of random evader starts (m) when none is given: the one
@@ -187,10 +190,10 @@ impl GameEnv {
 
     /// Check an environment that did not come from [`GameEnv::new`] (e.g. deserialised): a
     /// valid spec whose game configuration is the game's.
-    pub fn check(&self) -> Result<(), String> {
-        self.spec.validate().map_err(|e| e.to_string())?;
+    pub fn check(&self) -> Result<(), EnvError> {
+        self.spec.validate()?;
         if **self.game.config() != self.spec.game {
-            return Err("the game's configuration is not the environment's".into());
+            return Err(EnvError::ConfigMismatch);
         }
         Ok(())
     }

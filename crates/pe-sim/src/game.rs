@@ -81,7 +81,8 @@ use rgfacl_math as math;
 use serde::{Deserialize, Serialize};
 
 use crate::config::{
-    CaptureTest, CaptureTime, CheckedGameConfig, GameConfig, Integrator, RewardKind, RobotConfig,
+    CaptureTest, CaptureTime, CheckedGameConfig, ConfigError, GameConfig, Integrator, RewardKind,
+    RobotConfig,
 };
 use crate::dynamics::{step_car_exact_arc, wrap_angle, CarState, CarStepper};
 
@@ -96,15 +97,15 @@ pub enum Side {
 }
 
 impl std::str::FromStr for Side {
-    type Err = String;
+    type Err = GameError;
     /// `"pursuer"` or `"evader"`.
-    fn from_str(s: &str) -> Result<Self, String> {
+    fn from_str(s: &str) -> Result<Self, GameError> {
         match s {
             "pursuer" => Ok(Side::Pursuer),
             "evader" => Ok(Side::Evader),
-            other => Err(format!(
-                "side must be \"pursuer\" or \"evader\", got {other:?}"
-            )),
+            other => Err(GameError::UnknownSide {
+                found: other.to_string(),
+            }),
         }
     }
 }
@@ -139,6 +140,27 @@ impl std::fmt::Display for Side {
             Side::Evader => "evader",
         })
     }
+}
+
+/// What can go wrong when naming a [`Side`] or checking a [`Game`] that did not come from
+/// [`Game::new`] (a deserialised one).
+#[derive(Debug, thiserror::Error)]
+pub enum GameError {
+    /// A side name that is neither `"pursuer"` nor `"evader"`.
+    #[error("side must be \"pursuer\" or \"evader\", got {found:?}")]
+    UnknownSide {
+        /// The name given.
+        found: String,
+    },
+    /// The saved configuration failed [`GameConfig::validate`].
+    #[error(transparent)]
+    Config(#[from] ConfigError),
+    /// Stepping constants that are not those of the game's configuration.
+    #[error("the game's stepping constants do not match its configuration")]
+    StepperMismatch,
+    /// A NaN or infinite number in the game's state.
+    #[error("the game state holds a non-finite number")]
+    NonFiniteState,
 }
 
 /// A steering value that is NaN or infinite, refused by [`Game::checked_step`].
@@ -238,10 +260,10 @@ impl From<Game> for SavedGame {
 }
 
 impl TryFrom<SavedGame> for Game {
-    type Error = String;
+    type Error = GameError;
 
-    fn try_from(s: SavedGame) -> Result<Self, String> {
-        let cfg = s.cfg.checked().map_err(|e| e.to_string())?;
+    fn try_from(s: SavedGame) -> Result<Self, GameError> {
+        let cfg = s.cfg.checked()?;
         let mut g = Game::from_states(&cfg, s.pursuer, s.evader);
         g.steps = s.steps;
         g.delta_dot = s.delta_dot;
@@ -306,13 +328,13 @@ impl Game {
 
     /// Check a game that did not come from [`Game::new`] (e.g. deserialised): finite state (its
     /// configuration is a [`CheckedGameConfig`]).
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), GameError> {
         let steppers = [
             CarStepper::new(&self.cfg.pursuer, self.cfg.dt),
             CarStepper::new(&self.cfg.evader, self.cfg.dt),
         ];
         if self.steppers != steppers {
-            return Err("the game's stepping constants do not match its configuration".into());
+            return Err(GameError::StepperMismatch);
         }
         let nums = [
             self.d_bar,
@@ -333,7 +355,7 @@ impl Game {
         if nums.iter().all(|v| v.is_finite()) {
             Ok(())
         } else {
-            Err("the game state holds a non-finite number".into())
+            Err(GameError::NonFiniteState)
         }
     }
 

@@ -25,6 +25,17 @@ pub enum PlayError {
     },
 }
 
+/// Why a text is not an `X,Y` point ([`parse_point`]).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum PointError {
+    /// Not two finite numbers separated by one comma.
+    #[error("expected X,Y (two finite numbers separated by a comma), found `{text}`")]
+    NotTwoNumbers {
+        /// The text given.
+        text: String,
+    },
+}
+
 /// One row of a recorded trajectory; the CSV columns are the field names in this order.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct PathRow {
@@ -205,8 +216,10 @@ where
 }
 
 /// Parses an `X,Y` point such as `-5,9` or `7.5, -4` (two finite numbers, one comma).
-pub fn parse_point(s: &str) -> Result<(f64, f64), String> {
-    let bad = || format!("expected X,Y (two finite numbers separated by a comma), found `{s}`");
+pub fn parse_point(s: &str) -> Result<(f64, f64), PointError> {
+    let bad = || PointError::NotTwoNumbers {
+        text: s.to_string(),
+    };
     let (x, y) = s.split_once(',').ok_or_else(bad)?;
     let x: f64 = x.trim().parse().map_err(|_| bad())?;
     let y: f64 = y.trim().parse().map_err(|_| bad())?;

@@ -53,6 +53,14 @@ pub struct StrategyError {
     pub allowed: &'static str,
 }
 
+/// A strategy name that is none of [`Strategy::name`]'s (the error of `Strategy`'s `FromStr`).
+#[derive(Debug, Clone, thiserror::Error, PartialEq, Eq)]
+#[error("unknown strategy {found:?}; expected one of: classical, simple, intelligent")]
+pub struct UnknownStrategy {
+    /// The name given.
+    pub found: String,
+}
+
 /// The fixed strategies of Section 4. Plain `Copy` data; steering never allocates.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum Strategy {
@@ -74,14 +82,14 @@ impl std::fmt::Display for Strategy {
 }
 
 impl std::str::FromStr for Strategy {
-    type Err = String;
+    type Err = UnknownStrategy;
     /// The names of [`Strategy::name`]: `classical`, `simple`, `intelligent`.
-    fn from_str(s: &str) -> Result<Self, String> {
+    fn from_str(s: &str) -> Result<Self, UnknownStrategy> {
         Strategy::ALL
             .into_iter()
             .find(|k| k.name() == s)
-            .ok_or_else(|| {
-                format!("unknown strategy {s:?}; expected one of: classical, simple, intelligent")
+            .ok_or_else(|| UnknownStrategy {
+                found: s.to_string(),
             })
     }
 }

@@ -215,7 +215,7 @@ impl FuzzyAgent {
     ) -> Result<Self> {
         let algorithm: Algorithm = algorithm
             .parse()
-            .map_err(|e: String| arg(format!("algo: {e}")))?;
+            .map_err(|e: fuzzy_core::HyperparamsError| arg(format!("algo: {e}")))?;
         let spec = AgentSpec {
             algorithm,
             obs_low: vec1(&obs_low, "obs_low")?,

@@ -328,7 +328,7 @@ impl Fis {
                 .map(|i| format!("s{i}"))
                 .collect()
         });
-        fuzzy_core::fll::to_fll(&self.inner, name, &inputs, output_name).map_err(Error::Arg)
+        fuzzy_core::fll::to_fll(&self.inner, name, &inputs, output_name).map_err(arg)
     }
 
     /// The FIS as JSON (every float exact); `Fis.from_json` reads it back.

@@ -138,6 +138,44 @@ pub struct Checkpoint {
     pub evader: Option<ActorCriticFis>,
 }
 
+/// What is wrong with a checkpoint's JSON ([`Checkpoint::from_json_bytes`],
+/// [`Checkpoint::validate`]).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum CheckpointError {
+    /// Not JSON, or not JSON of a checkpoint (serde's message).
+    #[error("{message}")]
+    Json {
+        /// serde's message
+        message: String,
+    },
+    /// No `version` field.
+    #[error("no `version` field (not a checkpoint of this rgfacl)")]
+    NoVersion,
+    /// A format version other than [`CHECKPOINT_VERSION`].
+    #[error("format version {found}: this rgfacl reads version {CHECKPOINT_VERSION}")]
+    Version {
+        /// the version found, as written
+        found: String,
+    },
+    /// A game 3 checkpoint without the learned evader.
+    #[error("game 3 checkpoint without an `evader`")]
+    NoEvader,
+    /// A game 1 or 2 checkpoint with a learned evader.
+    #[error("game {game} checkpoint with an `evader` (only game 3 trains one)")]
+    StrayEvader {
+        /// the checkpoint's game
+        game: PaperGame,
+    },
+    /// A FIS that does not take the 2 inputs $(\delta, \dot\delta)$.
+    #[error("{name} has {inputs} inputs; a controller of this game takes 2 (delta, delta_dot)")]
+    FisInputs {
+        /// which FIS (`pursuer.actor`, ...)
+        name: &'static str,
+        /// its number of inputs
+        inputs: usize,
+    },
+}
+
 impl Checkpoint {
     /// `<algo>_trial<NN>.json`.
     pub fn file_name(&self) -> String {
@@ -166,51 +204,50 @@ impl Checkpoint {
                 "larger than the limit of {MAX_CHECKPOINT_BYTES} bytes"
             )));
         }
-        Checkpoint::from_json_bytes(&bytes).map_err(bad)
+        Checkpoint::from_json_bytes(&bytes).map_err(|e| bad(e.to_string()))
     }
 
     /// Parse and check a checkpoint from JSON bytes (what [`Checkpoint::load`] does after
     /// reading the file); the error says what is wrong.
-    pub fn from_json_bytes(bytes: &[u8]) -> Result<Checkpoint, String> {
+    pub fn from_json_bytes(bytes: &[u8]) -> Result<Checkpoint, CheckpointError> {
         // The version first, so a future format is named as such rather than as a parse error.
         #[derive(Deserialize)]
         struct Version {
             version: Option<serde_json::Value>,
         }
-        let v: Version = serde_json::from_slice(bytes).map_err(|e| e.to_string())?;
+        let json = |e: serde_json::Error| CheckpointError::Json {
+            message: e.to_string(),
+        };
+        let v: Version = serde_json::from_slice(bytes).map_err(json)?;
         match v.version {
-            None => return Err("no `version` field (not a checkpoint of this rgfacl)".into()),
+            None => return Err(CheckpointError::NoVersion),
             Some(serde_json::Value::Number(n)) if n.as_u64() == Some(CHECKPOINT_VERSION.into()) => {
             }
             Some(other) => {
-                return Err(format!(
-                    "format version {other}: this rgfacl reads version {CHECKPOINT_VERSION}"
-                ))
+                return Err(CheckpointError::Version {
+                    found: other.to_string(),
+                })
             }
         }
-        let c: Checkpoint = serde_json::from_slice(bytes).map_err(|e| e.to_string())?;
+        let c: Checkpoint = serde_json::from_slice(bytes).map_err(json)?;
         c.validate()?;
         Ok(c)
     }
 
     /// Check what parsing cannot: the version, that an evader is present exactly in game 3,
     /// and that every FIS takes the 2 inputs $(\delta, \dot\delta)$.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), CheckpointError> {
         if self.version != CHECKPOINT_VERSION {
-            return Err(format!(
-                "format version {}: this rgfacl reads version {CHECKPOINT_VERSION}",
-                self.version
-            ));
+            return Err(CheckpointError::Version {
+                found: self.version.to_string(),
+            });
         }
         match (self.game, &self.evader) {
             (PaperGame::Three, None) => {
-                return Err("game 3 checkpoint without an `evader`".into());
+                return Err(CheckpointError::NoEvader);
             }
             (PaperGame::One | PaperGame::Two, Some(_)) => {
-                return Err(format!(
-                    "game {} checkpoint with an `evader` (only game 3 trains one)",
-                    self.game
-                ));
+                return Err(CheckpointError::StrayEvader { game: self.game });
             }
             _ => {}
         }
@@ -224,10 +261,10 @@ impl Checkpoint {
         }
         for (name, f) in fis {
             if f.n_inputs() != 2 {
-                return Err(format!(
-                    "{name} has {} inputs; a controller of this game takes 2 (delta, delta_dot)",
-                    f.n_inputs()
-                ));
+                return Err(CheckpointError::FisInputs {
+                    name,
+                    inputs: f.n_inputs(),
+                });
             }
         }
         Ok(())

@@ -114,7 +114,6 @@ pub struct EvaderConfig {
     pub optimal_level: GridLevel,
 }
 
-
 impl EvaderConfig {
     /// Whether nothing is set (the section is then left out of a written file, so that run
     /// folders written before it existed read back the same).

@@ -53,20 +53,33 @@ impl std::fmt::Display for StrategyName {
     }
 }
 
+/// Why a text does not name a [`StrategyName`].
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum StrategyNameError {
+    /// A name that is none of `classical`, `simple`, `intelligent`, `optimal`.
+    #[error("unknown strategy {found:?}; expected one of: {names}", names = NAMES)]
+    UnknownStrategy {
+        /// The name given.
+        found: String,
+    },
+}
+
 impl std::str::FromStr for StrategyName {
-    type Err = String;
+    type Err = StrategyNameError;
     /// `classical`, `simple`, `intelligent` or `optimal`.
-    fn from_str(s: &str) -> Result<Self, String> {
+    fn from_str(s: &str) -> Result<Self, StrategyNameError> {
         StrategyName::ALL
             .into_iter()
             .find(|k| k.name() == s)
-            .ok_or_else(|| format!("unknown strategy {s:?}; expected one of: {NAMES}"))
+            .ok_or_else(|| StrategyNameError::UnknownStrategy {
+                found: s.to_string(),
+            })
     }
 }
 
 impl TryFrom<String> for StrategyName {
-    type Error = String;
-    fn try_from(s: String) -> Result<Self, String> {
+    type Error = StrategyNameError;
+    fn try_from(s: String) -> Result<Self, StrategyNameError> {
         s.parse()
     }
 }
@@ -95,7 +108,7 @@ mod tests {
         }
         let e = "optimum".parse::<StrategyName>().unwrap_err();
         assert_eq!(
-            e,
+            e.to_string(),
             "unknown strategy \"optimum\"; expected one of: classical, simple, intelligent, optimal"
         );
         assert!(serde_json::from_str::<StrategyName>("\"best\"").is_err());

@@ -191,7 +191,7 @@ impl Work<'_> {
             }
             None => return Err("it holds no key".into()),
         }
-        c.validate()
+        c.validate().map_err(|e| e.to_string())
     }
 }
 

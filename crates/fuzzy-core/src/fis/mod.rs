@@ -80,15 +80,15 @@ pub enum Tuned {
 }
 
 impl std::str::FromStr for Tuned {
-    type Err = String;
+    type Err = FisError;
     /// `"all"` or `"consequents"`, the serde names.
-    fn from_str(s: &str) -> Result<Self, String> {
+    fn from_str(s: &str) -> Result<Self, FisError> {
         match s {
             "all" => Ok(Tuned::All),
             "consequents" => Ok(Tuned::Consequents),
-            other => Err(format!(
-                "tuned must be \"all\" or \"consequents\", got {other:?}"
-            )),
+            other => Err(FisError::UnknownTuned {
+                found: other.to_string(),
+            }),
         }
     }
 }
