@@ -301,7 +301,7 @@ pub fn load(path: &Path) -> Result<ValueGrid, StoreError> {
         .chunks_exact(4)
         .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]) as f64)
         .collect();
-    check_values(&grid).map_err(bad)?;
+    check_values(&grid).map_err(|e| bad(e.to_string()))?;
     let change = sweep_change(&grid.config, &grid.spec, grid.opponent, grid.values.clone())
         .map_err(|e| bad(e.to_string()))?;
     let allowed = fixed_point_slack(&grid.spec);
@@ -320,10 +320,26 @@ fn fixed_point_slack(spec: &SolveSpec) -> f64 {
     (100.0 * spec.tolerance).max(1e-3)
 }
 
+/// A stored value that is not finite or outside its bounds ([`check_values`]).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("value {value} at node {node} (r = {r:.3} m) is outside [{low:.3}, {high}]")]
+struct OutOfBounds {
+    /// the value
+    value: f64,
+    /// its node
+    node: usize,
+    /// the node's distance (m)
+    r: f64,
+    /// the lower bound
+    low: f64,
+    /// the upper bound
+    high: f64,
+}
+
 /// Every value finite and within its bounds: no less than the straight-approach bound
 /// $(r - d_c)/(V_p + V_e)$ less one sample (the robots cannot close faster), no more than
 /// `v_cap`.
-fn check_values(grid: &ValueGrid) -> Result<(), String> {
+fn check_values(grid: &ValueGrid) -> Result<(), OutOfBounds> {
     let cfg = &grid.config;
     let g = &grid.grid;
     let per_ring = g.res.n_bearing * g.res.n_psi;
@@ -332,11 +348,13 @@ fn check_values(grid: &ValueGrid) -> Result<(), String> {
         let r = g.r(n / per_ring);
         let low = (r - cfg.capture_radius) / closing - cfg.dt - 1e-3;
         if !(v.is_finite() && v >= low.max(0.0) && v <= grid.spec.v_cap) {
-            return Err(format!(
-                "value {v} at node {n} (r = {r:.3} m) is outside [{:.3}, {}]",
-                low.max(0.0),
-                grid.spec.v_cap
-            ));
+            return Err(OutOfBounds {
+                value: v,
+                node: n,
+                r,
+                low: low.max(0.0),
+                high: grid.spec.v_cap,
+            });
         }
     }
     Ok(())

@@ -348,10 +348,76 @@ pub(crate) fn digest_of<T: Serialize>(v: &T) -> String {
     format!("{:016x}", pe_value::store::fnv_bytes(text.as_bytes()))
 }
 
+/// A trial's identity as a record shows it: learner, game, trial, seed, episodes, steps.
+pub(crate) type TrialId = (Algorithm, PaperGame, usize, u64, usize, usize);
+
+/// Why a trial file (or a Ray worker's trial) is not the trial a run expects there.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub(crate) enum UnitError {
+    /// Not JSON of a trial unit (serde's message).
+    #[error("{message}")]
+    Json {
+        /// serde's message
+        message: String,
+    },
+    /// A trial file of `.partial/` without a key.
+    #[error("it holds no key (point, learner, trial, seed, configuration), so it cannot be trusted as this trial; remove it to train the trial again")]
+    Unkeyed,
+    /// A trial file whose key names another file.
+    #[error("it is the record of `{found}`, not of `{key}` (files renamed or copied?); remove it to train the trial again")]
+    Renamed {
+        /// the name its key holds
+        found: String,
+        /// the file's name
+        key: String,
+    },
+    /// A trial file recorded for another run.
+    #[error("it was recorded for another run (its manifest digest differs); remove it to train the trial again")]
+    OtherRun,
+    /// A trial file format other than [`MANIFEST_FORMAT`].
+    #[error("trial file format {found} (this rgfacl writes {MANIFEST_FORMAT})")]
+    Format {
+        /// the format found
+        found: u32,
+    },
+    /// A record of another trial.
+    #[error(
+        "it is {} trial {} of game {} (seed {}, {} x {}), expected {} trial {} of game {} (seed {}, {} x {})",
+        .got.0, .got.2, .got.1, .got.3, .got.4, .got.5,
+        .want.0, .want.2, .want.1, .want.3, .want.4, .want.5
+    )]
+    OtherTrial {
+        /// what the record is
+        got: TrialId,
+        /// what the run expects
+        want: TrialId,
+    },
+    /// A record whose key is not the expected one.
+    #[error(
+        "its key ({} trial {} of `{}`, seed {}, configuration {}) is not that of {} trial {} of `{}` (seed {}, configuration {})",
+        .found.algorithm, .found.trial, .found.point, .found.seed, .found.config,
+        .want.algorithm, .want.trial, .want.point, .want.seed, .want.config
+    )]
+    OtherKey {
+        /// the key the record holds
+        found: Box<UnitKey>,
+        /// the key expected
+        want: Box<UnitKey>,
+    },
+    /// A record without a key.
+    #[error("it holds no key")]
+    NoKey,
+    /// A record whose controllers are not valid.
+    #[error(transparent)]
+    Checkpoint(#[from] super::records::CheckpointError),
+}
+
 impl TrialUnit {
     /// Parse a trial file's (or a Ray worker's) JSON text.
-    pub(crate) fn from_json(text: &str) -> Result<TrialUnit, String> {
-        serde_json::from_str(text).map_err(|e| e.to_string())
+    pub(crate) fn from_json(text: &str) -> Result<TrialUnit, UnitError> {
+        serde_json::from_str(text).map_err(|e| UnitError::Json {
+            message: e.to_string(),
+        })
     }
 
     /// The JSON text of a trial file.
@@ -581,7 +647,7 @@ impl RunFolder {
     pub(crate) fn load_unit(
         &self,
         key: &str,
-        check: impl FnOnce(&TrialUnit) -> Result<(), String>,
+        check: impl FnOnce(&TrialUnit) -> Result<(), UnitError>,
     ) -> Result<Option<TrialUnit>, ExperimentError> {
         let path = self.unit_path(key);
         let text = match std::fs::read_to_string(&path) {
@@ -592,32 +658,26 @@ impl RunFolder {
         let unit = TrialUnit::from_json(&text)
             .and_then(|u| self.check_key(key, &u).map(|()| u))
             .and_then(|u| check(&u).map(|()| u))
-            .map_err(|message| ExperimentError::Checkpoint { path, message })?;
+            .map_err(|e| ExperimentError::Checkpoint {
+                path,
+                message: e.to_string(),
+            })?;
         Ok(Some(unit))
     }
 
     /// `Ok` if `unit`'s key names the file `key` and this run's manifest.
-    fn check_key(&self, key: &str, unit: &TrialUnit) -> Result<(), String> {
+    fn check_key(&self, key: &str, unit: &TrialUnit) -> Result<(), UnitError> {
         let Some(k) = &unit.key else {
-            return Err(
-                "it holds no key (point, learner, trial, seed, configuration), so it \
-                        cannot be trusted as this trial; remove it to train the trial again"
-                    .into(),
-            );
+            return Err(UnitError::Unkeyed);
         };
         if k.name != key {
-            return Err(format!(
-                "it is the record of `{}`, not of `{key}` (files renamed or copied?); remove it \
-                 to train the trial again",
-                k.name
-            ));
+            return Err(UnitError::Renamed {
+                found: k.name.clone(),
+                key: key.to_string(),
+            });
         }
         if k.manifest.as_deref() != Some(self.manifest.digest().as_str()) {
-            return Err(
-                "it was recorded for another run (its manifest digest differs); remove \
-                        it to train the trial again"
-                    .into(),
-            );
+            return Err(UnitError::OtherRun);
         }
         Ok(())
     }

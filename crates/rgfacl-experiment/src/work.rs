@@ -8,7 +8,7 @@ use crate::catalogue::Method;
 use crate::control::RunControl;
 use crate::error::ExperimentError;
 use crate::folder;
-use crate::folder::{RunFolder, TrialUnit, UnitKey, MANIFEST_FORMAT};
+use crate::folder::{RunFolder, TrialUnit, UnitError, UnitKey, MANIFEST_FORMAT};
 use crate::policy::{evaluate, Policy};
 use crate::records::CHECKPOINT_VERSION;
 use crate::records::{ActorCriticFis, Checkpoint, CurveRow, GameRow, Records, StartSet};
@@ -143,14 +143,11 @@ impl Work<'_> {
         trial: usize,
         seed: u64,
         unit: &TrialUnit,
-    ) -> Result<(), String> {
+    ) -> Result<(), UnitError> {
         let spec = &self.specs[s];
         let c = &unit.checkpoint;
         if unit.format != MANIFEST_FORMAT {
-            return Err(format!(
-                "trial file format {} (this rgfacl writes {MANIFEST_FORMAT})",
-                unit.format
-            ));
+            return Err(UnitError::Format { found: unit.format });
         }
         let want = (
             spec.algorithm(),
@@ -162,36 +159,22 @@ impl Work<'_> {
         );
         let got = (c.algorithm, c.game, c.trial, c.seed, c.episodes, c.steps);
         if want != got {
-            return Err(format!(
-                "it is {} trial {} of game {} (seed {}, {} x {}), expected {} trial {} of game {} (seed {}, {} x {})",
-                got.0, got.2, got.1, got.3, got.4, got.5, want.0, want.2, want.1, want.3, want.4,
-                want.5
-            ));
+            return Err(UnitError::OtherTrial { got, want });
         }
         let mut want_key = self.unit_key(s, trial, seed);
         match &unit.key {
             Some(k) => {
                 want_key.manifest = k.manifest.clone();
                 if *k != want_key {
-                    return Err(format!(
-                        "its key ({} trial {} of `{}`, seed {}, configuration {}) is not that of \
-                         {} trial {} of `{}` (seed {}, configuration {})",
-                        k.algorithm,
-                        k.trial,
-                        k.point,
-                        k.seed,
-                        k.config,
-                        want_key.algorithm,
-                        want_key.trial,
-                        want_key.point,
-                        want_key.seed,
-                        want_key.config
-                    ));
+                    return Err(UnitError::OtherKey {
+                        found: Box::new(k.clone()),
+                        want: Box::new(want_key),
+                    });
                 }
             }
-            None => return Err("it holds no key".into()),
+            None => return Err(UnitError::NoKey),
         }
-        c.validate().map_err(|e| e.to_string())
+        Ok(c.validate()?)
     }
 }
 

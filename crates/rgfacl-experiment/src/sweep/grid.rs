@@ -169,11 +169,46 @@ fn flatten(prefix: &str, t: &toml::Table, out: &mut Vec<(String, toml::Value)>) 
     }
 }
 
+/// What is wrong with a sweep's point or with the plan as a whole, before anything runs.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+enum PlanError {
+    /// A parameter name with an empty part.
+    #[error("`{key}` is not a dotted key (an empty part)")]
+    EmptyPart {
+        /// the parameter name
+        key: String,
+    },
+    /// A parameter name whose prefix is a value of the configuration.
+    #[error("`{key}`: `{section}` is a value, not a section")]
+    NotASection {
+        /// the parameter name
+        key: String,
+        /// the prefix that is a value
+        section: String,
+    },
+    /// A scoring start beyond the optimal pursuer's grid.
+    #[error("the grid covers distances up to {r_max} m, but point {point}'s start ({x:.3}, {y:.3}) is {d:.3} m from the pursuer; use a level that covers it (0, 1 and 2 cover 18 m)")]
+    OutsideGrid {
+        /// the grid's largest distance (m)
+        r_max: f64,
+        /// which point
+        point: usize,
+        /// the start's x
+        x: f64,
+        /// the start's y
+        y: f64,
+        /// its distance from the pursuer (m)
+        d: f64,
+    },
+}
+
 /// Set `key` (dotted) to `value` in `table`, making missing sections.
-fn set_dotted(table: &mut toml::Table, key: &str, value: toml::Value) -> Result<(), String> {
+fn set_dotted(table: &mut toml::Table, key: &str, value: toml::Value) -> Result<(), PlanError> {
     let parts: Vec<&str> = key.split('.').collect();
     if parts.iter().any(|p| p.trim().is_empty()) {
-        return Err(format!("`{key}` is not a dotted key (an empty part)"));
+        return Err(PlanError::EmptyPart {
+            key: key.to_string(),
+        });
     }
     let (last, sections) = parts.split_last().expect("split gives at least one part");
     let mut t = table;
@@ -184,10 +219,10 @@ fn set_dotted(table: &mut toml::Table, key: &str, value: toml::Value) -> Result<
         t = match entry {
             toml::Value::Table(inner) => inner,
             _ => {
-                return Err(format!(
-                    "`{key}`: `{}` is a value, not a section",
-                    parts[..=i].join(".")
-                ))
+                return Err(PlanError::NotASection {
+                    key: key.to_string(),
+                    section: parts[..=i].join("."),
+                })
             }
         };
     }
@@ -428,7 +463,7 @@ impl SweepRequest {
             };
             let mut t = base.clone();
             for (k, v) in &o {
-                set_dotted(&mut t, k, v.clone()).map_err(&fail)?;
+                set_dotted(&mut t, k, v.clone()).map_err(|e| fail(e.to_string()))?;
             }
             let config: RunConfig = toml::Value::Table(t)
                 .try_into()
@@ -490,17 +525,19 @@ fn target_game(t: &SweepTarget) -> PaperGame {
 impl SweepPlan {
     /// `Ok` if every scoring start of every point (evaluation and validation) is within the
     /// domain (`r_max`) of the optimal pursuer's grid, checked before any grid is solved.
-    fn check_optimal_domain(&self, r_max: f64) -> Result<(), String> {
+    fn check_optimal_domain(&self, r_max: f64) -> Result<(), PlanError> {
         for (i, p) in self.points.iter().enumerate() {
             let (px, py) = (p.config.game.pursuer.x, p.config.game.pursuer.y);
             for (x, y) in self.scoring_starts(i) {
                 let d = rgfacl_math::hypot(x - px, y - py);
                 if d > r_max {
-                    return Err(format!(
-                        "the grid covers distances up to {r_max} m, but point {i}'s start \
-                         ({x:.3}, {y:.3}) is {d:.3} m from the pursuer; use a level that covers \
-                         it (0, 1 and 2 cover 18 m)"
-                    ));
+                    return Err(PlanError::OutsideGrid {
+                        r_max,
+                        point: i,
+                        x,
+                        y,
+                        d,
+                    });
                 }
             }
         }

@@ -248,8 +248,9 @@ pub fn store_trial_unit(
         path: out.join(format!("{name} (from a worker)")),
         message,
     };
-    let unit = TrialUnit::from_json(text).map_err(bad)?;
-    w.check_unit(s, key.trial, plan.seed, &unit).map_err(bad)?;
+    let unit = TrialUnit::from_json(text).map_err(|e| bad(e.to_string()))?;
+    w.check_unit(s, key.trial, plan.seed, &unit)
+        .map_err(|e| bad(e.to_string()))?;
     folder.store_unit(&name, &unit)?;
     Ok(())
 }
