@@ -115,11 +115,21 @@ impl Common {
     }
 }
 
+/// A flag's value that is not a count.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("expected a whole number >= 1, found `{found}`")]
+pub struct CountError {
+    /// What was given.
+    pub found: String,
+}
+
 /// A count (steps, episodes, trials): a whole number >= 1.
-pub fn parse_count(s: &str) -> Result<usize, String> {
+pub fn parse_count(s: &str) -> Result<usize, CountError> {
     match s.trim().parse::<usize>() {
         Ok(n) if n >= 1 => Ok(n),
-        _ => Err(format!("expected a whole number >= 1, found `{s}`")),
+        _ => Err(CountError {
+            found: s.to_string(),
+        }),
     }
 }
 
