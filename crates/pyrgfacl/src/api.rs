@@ -110,29 +110,31 @@ pub fn game_value_slice<'py>(
     let spec = grid_level(level)?.spec();
     let cfg = crate::config::checked_game(config.as_deref())?;
     let dir = cache_dir.or_else(default_dir);
-    let values = solving(py, |cancelled| -> std::result::Result<Vec<f64>, String> {
-        let mut last = 0usize;
-        let grids = value_grids(&cfg, &spec, dir.as_deref(), &mut |what, k, r| {
-            if !quiet && k != last && (k == 1 || k % 50 == 0) {
-                last = k;
-                eprintln!("rgfacl: solving the {what}: sweep {k}, largest change {r:.2e} s");
+    let values = solving(
+        py,
+        |cancelled| -> std::result::Result<Vec<f64>, pe_value::store::StoreError> {
+            let mut last = 0usize;
+            let grids = value_grids(&cfg, &spec, dir.as_deref(), &mut |what, k, r| {
+                if !quiet && k != last && (k == 1 || k % 50 == 0) {
+                    last = k;
+                    eprintln!("rgfacl: solving the {what}: sweep {k}, largest change {r:.2e} s");
+                }
+                !cancelled()
+            })?;
+            let mut out = Vec::with_capacity(xs.len() * ys.len());
+            for &y in &ys {
+                for &x in &xs {
+                    let e = pe_sim::dynamics::CarState::new(x, y, evader_heading);
+                    out.push(if check_domain(&spec, &p, &e).is_ok() {
+                        grids[0].value(&p, &e)
+                    } else {
+                        f64::NAN
+                    });
+                }
             }
-            !cancelled()
-        })
-        .map_err(|e| e.to_string())?;
-        let mut out = Vec::with_capacity(xs.len() * ys.len());
-        for &y in &ys {
-            for &x in &xs {
-                let e = pe_sim::dynamics::CarState::new(x, y, evader_heading);
-                out.push(if check_domain(&spec, &p, &e).is_ok() {
-                    grids[0].value(&p, &e)
-                } else {
-                    f64::NAN
-                });
-            }
-        }
-        Ok(out)
-    })?
+            Ok(out)
+        },
+    )?
     .map_err(arg)?;
     Ok(crate::convert::array_out(py, &[ys.len(), xs.len()], values)?.into_any())
 }
