@@ -34,6 +34,8 @@
 //! box-space task) wraps one with an actor per action component and adds only its observation
 //! map, action bounds and reward scale.
 
+pub mod lanes;
+
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rgfacl_math as math;

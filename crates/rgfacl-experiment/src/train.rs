@@ -38,6 +38,9 @@ use pe_value::{OptimalError, OptimalPlayer};
 
 pub use crate::run_config::{CheckedRunConfig, FisInit, RunConfig, StartConfig};
 
+pub mod lockstep;
+pub use lockstep::{train_trials, train_trials_each};
+
 /// Errors of training and evaluation.
 #[derive(Debug, thiserror::Error)]
 pub enum TrainError {

@@ -55,6 +55,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::FisError;
 
 mod kernels;
+pub mod lanes;
 use kernels::{
     fire_2x3, fire_impl, floor_and_refresh, grad_impl, pair_2x3, step_fixed, step_slice, Bufs, Dyn,
     Fixed,

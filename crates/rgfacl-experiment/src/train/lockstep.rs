@@ -1,0 +1,300 @@
+//! Training trials in lockstep: `K` trials of one [`TrainSpec`] advanced together, the
+//! learners' FIS passes and updates lane-wise ([`ActorCriticLanes`]), each lane's game,
+//! evader, training starts and noise streams its own trial's. Every lane performs the
+//! operations of [`train_trial`] in the same order (episode ends and resets per lane, the
+//! same draws from the same ChaCha8 streams, the same errors), so [`train_group`] returns,
+//! byte for byte, what [`train_trial`] returns for each trial; lanes never mix, so the result
+//! depends neither on `K` nor on the thread count.
+//!
+//! Lockstep applies to the paper's FIS shape (2 inputs, 3 MFs) with a fixed-strategy evader
+//! (games 1 and 2) or a learning one (game 3); anything else (an optimal evader, other
+//! shapes) is trained by [`train_trial`], trial by trial.
+
+use fuzzy_core::learner::lanes::ActorCriticLanes;
+use fuzzy_core::LearnerError;
+use rayon::prelude::*;
+
+use super::{
+    sample_start, train_trial, EpisodeStats, Evader, FisError, Game, PaperGame, Side, Strategy,
+    TrainError, TrainSpec, Trial, TrialResult,
+};
+use crate::control::RunControl;
+
+/// The lane count [`train_trials`] uses.
+pub const LANES: usize = 4;
+
+/// Train `trials` (at most `K`) of `spec` in lockstep: one result per trial, in order, each
+/// exactly [`train_trial`]`(spec, seed, trial, control)`'s (errors included; an interruption
+/// is checked before every lane's episode, as there).
+pub fn train_group<const K: usize>(
+    spec: &TrainSpec,
+    seed: u64,
+    trials: &[usize],
+    control: &dyn RunControl,
+) -> Vec<Result<TrialResult, TrainError>> {
+    assert!(
+        !trials.is_empty() && trials.len() <= K,
+        "1 to {K} trials per lane group"
+    );
+    let scalar = || {
+        trials
+            .iter()
+            .map(|&t| train_trial(spec, seed, t, control))
+            .collect()
+    };
+    let n = trials.len();
+    let mut starts = Vec::with_capacity(K);
+    let mut pursuers = Vec::with_capacity(K);
+    let mut games: Vec<Game> = Vec::with_capacity(K);
+    let mut evaders = Vec::with_capacity(K);
+    let mut strategy = Strategy::Classical;
+    for l in 0..K {
+        // Lanes beyond the trials repeat the last one and never start an episode.
+        let Ok(run) = Trial::new(spec, seed, trials[l.min(n - 1)]) else {
+            return scalar();
+        };
+        let Trial {
+            starts: st,
+            pursuer,
+            env,
+        } = run;
+        starts.push(st);
+        pursuers.push(pursuer);
+        games.push(env.game);
+        match env.evader {
+            Evader::Strategy(s) => strategy = s,
+            Evader::Learner(e) => evaders.push(e),
+            Evader::Optimal(_) => return scalar(),
+        }
+    }
+    let Ok(mut p) = ActorCriticLanes::<K>::new(pursuers) else {
+        return scalar();
+    };
+    let mut ev = match (spec.game, evaders.is_empty()) {
+        (PaperGame::Three, false) => match ActorCriticLanes::<K>::new(evaders) {
+            Ok(e) => Some(e),
+            Err(_) => return scalar(),
+        },
+        (PaperGame::Three, true) => return scalar(),
+        _ => None,
+    };
+    let cfg = &spec.config;
+    let mut curves: Vec<Vec<EpisodeStats>> =
+        (0..K).map(|_| Vec::with_capacity(spec.episodes)).collect();
+    let mut err: Vec<Option<TrainError>> = (0..K).map(|_| None).collect();
+    let mut live = [false; K];
+    let mut done = [false; K];
+    for d in done.iter_mut().skip(n) {
+        *d = true;
+    }
+    let (mut steps, mut ret, mut td_sum) = ([0usize; K], [0.0f64; K], [0.0f64; K]);
+    let mut obs_p = [[0.0f64; K]; 2];
+    let mut obs_e = [[0.0f64; K]; 2];
+    let mut fail = |l: usize, e: TrainError, live: &mut [bool; K], done: &mut [bool; K]| {
+        err[l] = Some(e);
+        live[l] = false;
+        done[l] = true;
+    };
+    loop {
+        // Lanes between episodes: the next episode begins (or the lane is done).
+        for l in 0..K {
+            if done[l] || live[l] {
+                continue;
+            }
+            if curves[l].len() == spec.episodes {
+                done[l] = true;
+                p.store_lane(l);
+                if let Some(e) = ev.as_mut() {
+                    e.store_lane(l);
+                }
+                continue;
+            }
+            if control.cancelled() {
+                fail(l, TrainError::Interrupted, &mut live, &mut done);
+                continue;
+            }
+            p.begin_episode(l);
+            games[l].reset(sample_start(&mut starts[l], cfg));
+            if let Some(e) = ev.as_mut() {
+                e.begin_episode(l);
+            }
+            let o = games[l].observe(Side::Pursuer);
+            (obs_p[0][l], obs_p[1][l]) = (o[0], o[1]);
+            (steps[l], ret[l], td_sum[l]) = (0, 0.0, 0.0);
+            live[l] = true;
+        }
+        if !live.iter().any(|&a| a) {
+            break;
+        }
+        let learner_err = |e: LearnerError| TrainError::Learner(e);
+        // The pursuer acts.
+        let mut u_p = [0.0f64; K];
+        let errs = p.act(&live, &obs_p, &mut u_p);
+        for (l, e) in errs.into_iter().enumerate() {
+            if let Some(e) = e {
+                fail(l, learner_err(e), &mut live, &mut done);
+            }
+        }
+        // The evader steers (games 1, 2) or acts (game 3).
+        let mut u_e = [0.0f64; K];
+        match ev.as_mut() {
+            None => {
+                for l in 0..K {
+                    if live[l] {
+                        u_e[l] = Strategy::steer(strategy, &games[l], Side::Evader);
+                    }
+                }
+            }
+            Some(e) => {
+                for l in 0..K {
+                    if live[l] {
+                        let o = games[l].observe(Side::Evader);
+                        (obs_e[0][l], obs_e[1][l]) = (o[0], o[1]);
+                    }
+                }
+                let errs = e.act(&live, &obs_e, &mut u_e);
+                for (l, e) in errs.into_iter().enumerate() {
+                    if let Some(e) = e {
+                        fail(l, learner_err(e), &mut live, &mut done);
+                    }
+                }
+            }
+        }
+        // Both cars move.
+        let (mut r_p, mut cap) = ([0.0f64; K], [false; K]);
+        for l in 0..K {
+            if !live[l] {
+                continue;
+            }
+            match games[l].checked_step(u_p[l], u_e[l]) {
+                Ok(out) => (r_p[l], cap[l]) = (out.reward_pursuer, out.captured),
+                Err(e) => {
+                    let e = FisError::NonFinite {
+                        field: match e.side {
+                            Side::Pursuer => "action",
+                            Side::Evader => "evader steering",
+                        },
+                        index: 0,
+                        value: e.value,
+                    };
+                    fail(l, learner_err(e.into()), &mut live, &mut done);
+                }
+            }
+        }
+        // Game 3: the evader learns first, as inside the environment's step.
+        if let Some(e) = ev.as_mut() {
+            let mut r_e = [0.0f64; K];
+            for l in 0..K {
+                if live[l] {
+                    let o = games[l].observe(Side::Evader);
+                    (obs_e[0][l], obs_e[1][l]) = (o[0], o[1]);
+                    r_e[l] = -r_p[l];
+                }
+            }
+            let res = e.learn(&live, &r_e, &obs_e, &cap);
+            for (l, r) in res.into_iter().enumerate() {
+                if let (true, Err(e)) = (live[l], r) {
+                    fail(l, learner_err(e), &mut live, &mut done);
+                }
+            }
+        }
+        // The pursuer learns; episodes end by capture or at the step limit.
+        let mut next = [[0.0f64; K]; 2];
+        for l in 0..K {
+            if live[l] {
+                let o = games[l].observe(Side::Pursuer);
+                (next[0][l], next[1][l]) = (o[0], o[1]);
+                steps[l] += 1;
+                ret[l] += r_p[l];
+            }
+        }
+        let res = p.learn(&live, &r_p, &next, &cap);
+        for (l, r) in res.into_iter().enumerate() {
+            if !live[l] {
+                continue;
+            }
+            match r {
+                Err(e) => fail(l, learner_err(e), &mut live, &mut done),
+                Ok(st) => {
+                    td_sum[l] += st.td_error.abs();
+                    if cap[l] || steps[l] >= spec.steps {
+                        let episode = curves[l].len();
+                        curves[l].push(EpisodeStats {
+                            episode,
+                            captured: cap[l],
+                            capture_time: cap[l].then(|| games[l].capture_time()),
+                            steps: steps[l],
+                            return_pursuer: ret[l],
+                            mean_abs_td: td_sum[l] / steps[l] as f64,
+                        });
+                        control.episode_done();
+                        live[l] = false;
+                    } else {
+                        (obs_p[0][l], obs_p[1][l]) = (next[0][l], next[1][l]);
+                    }
+                }
+            }
+        }
+    }
+    let pursuers = p.into_scalars();
+    let mut evaders = ev.map(|e| e.into_scalars().into_iter());
+    pursuers
+        .into_iter()
+        .zip(curves)
+        .zip(err)
+        .take(n)
+        .enumerate()
+        .map(|(l, ((pursuer, curve), err))| {
+            let evader = evaders.as_mut().and_then(|e| e.next());
+            match err {
+                Some(e) => Err(e),
+                None => Ok(TrialResult {
+                    trial: trials[l],
+                    pursuer,
+                    evader,
+                    curve,
+                }),
+            }
+        })
+        .collect()
+}
+
+/// Train `trials` of `spec`, in groups of [`LANES`] in lockstep ([`train_group`]), the groups
+/// in parallel (rayon's pool): one result per trial, in the order given, each exactly
+/// [`train_trial`]'s.
+pub fn train_trials_each(
+    spec: &TrainSpec,
+    seed: u64,
+    trials: &[usize],
+    control: &dyn RunControl,
+) -> Vec<Result<TrialResult, TrainError>> {
+    trials
+        .par_chunks(LANES)
+        .map(|g| train_group::<LANES>(spec, seed, g, control))
+        .collect::<Vec<_>>()
+        .into_iter()
+        .flatten()
+        .collect()
+}
+
+/// [`train_trials_each`], the first error in trial order (an interruption only when no other
+/// error occurred).
+pub fn train_trials(
+    spec: &TrainSpec,
+    seed: u64,
+    trials: &[usize],
+    control: &dyn RunControl,
+) -> Result<Vec<TrialResult>, TrainError> {
+    let all = train_trials_each(spec, seed, trials, control);
+    if let Some(pos) = all
+        .iter()
+        .position(|r| matches!(r, Err(e) if !matches!(e, TrainError::Interrupted)))
+    {
+        return Err(all
+            .into_iter()
+            .nth(pos)
+            .and_then(Result::err)
+            .expect("an error"));
+    }
+    all.into_iter().collect()
+}
