@@ -29,6 +29,22 @@ pub struct Fis2x3Lanes<const K: usize> {
     floor: [f64; K],
 }
 
+/// [`math::exp`] of every element, lane-wise: one [`math::exp_lanes`] call over all rows for
+/// 4 or 8 lanes (a loop the compiler runs in full-width registers), row by row otherwise.
+#[inline(always)]
+fn exp_rows<const K: usize>(mu: &mut [[f64; K]; 6]) {
+    let flat = mu.as_flattened_mut();
+    if let Ok(v) = <&mut [f64; 48]>::try_from(&mut *flat) {
+        math::exp_lanes(v);
+    } else if let Ok(v) = <&mut [f64; 24]>::try_from(&mut *flat) {
+        math::exp_lanes(v);
+    } else {
+        for row in mu.iter_mut() {
+            math::exp_lanes(row);
+        }
+    }
+}
+
 /// Firing at `K` inputs: shifted firing strengths, their sums, and whether each lane fired
 /// (finite input, some exponent finite).
 struct Firing<const K: usize> {
@@ -116,9 +132,7 @@ impl<const K: usize> Fis2x3Lanes<K> {
                 }
             }
         }
-        for row in mu.iter_mut() {
-            math::exp_lanes(row);
-        }
+        exp_rows(&mut mu);
         let mut w = [[0.0f64; K]; 9];
         let mut s = [-0.0f64; K];
         for r in 0..9 {
@@ -132,7 +146,7 @@ impl<const K: usize> Fis2x3Lanes<K> {
 
     /// The outputs $Z$ at `x` (lane-wise), bit for bit [`Fis::eval`]; `ok[l]` false where the
     /// scalar call would fail (the values there are meaningless).
-    #[inline]
+    #[inline(always)]
     pub fn eval(&self, x: &[[f64; K]; 2], z: &mut [f64; K]) -> [bool; K] {
         let f = self.fire(x);
         let k = &self.p[12..];
@@ -151,7 +165,7 @@ impl<const K: usize> Fis2x3Lanes<K> {
 
     /// Outputs and gradients at `x` (lane-wise), bit for bit [`Fis::eval_grad`]; `ok` as in
     /// [`Fis2x3Lanes::eval`].
-    #[inline]
+    #[inline(always)]
     pub fn eval_grad(
         &self,
         x: &[[f64; K]; 2],
@@ -203,7 +217,7 @@ impl<const K: usize> Fis2x3Lanes<K> {
     /// [`Fis::apply_step`] on every lane where `active`: `psi += scale * g` on the parameters
     /// `tuned` selects, then the width floor and the reciprocals. A lane whose scale or new
     /// values would be non-finite is left unchanged and gets the scalar path's error.
-    #[inline]
+    #[inline(always)]
     pub fn apply_step(
         &mut self,
         scale: &[f64; K],
@@ -215,13 +229,12 @@ impl<const K: usize> Fis2x3Lanes<K> {
             Tuned::All => 0,
             Tuned::Consequents => 12,
         };
-        let mut new = [[0.0f64; K]; N_PARAMS];
+        // The finiteness of every new value first (not kept), then the values again, the
+        // same operations, where the lane commits.
         let mut fin = [true; K];
         for i in start..N_PARAMS {
             for l in 0..K {
-                let v = self.p[i][l] + scale[l] * g[i][l];
-                new[i][l] = v;
-                fin[l] &= v.is_finite();
+                fin[l] &= (self.p[i][l] + scale[l] * g[i][l]).is_finite();
             }
         }
         let mut errs: [Option<FisError>; K] = std::array::from_fn(|_| None);
@@ -237,7 +250,7 @@ impl<const K: usize> Fis2x3Lanes<K> {
                 });
             } else if !fin[l] {
                 let i = (start..N_PARAMS)
-                    .find(|&i| !new[i][l].is_finite())
+                    .find(|&i| !(self.p[i][l] + scale[l] * g[i][l]).is_finite())
                     .unwrap_or(start);
                 errs[l] = Some(FisError::NonFiniteStep {
                     index: i,
@@ -249,9 +262,8 @@ impl<const K: usize> Fis2x3Lanes<K> {
         }
         for i in start..N_PARAMS {
             for l in 0..K {
-                if commit[l] {
-                    self.p[i][l] = new[i][l];
-                }
+                let v = self.p[i][l] + scale[l] * g[i][l];
+                self.p[i][l] = if commit[l] { v } else { self.p[i][l] };
             }
         }
         if start == 0 {

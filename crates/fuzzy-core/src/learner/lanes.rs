@@ -111,6 +111,7 @@ impl<const K: usize> ActorCriticLanes<K> {
     }
 
     /// [`ActorCritic::begin_episode`] for lane `l`.
+    #[inline(always)]
     pub fn begin_episode(&mut self, l: usize) {
         self.scalars[l].begin_episode();
         for row in self.trace.iter_mut() {
@@ -120,6 +121,7 @@ impl<const K: usize> ActorCriticLanes<K> {
 
     /// [`ActorCritic::act`] on every `active` lane at `s` (lane-wise): the explored actions in
     /// `out`, or the lane's error.
+    #[inline(always)]
     pub fn act(
         &mut self,
         active: &[bool; K],
@@ -156,6 +158,7 @@ impl<const K: usize> ActorCriticLanes<K> {
 
     /// [`ActorCritic::learn`] on every `active` lane (lane-wise reward, next state, terminal
     /// flag): each lane's critic step, or its error.
+    #[inline(always)]
     pub fn learn(
         &mut self,
         active: &[bool; K],

@@ -26,7 +26,54 @@ pub const LANES: usize = 4;
 /// Train `trials` (at most `K`) of `spec` in lockstep: one result per trial, in order, each
 /// exactly [`train_trial`]`(spec, seed, trial, control)`'s (errors included; an interruption
 /// is checked before every lane's episode, as there).
+///
+/// The lane kernels are compiled twice: for the baseline target and, chosen at run time where
+/// the processor has them, with AVX2 or AVX-512 (wider registers for the same IEEE operations:
+/// no FMA, which neither enables, so not a bit changes).
 pub fn train_group<const K: usize>(
+    spec: &TrainSpec,
+    seed: u64,
+    trials: &[usize],
+    control: &dyn RunControl,
+) -> Vec<Result<TrialResult, TrainError>> {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            // SAFETY: the processor has AVX-512F.
+            return unsafe { group_avx512::<K>(spec, seed, trials, control) };
+        }
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the processor has AVX2.
+            return unsafe { group_avx2::<K>(spec, seed, trials, control) };
+        }
+    }
+    group::<K>(spec, seed, trials, control)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn group_avx2<const K: usize>(
+    spec: &TrainSpec,
+    seed: u64,
+    trials: &[usize],
+    control: &dyn RunControl,
+) -> Vec<Result<TrialResult, TrainError>> {
+    group::<K>(spec, seed, trials, control)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn group_avx512<const K: usize>(
+    spec: &TrainSpec,
+    seed: u64,
+    trials: &[usize],
+    control: &dyn RunControl,
+) -> Vec<Result<TrialResult, TrainError>> {
+    group::<K>(spec, seed, trials, control)
+}
+
+#[inline(always)]
+fn group<const K: usize>(
     spec: &TrainSpec,
     seed: u64,
     trials: &[usize],
