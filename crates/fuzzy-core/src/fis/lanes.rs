@@ -214,6 +214,25 @@ impl<const K: usize> Fis2x3Lanes<K> {
         ok
     }
 
+    /// The error of a refused step on lane `l`, as [`Fis::apply_step`] names it.
+    #[cold]
+    #[inline(never)]
+    fn step_error(&self, l: usize, scale: f64, g: &LaneParams<K>, start: usize) -> FisError {
+        if !scale.is_finite() {
+            return FisError::NonFiniteStep {
+                index: 0,
+                value: scale,
+            };
+        }
+        let i = (start..N_PARAMS)
+            .find(|&i| !(self.p[i][l] + scale * g[i][l]).is_finite())
+            .unwrap_or(start);
+        FisError::NonFiniteStep {
+            index: i,
+            value: g[i][l],
+        }
+    }
+
     /// [`Fis::apply_step`] on every lane where `active`: `psi += scale * g` on the parameters
     /// `tuned` selects, then the width floor and the reciprocals. A lane whose scale or new
     /// values would be non-finite is left unchanged and gets the scalar path's error.
@@ -240,24 +259,9 @@ impl<const K: usize> Fis2x3Lanes<K> {
         let mut errs: [Option<FisError>; K] = std::array::from_fn(|_| None);
         let mut commit = [false; K];
         for l in 0..K {
-            if !active[l] {
-                continue;
-            }
-            if !scale[l].is_finite() {
-                errs[l] = Some(FisError::NonFiniteStep {
-                    index: 0,
-                    value: scale[l],
-                });
-            } else if !fin[l] {
-                let i = (start..N_PARAMS)
-                    .find(|&i| !(self.p[i][l] + scale[l] * g[i][l]).is_finite())
-                    .unwrap_or(start);
-                errs[l] = Some(FisError::NonFiniteStep {
-                    index: i,
-                    value: g[i][l],
-                });
-            } else {
-                commit[l] = true;
+            commit[l] = active[l] && fin[l] && scale[l].is_finite();
+            if active[l] && !commit[l] {
+                errs[l] = Some(self.step_error(l, scale[l], g, start));
             }
         }
         for i in start..N_PARAMS {
@@ -269,12 +273,12 @@ impl<const K: usize> Fis2x3Lanes<K> {
         if start == 0 {
             for j in 6..12 {
                 for l in 0..K {
-                    if commit[l] {
-                        if self.p[j][l] < self.floor[l] {
-                            self.p[j][l] = self.floor[l];
-                        }
-                        self.inv[j - 6][l] = 1.0 / self.p[j][l];
-                    }
+                    // Branch-free: floored and refreshed where the lane committed.
+                    let s = self.p[j][l];
+                    let f = if s < self.floor[l] { self.floor[l] } else { s };
+                    let inv = 1.0 / f;
+                    self.p[j][l] = if commit[l] { f } else { s };
+                    self.inv[j - 6][l] = if commit[l] { inv } else { self.inv[j - 6][l] };
                 }
             }
         }

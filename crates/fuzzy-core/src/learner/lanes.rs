@@ -137,8 +137,7 @@ impl<const K: usize> ActorCriticLanes<K> {
             }
             let x = [s[0][l], s[1][l]];
             if !ok[l] {
-                let mut f = self.actor.lane_fis(l, &self.scalars[l].actors[0]);
-                errs[l] = Some(fire_error(f.eval_grad(&x, &mut [0.0; 21])).into());
+                errs[l] = Some(grad_error(&self.actor, l, &self.scalars[l].actors[0], x));
                 continue;
             }
             let sc = &mut self.scalars[l];
@@ -184,15 +183,13 @@ impl<const K: usize> ActorCriticLanes<K> {
             }
             let like = &self.scalars[l].critic.approx;
             if !ok_now[l] {
-                let mut f = self.critic.lane_fis(l, like);
                 let x = [self.s[0][l], self.s[1][l]];
-                res[l] = Err(fire_error(f.eval_grad(&x, &mut [0.0; 21])).into());
+                res[l] = Err(grad_error(&self.critic, l, like, x));
                 continue;
             }
             if !terminal[l] && !ok_next[l] {
-                let mut f = self.critic.lane_fis(l, like);
                 let x = [s_next[0][l], s_next[1][l]];
-                res[l] = Err(fire_error(f.eval(&x)).into());
+                res[l] = Err(value_error(&self.critic, l, like, x));
                 continue;
             }
             let vn = if terminal[l] { 0.0 } else { v_next[l] };
@@ -304,6 +301,32 @@ impl<const K: usize> ActorCriticLanes<K> {
     pub fn into_scalars(self) -> Vec<ActorCritic<Fis>> {
         self.scalars
     }
+}
+
+/// The error [`Fis::eval_grad`] gives at `x` for lane `l` of `lanes` (`like`: the lane's FIS).
+#[cold]
+#[inline(never)]
+fn grad_error<const K: usize>(
+    lanes: &Fis2x3Lanes<K>,
+    l: usize,
+    like: &Fis,
+    x: [f64; 2],
+) -> LearnerError {
+    let mut f = lanes.lane_fis(l, like);
+    fire_error(f.eval_grad(&x, &mut [0.0; 21])).into()
+}
+
+/// The error [`Fis::eval`] gives at `x` for lane `l` of `lanes`.
+#[cold]
+#[inline(never)]
+fn value_error<const K: usize>(
+    lanes: &Fis2x3Lanes<K>,
+    l: usize,
+    like: &Fis,
+    x: [f64; 2],
+) -> LearnerError {
+    let mut f = lanes.lane_fis(l, like);
+    fire_error(f.eval(&x)).into()
 }
 
 /// The error of a scalar call a lane's kernel refused (it always fails; a success would be a
