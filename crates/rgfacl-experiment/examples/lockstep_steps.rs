@@ -11,8 +11,9 @@ use std::time::Instant;
 
 use fuzzy_core::Algorithm;
 use pe_sim::paper::PaperGame;
-use rgfacl_experiment::train::lockstep::train_group;
-use rgfacl_experiment::train::{train_trial, RunConfig, TrainSpec, TrialResult};
+use rgfacl_experiment::trial::lockstep::train_group;
+use rgfacl_experiment::trial::{train_trial, TrainSpec, TrialResult};
+use rgfacl_experiment::RunConfig;
 
 fn digest(rs: &[TrialResult]) -> u64 {
     // FNV-1a over the curves' and the final parameters' bits.

@@ -9,8 +9,9 @@ use pe_sim::config::{CaptureTest, CaptureTime, Integrator, RewardKind};
 use pe_sim::paper::PaperGame;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use rgfacl_experiment::train::lockstep::{train_group, train_trials, train_trials_each};
-use rgfacl_experiment::train::{train_trial, RunConfig, TrainError, TrainSpec, TrialResult};
+use rgfacl_experiment::trial::lockstep::{train_group, train_trials, train_trials_each};
+use rgfacl_experiment::trial::{train_trial, TrainError, TrainSpec, TrialResult};
+use rgfacl_experiment::RunConfig;
 
 fn bits(v: &[f64]) -> Vec<u64> {
     v.iter().map(|x| x.to_bits()).collect()
