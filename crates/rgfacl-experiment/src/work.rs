@@ -13,7 +13,8 @@ use crate::policy::{evaluate, Policy};
 use crate::records::CHECKPOINT_VERSION;
 use crate::records::{ActorCriticFis, Checkpoint, CurveRow, GameRow, Records, StartSet};
 use crate::results::{eval_row, EvalRow};
-use crate::trial::{train_trial, TrainError, TrainSpec};
+use crate::trial::lockstep::{train_group, LANES};
+use crate::trial::{train_trial, TrainError, TrainSpec, TrialResult};
 use pe_sim::play::PlayResult;
 
 /// A trained and evaluated trial.
@@ -44,8 +45,23 @@ pub(crate) struct Work<'a> {
 }
 
 impl Work<'_> {
-    fn jobs(&self) -> impl Iterator<Item = (&Self, usize, usize)> + '_ {
-        (0..self.specs.len()).flat_map(move |s| (0..self.trials).map(move |t| (self, s, t)))
+    /// The jobs: for each spec, its trials in groups of [`LANES`] trained in lockstep
+    /// ([`train_group`]) when there are enough to keep every thread busy with full groups
+    /// (the rest one by one), else one by one; in (spec, trial) order.
+    fn jobs(&self, threads: usize) -> Vec<(&Self, usize, Vec<usize>)> {
+        let mut jobs = Vec::new();
+        for s in 0..self.specs.len() {
+            let full = if self.trials >= LANES * threads.max(1) {
+                self.trials / LANES * LANES
+            } else {
+                0
+            };
+            for g in (0..full).step_by(LANES) {
+                jobs.push((self, s, (g..g + LANES).collect()));
+            }
+            jobs.extend((full..self.trials).map(|t| (self, s, vec![t])));
+        }
+        jobs
     }
 
     /// The name of trial `trial` of `self.specs[s]` in `.partial/`.
@@ -67,8 +83,24 @@ impl Work<'_> {
         seed: u64,
         control: &dyn RunControl,
     ) -> Result<TrialUnit, ExperimentError> {
+        self.unit_of(
+            s,
+            trial,
+            seed,
+            train_trial(&self.specs[s], seed, trial, control),
+        )
+    }
+
+    /// The trial unit of trial `trial` of `self.specs[s]` from its training result.
+    fn unit_of(
+        &self,
+        s: usize,
+        trial: usize,
+        seed: u64,
+        r: Result<TrialResult, TrainError>,
+    ) -> Result<TrialUnit, ExperimentError> {
         let spec = &self.specs[s];
-        let r = train_trial(spec, seed, trial, control).map_err(|source| match source {
+        let r = r.map_err(|source| match source {
             TrainError::Interrupted => ExperimentError::Interrupted {
                 finished: 0,
                 total: 0,
@@ -195,44 +227,79 @@ impl Work<'_> {
     }
 }
 
-/// Train (or, resuming, load) and evaluate one trial of `work.specs[s]`; with a folder, the
-/// trained trial is recorded in `.partial/` before it is evaluated.
-fn run_job(
+/// Train (or, resuming, load) and evaluate trials `trials` of `work.specs[s]`, those to train
+/// in lockstep when there are several ([`train_group`]: each trial exactly as
+/// [`train_trial`] trains it); with a folder, each trained trial is recorded in `.partial/`
+/// before it is evaluated. One result per trial, in order.
+fn run_group(
     work: &Work<'_>,
     s: usize,
-    trial: usize,
+    trials: &[usize],
     seed: u64,
     folder: Option<&RunFolder>,
     control: &dyn RunControl,
-) -> Result<Trained, ExperimentError> {
+) -> Vec<Result<Trained, ExperimentError>> {
     let spec = &work.specs[s];
-    let key = work.key(s, trial);
-    let loaded = match folder {
-        Some(f) => f.load_unit(&key, |u| work.check_unit(s, trial, seed, u))?,
-        None => None,
-    };
-    let resumed = loaded.is_some();
-    let unit = match loaded {
-        Some(u) => {
-            for _ in 0..spec.episodes() {
-                control.episode_done();
+    let mut out: Vec<Option<Result<Trained, ExperimentError>>> =
+        trials.iter().map(|_| None).collect();
+    let mut to_train = Vec::new();
+    for (i, &trial) in trials.iter().enumerate() {
+        let key = work.key(s, trial);
+        let loaded = match folder {
+            Some(f) => f.load_unit(&key, |u| work.check_unit(s, trial, seed, u)),
+            None => Ok(None),
+        };
+        match loaded {
+            Err(e) => out[i] = Some(Err(e)),
+            Ok(Some(u)) => {
+                for _ in 0..spec.episodes() {
+                    control.episode_done();
+                }
+                out[i] = Some(Ok(evaluate_unit(work, s, trial, u, true)));
             }
-            u
+            Ok(None) => to_train.push(i),
         }
-        None => {
-            if control.cancelled() {
-                return Err(ExperimentError::Interrupted {
+    }
+    if !to_train.is_empty() {
+        if control.cancelled() {
+            for &i in &to_train {
+                out[i] = Some(Err(ExperimentError::Interrupted {
                     finished: 0,
                     total: 0,
+                }));
+            }
+        } else {
+            let ts: Vec<usize> = to_train.iter().map(|&i| trials[i]).collect();
+            let results = match ts.as_slice() {
+                [t] => vec![train_trial(spec, seed, *t, control)],
+                _ => train_group::<LANES>(spec, seed, &ts, control),
+            };
+            for (&i, r) in to_train.iter().zip(results) {
+                let trial = trials[i];
+                let done = work.unit_of(s, trial, seed, r).and_then(|unit| {
+                    if let Some(f) = folder {
+                        f.store_unit(&work.key(s, trial), &unit)?;
+                    }
+                    Ok(evaluate_unit(work, s, trial, unit, false))
                 });
+                out[i] = Some(done);
             }
-            let unit = work.train_unit(s, trial, seed, control)?;
-            if let Some(f) = folder {
-                f.store_unit(&key, &unit)?;
-            }
-            unit
         }
-    };
+    }
+    out.into_iter()
+        .map(|r| r.expect("every trial has a result"))
+        .collect()
+}
+
+/// Evaluate a trained (or resumed) trial from every start of the work.
+fn evaluate_unit(
+    work: &Work<'_>,
+    s: usize,
+    trial: usize,
+    unit: TrialUnit,
+    resumed: bool,
+) -> Trained {
+    let spec = &work.specs[s];
     // The evaluation games are a function of the controllers, so a resumed trial replays them
     // exactly from its checkpoint.
     let (p, e) = unit.checkpoint.policies();
@@ -247,13 +314,13 @@ fn run_job(
         .iter()
         .map(|&st| evaluate(cfg, &p, &e, st, spec.steps(), work.record_paths))
         .collect();
-    Ok(Trained {
+    Trained {
         trial,
         checkpoint: unit.checkpoint,
         curve: unit.curve,
         evals,
         resumed,
-    })
+    }
 }
 
 /// Every job of every work item, in parallel; results per work item in (spec, trial) order,
@@ -266,10 +333,15 @@ pub(crate) fn run_works(
     control: &dyn RunControl,
 ) -> Result<Vec<Vec<Trained>>, ExperimentError> {
     crate::control::cap_threads();
-    let jobs: Vec<(&Work<'_>, usize, usize)> = works.iter().flat_map(Work::jobs).collect();
+    let threads = rayon::current_num_threads();
+    let jobs: Vec<(&Work<'_>, usize, Vec<usize>)> =
+        works.iter().flat_map(|w| w.jobs(threads)).collect();
     let done = jobs
         .par_iter()
-        .map(|&(w, s, t)| run_job(w, s, t, seed, folder, control))
+        .map(|(w, s, ts)| run_group(w, *s, ts, seed, folder, control))
+        .collect::<Vec<_>>()
+        .into_iter()
+        .flatten()
         .collect::<Vec<_>>();
     let is_interrupt = |r: &Result<Trained, ExperimentError>| {
         matches!(r, Err(ExperimentError::Interrupted { .. }))
@@ -345,5 +417,61 @@ pub(crate) fn learner_records(
     for t in trained {
         records.curves.extend(t.curve);
         records.checkpoints.push(t.checkpoint);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::run_config::RunConfig;
+    use fuzzy_core::Algorithm;
+    use pe_sim::paper::PaperGame;
+
+    /// The runner's lane groups train every trial as `train_unit` (the scalar path) does, on
+    /// any thread count: 2 full groups and the rest one by one on 1 thread, all one by one on
+    /// 3 threads (too few trials for 3 full groups).
+    #[test]
+    fn lane_groups_train_and_evaluate_as_the_scalar_path() {
+        let mut cfg = RunConfig::default();
+        cfg.starts.min_distance = 1.0;
+        cfg.starts.max_distance = 3.0;
+        let specs = [Algorithm::Rgfacl, Algorithm::Facl]
+            .map(|a| TrainSpec::new(a, PaperGame::Two, 2, 60, cfg.clone()).unwrap())
+            .to_vec();
+        let starts = [(-3.0, 2.0)];
+        let work = Work {
+            name: "w".into(),
+            specs,
+            trials: 2 * LANES + 3,
+            starts: &starts,
+            record_paths: false,
+            record_curves: true,
+        };
+        let print = |t: &Trained| {
+            (
+                serde_json::to_string(&t.checkpoint).unwrap(),
+                serde_json::to_string(&t.curve).unwrap(),
+                format!("{:?}", t.evals),
+            )
+        };
+        let want: Vec<_> = (0..2)
+            .flat_map(|s| (0..work.trials).map(move |t| (s, t)))
+            .map(|(s, t)| {
+                let unit = work.train_unit(s, t, 4, &|| {}).unwrap();
+                print(&evaluate_unit(&work, s, t, unit, false))
+            })
+            .collect();
+        for threads in [1, 3] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let groups = pool.install(|| work.jobs(rayon::current_num_threads()));
+            let grouped = groups.iter().filter(|(_, _, ts)| ts.len() == LANES).count();
+            assert_eq!(grouped, if threads == 1 { 4 } else { 0 });
+            let got = pool.install(|| run_works(std::slice::from_ref(&work), 4, None, &|| {}));
+            let got: Vec<_> = got.unwrap().remove(0).iter().map(print).collect();
+            assert_eq!(got, want, "{threads} threads");
+        }
     }
 }

@@ -21,7 +21,7 @@ use super::{
 use crate::control::RunControl;
 
 /// The lane count [`train_trials`] uses.
-pub const LANES: usize = 4;
+pub const LANES: usize = 8;
 
 /// Train `trials` (at most `K`) of `spec` in lockstep: one result per trial, in order, each
 /// exactly [`train_trial`]`(spec, seed, trial, control)`'s (errors included; an interruption
