@@ -47,11 +47,13 @@ pub(crate) struct Work<'a> {
 impl Work<'_> {
     /// The jobs: for each spec, its trials in groups of [`LANES`] trained in lockstep
     /// ([`train_group`]) when there are enough to keep every thread busy with full groups
-    /// (the rest one by one), else one by one; in (spec, trial) order.
+    /// (the rest one by one), else one by one; in (spec, trial) order. `RGFACL_LOCKSTEP=0` in
+    /// the environment trains every trial one by one (the scalar reference; the same bytes).
     fn jobs(&self, threads: usize) -> Vec<(&Self, usize, Vec<usize>)> {
+        let lockstep = std::env::var("RGFACL_LOCKSTEP").map_or(true, |v| v.trim() != "0");
         let mut jobs = Vec::new();
         for s in 0..self.specs.len() {
-            let full = if self.trials >= LANES * threads.max(1) {
+            let full = if lockstep && self.trials >= LANES * threads.max(1) {
                 self.trials / LANES * LANES
             } else {
                 0

@@ -9,7 +9,9 @@ use pe_sim::config::{CaptureTest, CaptureTime, Integrator, RewardKind};
 use pe_sim::paper::PaperGame;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use rgfacl_experiment::trial::lockstep::{train_group, train_trials, train_trials_each};
+use rgfacl_experiment::trial::lockstep::{
+    train_group, train_group_baseline, train_trials, train_trials_each,
+};
 use rgfacl_experiment::trial::{train_trial, TrainError, TrainSpec, TrialResult};
 use rgfacl_experiment::RunConfig;
 
@@ -167,6 +169,12 @@ fn lockstep_training_is_the_scalar_training_bit_for_bit() {
         assert_eq!(lockstep::<1>(&spec, seed, &trials), want, "K=1 {what}");
         assert_eq!(lockstep::<4>(&spec, seed, &trials), want, "K=4 {what}");
         assert_eq!(lockstep::<8>(&spec, seed, &trials), want, "K=8 {what}");
+        let baseline: Vec<String> = trials
+            .chunks(8)
+            .flat_map(|g| train_group_baseline::<8>(&spec, seed, g, &|| {}))
+            .map(|r| print(&r))
+            .collect();
+        assert_eq!(baseline, want, "K=8 baseline target {what}");
         let each = train_trials_each(&spec, seed, &trials, &|| {});
         assert_eq!(each.iter().map(print).collect::<Vec<_>>(), want, "{what}");
         // Lanes that ended their episodes at different steps, both ways.

@@ -50,6 +50,18 @@ pub fn train_group<const K: usize>(
     group::<K>(spec, seed, trials, control)
 }
 
+/// [`train_group`] compiled for the baseline target only (no AVX2 or AVX-512 copy): the same
+/// results, for tests that check the copies agree.
+#[doc(hidden)]
+pub fn train_group_baseline<const K: usize>(
+    spec: &TrainSpec,
+    seed: u64,
+    trials: &[usize],
+    control: &dyn RunControl,
+) -> Vec<Result<TrialResult, TrainError>> {
+    group::<K>(spec, seed, trials, control)
+}
+
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn group_avx2<const K: usize>(
