@@ -45,23 +45,23 @@ pub(crate) struct Work<'a> {
 }
 
 impl Work<'_> {
-    /// The jobs: for each spec, its trials in groups of [`LANES`] trained in lockstep
-    /// ([`train_group`]) when there are enough to keep every thread busy with full groups
-    /// (the rest one by one), else one by one; in (spec, trial) order. `RGFACL_LOCKSTEP=0` in
-    /// the environment trains every trial one by one (the scalar reference; the same bytes).
+    /// The jobs: for each spec, its trials in one contiguous group per thread trained in
+    /// lockstep ([`train_group`], lanes refilled from the group as trials finish) when every
+    /// group has at least [`LANES`] trials, else one by one; in (spec, trial) order.
+    /// `RGFACL_LOCKSTEP=0` in the environment trains every trial one by one (the scalar
+    /// reference; the same bytes).
     fn jobs(&self, threads: usize) -> Vec<(&Self, usize, Vec<usize>)> {
         let lockstep = std::env::var("RGFACL_LOCKSTEP").map_or(true, |v| v.trim() != "0");
+        let threads = threads.max(1);
         let mut jobs = Vec::new();
         for s in 0..self.specs.len() {
-            let full = if lockstep && self.trials >= LANES * threads.max(1) {
-                self.trials / LANES * LANES
+            if lockstep && self.trials >= LANES * threads {
+                let chunk = self.trials.div_ceil(threads);
+                let all: Vec<usize> = (0..self.trials).collect();
+                jobs.extend(all.chunks(chunk).map(|g| (self, s, g.to_vec())));
             } else {
-                0
-            };
-            for g in (0..full).step_by(LANES) {
-                jobs.push((self, s, (g..g + LANES).collect()));
+                jobs.extend((0..self.trials).map(|t| (self, s, vec![t])));
             }
-            jobs.extend((full..self.trials).map(|t| (self, s, vec![t])));
         }
         jobs
     }
@@ -430,8 +430,8 @@ mod tests {
     use pe_sim::paper::PaperGame;
 
     /// The runner's lane groups train every trial as `train_unit` (the scalar path) does, on
-    /// any thread count: 2 full groups and the rest one by one on 1 thread, all one by one on
-    /// 3 threads (too few trials for 3 full groups).
+    /// any thread count: one group per spec (lanes refilled) on 1 thread, all one by one on
+    /// 3 threads (too few trials for 3 groups of 8).
     #[test]
     fn lane_groups_train_and_evaluate_as_the_scalar_path() {
         let mut cfg = RunConfig::default();
@@ -469,8 +469,8 @@ mod tests {
                 .build()
                 .unwrap();
             let groups = pool.install(|| work.jobs(rayon::current_num_threads()));
-            let grouped = groups.iter().filter(|(_, _, ts)| ts.len() == LANES).count();
-            assert_eq!(grouped, if threads == 1 { 4 } else { 0 });
+            let grouped = groups.iter().filter(|(_, _, ts)| ts.len() > 1).count();
+            assert_eq!(grouped, if threads == 1 { 2 } else { 0 });
             let got = pool.install(|| run_works(std::slice::from_ref(&work), 4, None, &|| {}));
             let got: Vec<_> = got.unwrap().remove(0).iter().map(print).collect();
             assert_eq!(got, want, "{threads} threads");

@@ -150,6 +150,14 @@ fn lockstep<const K: usize>(spec: &TrainSpec, seed: u64, trials: &[usize]) -> Ve
         .collect()
 }
 
+/// All of `trials` through one group of `K` lanes (lanes refilled as trials finish).
+fn one_group<const K: usize>(spec: &TrainSpec, seed: u64, trials: &[usize]) -> Vec<String> {
+    train_group::<K>(spec, seed, trials, &|| {})
+        .iter()
+        .map(print)
+        .collect()
+}
+
 #[test]
 fn lockstep_training_is_the_scalar_training_bit_for_bit() {
     let mut rng = ChaCha8Rng::seed_from_u64(29);
@@ -175,6 +183,16 @@ fn lockstep_training_is_the_scalar_training_bit_for_bit() {
             .map(|r| print(&r))
             .collect();
         assert_eq!(baseline, want, "K=8 baseline target {what}");
+        assert_eq!(
+            one_group::<1>(&spec, seed, &trials),
+            want,
+            "K=1 refilled {what}"
+        );
+        assert_eq!(
+            one_group::<4>(&spec, seed, &trials),
+            want,
+            "K=4 refilled {what}"
+        );
         let each = train_trials_each(&spec, seed, &trials, &|| {});
         assert_eq!(each.iter().map(print).collect::<Vec<_>>(), want, "{what}");
         // Lanes that ended their episodes at different steps, both ways.
@@ -212,6 +230,7 @@ fn lockstep_reports_the_scalar_errors() {
             assert!(want.iter().all(|w| w.starts_with("error")), "{want:?}");
             assert_eq!(lockstep::<4>(&spec, 3, &trials), want);
             assert_eq!(lockstep::<8>(&spec, 3, &trials), want);
+            assert_eq!(one_group::<2>(&spec, 3, &trials), want);
         }
     }
     // An interruption before the first episode: every trial interrupted.

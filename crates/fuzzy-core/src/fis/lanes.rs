@@ -75,6 +75,21 @@ impl<const K: usize> Fis2x3Lanes<K> {
         Some(Fis2x3Lanes { p, inv, floor })
     }
 
+    /// Put `fis` (2 inputs, 3 MFs) into lane `l`; `false`, changing nothing, for another shape.
+    pub fn load_lane(&mut self, l: usize, fis: &Fis) -> bool {
+        if fis.n_inputs() != 2 || fis.n_mfs() != 3 {
+            return false;
+        }
+        for (i, v) in fis.params().iter().enumerate() {
+            self.p[i][l] = *v;
+        }
+        for (j, v) in fis.scratch.inv_sigma.iter().enumerate() {
+            self.inv[j][l] = *v;
+        }
+        self.floor[l] = fis.sigma_floor();
+        true
+    }
+
     /// The parameters of lane `l`, `[means, sigmas, consequents]`.
     pub fn lane_params(&self, l: usize) -> [f64; N_PARAMS] {
         std::array::from_fn(|i| self.p[i][l])

@@ -297,6 +297,58 @@ impl<const K: usize> ActorCriticLanes<K> {
         sc.pending = false;
     }
 
+    /// Whether `a` can take a lane ([`ActorCriticLanes::swap_lane`]): the paper's learner
+    /// with 2x3 FIS, this configuration and algorithm, no action awaiting its `learn`.
+    pub fn fits(&self, a: &ActorCritic<Fis>) -> bool {
+        let a0 = &self.scalars[0];
+        a.actors.len() == 1
+            && a.noise_scale == [1.0]
+            && a.actor_premise_ratio == 1.0
+            && !a.pending
+            && a.algorithm == a0.algorithm
+            && a.config == a0.config
+            && [&a.actors[0], &a.critic.approx]
+                .iter()
+                .all(|f| f.n_inputs() == 2 && f.n_mfs() == 3)
+    }
+
+    /// Lane `l`'s learner as its last [`ActorCriticLanes::store_lane`] left it.
+    pub fn lane(&self, l: usize) -> &ActorCritic<Fis> {
+        &self.scalars[l]
+    }
+
+    /// Store lane `l` ([`ActorCriticLanes::store_lane`]) and put `next` in its place: the
+    /// learner that was there comes back (`Ok`), or `next` itself (`Err`, nothing changed)
+    /// when it does not fit the lanes (another configuration or shape, several actors, an
+    /// action awaiting its `learn`).
+    #[allow(clippy::result_large_err)]
+    pub fn swap_lane(
+        &mut self,
+        l: usize,
+        next: ActorCritic<Fis>,
+    ) -> Result<ActorCritic<Fis>, ActorCritic<Fis>> {
+        if !self.fits(&next) {
+            return Err(next);
+        }
+        self.store_lane(l);
+        self.actor.load_lane(l, &next.actors[0]);
+        self.critic.load_lane(l, &next.critic.approx);
+        let put = |a: &mut LaneParams<K>, v: &[f64]| {
+            for (i, x) in v.iter().enumerate() {
+                a[i][l] = *x;
+            }
+        };
+        put(&mut self.actor_grad, &next.actor_grads[0]);
+        put(&mut self.g_now, &next.critic.g_now);
+        put(&mut self.g_next, &next.critic.g_next);
+        put(&mut self.trace, &next.critic.trace);
+        self.s[0][l] = next.s[0];
+        self.s[1][l] = next.s[1];
+        self.u[l] = next.u[0];
+        self.u_c[l] = next.u_c[0];
+        Ok(std::mem::replace(&mut self.scalars[l], next))
+    }
+
     /// The scalar learners (each as its last [`ActorCriticLanes::store_lane`] left it).
     pub fn into_scalars(self) -> Vec<ActorCritic<Fis>> {
         self.scalars

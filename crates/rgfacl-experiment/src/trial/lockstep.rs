@@ -23,9 +23,11 @@ use crate::control::RunControl;
 /// The lane count [`train_trials`] uses.
 pub const LANES: usize = 8;
 
-/// Train `trials` (at most `K`) of `spec` in lockstep: one result per trial, in order, each
-/// exactly [`train_trial`]`(spec, seed, trial, control)`'s (errors included; an interruption
-/// is checked before every lane's episode, as there).
+/// Train `trials` of `spec` in lockstep, `K` at a time: each lane trains one trial, and when
+/// it is done (or fails) the next trial of the list takes the lane, so lanes of trials that
+/// end early do not idle. One result per trial, in order, each exactly
+/// [`train_trial`]`(spec, seed, trial, control)`'s (errors included; an interruption is
+/// checked before every lane's episode, as there).
 ///
 /// The lane kernels are compiled twice: for the baseline target and, chosen at run time where
 /// the processor has them, with AVX2 or AVX-512 (wider registers for the same IEEE operations:
@@ -84,6 +86,32 @@ unsafe fn group_avx512<const K: usize>(
     group::<K>(spec, seed, trials, control)
 }
 
+/// One trial's pieces for a lane: its training-start stream, pursuer, game and (game 3)
+/// learning evader; `None` when lockstep does not apply (an optimal evader, a failed setup).
+type Pieces = (
+    rand_chacha::ChaCha8Rng,
+    fuzzy_core::ActorCritic,
+    Game,
+    Option<fuzzy_core::ActorCritic>,
+);
+
+fn pieces(spec: &TrainSpec, seed: u64, trial: usize) -> Option<(Pieces, Strategy)> {
+    let Trial {
+        starts,
+        pursuer,
+        env,
+    } = Trial::new(spec, seed, trial).ok()?;
+    let (evader, strategy) = match env.evader {
+        Evader::Strategy(s) => (None, s),
+        Evader::Learner(e) => (Some(e), Strategy::Classical),
+        Evader::Optimal(_) => return None,
+    };
+    if (spec.game == PaperGame::Three) != evader.is_some() {
+        return None;
+    }
+    Some(((starts, pursuer, env.game, evader), strategy))
+}
+
 #[inline(always)]
 fn group<const K: usize>(
     spec: &TrainSpec,
@@ -91,10 +119,7 @@ fn group<const K: usize>(
     trials: &[usize],
     control: &dyn RunControl,
 ) -> Vec<Result<TrialResult, TrainError>> {
-    assert!(
-        !trials.is_empty() && trials.len() <= K,
-        "1 to {K} trials per lane group"
-    );
+    assert!(!trials.is_empty(), "at least one trial");
     let scalar = || {
         trials
             .iter()
@@ -109,35 +134,34 @@ fn group<const K: usize>(
     let mut strategy = Strategy::Classical;
     for l in 0..K {
         // Lanes beyond the trials repeat the last one and never start an episode.
-        let Ok(run) = Trial::new(spec, seed, trials[l.min(n - 1)]) else {
+        let Some(((st, p, g, e), s)) = pieces(spec, seed, trials[l.min(n - 1)]) else {
             return scalar();
         };
-        let Trial {
-            starts: st,
-            pursuer,
-            env,
-        } = run;
         starts.push(st);
-        pursuers.push(pursuer);
-        games.push(env.game);
-        match env.evader {
-            Evader::Strategy(s) => strategy = s,
-            Evader::Learner(e) => evaders.push(e),
-            Evader::Optimal(_) => return scalar(),
-        }
+        pursuers.push(p);
+        games.push(g);
+        evaders.extend(e);
+        strategy = s;
     }
     let Ok(mut p) = ActorCriticLanes::<K>::new(pursuers) else {
         return scalar();
     };
-    let mut ev = match (spec.game, evaders.is_empty()) {
-        (PaperGame::Three, false) => match ActorCriticLanes::<K>::new(evaders) {
+    let mut ev = if evaders.is_empty() {
+        None
+    } else {
+        match ActorCriticLanes::<K>::new(evaders) {
             Ok(e) => Some(e),
             Err(_) => return scalar(),
-        },
-        (PaperGame::Three, true) => return scalar(),
-        _ => None,
+        }
     };
     let cfg = &spec.config;
+    let mut out: Vec<Option<Result<TrialResult, TrainError>>> = (0..n).map(|_| None).collect();
+    // Lane l trains trials[pos[l]]; when it is done the next trial of the queue takes the lane.
+    let mut pos = [0usize; K];
+    for (l, q) in pos.iter_mut().enumerate() {
+        *q = l;
+    }
+    let mut next = n.min(K);
     let mut curves: Vec<Vec<EpisodeStats>> =
         (0..K).map(|_| Vec::with_capacity(spec.episodes)).collect();
     let mut err: Vec<Option<TrainError>> = (0..K).map(|_| None).collect();
@@ -149,38 +173,77 @@ fn group<const K: usize>(
     let (mut steps, mut ret, mut td_sum) = ([0usize; K], [0.0f64; K], [0.0f64; K]);
     let mut obs_p = [[0.0f64; K]; 2];
     let mut obs_e = [[0.0f64; K]; 2];
-    let mut fail = |l: usize, e: TrainError, live: &mut [bool; K], done: &mut [bool; K]| {
+    let fail = |l: usize, e: TrainError, live: &mut [bool; K], err: &mut [Option<TrainError>]| {
         err[l] = Some(e);
         live[l] = false;
-        done[l] = true;
     };
     loop {
-        // Lanes between episodes: the next episode begins (or the lane is done).
-        for l in 0..K {
-            if done[l] || live[l] {
-                continue;
-            }
-            if curves[l].len() == spec.episodes {
-                done[l] = true;
-                p.store_lane(l);
-                if let Some(e) = ev.as_mut() {
-                    e.store_lane(l);
+        // Lanes between episodes: a finished trial is collected and the next one takes its
+        // lane; then the lane's next episode begins.
+        'lanes: for l in 0..K {
+            loop {
+                if done[l] || live[l] {
+                    continue 'lanes;
                 }
-                continue;
+                if err[l].is_some() || curves[l].len() == spec.episodes {
+                    p.store_lane(l);
+                    if let Some(e) = ev.as_mut() {
+                        e.store_lane(l);
+                    }
+                    out[pos[l]] = Some(match err[l].take() {
+                        Some(e) => Err(e),
+                        None => Ok(TrialResult {
+                            trial: trials[pos[l]],
+                            pursuer: p.lane(l).clone(),
+                            evader: ev.as_ref().map(|e| e.lane(l).clone()),
+                            curve: std::mem::take(&mut curves[l]),
+                        }),
+                    });
+                    loop {
+                        if next == n {
+                            done[l] = true;
+                            continue 'lanes;
+                        }
+                        let q = next;
+                        next += 1;
+                        let fits = |(_, pu, _, e): &Pieces| {
+                            p.fits(pu)
+                                && match (ev.as_ref(), e) {
+                                    (Some(lanes), Some(e)) => lanes.fits(e),
+                                    (None, None) => true,
+                                    _ => false,
+                                }
+                        };
+                        match pieces(spec, seed, trials[q]) {
+                            Some((pc, _)) if fits(&pc) => {
+                                let (st, pu, g, e) = pc;
+                                let _ = p.swap_lane(l, pu);
+                                if let (Some(lanes), Some(e)) = (ev.as_mut(), e) {
+                                    let _ = lanes.swap_lane(l, e);
+                                }
+                                (starts[l], games[l], pos[l]) = (st, g, q);
+                                curves[l] = Vec::with_capacity(spec.episodes);
+                                break;
+                            }
+                            _ => out[q] = Some(train_trial(spec, seed, trials[q], control)),
+                        }
+                    }
+                    continue;
+                }
+                if control.cancelled() {
+                    err[l] = Some(TrainError::Interrupted);
+                    continue;
+                }
+                p.begin_episode(l);
+                games[l].reset(sample_start(&mut starts[l], cfg));
+                if let Some(e) = ev.as_mut() {
+                    e.begin_episode(l);
+                }
+                let o = games[l].observe(Side::Pursuer);
+                (obs_p[0][l], obs_p[1][l]) = (o[0], o[1]);
+                (steps[l], ret[l], td_sum[l]) = (0, 0.0, 0.0);
+                live[l] = true;
             }
-            if control.cancelled() {
-                fail(l, TrainError::Interrupted, &mut live, &mut done);
-                continue;
-            }
-            p.begin_episode(l);
-            games[l].reset(sample_start(&mut starts[l], cfg));
-            if let Some(e) = ev.as_mut() {
-                e.begin_episode(l);
-            }
-            let o = games[l].observe(Side::Pursuer);
-            (obs_p[0][l], obs_p[1][l]) = (o[0], o[1]);
-            (steps[l], ret[l], td_sum[l]) = (0, 0.0, 0.0);
-            live[l] = true;
         }
         if !live.iter().any(|&a| a) {
             break;
@@ -191,7 +254,7 @@ fn group<const K: usize>(
         let errs = p.act(&live, &obs_p, &mut u_p);
         for (l, e) in errs.into_iter().enumerate() {
             if let Some(e) = e {
-                fail(l, learner_err(e), &mut live, &mut done);
+                fail(l, learner_err(e), &mut live, &mut err);
             }
         }
         // The evader steers (games 1, 2) or acts (game 3).
@@ -214,7 +277,7 @@ fn group<const K: usize>(
                 let errs = e.act(&live, &obs_e, &mut u_e);
                 for (l, e) in errs.into_iter().enumerate() {
                     if let Some(e) = e {
-                        fail(l, learner_err(e), &mut live, &mut done);
+                        fail(l, learner_err(e), &mut live, &mut err);
                     }
                 }
             }
@@ -236,7 +299,7 @@ fn group<const K: usize>(
                         index: 0,
                         value: e.value,
                     };
-                    fail(l, learner_err(e.into()), &mut live, &mut done);
+                    fail(l, learner_err(e.into()), &mut live, &mut err);
                 }
             }
         }
@@ -253,27 +316,27 @@ fn group<const K: usize>(
             let res = e.learn(&live, &r_e, &obs_e, &cap);
             for (l, r) in res.into_iter().enumerate() {
                 if let (true, Err(e)) = (live[l], r) {
-                    fail(l, learner_err(e), &mut live, &mut done);
+                    fail(l, learner_err(e), &mut live, &mut err);
                 }
             }
         }
         // The pursuer learns; episodes end by capture or at the step limit.
-        let mut next = [[0.0f64; K]; 2];
+        let mut next_obs = [[0.0f64; K]; 2];
         for l in 0..K {
             if live[l] {
                 let o = games[l].observe(Side::Pursuer);
-                (next[0][l], next[1][l]) = (o[0], o[1]);
+                (next_obs[0][l], next_obs[1][l]) = (o[0], o[1]);
                 steps[l] += 1;
                 ret[l] += r_p[l];
             }
         }
-        let res = p.learn(&live, &r_p, &next, &cap);
+        let res = p.learn(&live, &r_p, &next_obs, &cap);
         for (l, r) in res.into_iter().enumerate() {
             if !live[l] {
                 continue;
             }
             match r {
-                Err(e) => fail(l, learner_err(e), &mut live, &mut done),
+                Err(e) => fail(l, learner_err(e), &mut live, &mut err),
                 Ok(st) => {
                     td_sum[l] += st.td_error.abs();
                     if cap[l] || steps[l] >= spec.steps {
@@ -289,37 +352,19 @@ fn group<const K: usize>(
                         control.episode_done();
                         live[l] = false;
                     } else {
-                        (obs_p[0][l], obs_p[1][l]) = (next[0][l], next[1][l]);
+                        (obs_p[0][l], obs_p[1][l]) = (next_obs[0][l], next_obs[1][l]);
                     }
                 }
             }
         }
     }
-    let pursuers = p.into_scalars();
-    let mut evaders = ev.map(|e| e.into_scalars().into_iter());
-    pursuers
-        .into_iter()
-        .zip(curves)
-        .zip(err)
-        .take(n)
-        .enumerate()
-        .map(|(l, ((pursuer, curve), err))| {
-            let evader = evaders.as_mut().and_then(|e| e.next());
-            match err {
-                Some(e) => Err(e),
-                None => Ok(TrialResult {
-                    trial: trials[l],
-                    pursuer,
-                    evader,
-                    curve,
-                }),
-            }
-        })
+    out.into_iter()
+        .map(|r| r.expect("every trial has a result"))
         .collect()
 }
 
-/// Train `trials` of `spec`, in groups of [`LANES`] in lockstep ([`train_group`]), the groups
-/// in parallel (rayon's pool): one result per trial, in the order given, each exactly
+/// Train `trials` of `spec` in lockstep ([`train_group`], [`LANES`] lanes), one group per
+/// thread of rayon's pool (each at least [`LANES`] trials), the groups in parallel: one result per trial, in the order given, each exactly
 /// [`train_trial`]'s.
 pub fn train_trials_each(
     spec: &TrainSpec,
@@ -327,8 +372,10 @@ pub fn train_trials_each(
     trials: &[usize],
     control: &dyn RunControl,
 ) -> Vec<Result<TrialResult, TrainError>> {
+    let threads = rayon::current_num_threads().max(1);
+    let chunk = trials.len().div_ceil(threads).max(LANES);
     trials
-        .par_chunks(LANES)
+        .par_chunks(chunk)
         .map(|g| train_group::<LANES>(spec, seed, g, control))
         .collect::<Vec<_>>()
         .into_iter()
