@@ -1,7 +1,7 @@
-//! Trial-steps per second per core, scalar against lockstep, side by side in one run: 8 whole
+//! Trial-steps per second per core, scalar against lockstep, side by side in one run: 16 whole
 //! training trials of game 2, RGFACL, the library's defaults (2 episodes of at most 3000 steps
-//! each), trained one after another by `train_trial` (scalar), in 2 groups of 4 lanes, or in
-//! one group of 8 (`trial::lockstep::train_group`), on one thread. Criterion's throughput line
+//! each), trained one after another by `train_trial` (scalar) or all through one group of 4
+//! or 8 lanes (`trial::lockstep::train_group`, lanes refilled as trials end), on one thread. Criterion's throughput line
 //! (`thrpt`) is trial-steps per second; every mode plays the same trial-steps (the results are
 //! the same bytes). Run with
 //! `cargo bench -p rgfacl-experiment --bench lockstep -- --warm-up-time 1 --measurement-time 5`.
@@ -15,7 +15,7 @@ use rgfacl_experiment::run_config::RunConfig;
 use rgfacl_experiment::trial::lockstep::train_group;
 use rgfacl_experiment::trial::{train_trial, TrainSpec};
 
-const TRIALS: usize = 8;
+const TRIALS: usize = 16;
 
 fn lockstep(c: &mut Criterion) {
     let spec = TrainSpec::new(
@@ -33,7 +33,7 @@ fn lockstep(c: &mut Criterion) {
         .flat_map(|r| r.curve)
         .map(|e| e.steps)
         .sum();
-    let mut g = c.benchmark_group("lockstep/rgfacl_game2_8_trials");
+    let mut g = c.benchmark_group("lockstep/rgfacl_game2_16_trials");
     g.throughput(Throughput::Elements(steps as u64));
     g.sample_size(10);
     g.bench_function("scalar", |b| {
@@ -44,11 +44,7 @@ fn lockstep(c: &mut Criterion) {
         })
     });
     g.bench_function("k4", |b| {
-        b.iter(|| {
-            for ts in trials.chunks(4) {
-                black_box(train_group::<4>(&spec, 1, ts, &|| {}));
-            }
-        })
+        b.iter(|| black_box(train_group::<4>(&spec, 1, &trials, &|| {})))
     });
     g.bench_function("k8", |b| {
         b.iter(|| black_box(train_group::<8>(&spec, 1, &trials, &|| {})))

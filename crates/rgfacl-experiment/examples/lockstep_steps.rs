@@ -1,5 +1,6 @@
 //! Trial-steps per second of whole training trials, scalar ([`train_trial`], one trial after
-//! another) against lockstep ([`train_group`] with 4 or 8 lanes), on one thread: `TRIALS`
+//! another) against lockstep (all trials through one [`train_group`] of 4 or 8 lanes, lanes
+//! refilled as trials end), on one thread: `TRIALS`
 //! trials of game 2, RGFACL (or the learner named), `EPISODES` episodes of at most 3000 steps,
 //! the library's defaults (`RunConfig::default()`), trials 0, 1, ... of seed 1. Prints ns per
 //! trial-step (wall time over the steps all trials played) and a digest of the results, which
@@ -39,10 +40,10 @@ fn digest(rs: &[TrialResult]) -> u64 {
     h
 }
 
+/// All trials through one group of `K` lanes (each lane refilled as its trial ends).
 fn run<const K: usize>(spec: &TrainSpec, trials: &[usize]) -> Vec<TrialResult> {
-    trials
-        .chunks(K)
-        .flat_map(|g| train_group::<K>(spec, 1, g, &|| {}))
+    train_group::<K>(spec, 1, trials, &|| {})
+        .into_iter()
         .map(|r| r.expect("training"))
         .collect()
 }
