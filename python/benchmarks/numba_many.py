@@ -25,7 +25,7 @@ Usage, from the repository root::
     python3 -m venv .venv-numba && .venv-numba/bin/pip install numba numpy
     cargo build --release -p rgfacl-experiment --example lockstep_steps --example train_steps
     .venv-numba/bin/python python/benchmarks/numba_many.py [--trials 8] [--steps 200000]
-        [--rust-trials 8] [--rust-episodes 4] [--rounds 5]
+        [--rust-trials 16] [--rust-episodes 4] [--rounds 5]
 """
 
 from __future__ import annotations
@@ -287,7 +287,7 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--trials", type=int, default=8, help="numba trials")
     ap.add_argument("--steps", type=int, default=200_000, help="numba steps per trial")
-    ap.add_argument("--rust-trials", type=int, default=8)
+    ap.add_argument("--rust-trials", type=int, default=16)
     ap.add_argument("--rust-episodes", type=int, default=4)
     ap.add_argument("--rounds", type=int, default=5)
     args = ap.parse_args()

@@ -106,8 +106,10 @@ fn learner(rng: &mut ChaCha8Rng) -> fuzzy_core::LearnerConfig {
 /// A random configuration: short training starts and a large capture radius now and then, so
 /// that episodes of tens of steps end both ways.
 fn config(rng: &mut ChaCha8Rng) -> RunConfig {
-    let mut c = RunConfig::default();
-    c.learner = learner(rng);
+    let mut c = RunConfig {
+        learner: learner(rng),
+        ..RunConfig::default()
+    };
     if rng.random_bool(0.3) {
         c.evader_learner = Some(learner(rng));
     }
