@@ -31,7 +31,8 @@ pub const LANES: usize = 8;
 ///
 /// The lane kernels are compiled twice: for the baseline target and, chosen at run time where
 /// the processor has them, with AVX2 or AVX-512 (wider registers for the same IEEE operations:
-/// no FMA, which neither enables, so not a bit changes).
+/// no FMA, which neither enables, so not a bit changes). `RGFACL_LOCKSTEP_ISA=avx2` or
+/// `baseline` in the environment caps the choice (for timing the copies against each other).
 pub fn train_group<const K: usize>(
     spec: &TrainSpec,
     seed: u64,
@@ -40,11 +41,12 @@ pub fn train_group<const K: usize>(
 ) -> Vec<Result<TrialResult, TrainError>> {
     #[cfg(target_arch = "x86_64")]
     {
-        if std::arch::is_x86_feature_detected!("avx512f") {
+        let isa = std::env::var("RGFACL_LOCKSTEP_ISA").unwrap_or_default();
+        if isa != "avx2" && isa != "baseline" && std::arch::is_x86_feature_detected!("avx512f") {
             // SAFETY: the processor has AVX-512F.
             return unsafe { group_avx512::<K>(spec, seed, trials, control) };
         }
-        if std::arch::is_x86_feature_detected!("avx2") {
+        if isa != "baseline" && std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the processor has AVX2.
             return unsafe { group_avx2::<K>(spec, seed, trials, control) };
         }
