@@ -26,6 +26,14 @@ Usage, from the repository root::
     cargo build --release -p rgfacl-experiment --example lockstep_steps --example train_steps
     .venv-numba/bin/python python/benchmarks/numba_many.py [--trials 8] [--steps 200000]
         [--rust-trials 16] [--rust-episodes 4] [--rounds 5]
+
+Measured on 2026-12-18 (numba 0.68.1, numpy 2.4.6, CPython 3.11.7; the shared 2-core AVX-512
+machine at a load of 1-4 from other builds), 5 rounds with the defaults, ns per trial-step on
+one core: numba ``prange`` (1 thread) 490-523 (median 496), numba arrays over trials 487-572
+(497), Rust scalar 302-315 (308), Rust K=4 261-341 (290), Rust K=8 248-306 (266), the bare
+``train_steps`` loop 307-317 (313); numba ``prange`` / Rust K=8 1.65-2.00 per round (median
+1.94), Rust scalar / K=8 1.03-1.23 (median 1.16). The goals (K=8 >= 5x numba, >= 4x scalar)
+are not met.
 """
 
 from __future__ import annotations
