@@ -2,6 +2,9 @@
 //! parameters, inputs near and far from the means (far ones take `exp`'s slow path),
 //! non-finite inputs (the scalar error), steps with the width floor, and lanes left inactive.
 
+// Lanes are indexed as in the kernels.
+#![allow(clippy::needless_range_loop)]
+
 use fuzzy_core::fis::lanes::Fis2x3Lanes;
 use fuzzy_core::learner::lanes::ActorCriticLanes;
 use fuzzy_core::{ActorCritic, Algorithm, Fis, LearnerConfig, Tuned};
