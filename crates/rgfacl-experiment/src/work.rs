@@ -78,6 +78,7 @@ impl Work<'_> {
 
     /// Train trial `trial` of `self.specs[s]` (no folder involved): what it learned and, if
     /// kept, its learning curve.
+    #[cfg(test)]
     pub(crate) fn train_unit(
         &self,
         s: usize,
@@ -91,6 +92,26 @@ impl Work<'_> {
             seed,
             train_trial(&self.specs[s], seed, trial, control),
         )
+    }
+
+    /// [`Work::train_unit`] for each of `trials` (several: in lockstep, [`train_group`]), in
+    /// order.
+    pub(crate) fn train_units(
+        &self,
+        s: usize,
+        trials: &[usize],
+        seed: u64,
+        control: &dyn RunControl,
+    ) -> Vec<Result<TrialUnit, ExperimentError>> {
+        let results = match trials {
+            [t] => vec![train_trial(&self.specs[s], seed, *t, control)],
+            _ => train_group::<LANES>(&self.specs[s], seed, trials, control),
+        };
+        trials
+            .iter()
+            .zip(results)
+            .map(|(&t, r)| self.unit_of(s, t, seed, r))
+            .collect()
     }
 
     /// The trial unit of trial `trial` of `self.specs[s]` from its training result.

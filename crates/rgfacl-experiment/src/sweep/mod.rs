@@ -207,8 +207,8 @@ pub fn open_sweep(
     Ok((folder, todo))
 }
 
-/// Train trials of the plan one after the other, with no folder involved (a Ray worker's
-/// task), and return their trial files' JSON texts in the order of `keys`, which
+/// Train trials of the plan (those of one point and learner together, in lockstep), with no
+/// folder involved (a Ray worker's task), and return their trial files' JSON texts in the order of `keys`, which
 /// [`store_trial_unit`] records. Every key is checked before any trial runs.
 pub fn train_trial_units(
     plan: &SweepPlan,
@@ -221,12 +221,23 @@ pub fn train_trial_units(
         .collect::<Result<Vec<_>, _>>()?;
     let no_starts: Vec<Vec<(f64, f64)>> = vec![Vec::new(); plan.len()];
     let works = plan.works(&no_starts);
-    keys.iter()
-        .zip(specs)
-        .map(|(k, s)| {
-            let unit = works[k.point].train_unit(s, k.trial, plan.seed, control)?;
-            Ok(unit.to_json())
-        })
+    // The keys of one point and learner are trained together, in lockstep
+    // (`crate::work::Work::train_units`: each trial as `train_trial` trains it).
+    let mut groups: std::collections::BTreeMap<(usize, usize), Vec<usize>> = Default::default();
+    for (i, (k, &s)) in keys.iter().zip(&specs).enumerate() {
+        groups.entry((k.point, s)).or_default().push(i);
+    }
+    let mut texts: Vec<Option<Result<String, SweepError>>> = keys.iter().map(|_| None).collect();
+    for ((point, s), idx) in groups {
+        let trials: Vec<usize> = idx.iter().map(|&i| keys[i].trial).collect();
+        let units = works[point].train_units(s, &trials, plan.seed, control);
+        for (&i, u) in idx.iter().zip(units) {
+            texts[i] = Some(u.map(|u| u.to_json()).map_err(SweepError::from));
+        }
+    }
+    texts
+        .into_iter()
+        .map(|t| t.expect("every key is trained"))
         .collect()
 }
 
