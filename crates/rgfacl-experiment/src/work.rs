@@ -13,7 +13,7 @@ use crate::policy::{evaluate, Policy};
 use crate::records::CHECKPOINT_VERSION;
 use crate::records::{ActorCriticFis, Checkpoint, CurveRow, GameRow, Records, StartSet};
 use crate::results::{eval_row, EvalRow};
-use crate::trial::lockstep::{train_group, LANES};
+use crate::trial::lockstep::{train_group, train_group_each, LANES};
 use crate::trial::{train_trial, TrainError, TrainSpec, TrialResult};
 use pe_sim::play::PlayResult;
 
@@ -276,12 +276,10 @@ fn run_group(
             }
         } else {
             let ts: Vec<usize> = to_train.iter().map(|&i| trials[i]).collect();
-            let results = match ts.as_slice() {
-                [t] => vec![train_trial(spec, seed, *t, control)],
-                _ => train_group::<LANES>(spec, seed, &ts, control),
-            };
-            for (&i, r) in to_train.iter().zip(results) {
-                let trial = trials[i];
+            // Each trial is kept in `.partial/` as soon as it is trained, while the group's
+            // other trials still train.
+            let mut finish = |j: usize, r: Result<TrialResult, TrainError>| {
+                let (i, trial) = (to_train[j], ts[j]);
                 let done = work.unit_of(s, trial, seed, r).and_then(|unit| {
                     if let Some(f) = folder {
                         f.store_unit(&work.key(s, trial), &unit)?;
@@ -289,6 +287,10 @@ fn run_group(
                     Ok(evaluate_unit(work, s, trial, unit, false))
                 });
                 out[i] = Some(done);
+            };
+            match ts.as_slice() {
+                [t] => finish(0, train_trial(spec, seed, *t, control)),
+                _ => train_group_each::<LANES>(spec, seed, &ts, control, &mut finish),
             }
         }
     }

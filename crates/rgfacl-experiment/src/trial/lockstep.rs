@@ -39,19 +39,46 @@ pub fn train_group<const K: usize>(
     trials: &[usize],
     control: &dyn RunControl,
 ) -> Vec<Result<TrialResult, TrainError>> {
+    collect(trials.len(), |sink| {
+        train_group_each::<K>(spec, seed, trials, control, sink)
+    })
+}
+
+/// [`train_group`], each trial's result handed to `sink` (with its index in `trials`) as soon
+/// as that trial is done, rather than all at the end: what lets the runner keep every
+/// finished trial in the run folder while the group's other trials still train.
+pub fn train_group_each<const K: usize>(
+    spec: &TrainSpec,
+    seed: u64,
+    trials: &[usize],
+    control: &dyn RunControl,
+    sink: Sink<'_>,
+) {
     #[cfg(target_arch = "x86_64")]
     {
         let isa = std::env::var("RGFACL_LOCKSTEP_ISA").unwrap_or_default();
         if isa != "avx2" && isa != "baseline" && std::arch::is_x86_feature_detected!("avx512f") {
             // SAFETY: the processor has AVX-512F.
-            return unsafe { group_avx512::<K>(spec, seed, trials, control) };
+            return unsafe { group_avx512::<K>(spec, seed, trials, control, sink) };
         }
         if isa != "baseline" && std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the processor has AVX2.
-            return unsafe { group_avx2::<K>(spec, seed, trials, control) };
+            return unsafe { group_avx2::<K>(spec, seed, trials, control, sink) };
         }
     }
-    group::<K>(spec, seed, trials, control)
+    group::<K>(spec, seed, trials, control, sink)
+}
+
+/// Where a group hands each finished trial: its index in the group's list and its result.
+pub type Sink<'a> = &'a mut dyn FnMut(usize, Result<TrialResult, TrainError>);
+
+/// The `n` results a group hands to its sink, in the group's order.
+fn collect(n: usize, run: impl FnOnce(Sink<'_>)) -> Vec<Result<TrialResult, TrainError>> {
+    let mut out: Vec<Option<Result<TrialResult, TrainError>>> = (0..n).map(|_| None).collect();
+    run(&mut |i, r| out[i] = Some(r));
+    out.into_iter()
+        .map(|r| r.expect("every trial has a result"))
+        .collect()
 }
 
 /// [`train_group`] compiled for the baseline target only (no AVX2 or AVX-512 copy): the same
@@ -63,7 +90,7 @@ pub fn train_group_baseline<const K: usize>(
     trials: &[usize],
     control: &dyn RunControl,
 ) -> Vec<Result<TrialResult, TrainError>> {
-    group::<K>(spec, seed, trials, control)
+    collect(trials.len(), |sink| group::<K>(spec, seed, trials, control, sink))
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -73,8 +100,9 @@ unsafe fn group_avx2<const K: usize>(
     seed: u64,
     trials: &[usize],
     control: &dyn RunControl,
-) -> Vec<Result<TrialResult, TrainError>> {
-    group::<K>(spec, seed, trials, control)
+    sink: Sink<'_>,
+) {
+    group::<K>(spec, seed, trials, control, sink)
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -84,8 +112,9 @@ unsafe fn group_avx512<const K: usize>(
     seed: u64,
     trials: &[usize],
     control: &dyn RunControl,
-) -> Vec<Result<TrialResult, TrainError>> {
-    group::<K>(spec, seed, trials, control)
+    sink: Sink<'_>,
+) {
+    group::<K>(spec, seed, trials, control, sink)
 }
 
 /// One trial's pieces for a lane: its training-start stream, pursuer, game and (game 3)
@@ -120,13 +149,13 @@ fn group<const K: usize>(
     seed: u64,
     trials: &[usize],
     control: &dyn RunControl,
-) -> Vec<Result<TrialResult, TrainError>> {
+    sink: Sink<'_>,
+) {
     assert!(!trials.is_empty(), "at least one trial");
-    let scalar = || {
-        trials
-            .iter()
-            .map(|&t| train_trial(spec, seed, t, control))
-            .collect()
+    let scalar = |sink: Sink<'_>| {
+        for (i, &t) in trials.iter().enumerate() {
+            sink(i, train_trial(spec, seed, t, control));
+        }
     };
     let n = trials.len();
     let mut starts = Vec::with_capacity(K);
@@ -137,7 +166,7 @@ fn group<const K: usize>(
     for l in 0..K {
         // Lanes beyond the trials repeat the last one and never start an episode.
         let Some(((st, p, g, e), s)) = pieces(spec, seed, trials[l.min(n - 1)]) else {
-            return scalar();
+            return scalar(sink);
         };
         starts.push(st);
         pursuers.push(p);
@@ -146,18 +175,17 @@ fn group<const K: usize>(
         strategy = s;
     }
     let Ok(mut p) = ActorCriticLanes::<K>::new(pursuers) else {
-        return scalar();
+        return scalar(sink);
     };
     let mut ev = if evaders.is_empty() {
         None
     } else {
         match ActorCriticLanes::<K>::new(evaders) {
             Ok(e) => Some(e),
-            Err(_) => return scalar(),
+            Err(_) => return scalar(sink),
         }
     };
     let cfg = &spec.config;
-    let mut out: Vec<Option<Result<TrialResult, TrainError>>> = (0..n).map(|_| None).collect();
     // Lane l trains trials[pos[l]]; when it is done the next trial of the queue takes the lane.
     let mut pos = [0usize; K];
     for (l, q) in pos.iter_mut().enumerate() {
@@ -192,15 +220,18 @@ fn group<const K: usize>(
                     if let Some(e) = ev.as_mut() {
                         e.store_lane(l);
                     }
-                    out[pos[l]] = Some(match err[l].take() {
-                        Some(e) => Err(e),
-                        None => Ok(TrialResult {
-                            trial: trials[pos[l]],
-                            pursuer: p.lane(l).clone(),
-                            evader: ev.as_ref().map(|e| e.lane(l).clone()),
-                            curve: std::mem::take(&mut curves[l]),
-                        }),
-                    });
+                    sink(
+                        pos[l],
+                        match err[l].take() {
+                            Some(e) => Err(e),
+                            None => Ok(TrialResult {
+                                trial: trials[pos[l]],
+                                pursuer: p.lane(l).clone(),
+                                evader: ev.as_ref().map(|e| e.lane(l).clone()),
+                                curve: std::mem::take(&mut curves[l]),
+                            }),
+                        },
+                    );
                     loop {
                         if next == n {
                             done[l] = true;
@@ -227,7 +258,7 @@ fn group<const K: usize>(
                                 curves[l] = Vec::with_capacity(spec.episodes);
                                 break;
                             }
-                            _ => out[q] = Some(train_trial(spec, seed, trials[q], control)),
+                            _ => sink(q, train_trial(spec, seed, trials[q], control)),
                         }
                     }
                     continue;
@@ -360,9 +391,6 @@ fn group<const K: usize>(
             }
         }
     }
-    out.into_iter()
-        .map(|r| r.expect("every trial has a result"))
-        .collect()
 }
 
 /// Train `trials` of `spec` in lockstep ([`train_group`], [`LANES`] lanes), one group per
