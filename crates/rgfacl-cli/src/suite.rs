@@ -21,7 +21,7 @@ use pe_value::suite_api::{
     chauffeur_config, chauffeur_spec, chauffeur_value, territory_config, territory_value, SuiteGame,
 };
 
-use crate::optimal::{run_value_cmd as run_two_cars, ValueArgs};
+use crate::value::{run_value_cmd as run_two_cars, ValueArgs};
 
 /// `rgfacl value`, with the game to value.
 #[derive(Debug, Args)]
@@ -57,7 +57,11 @@ pub fn run_value_cmd(args: ValueCmd) -> Result<()> {
     let report = match game {
         SuiteGame::HomicidalChauffeur => {
             let cfg = chauffeur_config(&map)?;
-            let level = inner.grid.level.clone().unwrap_or_else(|| "0".into());
+            let level = inner
+                .grid
+                .level
+                .map(String::from)
+                .unwrap_or_else(|| "0".into());
             let spec = chauffeur_spec(&level)?;
             let p = numbers("--pursuer", &inner.pursuer, &[3])?;
             let e = numbers("--evader", &inner.evader, &[2, 3])?;

@@ -55,6 +55,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::FisError;
 
 mod kernels;
+pub mod lanes;
 use kernels::{
     fire_2x3, fire_impl, floor_and_refresh, grad_impl, pair_2x3, step_fixed, step_slice, Bufs, Dyn,
     Fixed,
@@ -80,15 +81,15 @@ pub enum Tuned {
 }
 
 impl std::str::FromStr for Tuned {
-    type Err = String;
+    type Err = FisError;
     /// `"all"` or `"consequents"`, the serde names.
-    fn from_str(s: &str) -> Result<Self, String> {
+    fn from_str(s: &str) -> Result<Self, FisError> {
         match s {
             "all" => Ok(Tuned::All),
             "consequents" => Ok(Tuned::Consequents),
-            other => Err(format!(
-                "tuned must be \"all\" or \"consequents\", got {other:?}"
-            )),
+            other => Err(FisError::UnknownTuned {
+                found: other.to_string(),
+            }),
         }
     }
 }

@@ -23,7 +23,7 @@
 //! points in flight; `--resume DIR` reruns only the rest.
 //!
 //! **Determinism.** Trial `k` of every learner at every point is trained with `(seed, k)`
-//! ([`crate::train::train_trial`]), so learners and points are compared on the same training
+//! ([`crate::trial::train_trial`]), so learners and points are compared on the same training
 //! starts and exploration streams (paired comparisons), and a trial is a function of the
 //! resolved grid, its point, learner and index alone: the same bytes whatever the thread
 //! count, whether it ran in this process, before a `--resume`, or in a Ray worker.
@@ -46,9 +46,10 @@ use rows::{push_games, summary, Outcome};
 use super::catalogue::Method;
 use super::error::ExperimentError;
 use super::folder::{Manifest, RunFolder, TrialUnit};
-use super::runner::{run_works, Trained, Work};
 use crate::control::{FolderMode, RunControl};
-use crate::train::{evaluate, Policy, TrainSpec};
+use crate::policy::{evaluate, Policy};
+use crate::trial::TrainSpec;
+use crate::work::{run_works, Trained, Work};
 use pe_sim::output::{write_csv_atomic, write_text_atomic, OutputError};
 use pe_value::yardstick::optimal_pursuer_times;
 use pe_value::OptimalPlayer;
@@ -206,8 +207,8 @@ pub fn open_sweep(
     Ok((folder, todo))
 }
 
-/// Train trials of the plan one after the other, with no folder involved (a Ray worker's
-/// task), and return their trial files' JSON texts in the order of `keys`, which
+/// Train trials of the plan (those of one point and learner together, in lockstep), with no
+/// folder involved (a Ray worker's task), and return their trial files' JSON texts in the order of `keys`, which
 /// [`store_trial_unit`] records. Every key is checked before any trial runs.
 pub fn train_trial_units(
     plan: &SweepPlan,
@@ -220,12 +221,23 @@ pub fn train_trial_units(
         .collect::<Result<Vec<_>, _>>()?;
     let no_starts: Vec<Vec<(f64, f64)>> = vec![Vec::new(); plan.len()];
     let works = plan.works(&no_starts);
-    keys.iter()
-        .zip(specs)
-        .map(|(k, s)| {
-            let unit = works[k.point].train_unit(s, k.trial, plan.seed, control)?;
-            Ok(unit.to_json())
-        })
+    // The keys of one point and learner are trained together, in lockstep
+    // (`crate::work::Work::train_units`: each trial as `train_trial` trains it).
+    let mut groups: std::collections::BTreeMap<(usize, usize), Vec<usize>> = Default::default();
+    for (i, (k, &s)) in keys.iter().zip(&specs).enumerate() {
+        groups.entry((k.point, s)).or_default().push(i);
+    }
+    let mut texts: Vec<Option<Result<String, SweepError>>> = keys.iter().map(|_| None).collect();
+    for ((point, s), idx) in groups {
+        let trials: Vec<usize> = idx.iter().map(|&i| keys[i].trial).collect();
+        let units = works[point].train_units(s, &trials, plan.seed, control);
+        for (&i, u) in idx.iter().zip(units) {
+            texts[i] = Some(u.map(|u| u.to_json()).map_err(SweepError::from));
+        }
+    }
+    texts
+        .into_iter()
+        .map(|t| t.expect("every key is trained"))
         .collect()
 }
 
@@ -247,8 +259,9 @@ pub fn store_trial_unit(
         path: out.join(format!("{name} (from a worker)")),
         message,
     };
-    let unit = TrialUnit::from_json(text).map_err(bad)?;
-    w.check_unit(s, key.trial, plan.seed, &unit).map_err(bad)?;
+    let unit = TrialUnit::from_json(text).map_err(|e| bad(e.to_string()))?;
+    w.check_unit(s, key.trial, plan.seed, &unit)
+        .map_err(|e| bad(e.to_string()))?;
     folder.store_unit(&name, &unit)?;
     Ok(())
 }
@@ -301,7 +314,7 @@ pub fn optimal_times(
     plan: &SweepPlan,
     control: &dyn RunControl,
 ) -> Result<Option<Vec<Vec<Option<f64>>>>, SweepError> {
-    let Some(level) = &plan.optimal_level else {
+    let Some(level) = plan.optimal_level else {
         return Ok(None);
     };
     let dir = pe_value::store::default_dir();
