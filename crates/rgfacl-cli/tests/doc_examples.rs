@@ -18,6 +18,14 @@ const RUN: &[(&str, &str)] = &[
         "docs/optimal.md",
         "value --pursuer=0,0,0 --evader=2,0,0 --level ci --json",
     ),
+    (
+        "README.md",
+        "value --game homicidal-chauffeur --pursuer=0,0,0 --evader=2,0.5 --level ci",
+    ),
+    (
+        "README.md",
+        "value --game guarding-territory --pursuer=-1,0 --evader=-3,0",
+    ),
 ];
 
 /// (a word of the command, why it is not run here): the first rule one of whose words is a
@@ -58,6 +66,10 @@ const SKIP: &[(&str, &str)] = &[
     ),
     ("value", "the default level 0: minutes to solve, not in CI"),
     (
+        "suite",
+        "trains 1200 learners on the suite's games: about 75 s in release",
+    ),
+    (
         "curve",
         "trains a grid's trials for thousands of episodes: minutes",
     ),
@@ -80,6 +92,7 @@ const SUBCOMMANDS: &[&str] = &[
     "optimal",
     "curve",
     "exploit",
+    "suite",
 ];
 
 /// Whether the rule `word` matches the command `cmd` (whole words; `[` anywhere).
