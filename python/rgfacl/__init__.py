@@ -102,6 +102,12 @@ def _register() -> None:
             entry_point="rgfacl.envs.pursuit_evasion:PursuitEvasionEnv",
             vector_entry_point="rgfacl.envs.vector:PursuitEvasionVectorEnv",
         )
+    if "rgfacl/HomicidalChauffeur-v0" not in gymnasium.registry:
+        # Isaacs' homicidal chauffeur (docs/suite.md)
+        gymnasium.register(
+            id="rgfacl/HomicidalChauffeur-v0",
+            entry_point="rgfacl.envs.chauffeur:HomicidalChauffeurEnv",
+        )
 
 
 _register()

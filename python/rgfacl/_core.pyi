@@ -12,6 +12,7 @@ __all__ = [
     "DEFAULT_MIN_START_DISTANCE",
     "DEFAULT_START_RANGE",
     "Agent",
+    "ChauffeurGame",
     "Fis",
     "Game",
     "GameConfig",
@@ -572,3 +573,31 @@ def sweep_run(
     progress: bool = False,
 ) -> str:
     """The local backend: every trial still to run, then the rows; rows.json's text."""
+
+class ChauffeurGame:
+    """Isaacs' homicidal chauffeur, one game (``pe_sim::chauffeur``; ``docs/suite.md``)."""
+
+    def __init__(
+        self,
+        pursuer: tuple[float, float, float] = (0.0, 0.0, 0.0),
+        evader: tuple[float, float] = (2.0, 0.0),
+        config: dict[str, float] | None = None,
+    ) -> None: ...
+    def reset(self, pursuer: tuple[float, float, float], evader: tuple[float, float]) -> None: ...
+    def step(self, u: float, phi: float) -> tuple[bool, bool, float, float]: ...
+    def observe(self) -> tuple[float, float]: ...
+    def strategy_action(self, name: str) -> float: ...
+    @property
+    def pursuer(self) -> tuple[float, float, float]: ...
+    @property
+    def evader(self) -> tuple[float, float]: ...
+    @property
+    def distance(self) -> float: ...
+    @property
+    def steps(self) -> int: ...
+    @property
+    def time(self) -> float: ...
+    @property
+    def captured(self) -> bool: ...
+    @property
+    def config(self) -> dict[str, float]: ...

@@ -39,6 +39,7 @@ use pyo3::prelude::*;
 pub mod agent;
 pub mod api;
 pub mod baird;
+pub mod chauffeur;
 pub mod config;
 pub mod control;
 pub mod convert;
@@ -81,6 +82,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<agent::Agent>()?;
     m.add_class::<config::GameConfig>()?;
     m.add_class::<game::Game>()?;
+    m.add_class::<chauffeur::ChauffeurGame>()?;
     m.add_class::<strategy::Strategy>()?;
     m.add_class::<paper::PaperGame>()?;
     m.add_class::<run_config::RunConfig>()?;

@@ -34,7 +34,7 @@ fn numbers(what: &str, v: &Bound<'_, PyAny>, counts: &[usize]) -> Result<Vec<f64
 }
 
 /// A `dict` of numbers (or pairs of numbers) as a JSON map, bools refused.
-fn config_map(
+pub(crate) fn config_map(
     config: Option<&Bound<'_, PyAny>>,
 ) -> Result<serde_json::Map<String, serde_json::Value>> {
     let mut map = serde_json::Map::new();

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from typing import Any
 
-__all__ = ["PursuitEvasionEnv", "PursuitEvasionParallelEnv", "PursuitEvasionVectorEnv"]
+__all__ = ["HomicidalChauffeurEnv", "PursuitEvasionEnv", "PursuitEvasionParallelEnv", "PursuitEvasionVectorEnv"]
 
 
 def __getattr__(name: str) -> Any:
@@ -19,6 +19,10 @@ def __getattr__(name: str) -> Any:
 
 
 def _load(name: str) -> Any:
+    if name == "HomicidalChauffeurEnv":
+        from rgfacl.envs.chauffeur import HomicidalChauffeurEnv
+
+        return HomicidalChauffeurEnv
     if name == "PursuitEvasionEnv":
         from rgfacl.envs.pursuit_evasion import PursuitEvasionEnv
 

@@ -1,0 +1,53 @@
+"""``rgfacl/HomicidalChauffeur-v0`` (docs/suite.md): Gymnasium's checker, determinism, both roles,
+bad arguments."""
+
+import math
+
+import numpy as np
+import pytest
+
+gym = pytest.importorskip("gymnasium")
+from gymnasium.utils.env_checker import check_env  # noqa: E402
+
+import rgfacl  # noqa: E402,F401  (registers the environments)
+from rgfacl.envs import HomicidalChauffeurEnv  # noqa: E402
+
+
+@pytest.mark.parametrize("role,opponent", [("pursuer", "radial"), ("pursuer", "swerve"),
+                                           ("evader", "pure_pursuit")])
+def test_the_checker_passes(role, opponent):
+    env = gym.make("rgfacl/HomicidalChauffeur-v0", role=role, opponent=opponent)
+    check_env(env.unwrapped, skip_render_check=True)
+
+
+def test_same_seed_same_episode_and_pure_pursuit_captures_a_radial_evader():
+    def run(seed):
+        env = HomicidalChauffeurEnv(role="evader", opponent="pure_pursuit")
+        obs, _ = env.reset(seed=seed)
+        out = [obs]
+        for _ in range(3000):
+            # Radial flight in the car's frame: the bearing of the evader.
+            a = np.array([math.atan2(obs[1], obs[0])])
+            obs, r, term, trunc, _ = env.step(a)
+            out.append(obs)
+            assert -1.0 - 1e-9 <= r <= 1.0 + 1e-9
+            if term or trunc:
+                return np.array(out), term
+        return np.array(out), False
+
+    a, term_a = run(5)
+    b, _ = run(5)
+    assert np.array_equal(a, b)
+    assert term_a
+
+
+def test_bad_arguments():
+    for kw in [dict(role="referee"), dict(opponent="radial", role="evader"),
+               dict(config={"evader_speed": 2.0}), dict(start_distance=(0.1, 1.0)),
+               dict(start_distance=(float("nan"), 1.0))]:
+        with pytest.raises(ValueError):
+            HomicidalChauffeurEnv(**kw)
+    env = HomicidalChauffeurEnv()
+    env.reset(seed=0)
+    with pytest.raises(ValueError):
+        env.step(np.array([float("nan")]))
