@@ -108,6 +108,12 @@ def _register() -> None:
             id="rgfacl/HomicidalChauffeur-v0",
             entry_point="rgfacl.envs.chauffeur:HomicidalChauffeurEnv",
         )
+    if "rgfacl/GuardingTerritory-v0" not in gymnasium.registry:
+        # guarding a territory (docs/suite.md)
+        gymnasium.register(
+            id="rgfacl/GuardingTerritory-v0",
+            entry_point="rgfacl.envs.territory:GuardingTerritoryEnv",
+        )
 
 
 _register()

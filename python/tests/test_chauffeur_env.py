@@ -51,3 +51,29 @@ def test_bad_arguments():
     env.reset(seed=0)
     with pytest.raises(ValueError):
         env.step(np.array([float("nan")]))
+
+
+@pytest.mark.parametrize("role,opponent", [("defender", "optimal_invader"),
+                                           ("defender", "straight"),
+                                           ("invader", "optimal_defender"),
+                                           ("invader", "guard")])
+def test_the_territory_checker_passes(role, opponent):
+    env = gym.make("rgfacl/GuardingTerritory-v0", role=role, opponent=opponent)
+    check_env(env.unwrapped, skip_render_check=True)
+
+
+def test_the_optimal_defender_in_the_agents_seat_earns_the_value():
+    from rgfacl.envs import GuardingTerritoryEnv
+
+    env = GuardingTerritoryEnv(role="defender")
+    for seed in range(5):
+        _, info = env.reset(seed=seed)
+        v = info["value"]
+        while True:
+            a = np.array([env.unwrapped._game.strategy_action("optimal_defender")])
+            _, _, term, trunc, step_info = env.step(a)
+            if term or trunc:
+                break
+        assert abs(step_info["payoff"] - v) <= 0.05 + 2 * 0.05 + 1e-9
+    with pytest.raises(ValueError):
+        GuardingTerritoryEnv(role="defender", opponent="guard")

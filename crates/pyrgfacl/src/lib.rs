@@ -60,6 +60,7 @@ pub mod stats;
 pub mod strategy;
 pub mod suite_api;
 pub mod sweep;
+pub mod territory;
 pub mod train;
 pub mod vec_game;
 
@@ -83,6 +84,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<config::GameConfig>()?;
     m.add_class::<game::Game>()?;
     m.add_class::<chauffeur::ChauffeurGame>()?;
+    m.add_class::<territory::TerritoryGame>()?;
     m.add_class::<strategy::Strategy>()?;
     m.add_class::<paper::PaperGame>()?;
     m.add_class::<run_config::RunConfig>()?;

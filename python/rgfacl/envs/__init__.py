@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from typing import Any
 
-__all__ = ["HomicidalChauffeurEnv", "PursuitEvasionEnv", "PursuitEvasionParallelEnv", "PursuitEvasionVectorEnv"]
+__all__ = ["GuardingTerritoryEnv", "HomicidalChauffeurEnv", "PursuitEvasionEnv", "PursuitEvasionParallelEnv", "PursuitEvasionVectorEnv"]
 
 
 def __getattr__(name: str) -> Any:
@@ -19,6 +19,10 @@ def __getattr__(name: str) -> Any:
 
 
 def _load(name: str) -> Any:
+    if name == "GuardingTerritoryEnv":
+        from rgfacl.envs.territory import GuardingTerritoryEnv
+
+        return GuardingTerritoryEnv
     if name == "HomicidalChauffeurEnv":
         from rgfacl.envs.chauffeur import HomicidalChauffeurEnv
 
