@@ -77,3 +77,19 @@ def test_the_optimal_defender_in_the_agents_seat_earns_the_value():
         assert abs(step_info["payoff"] - v) <= 0.05 + 2 * 0.05 + 1e-9
     with pytest.raises(ValueError):
         GuardingTerritoryEnv(role="defender", opponent="guard")
+
+
+def test_the_pettingzoo_parallel_api_test_passes():
+    pytest.importorskip("pettingzoo")
+    from pettingzoo.test import parallel_api_test
+
+    from rgfacl.envs import GuardingTerritoryParallelEnv, HomicidalChauffeurParallelEnv
+
+    parallel_api_test(HomicidalChauffeurParallelEnv(config={"max_steps": 200}), num_cycles=300)
+    parallel_api_test(GuardingTerritoryParallelEnv(config={"max_steps": 200}), num_cycles=300)
+    env = HomicidalChauffeurParallelEnv()
+    env.reset(seed=1)
+    with pytest.raises(ValueError):
+        env.step({"pursuer": np.array([0.0])})
+    with pytest.raises(ValueError):
+        HomicidalChauffeurParallelEnv(start_distance=(0.1, 1.0))

@@ -7,7 +7,8 @@ from __future__ import annotations
 
 from typing import Any
 
-__all__ = ["GuardingTerritoryEnv", "HomicidalChauffeurEnv", "PursuitEvasionEnv", "PursuitEvasionParallelEnv", "PursuitEvasionVectorEnv"]
+__all__ = ["GuardingTerritoryEnv", "GuardingTerritoryParallelEnv", "HomicidalChauffeurEnv",
+           "HomicidalChauffeurParallelEnv", "PursuitEvasionEnv", "PursuitEvasionParallelEnv", "PursuitEvasionVectorEnv"]
 
 
 def __getattr__(name: str) -> Any:
@@ -19,6 +20,12 @@ def __getattr__(name: str) -> Any:
 
 
 def _load(name: str) -> Any:
+    if name in ("HomicidalChauffeurParallelEnv", "GuardingTerritoryParallelEnv"):
+        try:
+            from rgfacl.envs import suite_parallel
+        except ImportError as e:
+            raise ImportError(f"{name} needs pettingzoo: pip install 'rgfacl[pettingzoo]'") from e
+        return getattr(suite_parallel, name)
     if name == "GuardingTerritoryEnv":
         from rgfacl.envs.territory import GuardingTerritoryEnv
 
