@@ -575,15 +575,16 @@ def sweep_run(
 ) -> str:
     """The local backend: every trial still to run, then the rows; rows.json's text."""
 
+@final
 class ChauffeurGame:
     """Isaacs' homicidal chauffeur, one game (``pe_sim::chauffeur``; ``docs/suite.md``)."""
 
-    def __init__(
-        self,
-        pursuer: tuple[float, float, float] = (0.0, 0.0, 0.0),
-        evader: tuple[float, float] = (2.0, 0.0),
+    def __new__(
+        cls,
+        pursuer: tuple[float, float, float] = ...,
+        evader: tuple[float, float] = ...,
         config: dict[str, float] | None = None,
-    ) -> None: ...
+    ) -> ChauffeurGame: ...
     def reset(self, pursuer: tuple[float, float, float], evader: tuple[float, float]) -> None: ...
     def step(self, u: float, phi: float) -> tuple[bool, bool, float, float]: ...
     def observe(self) -> tuple[float, float]: ...
@@ -603,15 +604,16 @@ class ChauffeurGame:
     @property
     def config(self) -> dict[str, float]: ...
 
+@final
 class TerritoryGame:
     """Guarding a territory, one game (``pe_sim::territory``; ``docs/suite.md``)."""
 
-    def __init__(
-        self,
-        defender: tuple[float, float] = (1.0, 0.0),
-        invader: tuple[float, float] = (4.0, 0.0),
+    def __new__(
+        cls,
+        defender: tuple[float, float] = ...,
+        invader: tuple[float, float] = ...,
         config: dict[str, float | tuple[float, float]] | None = None,
-    ) -> None: ...
+    ) -> TerritoryGame: ...
     def reset(self, defender: tuple[float, float], invader: tuple[float, float]) -> None: ...
     def step(self, phi_d: float, phi_i: float) -> tuple[bool, bool, bool, float, float]: ...
     def observe(self) -> tuple[float, float, float, float]: ...

@@ -7,8 +7,15 @@ from __future__ import annotations
 
 from typing import Any
 
-__all__ = ["GuardingTerritoryEnv", "GuardingTerritoryParallelEnv", "HomicidalChauffeurEnv",
-           "HomicidalChauffeurParallelEnv", "PursuitEvasionEnv", "PursuitEvasionParallelEnv", "PursuitEvasionVectorEnv"]
+__all__ = [
+    "GuardingTerritoryEnv",
+    "GuardingTerritoryParallelEnv",
+    "HomicidalChauffeurEnv",
+    "HomicidalChauffeurParallelEnv",
+    "PursuitEvasionEnv",
+    "PursuitEvasionParallelEnv",
+    "PursuitEvasionVectorEnv",
+]
 
 
 def __getattr__(name: str) -> Any:

@@ -71,7 +71,9 @@ class HomicidalChauffeurEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
         allowed = _EVADERS if role == "pursuer" else _PURSUERS
         opponent = opponent if opponent is not None else allowed[0]
         if opponent not in allowed:
-            raise ValueError(f"opponent for role {role!r} must be one of {allowed}, got {opponent!r}")
+            raise ValueError(
+                f"opponent for role {role!r} must be one of {allowed}, got {opponent!r}"
+            )
         lo, hi = (float(v) for v in start_distance)
         if not (math.isfinite(lo) and math.isfinite(hi) and 0.0 < lo <= hi):
             raise ValueError(f"start_distance must be 0 < low <= high, got {start_distance!r}")

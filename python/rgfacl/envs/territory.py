@@ -63,7 +63,9 @@ class GuardingTerritoryEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
         allowed = _INVADERS if role == "defender" else _DEFENDERS
         opponent = opponent if opponent is not None else allowed[0]
         if opponent not in allowed:
-            raise ValueError(f"opponent for role {role!r} must be one of {allowed}, got {opponent!r}")
+            raise ValueError(
+                f"opponent for role {role!r} must be one of {allowed}, got {opponent!r}"
+            )
         self._game = _core.TerritoryGame(config=config)
         self.role = role
         self.opponent = opponent
