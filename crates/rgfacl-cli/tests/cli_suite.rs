@@ -171,3 +171,34 @@ fn bad_input_is_one_error_line() {
         assert_bad_input(args);
     }
 }
+
+#[test]
+fn a_tiny_suite_writes_its_table() {
+    let out_md = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("suite-table.md");
+    let out = rgfacl(&[
+        "suite",
+        "--trials",
+        "2",
+        "--episodes",
+        "1",
+        "--eval-starts",
+        "1",
+        "--quiet",
+        "--out",
+        out_md.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let printed = String::from_utf8(out.stdout).unwrap();
+    let written = std::fs::read_to_string(&out_md).unwrap();
+    assert_eq!(printed, written);
+    // A header, its rule, 3 learners and 2 reference players for 2 games x 2 roles.
+    assert_eq!(written.lines().count(), 22, "{written}");
+    assert!(written.contains("| guarding_territory | defender | optimal |"));
+    assert_bad_input(&["suite", "--trials", "1"]);
+    assert_bad_input(&["suite", "--level", "7", "--trials", "2"]);
+}
