@@ -14,7 +14,8 @@ from rgfacl.envs import HomicidalChauffeurEnv  # noqa: E402
 
 
 @pytest.mark.parametrize("role,opponent", [("pursuer", "radial"), ("pursuer", "swerve"),
-                                           ("evader", "pure_pursuit")])
+                                           ("pursuer", "optimal"), ("evader", "pure_pursuit"),
+                                           ("evader", "optimal")])
 def test_the_checker_passes(role, opponent):
     env = gym.make("rgfacl/HomicidalChauffeur-v0", role=role, opponent=opponent)
     check_env(env.unwrapped, skip_render_check=True)
@@ -93,3 +94,21 @@ def test_the_pettingzoo_parallel_api_test_passes():
         env.step({"pursuer": np.array([0.0])})
     with pytest.raises(ValueError):
         HomicidalChauffeurParallelEnv(start_distance=(0.1, 1.0))
+
+
+def test_the_optimal_car_in_the_agents_seat_captures_within_the_value():
+    from rgfacl.envs import HomicidalChauffeurEnv as Env
+
+    env = Env(role="pursuer", opponent="radial")
+    obs, _ = env.reset(seed=3)
+    v = rgfacl.game_value((0.0, 0.0, 0.0), tuple(obs), game="homicidal_chauffeur", level="ci",
+                          details=True)
+    for t in range(1, 4000):
+        a = np.array([env.unwrapped._game.optimal_action("pursuer", "ci")])
+        obs, _, term, trunc, _ = env.step(a)
+        if term or trunc:
+            break
+    assert term
+    assert t * 0.05 <= v["value"] + v["error_bound"]
+    with pytest.raises(ValueError):
+        Env(opponent="optimal", level="7")

@@ -71,6 +71,34 @@ impl ChauffeurGame {
         Ok(e.heading(&self.inner))
     }
 
+    /// The optimal player's action from the value grid of `level` (`"ci"`, the default, or
+    /// `0`; solved once per process, the GIL released): the car's turn for `side="pursuer"`,
+    /// the evader's world heading for `side="evader"`.
+    #[pyo3(signature = (side, level = None))]
+    fn optimal_action(
+        &self,
+        py: Python<'_>,
+        side: &str,
+        level: Option<&Bound<'_, PyAny>>,
+    ) -> Result<f64> {
+        let level = match level {
+            None => "ci".to_string(),
+            Some(l) => String::from(crate::level::grid_level(Some(l))?),
+        };
+        let spec = pe_value::suite_api::chauffeur_spec(&level).map_err(|e| arg(e.to_string()))?;
+        let cfg = *self.inner.config();
+        let value = py
+            .detach(|| pe_value::suite_api::cached_chauffeur(&cfg, &spec))
+            .map_err(|e| arg(e.to_string()))?;
+        match side {
+            "pursuer" => Ok(value.pursuer_turn(&self.inner)),
+            "evader" => Ok(value.evader_heading(&self.inner)),
+            other => Err(arg(format!(
+                "side must be \"pursuer\" or \"evader\", got {other:?}"
+            ))),
+        }
+    }
+
     /// The car's pose `(x, y, theta)`.
     #[getter]
     fn pursuer(&self) -> (f64, f64, f64) {

@@ -13,8 +13,8 @@ from numpy.typing import NDArray
 
 from rgfacl import _core
 
-_EVADERS = ("radial", "swerve")
-_PURSUERS = ("pure_pursuit",)
+_EVADERS = ("radial", "swerve", "optimal")
+_PURSUERS = ("pure_pursuit", "optimal")
 
 
 class HomicidalChauffeurEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
@@ -23,8 +23,10 @@ class HomicidalChauffeurEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
 
     A car of speed $v_p$ and smallest turning radius $R$ against a holonomic evader of speed
     $v_e < v_p$ (Isaacs 1965); capture when the distance is at most $l$. The agent plays
-    ``role`` (``"pursuer"``: the car, or ``"evader"``), the other side a fixed strategy
-    (``opponent``: ``"radial"`` or ``"swerve"`` for the evader, ``"pure_pursuit"`` for the car).
+    ``role`` (``"pursuer"``: the car, or ``"evader"``), the other side ``opponent``: a fixed
+    strategy (``"radial"`` or ``"swerve"`` for the evader, ``"pure_pursuit"`` for the car) or
+    ``"optimal"``, the lookahead player on the value grid of ``level`` (``"ci"``, the default, or
+    ``0``; solved on first use, once per process).
 
     ## Observation Space
 
@@ -65,6 +67,7 @@ class HomicidalChauffeurEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
         opponent: str | None = None,
         config: dict[str, Any] | None = None,
         start_distance: tuple[float, float] = (1.0, 3.0),
+        level: str | int = "ci",
     ) -> None:
         if role not in ("pursuer", "evader"):
             raise ValueError(f"role must be 'pursuer' or 'evader', got {role!r}")
@@ -82,10 +85,19 @@ class HomicidalChauffeurEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
             raise ValueError("start_distance must start beyond the capture radius")
         self.role = role
         self.opponent = opponent
+        self._level = level
+        if opponent == "optimal":
+            # Solve (or fetch) the grid now: a bad level or a slow solve shows here, not mid-episode.
+            self._game.optimal_action("evader" if role == "pursuer" else "pursuer", level)
         self._start = (lo, hi)
         self.observation_space = spaces.Box(-np.inf, np.inf, shape=(2,), dtype=np.float64)
         a = 1.0 if role == "pursuer" else math.pi
         self.action_space = spaces.Box(-a, a, shape=(1,), dtype=np.float64)
+
+    def _other(self, side: str) -> float:
+        if self.opponent == "optimal":
+            return float(self._game.optimal_action(side, self._level))
+        return float(self._game.strategy_action(self.opponent))
 
     def _obs(self) -> NDArray[np.float64]:
         return np.array(self._game.observe(), dtype=np.float64)
@@ -106,9 +118,9 @@ class HomicidalChauffeurEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
         if not math.isfinite(a):
             raise ValueError(f"action must be finite, got {a}")
         if self.role == "pursuer":
-            u, phi = a, self._game.strategy_action(self.opponent)
+            u, phi = a, self._other("evader")
         else:
-            u = self._game.strategy_action(self.opponent)
+            u = self._other("pursuer")
             phi = self._game.pursuer[2] + max(-math.pi, min(math.pi, a))
         captured, truncated, distance, r = self._game.step(u, phi)
         reward = r if self.role == "pursuer" else -r
