@@ -213,11 +213,21 @@ pub fn run_suite_cmd(args: SuiteArgs) -> Result<()> {
         chauffeur_level: args.level.clone(),
     };
     let quiet = args.quiet;
-    let table = run_suite(&settings, |line| {
-        if !quiet {
-            eprintln!("rgfacl suite: {line}");
+    let cancelled = || crate::common::CANCEL.load(std::sync::atomic::Ordering::Relaxed);
+    let table = match run_suite(
+        &settings,
+        |line| {
+            if !quiet {
+                eprintln!("rgfacl suite: {line}");
+            }
+        },
+        &cancelled,
+    ) {
+        Err(e @ rgfacl_experiment::suite::SuiteRunError::Stopped) => {
+            return Err(crate::common::Stopped(e.to_string()).into())
         }
-    })?;
+        other => other?,
+    };
     let md = markdown(&table);
     print!("{md}");
     if let Some(p) = &args.out {

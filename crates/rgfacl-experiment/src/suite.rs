@@ -54,6 +54,9 @@ pub enum SuiteRunError {
     /// A statistic could not be computed.
     #[error("suite statistics: {0}")]
     Stats(#[from] rgfacl_stats::StatsError),
+    /// `stop` asked to stop (e.g. Ctrl-C); nothing is written.
+    #[error("interrupted: the suite stopped before its table was complete; nothing was written")]
+    Stopped,
 }
 
 /// The suite's settings.
@@ -441,10 +444,12 @@ fn trial(
 }
 
 /// Runs the suite (the module's documentation gives the protocol); `progress` gets a line per
-/// finished row.
+/// finished row; `stop` is asked before every trial and ends the run with
+/// [`SuiteRunError::Stopped`] when it says so.
 pub fn run_suite(
     settings: &SuiteSettings,
     mut progress: impl FnMut(&str),
+    stop: &dyn Fn() -> bool,
 ) -> Result<SuiteTable, SuiteRunError> {
     let bad = |field, message: &str| SuiteRunError::Setting {
         field,
@@ -470,10 +475,16 @@ pub fn run_suite(
             let mut block: Vec<SuiteRow> = Vec::new();
             for algorithm in Algorithm::ALL {
                 let mut env = make_env(game, role, &value).map_err(SuiteRunError::Run)?;
-                let scores = (0..settings.trials)
-                    .map(|k| trial(&mut env, algorithm, settings, k, &eval_seeds))
-                    .collect::<Result<Vec<f64>, String>>()
-                    .map_err(SuiteRunError::Run)?;
+                let mut scores = Vec::with_capacity(settings.trials);
+                for k in 0..settings.trials {
+                    if stop() {
+                        return Err(SuiteRunError::Stopped);
+                    }
+                    scores.push(
+                        trial(&mut env, algorithm, settings, k, &eval_seeds)
+                            .map_err(SuiteRunError::Run)?,
+                    );
+                }
                 let mi = rgfacl_stats::mean_interval(&scores, 0.95)?;
                 let p_vs_rgfacl = block
                     .first()
@@ -558,7 +569,7 @@ mod tests {
             eval_starts: 2,
             ..SuiteSettings::default()
         };
-        let t = run_suite(&settings, |_| {}).unwrap();
+        let t = run_suite(&settings, |_| {}, &|| false).unwrap();
         assert_eq!(t.rows.len(), 20);
         for r in &t.rows {
             let n = if r.ci95.is_some() { 2 } else { 1 };
@@ -577,8 +588,12 @@ mod tests {
         }
         let bad = SuiteSettings {
             trials: 1,
-            ..settings
+            ..settings.clone()
         };
-        assert!(run_suite(&bad, |_| {}).is_err());
+        assert!(run_suite(&bad, |_| {}, &|| false).is_err());
+        assert!(matches!(
+            run_suite(&settings, |_| {}, &|| true),
+            Err(SuiteRunError::Stopped)
+        ));
     }
 }
