@@ -36,6 +36,7 @@ CRATES = [
     "pe_sim",
     "pe_value",
     "rgfacl_experiment",
+    "rgfacl_suite",
     "rgfacl_stats",
     "_core",
     "rgfacl",

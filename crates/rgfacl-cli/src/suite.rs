@@ -204,7 +204,7 @@ pub struct SuiteArgs {
 /// Runs `rgfacl suite`: the learners on the homicidal chauffeur and guarding a territory,
 /// scored as ratios to the value (docs/suite.md).
 pub fn run_suite_cmd(args: SuiteArgs) -> Result<()> {
-    use rgfacl_experiment::suite::{markdown, run_suite, SuiteSettings};
+    use rgfacl_suite::{markdown, run_suite, SuiteSettings};
     let settings = SuiteSettings {
         trials: args.trials,
         episodes: args.episodes,
@@ -223,7 +223,7 @@ pub fn run_suite_cmd(args: SuiteArgs) -> Result<()> {
         },
         &cancelled,
     ) {
-        Err(e @ rgfacl_experiment::suite::SuiteRunError::Stopped) => {
+        Err(e @ rgfacl_suite::SuiteRunError::Stopped) => {
             return Err(crate::common::Stopped(e.to_string()).into())
         }
         other => other?,

@@ -63,7 +63,6 @@ pub mod reproduce;
 pub mod results;
 pub mod run_config;
 pub mod strategy_name;
-pub mod suite;
 pub mod summary;
 pub mod sweep;
 pub mod train;

@@ -1,5 +1,8 @@
+//! # rgfacl-suite
+//!
 //! The learners on the suite's other games, scored against optimal play (`rgfacl suite`,
-//! `docs/suite.md`).
+//! `docs/suite.md`). The games are `pe_sim::chauffeur` and `pe_sim::territory`, their values
+//! `pe_value::chauffeur` and `pe_value::territory`.
 //!
 //! For each game (the homicidal chauffeur, guarding a territory), each role (pursuer/defender,
 //! evader/invader) and each algorithm (RGFACL, QLFIS, FACL), `trials` independent learners
@@ -18,6 +21,8 @@
 //! A ratio above 1 means the learner did better than the value against the grid's optimal
 //! player (its error, or that player's). Algorithms are compared by paired t tests on the
 //! per-trial scores (trial $k$ of every algorithm uses the same seed).
+
+#![warn(missing_docs)]
 
 use std::f64::consts::PI;
 use std::sync::Arc;
