@@ -12,7 +12,7 @@
 //! (`rgfacl._core.GameEnv`).
 //!
 //! The paper's training loop does not run on this environment, on purpose:
-//! [`crate::train::PursuitEnv`] is the environment of Algorithm 1's trials. It holds what a
+//! `rgfacl_experiment::trial::PursuitEnv` is the environment of Algorithm 1's trials. It holds what a
 //! Gymnasium environment has no place for: in game 3 an evader that learns inside the step, and
 //! the optimal evader of a configured run. Its starts are the run configuration's (`[starts]`:
 //! a distance band around the pursuer, on the trial's ChaCha8 stream), not this square on

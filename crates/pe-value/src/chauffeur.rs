@@ -3,7 +3,7 @@
 //!
 //! The state is the evader in the car's frame, $(x, y)$, or in polar form $(r, \beta)$ with
 //! $\beta$ the bearing from the car's heading ([`pe_sim::chauffeur`]). A focused solver for
-//! this 2-D state (the game of two cars' solver in [`crate::solve`] is 3-D): semi-Lagrangian
+//! this 2-D state (the game of two cars' solver in [`crate::solve`](mod@crate::solve) is 3-D): semi-Lagrangian
 //! value iteration of the game sampled every $h$,
 //!
 //! $$ V(s) = \min_{u \in \lbrace -1, 0, 1 \rbrace} \max_{\psi} \Bigl[ \tau(s, u, \psi) +
@@ -31,7 +31,7 @@
 //! `v_cap`, where they are held. Nodes at `v_cap` are escapes and are reported as
 //! `f64::INFINITY`; the barrier between the two regions is resolved to about one cell.
 //!
-//! **Error.** [`ChauffeurValue::error_bound`] states $2h + 2\,\Delta r / (v_p - v_e)$: one
+//! **Error.** [`ChauffeurValue::error_bound`] states $2h + 2\thinspace\Delta r / (v_p - v_e)$: one
 //! sample of information for each player plus the interpolation over one radial cell at the
 //! radial closing speed. The tests check the analytic bounds against it.
 
@@ -517,7 +517,7 @@ impl ChauffeurValue {
         self.values.iter().filter(|v| v.is_infinite()).count()
     }
 
-    /// The stated error of the grid's value (s): $2h + 2\,\Delta r/(v_p - v_e)$.
+    /// The stated error of the grid's value (s): $2h + 2\thinspace\Delta r/(v_p - v_e)$.
     pub fn error_bound(&self) -> f64 {
         2.0 * self.spec.dt + 2.0 * self.spec.dr / (self.cfg.pursuer_speed - self.cfg.evader_speed)
     }

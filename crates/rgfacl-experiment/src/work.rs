@@ -1,4 +1,4 @@
-//! The trial engine every runner shares: a [`Work`] is one list of jobs (one trained and
+//! The trial engine every runner shares: a `Work` is one list of jobs (one trained and
 //! evaluated trial each) run in parallel with rayon, written to the run folder's `.partial/`
 //! as each finishes, and collected in job order, so nothing depends on the thread count.
 

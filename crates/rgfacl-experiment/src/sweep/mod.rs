@@ -2,7 +2,7 @@
 //! (point, learner, start set). The grid file's layout, the output files and every column are
 //! described in `docs/sweep.md`.
 //!
-//! A sweep is a client of the runner ([`super::runner`]): a point is the runner's work item
+//! A sweep is a client of the trial engine ([`crate::work`]): a point is the runner's work item
 //! `pointNNNN`, whose trials are the runner's jobs, run in the runner's run folder
 //! ([`super::folder::RunFolder`]: `manifest.json` first, every finished trial recorded in
 //! `.partial/`, the folder policy of `--out`, `--force` and `--resume DIR`, the version check).
