@@ -12,6 +12,7 @@
 //! `f64` methods.
 #![warn(missing_docs)]
 
+pub mod lanes;
 mod math;
 
 pub use math::*;
