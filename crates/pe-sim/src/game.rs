@@ -210,20 +210,20 @@ impl StepOutcome {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(into = "SavedGame", try_from = "SavedGame")]
 pub struct Game {
-    cfg: CheckedGameConfig,
+    pub(crate) cfg: CheckedGameConfig,
     d_bar: f64,
     /// $1 / ((V_p + V_e) T)$.
-    reward_scale: f64,
+    pub(crate) reward_scale: f64,
     /// Eq. (27) for the pursuer and the evader with `cfg.dt`, constants worked out once.
     steppers: [CarStepper; 2],
-    pursuer: CarState,
-    evader: CarState,
-    steps: usize,
-    distance: f64,
-    los: f64,
-    delta: [f64; 2],
-    delta_dot: [f64; 2],
-    captured: bool,
+    pub(crate) pursuer: CarState,
+    pub(crate) evader: CarState,
+    pub(crate) steps: usize,
+    pub(crate) distance: f64,
+    pub(crate) los: f64,
+    pub(crate) delta: [f64; 2],
+    pub(crate) delta_dot: [f64; 2],
+    pub(crate) captured: bool,
 }
 
 /// What a [`Game`] serialises: its configuration and its state, nothing derived from them.
