@@ -116,6 +116,12 @@ fn k_cos(x: f64, y: f64) -> f64 {
     w + (((1.0 - w) - hz) + (z * r - x * y))
 }
 
+/// `-x` if `neg`, else `x` (a negation flips the sign bit only).
+#[inline(always)]
+fn flip(x: f64, neg: bool) -> f64 {
+    f64::from_bits(x.to_bits() ^ ((neg as u64) << 63))
+}
+
 #[inline(always)]
 fn zero_low_word(x: f64) -> f64 {
     f64::from_bits(x.to_bits() & 0xFFFF_FFFF_0000_0000)
@@ -123,11 +129,11 @@ fn zero_low_word(x: f64) -> f64 {
 
 /// fdlibm's `k_tan(x, y, odd)`, its three endings computed and one kept.
 #[inline(always)]
-fn k_tan(x: f64, y: f64, odd: bool) -> f64 {
+fn k_tan<const MAY_BE_ODD: bool>(x: f64, y: f64, odd: bool) -> f64 {
     let hx = high(x);
     let big = (hx & 0x7fffffff) >= 0x3FE59428;
     let neg = hx >> 31 != 0;
-    let (xs, ys) = if neg { (-x, -y) } else { (x, y) };
+    let (xs, ys) = (flip(x, neg), flip(y, neg));
     let xb = (PIO4 - xs) + (PIO4_LO - ys);
     let x = if big { xb } else { x };
     let y = if big { 0.0 } else { y };
@@ -141,7 +147,10 @@ fn k_tan(x: f64, y: f64, odd: bool) -> f64 {
     // big
     let s = 1.0 - 2.0 * (odd as i32) as f64;
     let vb = s - 2.0 * (x + (r - w * w / (w + s)));
-    let big_out = if neg { -vb } else { vb };
+    let big_out = flip(vb, neg);
+    if !MAY_BE_ODD {
+        return if big { big_out } else { w };
+    }
     // odd, not big
     let w0 = zero_low_word(w);
     let v = r - (w0 - x);
@@ -223,12 +232,11 @@ pub fn sin_cos_lanes<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
         let (s0, s1) = k_sin2(y0, y1);
         let s = if ix <= 0x3fe921fb { s0 } else { s1 };
         let c = k_cos(y0, y1);
-        let (mut so, mut co) = match n & 3 {
-            0 => (s, c),
-            1 => (c, -s),
-            2 => (-s, -c),
-            _ => (-c, s),
-        };
+        // n & 3 = 0: (s, c), 1: (c, -s), 2: (-s, -c), 3: (-c, s); a negation is the sign bit.
+        let (so, co) = if n & 1 != 0 { (c, s) } else { (s, c) };
+        let so = flip(so, n & 2 != 0);
+        let co = flip(co, n.wrapping_add(1) & 2 != 0);
+        let (mut so, mut co) = (so, co);
         if ix < 0x3e46a09e {
             (so, co) = (xi, 1.0);
         }
@@ -254,6 +262,19 @@ pub fn sin_cos_lanes<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
 #[inline(always)]
 pub fn sin_lanes<const N: usize>(x: &[f64; N]) -> [f64; N] {
     let mut out = [0.0; N];
+    if x.iter().all(|v| high(*v) & 0x7fffffff <= 0x3fe921fb) {
+        // |x| ~<= pi/4 everywhere: k_sin(x, 0, 0), or x itself below 2^-26.
+        for i in 0..N {
+            let xi = x[i];
+            let s = k_sin2(xi, 0.0).0;
+            out[i] = if high(xi) & 0x7fffffff < 0x3e500000 {
+                xi
+            } else {
+                s
+            };
+        }
+        return out;
+    }
     let mut ok = [true; N];
     for i in 0..N {
         let xi = x[i];
@@ -262,12 +283,8 @@ pub fn sin_lanes<const N: usize>(x: &[f64; N]) -> [f64; N] {
         let (s0, s1) = k_sin2(y0, y1);
         let s = if ix <= 0x3fe921fb { s0 } else { s1 };
         let c = k_cos(y0, y1);
-        let mut o = match n & 3 {
-            0 => s,
-            1 => c,
-            2 => -s,
-            _ => -c,
-        };
+        // n & 3 = 0: s, 1: c, 2: -s, 3: -c.
+        let mut o = flip(if n & 1 != 0 { c } else { s }, n & 2 != 0);
         if ix < 0x3e500000 {
             o = xi;
         }
@@ -292,12 +309,25 @@ pub fn sin_lanes<const N: usize>(x: &[f64; N]) -> [f64; N] {
 #[inline(always)]
 pub fn tan_lanes<const N: usize>(x: &[f64; N]) -> [f64; N] {
     let mut out = [0.0; N];
+    if x.iter().all(|v| high(*v) & 0x7fffffff <= 0x3fe921fb) {
+        // |x| ~<= pi/4 everywhere: k_tan(x, 0, 0), or x itself below 2^-27.
+        for i in 0..N {
+            let xi = x[i];
+            let t = k_tan::<false>(xi, 0.0, false);
+            out[i] = if high(xi) & 0x7fffffff < 0x3e400000 {
+                xi
+            } else {
+                t
+            };
+        }
+        return out;
+    }
     let mut ok = [true; N];
     for i in 0..N {
         let xi = x[i];
         let ix = high(xi) & 0x7fffffff;
         let (n, y0, y1, good) = reduce(xi);
-        let t = k_tan(y0, y1, n & 1 != 0);
+        let t = k_tan::<true>(y0, y1, n & 1 != 0);
         out[i] = if ix < 0x3e400000 { xi } else { t };
         ok[i] = good;
     }
@@ -314,17 +344,27 @@ pub fn tan_lanes<const N: usize>(x: &[f64; N]) -> [f64; N] {
 fn atan_dd(x: f64, xlo: f64) -> (f64, f64) {
     let corr = xlo / (1.0 + x * x);
     let ix = high(x) & 0x7fff_ffff;
-    let (num, den, id) = if ix < 0x3fdc_0000 {
-        (x, 1.0, -1)
+    let id = if ix < 0x3fdc_0000 {
+        -1
     } else if ix < 0x3fe6_0000 {
-        (2. * x - 1., 2. + x, 0)
+        0
     } else if ix < 0x3ff3_0000 {
-        (x - 1., x + 1., 1)
+        1
     } else if ix < 0x4003_8000 {
-        (x - 1.5, 1. + 1.5 * x, 2)
+        2
     } else {
-        (-1., x, 3)
+        3
     };
+    // Every candidate computed, the lane's kept.
+    let pick = |c: [f64; 5]| -> f64 {
+        let mut v = c[0];
+        for j in 0..4 {
+            v = if id == j as i32 { c[j + 1] } else { v };
+        }
+        v
+    };
+    let num = pick([x, 2. * x - 1., x - 1., x - 1.5, -1.]);
+    let den = pick([1.0, 2. + x, x + 1., 1. + 1.5 * x, x]);
     // x / 1.0 is x.
     let r = num / den;
     let z = r * r;
@@ -336,9 +376,9 @@ fn atan_dd(x: f64, xlo: f64) -> (f64, f64) {
     let hi0 = r - s;
     let lo0 = (r - hi0) - s;
     // id >= 0
-    let j = id.max(0) as usize;
-    let a = ATANHI[j];
-    let b = ((r * (s1 + s2) - ATANLO[j]) - corr) - r;
+    let a = pick([0.0, ATANHI[0], ATANHI[1], ATANHI[2], ATANHI[3]]);
+    let alo = pick([0.0, ATANLO[0], ATANLO[1], ATANLO[2], ATANLO[3]]);
+    let b = ((r * (s1 + s2) - alo) - corr) - r;
     let hi1 = a - b;
     let lo1 = (a - hi1) - b;
     if id < 0 {
@@ -364,8 +404,8 @@ pub fn atan2_fast(y: f64, x: f64) -> bool {
         && ix < 0x5fe0_0000
         && iy > 0x2000_0000
         && iy < 0x5fe0_0000
-        && ix + (64 << 20) >= iy
-        && !((m & 2 != 0) && iy + (64 << 20) < ix)
+        && ix.wrapping_add(64 << 20) >= iy
+        && !((m & 2 != 0) && iy.wrapping_add(64 << 20) < ix)
 }
 
 /// Whether the trig functions compute `x`'s lane on their lane-wise path (rather than by the
@@ -410,12 +450,8 @@ pub fn atan2_lanes<const N: usize>(y: &[f64; N], x: &[f64; N]) -> [f64; N] {
         let bb = s - PI;
         let e = (PI - (s - bb)) + (-zh - bb);
         let pi_minus = s + (e + (PI_LO - zl));
-        out[i] = match m {
-            0 => zh + zl,
-            1 => -(zh + zl),
-            2 => pi_minus,
-            _ => -pi_minus,
-        };
+        // m = 0: z, 1: -z, 2: pi - z, 3: -(pi - z).
+        out[i] = flip(if m & 2 != 0 { pi_minus } else { zh + zl }, m & 1 != 0);
         ok[i] = good;
     }
     for i in 0..N {

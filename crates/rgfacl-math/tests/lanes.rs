@@ -130,6 +130,13 @@ proptest! {
     }
 
     #[test]
+    fn trig_lanes_are_the_scalar_bits_within_pi_over_4(
+        x in proptest::collection::vec(prop_oneof![-0.8..0.8f64, -1e-7..1e-7f64], 8)
+    ) {
+        check_trig::<8>(x.try_into().unwrap())?;
+    }
+
+    #[test]
     fn atan2_lanes_are_the_scalar_bits(y in lanes::<8>(1e4), x in lanes::<8>(1e4)) {
         check_atan2(y, x)?;
     }

@@ -317,13 +317,15 @@ fn group<const K: usize>(
         }
         // Both cars move.
         let (mut r_p, mut cap) = ([0.0f64; K], [false; K]);
-        for l in 0..K {
-            if !live[l] {
-                continue;
-            }
-            match games[l].checked_step(u_p[l], u_e[l]) {
-                Ok(out) => (r_p[l], cap[l]) = (out.reward_pursuer, out.captured),
-                Err(e) => {
+        let lanes: &mut [Game; K] = games.as_mut_slice().try_into().expect("K games");
+        for (l, step) in pe_sim::lanes::step_lanes(lanes, &live, &u_p, &u_e)
+            .into_iter()
+            .enumerate()
+        {
+            match step {
+                None => {}
+                Some(Ok(out)) => (r_p[l], cap[l]) = (out.reward_pursuer, out.captured),
+                Some(Err(e)) => {
                     let e = FisError::NonFinite {
                         field: match e.side {
                             Side::Pursuer => "action",
