@@ -13,6 +13,7 @@ use pe_sim::strategy::Strategy;
 
 const K: usize = 8;
 
+#[inline(always)]
 fn steer(games: &[Game; K]) -> ([f64; K], [f64; K]) {
     (
         std::array::from_fn(|l| Strategy::Classical.steer(&games[l], Side::Pursuer) * 0.7),
@@ -20,6 +21,7 @@ fn steer(games: &[Game; K]) -> ([f64; K], [f64; K]) {
     )
 }
 
+#[inline(always)]
 fn run(games: &mut [Game; K], steps: usize, lanes: bool) -> f64 {
     let start: [Game; K] = games.clone();
     let t0 = Instant::now();
@@ -40,7 +42,9 @@ fn run(games: &mut [Game; K], steps: usize, lanes: bool) -> f64 {
 }
 
 fn main() {
-    let steps: usize = std::env::args().nth(1).map_or(200_000, |a| a.parse().unwrap());
+    let steps: usize = std::env::args()
+        .nth(1)
+        .map_or(200_000, |a| a.parse().unwrap());
     let mut cfg = GameConfig::default();
     if std::env::args().any(|a| a == "euler") {
         cfg.integrator = Integrator::Euler;
@@ -55,5 +59,23 @@ fn main() {
     for l in 0..K {
         assert_eq!(format!("{:?}", a[l]), format!("{:?}", b[l]));
     }
-    println!("scalar {scalar:.1} ns/lane-step, lanes {lanes:.1} ns/lane-step (K = {K})");
+    println!("baseline: scalar {scalar:.1} ns/lane-step, lanes {lanes:.1} ns/lane-step (K = {K})");
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        let (mut a, mut b) = (new(), new());
+        // SAFETY: the processor has AVX2.
+        let (scalar, lanes) = unsafe { avx2(&mut a, &mut b, steps) };
+        for l in 0..K {
+            assert_eq!(format!("{:?}", a[l]), format!("{:?}", b[l]));
+        }
+        println!(
+            "avx2:     scalar {scalar:.1} ns/lane-step, lanes {lanes:.1} ns/lane-step (K = {K})"
+        );
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn avx2(a: &mut [Game; K], b: &mut [Game; K], steps: usize) -> (f64, f64) {
+    (run(a, steps, false), run(b, steps, true))
 }

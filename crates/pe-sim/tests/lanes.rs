@@ -15,10 +15,19 @@ const K: usize = 8;
 
 fn state_bits(g: &Game) -> Vec<u64> {
     let (p, e) = (g.pursuer(), g.evader());
-    let mut v: Vec<u64> = [p.x, p.y, p.theta, e.x, e.y, e.theta, g.distance(), g.los_angle()]
-        .iter()
-        .map(|x| x.to_bits())
-        .collect();
+    let mut v: Vec<u64> = [
+        p.x,
+        p.y,
+        p.theta,
+        e.x,
+        e.y,
+        e.theta,
+        g.distance(),
+        g.los_angle(),
+    ]
+    .iter()
+    .map(|x| x.to_bits())
+    .collect();
     for s in [Side::Pursuer, Side::Evader] {
         v.extend(g.observe(s).map(f64::to_bits));
     }
@@ -50,14 +59,16 @@ proptest! {
         steering in proptest::collection::vec((steer(), steer(), any::<bool>()), K * 40),
         fixed in any::<bool>(),
     ) {
-        let mut cfg = GameConfig::default();
-        cfg.integrator = if euler { Integrator::Euler } else { Integrator::ExactArc };
-        cfg.capture_test = if sequential { CaptureTest::Sequential } else { CaptureTest::AfterStep };
-        cfg.reward = if sparse { RewardKind::Sparse } else { RewardKind::ClosingDistance };
+        let mut cfg = GameConfig {
+            integrator: if euler { Integrator::Euler } else { Integrator::ExactArc },
+            capture_test: if sequential { CaptureTest::Sequential } else { CaptureTest::AfterStep },
+            reward: if sparse { RewardKind::Sparse } else { RewardKind::ClosingDistance },
+            capture_radius,
+            capture_reward: 0.25,
+            ..GameConfig::default()
+        };
         cfg.pursuer.speed = speeds.0;
         cfg.evader.speed = speeds.1;
-        cfg.capture_radius = capture_radius;
-        cfg.capture_reward = 0.25;
         let cfg = cfg.checked().unwrap();
         let mut games: [Game; K] = std::array::from_fn(|l| {
             let (x, y, th) = starts[l];

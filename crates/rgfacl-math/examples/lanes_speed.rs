@@ -28,36 +28,75 @@ fn inputs(scale: f64) -> Vec<[f64; K]> {
 
 #[inline(always)]
 fn time(name: &str, xs: &[[f64; K]], ys: &[[f64; K]], reps: usize) {
-    let ns = |f: &dyn Fn()| {
+    #[inline(always)]
+    fn ns_of(reps: usize, f: impl Fn()) -> f64 {
         let t0 = Instant::now();
         for _ in 0..reps {
             f();
         }
         t0.elapsed().as_secs_f64() * 1e9 / (reps * N * K) as f64
-    };
+    }
     let (sc, ln) = match name {
         "sin_cos" => (
-            ns(&|| xs.iter().for_each(|x| { black_box(x.map(sin_cos)); })),
-            ns(&|| xs.iter().for_each(|x| { black_box(sin_cos_lanes(x)); })),
+            ns_of(reps, || {
+                xs.iter().for_each(|x| {
+                    black_box(x.map(sin_cos));
+                })
+            }),
+            ns_of(reps, || {
+                xs.iter().for_each(|x| {
+                    black_box(sin_cos_lanes(x));
+                })
+            }),
         ),
         "sin" => (
-            ns(&|| xs.iter().for_each(|x| { black_box(x.map(sin)); })),
-            ns(&|| xs.iter().for_each(|x| { black_box(sin_lanes(x)); })),
+            ns_of(reps, || {
+                xs.iter().for_each(|x| {
+                    black_box(x.map(sin));
+                })
+            }),
+            ns_of(reps, || {
+                xs.iter().for_each(|x| {
+                    black_box(sin_lanes(x));
+                })
+            }),
         ),
         "tan" => (
-            ns(&|| xs.iter().for_each(|x| { black_box(x.map(tan)); })),
-            ns(&|| xs.iter().for_each(|x| { black_box(tan_lanes(x)); })),
+            ns_of(reps, || {
+                xs.iter().for_each(|x| {
+                    black_box(x.map(tan));
+                })
+            }),
+            ns_of(reps, || {
+                xs.iter().for_each(|x| {
+                    black_box(tan_lanes(x));
+                })
+            }),
         ),
         _ => (
-            ns(&|| xs.iter().zip(ys).for_each(|(x, y)| { black_box(std::array::from_fn::<f64, K, _>(|i| atan2(y[i], x[i]))); })),
-            ns(&|| xs.iter().zip(ys).for_each(|(x, y)| { black_box(atan2_lanes(y, x)); })),
+            ns_of(reps, || {
+                xs.iter().zip(ys).for_each(|(x, y)| {
+                    black_box(std::array::from_fn::<f64, K, _>(|i| atan2(y[i], x[i])));
+                })
+            }),
+            ns_of(reps, || {
+                xs.iter().zip(ys).for_each(|(x, y)| {
+                    black_box(atan2_lanes(y, x));
+                })
+            }),
         ),
     };
     println!("{name:8} scalar {sc:5.1} ns, lanes {ln:5.1} ns per value");
 }
 
+#[inline(always)]
 fn all(reps: usize) {
-    let (a, t, c, d) = (inputs(4.0 * std::f64::consts::PI), inputs(1.0), inputs(1e4), inputs(1e4));
+    let (a, t, c, d) = (
+        inputs(4.0 * std::f64::consts::PI),
+        inputs(1.0),
+        inputs(1e4),
+        inputs(1e4),
+    );
     time("sin_cos", &a, &a, reps);
     time("sin", &t, &t, reps);
     time("tan", &t, &t, reps);
@@ -71,7 +110,11 @@ unsafe fn all_avx2(reps: usize) {
 }
 
 fn main() {
-    black_box((probe_sin_cos as fn(_) -> _, probe_tan as fn(_) -> _, probe_atan2 as fn(_, _) -> _));
+    black_box((
+        probe_sin_cos as fn(_) -> _,
+        probe_tan as fn(_) -> _,
+        probe_atan2 as fn(_, _) -> _,
+    ));
     println!("baseline");
     all(50);
     #[cfg(target_arch = "x86_64")]

@@ -18,7 +18,11 @@
 //! function, bit for bit, on random bit patterns, the game's ranges and special values.
 
 // The constants are the fdlibm sources' digits; the loops index several lane arrays.
-#![allow(clippy::excessive_precision, clippy::approx_constant, clippy::needless_range_loop)]
+#![allow(
+    clippy::excessive_precision,
+    clippy::approx_constant,
+    clippy::needless_range_loop
+)]
 
 use crate::math::{atan2, sin, sin_cos, tan};
 

@@ -90,7 +90,9 @@ pub fn train_group_baseline<const K: usize>(
     trials: &[usize],
     control: &dyn RunControl,
 ) -> Vec<Result<TrialResult, TrainError>> {
-    collect(trials.len(), |sink| group::<K>(spec, seed, trials, control, sink))
+    collect(trials.len(), |sink| {
+        group::<K>(spec, seed, trials, control, sink)
+    })
 }
 
 #[cfg(target_arch = "x86_64")]
