@@ -26,64 +26,75 @@ fn inputs(scale: f64) -> Vec<[f64; K]> {
         .collect()
 }
 
+/// ns per value of `$body` run over every input, `$reps` times.
+macro_rules! ns {
+    ($reps:expr, $body:expr) => {{
+        let t0 = Instant::now();
+        for _ in 0..$reps {
+            $body;
+        }
+        t0.elapsed().as_secs_f64() * 1e9 / ($reps * N * K) as f64
+    }};
+}
+
 #[inline(always)]
 fn time(name: &str, xs: &[[f64; K]], ys: &[[f64; K]], reps: usize) {
-    #[inline(always)]
-    fn ns_of(reps: usize, f: impl Fn()) -> f64 {
-        let t0 = Instant::now();
-        for _ in 0..reps {
-            f();
-        }
-        t0.elapsed().as_secs_f64() * 1e9 / (reps * N * K) as f64
-    }
     let (sc, ln) = match name {
         "sin_cos" => (
-            ns_of(reps, || {
+            ns!(
+                reps,
                 xs.iter().for_each(|x| {
                     black_box(x.map(sin_cos));
                 })
-            }),
-            ns_of(reps, || {
+            ),
+            ns!(
+                reps,
                 xs.iter().for_each(|x| {
                     black_box(sin_cos_lanes(x));
                 })
-            }),
+            ),
         ),
         "sin" => (
-            ns_of(reps, || {
+            ns!(
+                reps,
                 xs.iter().for_each(|x| {
                     black_box(x.map(sin));
                 })
-            }),
-            ns_of(reps, || {
+            ),
+            ns!(
+                reps,
                 xs.iter().for_each(|x| {
                     black_box(sin_lanes(x));
                 })
-            }),
+            ),
         ),
         "tan" => (
-            ns_of(reps, || {
+            ns!(
+                reps,
                 xs.iter().for_each(|x| {
                     black_box(x.map(tan));
                 })
-            }),
-            ns_of(reps, || {
+            ),
+            ns!(
+                reps,
                 xs.iter().for_each(|x| {
                     black_box(tan_lanes(x));
                 })
-            }),
+            ),
         ),
         _ => (
-            ns_of(reps, || {
+            ns!(
+                reps,
                 xs.iter().zip(ys).for_each(|(x, y)| {
                     black_box(std::array::from_fn::<f64, K, _>(|i| atan2(y[i], x[i])));
                 })
-            }),
-            ns_of(reps, || {
+            ),
+            ns!(
+                reps,
                 xs.iter().zip(ys).for_each(|(x, y)| {
                     black_box(atan2_lanes(y, x));
                 })
-            }),
+            ),
         ),
     };
     println!("{name:8} scalar {sc:5.1} ns, lanes {ln:5.1} ns per value");
