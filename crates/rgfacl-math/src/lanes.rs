@@ -1,5 +1,5 @@
-//! Lane-wise [`sin`](crate::sin), [`sin_cos`](crate::sin_cos), [`tan`](crate::tan) and
-//! [`atan2`](crate::atan2) over `[f64; N]`: every lane gives exactly the bits of the scalar
+//! Lane-wise [`sin`], [`sin_cos`], [`tan`] and
+//! [`atan2`] over `[f64; N]`: every lane gives exactly the bits of the scalar
 //! function for its input, whatever the input.
 //!
 //! Each function runs, for all lanes at once, the branches of the fdlibm code that the game's
@@ -211,7 +211,7 @@ fn reduce(x: f64) -> (i32, f64, f64, bool) {
     }
 }
 
-/// [`sin_cos`](crate::sin_cos) of every lane, bit for bit.
+/// [`sin_cos`] of every lane, bit for bit.
 ///
 /// ```
 /// use rgfacl_math::{lanes::sin_cos_lanes, sin_cos};
@@ -256,7 +256,7 @@ pub fn sin_cos_lanes<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
     (s_out, c_out)
 }
 
-/// [`sin`](crate::sin) of every lane, bit for bit.
+/// [`sin`] of every lane, bit for bit.
 ///
 /// ```
 /// use rgfacl_math::{lanes::sin_lanes, sin};
@@ -303,7 +303,7 @@ pub fn sin_lanes<const N: usize>(x: &[f64; N]) -> [f64; N] {
     out
 }
 
-/// [`tan`](crate::tan) of every lane, bit for bit.
+/// [`tan`] of every lane, bit for bit.
 ///
 /// ```
 /// use rgfacl_math::{lanes::tan_lanes, tan};
@@ -428,7 +428,7 @@ fn split(a: f64) -> (f64, f64) {
     (hi, a - hi)
 }
 
-/// [`atan2`](crate::atan2)`(y[i], x[i])` of every lane, bit for bit.
+/// [`atan2`]`(y[i], x[i])` of every lane, bit for bit.
 ///
 /// ```
 /// use rgfacl_math::{atan2, lanes::atan2_lanes};

@@ -9,7 +9,8 @@
 //!
 //! The fuzzy inference system and the learners (`fuzzy-core`), the game (`pe-sim`), its value
 //! (`pe-value`) and the experiments (`rgfacl-experiment`) call these instead of the platform's
-//! `f64` methods.
+//! `f64` methods. [`lanes`] has `sin`, `sin_cos`, `tan` and `atan2` over arrays of lanes, each
+//! lane the scalar function's bits (for the game's steps of trials trained in lockstep).
 #![warn(missing_docs)]
 
 pub mod lanes;

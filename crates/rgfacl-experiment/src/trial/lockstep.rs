@@ -317,7 +317,7 @@ fn group<const K: usize>(
                 }
             }
         }
-        // Both cars move.
+        // Both cars move: the K games' steps together, their trig lane-wise (pe_sim::lanes).
         let (mut r_p, mut cap) = ([0.0f64; K], [false; K]);
         let lanes: &mut [Game; K] = games.as_mut_slice().try_into().expect("K games");
         for (l, step) in pe_sim::lanes::step_lanes(lanes, &live, &u_p, &u_e)
