@@ -53,29 +53,42 @@ fn main() {
     let new = || -> [Game; K] {
         std::array::from_fn(|l| Game::new(&cfg, (-9.0 + 2.5 * l as f64, 7.0 - 1.5 * l as f64)))
     };
-    let (mut a, mut b) = (new(), new());
-    let scalar = run(&mut a, steps, false);
-    let lanes = run(&mut b, steps, true);
-    for l in 0..K {
-        assert_eq!(format!("{:?}", a[l]), format!("{:?}", b[l]));
-    }
-    println!("baseline: scalar {scalar:.1} ns/lane-step, lanes {lanes:.1} ns/lane-step (K = {K})");
+    type Timed = unsafe fn(&mut [Game; K], &mut [Game; K], usize) -> (f64, f64);
+    let mut isas: Vec<(&str, Timed)> = vec![("baseline", baseline)];
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
+    {
+        if std::arch::is_x86_feature_detected!("avx2") {
+            isas.push(("avx2", avx2));
+        }
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            isas.push(("avx512", avx512));
+        }
+    }
+    for (name, timed) in isas {
         let (mut a, mut b) = (new(), new());
-        // SAFETY: the processor has AVX2.
-        let (scalar, lanes) = unsafe { avx2(&mut a, &mut b, steps) };
+        // SAFETY: only the instruction sets the processor has are listed.
+        let (scalar, lanes) = unsafe { timed(&mut a, &mut b, steps) };
         for l in 0..K {
             assert_eq!(format!("{:?}", a[l]), format!("{:?}", b[l]));
         }
         println!(
-            "avx2:     scalar {scalar:.1} ns/lane-step, lanes {lanes:.1} ns/lane-step (K = {K})"
+            "{name:8} scalar {scalar:5.1} ns/lane-step, lanes {lanes:5.1} ns/lane-step (K = {K})"
         );
     }
+}
+
+unsafe fn baseline(a: &mut [Game; K], b: &mut [Game; K], steps: usize) -> (f64, f64) {
+    (run(a, steps, false), run(b, steps, true))
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn avx2(a: &mut [Game; K], b: &mut [Game; K], steps: usize) -> (f64, f64) {
+    (run(a, steps, false), run(b, steps, true))
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn avx512(a: &mut [Game; K], b: &mut [Game; K], steps: usize) -> (f64, f64) {
     (run(a, steps, false), run(b, steps, true))
 }
