@@ -20,74 +20,83 @@ use crate::config::{CaptureTest, Integrator, RewardKind, RobotConfig};
 use crate::dynamics::{clamp_steer, wrap_angle, CarState};
 use crate::game::{Game, NonFiniteSteer, Side, StepOutcome};
 
-/// One car of every lane moved by one sample: `cars[l]` with steering `u[l]` for the lanes
-/// in `on`, by `robot(l)`'s constants (`dt[l]`) and the integrator.
+/// Both cars of every lane moved by one sample: `cars[c][l]` (pursuer `c = 0`, evader 1)
+/// with steering `u[c][l]` for the lanes in `on`, by `robot(c, l)`'s constants and `dt`, and
+/// the integrator. The two cars' moves are independent, so each stage runs for both before
+/// the next (more independent work in flight).
 #[inline(always)]
 fn move_cars<const K: usize>(
     integrator: Integrator,
-    cars: &mut [CarState; K],
-    u: &[f64; K],
+    cars: &mut [[CarState; K]; 2],
+    u: [&[f64; K]; 2],
     on: &[bool; K],
-    robot: impl Fn(usize) -> (RobotConfig, f64),
+    robot: impl Fn(usize, usize) -> (RobotConfig, f64),
 ) {
-    let mut us = [0.0; K];
-    let mut ks = [(0.0, 0.0); K];
-    for l in 0..K {
-        let (r, dt) = robot(l);
-        // Lanes not moving compute tan(0): the fast path, result unused.
-        us[l] = if on[l] {
-            clamp_steer(u[l], r.max_steer)
-        } else {
-            0.0
-        };
-        ks[l] = (dt * r.speed, dt * r.speed / r.wheelbase);
+    let mut us = [[0.0; K]; 2];
+    let mut ks = [[(0.0, 0.0); K]; 2];
+    for c in 0..2 {
+        for l in 0..K {
+            let (r, dt) = robot(c, l);
+            // Lanes not moving compute tan(0): the fast path, result unused.
+            us[c][l] = if on[l] {
+                clamp_steer(u[c][l], r.max_steer)
+            } else {
+                0.0
+            };
+            ks[c][l] = (dt * r.speed, dt * r.speed / r.wheelbase);
+        }
     }
-    let tan = tan_lanes(&us);
+    let tan = [tan_lanes(&us[0]), tan_lanes(&us[1])];
     match integrator {
         Integrator::Euler => {
-            let mut th = [0.0; K];
-            for l in 0..K {
-                th[l] = cars[l].theta;
-            }
-            let (sin, cos) = sin_cos_lanes(&th);
-            for l in 0..K {
-                if on[l] {
-                    let (travel, turn) = ks[l];
-                    let c = cars[l];
-                    cars[l] = CarState {
-                        x: c.x + travel * cos[l],
-                        y: c.y + travel * sin[l],
-                        theta: wrap_angle(c.theta + turn * tan[l]),
-                    };
+            let th = cars.map(|cs| cs.map(|c| c.theta));
+            let sc = [sin_cos_lanes(&th[0]), sin_cos_lanes(&th[1])];
+            for c in 0..2 {
+                let (sin, cos) = &sc[c];
+                for l in 0..K {
+                    if on[l] {
+                        let (travel, turn) = ks[c][l];
+                        let car = cars[c][l];
+                        cars[c][l] = CarState {
+                            x: car.x + travel * cos[l],
+                            y: car.y + travel * sin[l],
+                            theta: wrap_angle(car.theta + turn * tan[c][l]),
+                        };
+                    }
                 }
             }
         }
         Integrator::ExactArc => {
-            let mut turn = [0.0; K];
-            let mut half = [0.0; K];
-            let mut arc = [0.0; K];
-            for l in 0..K {
-                // dt * v / L * tan(u), as step_car_exact_arc forms it.
-                turn[l] = ks[l].1 * tan[l];
-                half[l] = 0.5 * turn[l];
-                arc[l] = cars[l].theta + half[l];
+            let mut turn = [[0.0; K]; 2];
+            let mut half = [[0.0; K]; 2];
+            let mut arc = [[0.0; K]; 2];
+            for c in 0..2 {
+                for l in 0..K {
+                    // dt * v / L * tan(u), as step_car_exact_arc forms it.
+                    turn[c][l] = ks[c][l].1 * tan[c][l];
+                    half[c][l] = 0.5 * turn[c][l];
+                    arc[c][l] = cars[c][l].theta + half[c][l];
+                }
             }
-            let sin_half = sin_lanes(&half);
-            let (sin, cos) = sin_cos_lanes(&arc);
-            for l in 0..K {
-                if on[l] {
-                    let sinc = if half[l] == 0.0 {
-                        1.0
-                    } else {
-                        sin_half[l] / half[l]
-                    };
-                    let chord = ks[l].0 * sinc;
-                    let c = cars[l];
-                    cars[l] = CarState {
-                        x: c.x + chord * cos[l],
-                        y: c.y + chord * sin[l],
-                        theta: wrap_angle(c.theta + turn[l]),
-                    };
+            let sin_half = [sin_lanes(&half[0]), sin_lanes(&half[1])];
+            let sc = [sin_cos_lanes(&arc[0]), sin_cos_lanes(&arc[1])];
+            for c in 0..2 {
+                let (sin, cos) = &sc[c];
+                for l in 0..K {
+                    if on[l] {
+                        let sinc = if half[c][l] == 0.0 {
+                            1.0
+                        } else {
+                            sin_half[c][l] / half[c][l]
+                        };
+                        let chord = ks[c][l].0 * sinc;
+                        let car = cars[c][l];
+                        cars[c][l] = CarState {
+                            x: car.x + chord * cos[l],
+                            y: car.y + chord * sin[l],
+                            theta: wrap_angle(car.theta + turn[c][l]),
+                        };
+                    }
                 }
             }
         }
@@ -154,21 +163,21 @@ pub fn step_lanes<const K: usize>(
             on[l] = true;
         }
     }
-    let mut p: [CarState; K] = std::array::from_fn(|l| games[l].pursuer);
-    let mut e: [CarState; K] = std::array::from_fn(|l| games[l].evader);
-    move_cars(integrator, &mut p, u_p, &on, |l| {
-        (games[l].cfg.pursuer, games[l].cfg.dt)
+    let old_e: [CarState; K] = std::array::from_fn(|l| games[l].evader);
+    let mut cars = [std::array::from_fn(|l| games[l].pursuer), old_e];
+    move_cars(integrator, &mut cars, [u_p, u_e], &on, |c, l| {
+        let cfg = &games[l].cfg;
+        (if c == 0 { cfg.pursuer } else { cfg.evader }, cfg.dt)
     });
+    let [p, e] = cars;
+    // The sequential test: the pursuer moved, the evader not yet.
     let mut midway = [false; K];
     if test == CaptureTest::Sequential {
         for l in 0..K {
-            let (dx, dy) = (e[l].x - p[l].x, e[l].y - p[l].y);
+            let (dx, dy) = (old_e[l].x - p[l].x, old_e[l].y - p[l].y);
             midway[l] = (dx * dx + dy * dy).sqrt() < games[l].cfg.capture_radius;
         }
     }
-    move_cars(integrator, &mut e, u_e, &on, |l| {
-        (games[l].cfg.evader, games[l].cfg.dt)
-    });
     // The geometry: distance and line of sight.
     let mut dx = [0.0; K];
     let mut dy = [0.0; K];
