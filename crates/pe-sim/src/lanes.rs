@@ -19,6 +19,7 @@ use rgfacl_math::lanes::{atan2_lanes, sin_cos_lanes, sin_lanes, tan_lanes};
 use crate::config::{CaptureTest, Integrator, RewardKind, RobotConfig};
 use crate::dynamics::{clamp_steer, wrap_angle, CarState};
 use crate::game::{Game, NonFiniteSteer, Side, StepOutcome};
+use crate::strategy::Strategy;
 
 /// Both cars of every lane moved by one sample: `cars[c][l]` (pursuer `c = 0`, evader 1)
 /// with steering `u[c][l]` for the lanes in `on`, by `robot(c, l)`'s constants and `dt`, and
@@ -229,4 +230,23 @@ pub fn step_lanes<const K: usize>(
         }));
     }
     out
+}
+
+/// [`Strategy::steer`]`(strategy, &games[l], side)` for the lanes in `live` (0 elsewhere): the
+/// fixed strategies read the state [`step_lanes`] left (the angle differences, the distance
+/// and the headings), so no lane-wise function is needed.
+#[inline(always)]
+pub fn steer_lanes<const K: usize>(
+    strategy: Strategy,
+    games: &[Game; K],
+    live: &[bool; K],
+    side: Side,
+) -> [f64; K] {
+    std::array::from_fn(|l| {
+        if live[l] {
+            strategy.steer(&games[l], side)
+        } else {
+            0.0
+        }
+    })
 }

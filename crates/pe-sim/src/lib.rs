@@ -42,6 +42,7 @@
 //! env       GameEnv::new(EnvSpec { game, evader, max_steps, start_range, min_start_distance })
 //!           GameEnv::seed(u128), reset(start), step(u_p), step_both(u_p, u_e)    // one environment
 //! lanes     step_lanes(&mut [Game; K], &live, &u_p, &u_e)           // K checked_steps, trig lane-wise
+//!           steer_lanes(Strategy, &[Game; K], &live, Side) -> [f64; K]
 //! vec_game  VecGame::new(EnvSpec { .. }, n)                         // n of them, autoreset
 //!           VecGame::reset(seeds, start, mask), step(&actions, &mut StepOut)  // N games, autoreset
 //! np_random NpRandom::from_seed(u128), uniform(low, high)             // numpy's PCG64 stream

@@ -2,12 +2,13 @@
 //! configurations (both integrators, both capture tests, both rewards, other speeds and
 //! limits), random starts, random steering (saturated, inside the limits, zero, huge, now and
 //! then NaN or infinite), lanes live or not, many steps; every lane's outcome and whole state
-//! (poses, distance, line of sight, observations, steps, capture) equal the scalar game's.
+//! (poses, distance, line of sight, observations, steps, capture) equal the scalar game's, and
+//! `steer_lanes` gives each lane's strategy steering.
 #![allow(clippy::needless_range_loop)]
 
 use pe_sim::config::{CaptureTest, GameConfig, Integrator, RewardKind};
 use pe_sim::game::{Game, Side};
-use pe_sim::lanes::step_lanes;
+use pe_sim::lanes::{steer_lanes, step_lanes};
 use pe_sim::strategy::Strategy as Steering;
 use proptest::prelude::*;
 
@@ -93,6 +94,13 @@ proptest! {
                 } else {
                     (a, b)
                 };
+            }
+            for strategy in Steering::ALL {
+                let lanes = steer_lanes(strategy, &games, &live, Side::Evader);
+                for l in 0..K {
+                    let want = if live[l] { strategy.steer(&want[l], Side::Evader) } else { 0.0 };
+                    prop_assert_eq!(lanes[l].to_bits(), want.to_bits());
+                }
             }
             let got = step_lanes(&mut games, &live, &u_p, &u_e);
             for l in 0..K {

@@ -296,11 +296,8 @@ fn group<const K: usize>(
         let mut u_e = [0.0f64; K];
         match ev.as_mut() {
             None => {
-                for l in 0..K {
-                    if live[l] {
-                        u_e[l] = Strategy::steer(strategy, &games[l], Side::Evader);
-                    }
-                }
+                let lanes: &[Game; K] = games.as_slice().try_into().expect("K games");
+                u_e = pe_sim::lanes::steer_lanes(strategy, lanes, &live, Side::Evader);
             }
             Some(e) => {
                 for l in 0..K {
