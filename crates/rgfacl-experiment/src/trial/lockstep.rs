@@ -296,11 +296,8 @@ fn group<const K: usize>(
         let mut u_e = [0.0f64; K];
         match ev.as_mut() {
             None => {
-                for l in 0..K {
-                    if live[l] {
-                        u_e[l] = Strategy::steer(strategy, &games[l], Side::Evader);
-                    }
-                }
+                let lanes: &[Game; K] = games.as_slice().try_into().expect("K games");
+                u_e = pe_sim::lanes::steer_lanes(strategy, lanes, &live, Side::Evader);
             }
             Some(e) => {
                 for l in 0..K {
@@ -317,15 +314,17 @@ fn group<const K: usize>(
                 }
             }
         }
-        // Both cars move.
+        // Both cars move: the K games' steps together, their trig lane-wise (pe_sim::lanes).
         let (mut r_p, mut cap) = ([0.0f64; K], [false; K]);
-        for l in 0..K {
-            if !live[l] {
-                continue;
-            }
-            match games[l].checked_step(u_p[l], u_e[l]) {
-                Ok(out) => (r_p[l], cap[l]) = (out.reward_pursuer, out.captured),
-                Err(e) => {
+        let lanes: &mut [Game; K] = games.as_mut_slice().try_into().expect("K games");
+        for (l, step) in pe_sim::lanes::step_lanes(lanes, &live, &u_p, &u_e)
+            .into_iter()
+            .enumerate()
+        {
+            match step {
+                None => {}
+                Some(Ok(out)) => (r_p[l], cap[l]) = (out.reward_pursuer, out.captured),
+                Some(Err(e)) => {
                     let e = FisError::NonFinite {
                         field: match e.side {
                             Side::Pursuer => "action",
