@@ -3,6 +3,7 @@
 //! maps (checked, unknown keys refused), the chauffeur's grid levels and a per-process cache of
 //! its solved grids.
 
+use crate::level::GridLevel;
 use std::sync::{Arc, Mutex};
 
 use serde::Serialize;
@@ -29,9 +30,11 @@ pub enum SuiteError {
         /// What is wrong (one line).
         message: String,
     },
-    /// Not a known grid level.
-    #[error("level for the homicidal chauffeur must be `ci`, `0` or `standard`, found `{0}`")]
-    Level(String),
+    /// A grid level the chauffeur has no grid of (it has `ci` and `0`, the standard grid).
+    #[error(
+        "level for the homicidal chauffeur must be `ci` or `0` (the standard grid), found `{0}`"
+    )]
+    Level(GridLevel),
     /// The chauffeur's value failed.
     #[error(transparent)]
     Chauffeur(#[from] ChauffeurValueError),
@@ -108,13 +111,13 @@ pub fn territory_config(
     Ok(cfg)
 }
 
-/// The chauffeur's grid of a level: `ci` ([`ChauffeurSpec::ci`]) or `0` / `standard`
+/// The chauffeur's grid of a level: `ci` ([`ChauffeurSpec::ci`]) or `0`, the standard grid
 /// ([`ChauffeurSpec::standard`]).
-pub fn chauffeur_spec(level: &str) -> Result<ChauffeurSpec, SuiteError> {
+pub fn chauffeur_spec(level: GridLevel) -> Result<ChauffeurSpec, SuiteError> {
     match level {
-        "ci" => Ok(ChauffeurSpec::ci()),
-        "0" | "standard" => Ok(ChauffeurSpec::standard()),
-        other => Err(SuiteError::Level(other.into())),
+        GridLevel::Ci => Ok(ChauffeurSpec::ci()),
+        GridLevel::Coarse => Ok(ChauffeurSpec::standard()),
+        other => Err(SuiteError::Level(other)),
     }
 }
 
@@ -258,7 +261,8 @@ mod tests {
         assert!(territory_config(&map(json!({"invader_speed": 3.0}))).is_err());
         assert!("homicidal_chauffeur".parse::<SuiteGame>().is_ok());
         assert!("chess".parse::<SuiteGame>().is_err());
-        assert!(chauffeur_spec("7").is_err());
+        assert!(chauffeur_spec(GridLevel::Fine).is_err());
+        assert_eq!(chauffeur_spec(GridLevel::Ci).unwrap(), ChauffeurSpec::ci());
     }
 
     #[test]

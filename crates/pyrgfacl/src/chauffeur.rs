@@ -82,10 +82,10 @@ impl ChauffeurGame {
         level: Option<&Bound<'_, PyAny>>,
     ) -> Result<f64> {
         let level = match level {
-            None => "ci".to_string(),
-            Some(l) => String::from(crate::level::grid_level(Some(l))?),
+            None => pe_value::GridLevel::Ci,
+            Some(l) => crate::level::grid_level(Some(l))?,
         };
-        let spec = pe_value::suite_api::chauffeur_spec(&level).map_err(|e| arg(e.to_string()))?;
+        let spec = pe_value::suite_api::chauffeur_spec(level).map_err(arg)?;
         let cfg = *self.inner.config();
         let value = py
             .detach(|| pe_value::suite_api::cached_chauffeur(&cfg, &spec))

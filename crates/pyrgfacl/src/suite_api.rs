@@ -84,8 +84,7 @@ pub(crate) fn suite_game_value<'py>(
     let report = match game {
         SuiteGame::HomicidalChauffeur => {
             let cfg = chauffeur_config(&map).map_err(|e| arg(e.to_string()))?;
-            let level = String::from(grid_level(level)?);
-            let spec = chauffeur_spec(&level).map_err(|e| arg(e.to_string()))?;
+            let spec = chauffeur_spec(grid_level(level)?).map_err(arg)?;
             let p = numbers("pursuer", pursuer, &[3])?;
             let e = numbers("evader", evader, &[2, 3])?;
             let pose = pe_sim::dynamics::CarState::new(p[0], p[1], p[2]);

@@ -15,6 +15,7 @@
 
 use anyhow::{anyhow, bail, Result};
 use clap::Args;
+use pe_value::GridLevel;
 
 use pe_sim::dynamics::CarState;
 use pe_value::suite_api::{
@@ -57,15 +58,11 @@ pub fn run_value_cmd(args: ValueCmd) -> Result<()> {
     let report = match game {
         SuiteGame::HomicidalChauffeur => {
             let cfg = chauffeur_config(&map)?;
-            let level = inner
-                .grid
-                .level
-                .map(String::from)
-                .unwrap_or_else(|| "0".into());
-            let spec = chauffeur_spec(&level)?;
+            let level = inner.grid.level.unwrap_or_default();
+            let spec = chauffeur_spec(level)?;
             let p = numbers("--pursuer", &inner.pursuer, &[3])?;
             let e = numbers("--evader", &inner.evader, &[2, 3])?;
-            if !inner.grid.quiet && level != "ci" {
+            if !inner.grid.quiet && level != GridLevel::Ci {
                 eprintln!("rgfacl: solving the homicidal chauffeur's value (about 10 s in a release build)");
             }
             chauffeur_value(&cfg, &spec, CarState::new(p[0], p[1], p[2]), (e[0], e[1]))?
@@ -175,21 +172,22 @@ fn value_of(key: &str, v: &str) -> Result<serde_json::Value> {
 /// `rgfacl suite`.
 #[derive(Debug, Args)]
 pub struct SuiteArgs {
-    /// Independent learners per game, role and algorithm.
-    #[arg(long, default_value_t = 100)]
-    trials: usize,
-    /// Training episodes per learner.
-    #[arg(long, default_value_t = 100)]
-    episodes: usize,
-    /// Fixed evaluation starts per game (the same for every learner).
-    #[arg(long, default_value_t = 10)]
-    eval_starts: usize,
-    /// Base seed.
-    #[arg(long, default_value_t = 2017)]
-    seed: u64,
-    /// The chauffeur's grid level: ci (default, seconds) or standard (about 10 s more).
-    #[arg(long, default_value = "ci")]
-    level: String,
+    /// Independent learners per game, role and algorithm [default: 100].
+    #[arg(long, value_name = "N")]
+    trials: Option<usize>,
+    /// Training episodes per learner [default: 100].
+    #[arg(long, value_name = "N")]
+    episodes: Option<usize>,
+    /// Fixed evaluation starts per game, the same for every learner [default: 10].
+    #[arg(long, value_name = "N")]
+    eval_starts: Option<usize>,
+    /// Base seed [default: 2017].
+    #[arg(long, value_name = "S")]
+    seed: Option<u64>,
+    /// The chauffeur's grid level: ci (seconds) or 0, the standard grid (about 10 s more)
+    /// [default: ci].
+    #[arg(long, value_name = "L")]
+    level: Option<GridLevel>,
     /// Write the markdown table here too (it is always printed).
     #[arg(long, value_name = "FILE.md")]
     out: Option<std::path::PathBuf>,
@@ -205,12 +203,14 @@ pub struct SuiteArgs {
 /// scored as ratios to the value (docs/suite.md).
 pub fn run_suite_cmd(args: SuiteArgs) -> Result<()> {
     use rgfacl_suite::{markdown, run_suite, SuiteSettings};
+    // The defaults are the library's (SuiteSettings::default), the same Python gets.
+    let d = SuiteSettings::default();
     let settings = SuiteSettings {
-        trials: args.trials,
-        episodes: args.episodes,
-        eval_starts: args.eval_starts,
-        seed: args.seed,
-        chauffeur_level: args.level.clone(),
+        trials: args.trials.unwrap_or(d.trials),
+        episodes: args.episodes.unwrap_or(d.episodes),
+        eval_starts: args.eval_starts.unwrap_or(d.eval_starts),
+        seed: args.seed.unwrap_or(d.seed),
+        chauffeur_level: args.level.unwrap_or(d.chauffeur_level),
     };
     let quiet = args.quiet;
     let cancelled = || crate::common::CANCEL.load(std::sync::atomic::Ordering::Relaxed);

@@ -38,6 +38,7 @@ use pe_sim::territory::{TerritoryConfig, TerritoryGame};
 use pe_value::chauffeur::ChauffeurValue;
 use pe_value::suite_api::{cached_chauffeur, chauffeur_spec, SuiteError};
 use pe_value::territory::{optimal_defender, optimal_invader, solve_territory};
+use pe_value::GridLevel;
 
 /// Why the suite could not run.
 #[derive(Debug, thiserror::Error)]
@@ -75,8 +76,8 @@ pub struct SuiteSettings {
     pub eval_starts: usize,
     /// Base seed.
     pub seed: u64,
-    /// The chauffeur's grid level (`ci` or `standard`).
-    pub chauffeur_level: String,
+    /// The chauffeur's grid level (`ci`, or `0`: the standard grid).
+    pub chauffeur_level: GridLevel,
 }
 
 impl Default for SuiteSettings {
@@ -86,7 +87,7 @@ impl Default for SuiteSettings {
             episodes: 100,
             eval_starts: 10,
             seed: 2017,
-            chauffeur_level: "ci".into(),
+            chauffeur_level: GridLevel::Ci,
         }
     }
 }
@@ -469,7 +470,7 @@ pub fn run_suite(
     if !(1..=1000).contains(&settings.eval_starts) {
         return Err(bad("eval_starts", "must be in 1..=1000"));
     }
-    let spec = chauffeur_spec(&settings.chauffeur_level)?;
+    let spec = chauffeur_spec(settings.chauffeur_level)?;
     let value = Some(cached_chauffeur(&ChauffeurConfig::default(), &spec)?);
     let eval_seeds: Vec<u64> = (0..settings.eval_starts as u64)
         .map(|k| 7_000_000 + k)
