@@ -93,6 +93,7 @@ pub mod output;
 pub mod paper;
 pub mod play;
 pub mod strategy;
+pub mod suite_vec;
 pub mod territory;
 pub mod toml_text;
 pub mod vec_game;
