@@ -107,12 +107,14 @@ def _register() -> None:
         gymnasium.register(
             id="rgfacl/HomicidalChauffeur-v0",
             entry_point="rgfacl.envs.chauffeur:HomicidalChauffeurEnv",
+            vector_entry_point="rgfacl.envs.suite_vector:HomicidalChauffeurVectorEnv",
         )
     if "rgfacl/GuardingTerritory-v0" not in gymnasium.registry:
         # guarding a territory (docs/suite.md)
         gymnasium.register(
             id="rgfacl/GuardingTerritory-v0",
             entry_point="rgfacl.envs.territory:GuardingTerritoryEnv",
+            vector_entry_point="rgfacl.envs.suite_vector:GuardingTerritoryVectorEnv",
         )
 
 

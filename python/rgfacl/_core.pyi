@@ -586,6 +586,8 @@ class ChauffeurGame:
         config: dict[str, float] | None = None,
     ) -> ChauffeurGame: ...
     def reset(self, pursuer: tuple[float, float, float], evader: tuple[float, float]) -> None: ...
+    def reset_polar(self, distance: float, bearing: float) -> None:
+        """The car at the origin heading along x, the evader at ``distance`` along ``bearing``."""
     def step(self, u: float, phi: float) -> tuple[bool, bool, float, float]: ...
     def observe(self) -> tuple[float, float]: ...
     def strategy_action(self, name: str) -> float: ...
@@ -616,6 +618,8 @@ class TerritoryGame:
         config: dict[str, float | tuple[float, float]] | None = None,
     ) -> TerritoryGame: ...
     def reset(self, defender: tuple[float, float], invader: tuple[float, float]) -> None: ...
+    def reset_polar(self, defender: tuple[float, float], invader: tuple[float, float]) -> None:
+        """Each player at ``(radius, bearing)`` about the territory's centre."""
     def step(self, phi_d: float, phi_i: float) -> tuple[bool, bool, bool, float, float]: ...
     def observe(self) -> tuple[float, float, float, float]: ...
     def strategy_action(self, name: str) -> float: ...
@@ -628,3 +632,66 @@ class TerritoryGame:
     def capture_radius(self) -> float: ...
     @property
     def territory(self) -> tuple[float, float]: ...
+
+@final
+class ChauffeurVecGame:
+    """``num_envs`` homicidal-chauffeur games against one opponent (computed in Rust), per-game
+    seeds and autoreset on the next step (``pe_sim::suite_vec``; ``docs/suite.md``)."""
+
+    def __new__(
+        cls,
+        num_envs: int,
+        role: str = "pursuer",
+        opponent: str | None = None,
+        config: dict[str, float] | None = None,
+        start_distance: tuple[float, float] = (1.0, 3.0),
+        level: int | str | None = None,
+    ) -> ChauffeurVecGame: ...
+    @property
+    def num_envs(self) -> int: ...
+    @property
+    def role(self) -> str: ...
+    @property
+    def opponent(self) -> str: ...
+    @property
+    def config(self) -> dict[str, float]: ...
+    def reset(
+        self, seeds: Sequence[int | None] | None = None, mask: Sequence[bool] | None = None
+    ) -> tuple[_F64, _F64]:
+        """``(obs (N, 2), distance (N,))``."""
+    def step(self, actions: ArrayLike) -> tuple[_F64, _F64, _Bool, _Bool, _F64, _Bool]:
+        """``(obs, reward, terminated, truncated, distance, reset)``."""
+    def observe(self) -> _F64: ...
+
+@final
+class TerritoryVecGame:
+    """``num_envs`` games of guarding a territory against one opponent (computed in Rust),
+    per-game seeds and autoreset on the next step (``pe_sim::suite_vec``; ``docs/suite.md``)."""
+
+    def __new__(
+        cls,
+        num_envs: int,
+        role: str = "defender",
+        opponent: str | None = None,
+        config: dict[str, float | tuple[float, float]] | None = None,
+    ) -> TerritoryVecGame: ...
+    @property
+    def num_envs(self) -> int: ...
+    @property
+    def role(self) -> str: ...
+    @property
+    def opponent(self) -> str: ...
+    @property
+    def capture_radius(self) -> float: ...
+    @property
+    def territory(self) -> tuple[float, float]: ...
+    def reset(
+        self, seeds: Sequence[int | None] | None = None, mask: Sequence[bool] | None = None
+    ) -> tuple[_F64, _F64, _F64]:
+        """``(obs (N, 4), payoff (N,), value (N,))``; value is NaN for games not reset."""
+    def step(
+        self, actions: ArrayLike
+    ) -> tuple[_F64, _F64, _Bool, _Bool, _F64, _Bool, _F64 | None]:
+        """``(obs, reward, terminated, truncated, payoff, reset, value)``; ``value`` is ``None``
+        if no game was reset, else NaN for the games not reset."""
+    def observe(self) -> _F64: ...

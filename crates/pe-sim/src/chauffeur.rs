@@ -283,6 +283,14 @@ impl ChauffeurGame {
         Ok(())
     }
 
+    /// Starts a new episode with the car at the origin heading along $x$ and the evader at
+    /// `distance` along world bearing `bearing` (rad): the random start of the Gymnasium and
+    /// PettingZoo environments, which draw the two numbers.
+    pub fn reset_polar(&mut self, distance: f64, bearing: f64) -> Result<(), ChauffeurError> {
+        let (s, c) = math::sin_cos(bearing);
+        self.reset(CarState::new(0.0, 0.0, 0.0), (distance * c, distance * s))
+    }
+
     fn compute_distance(&self) -> f64 {
         math::hypot(
             self.evader.0 - self.pursuer.x,

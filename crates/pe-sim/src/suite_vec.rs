@@ -12,14 +12,14 @@
 //! Autoreset is *next step*, as [`crate::vec_game`]'s: a game whose episode ended is reset by
 //! the next step instead of stepped (its action ignored, reward 0, neither terminated nor
 //! truncated). A random start draws exactly what the single Gymnasium environment draws from
-//! `self.np_random` seeded alike, with the same trigonometry (the platform's `sin`/`cos`, as
-//! Python's `math` module uses).
+//! `self.np_random` seeded alike: the environments draw the numbers, and both place the
+//! players from them with the same function ([`ChauffeurGame::reset_polar`],
+//! [`TerritoryGame::reset_polar`]).
 
 use std::f64::consts::PI;
 use std::sync::Arc;
 
 use crate::chauffeur::{ChauffeurError, ChauffeurGame};
-use crate::dynamics::CarState;
 use crate::np_random::NpRandom;
 use crate::territory::{TerritoryError, TerritoryGame};
 
@@ -116,8 +116,7 @@ impl Episode for ChauffeurEpisode {
     fn reset_random(&mut self, rng: &mut NpRandom) -> Result<(), SuiteVecError> {
         let d = rng.uniform(self.start_distance.0, self.start_distance.1);
         let b = rng.uniform(-PI, PI);
-        let evader = (d * b.cos(), d * b.sin());
-        Ok(self.game.reset(CarState::new(0.0, 0.0, 0.0), evader)?)
+        Ok(self.game.reset_polar(d, b)?)
     }
     fn check_action(a: f64) -> Result<(), &'static str> {
         if a.is_finite() {
@@ -169,13 +168,9 @@ impl Episode for TerritoryEpisode {
     /// The invader 3-5 m from the territory's centre, the defender 1-3 m, bearings uniform
     /// (drawn in that order: the invader's radius and bearing, then the defender's).
     fn reset_random(&mut self, rng: &mut NpRandom) -> Result<(), SuiteVecError> {
-        let (tx, ty) = self.game.config().territory;
         let (ri, ai) = (rng.uniform(3.0, 5.0), rng.uniform(-PI, PI));
         let (rd, ad) = (rng.uniform(1.0, 3.0), rng.uniform(-PI, PI));
-        Ok(self.game.reset(
-            (tx + rd * ad.cos(), ty + rd * ad.sin()),
-            (tx + ri * ai.cos(), ty + ri * ai.sin()),
-        )?)
+        Ok(self.game.reset_polar((rd, ad), (ri, ai))?)
     }
     fn check_action(a: f64) -> Result<(), &'static str> {
         if a.is_finite() && a.abs() <= 1e6 {

@@ -234,6 +234,22 @@ impl TerritoryGame {
         Ok(())
     }
 
+    /// Starts a new episode with each player at `(radius, bearing)` (m, rad) about the
+    /// territory's centre: the random start of the Gymnasium and PettingZoo environments, which
+    /// draw the numbers.
+    pub fn reset_polar(
+        &mut self,
+        defender: (f64, f64),
+        invader: (f64, f64),
+    ) -> Result<(), TerritoryError> {
+        let (tx, ty) = self.cfg.territory;
+        let at = |(r, a): (f64, f64)| {
+            let (s, c) = math::sin_cos(a);
+            (tx + r * c, ty + r * s)
+        };
+        self.reset(at(defender), at(invader))
+    }
+
     /// One sample: the defender runs along heading `phi_d`, the invader along `phi_i` (rad).
     /// Refuses non-finite headings and steps after the end, leaving the game unchanged.
     pub fn step(&mut self, phi_d: f64, phi_i: f64) -> Result<TerritoryStep, TerritoryError> {

@@ -44,6 +44,14 @@ impl ChauffeurGame {
             .map_err(|e| arg(e.to_string()))
     }
 
+    /// Starts a new episode with the car at the origin heading along x and the evader at
+    /// `distance` (m) along world bearing `bearing` (rad), placed by rgfacl's own `sin_cos`.
+    fn reset_polar(&mut self, distance: f64, bearing: f64) -> Result<()> {
+        self.inner
+            .reset_polar(distance, bearing)
+            .map_err(|e| arg(e.to_string()))
+    }
+
     /// One sample: the car's turn `u` (clamped to [-1, 1]) and the evader's world heading `phi`;
     /// returns `(captured, truncated, distance, reward_pursuer)`.
     fn step(&mut self, u: f64, phi: f64) -> Result<(bool, bool, f64, f64)> {

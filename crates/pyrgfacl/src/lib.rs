@@ -14,6 +14,7 @@
 //! | `_core.Strategy` | [`pe_sim::strategy::Strategy`] | `strategy.rs` |
 //! | `_core.GameEnv` | [`pe_sim::env::GameEnv`] | `env.rs` |
 //! | `_core.VecGame` | [`pe_sim::vec_game::VecGame`] | `vec_game.rs` |
+//! | `_core.ChauffeurVecGame`, `_core.TerritoryVecGame` | [`pe_sim::suite_vec::SuiteBatch`] | `suite_vec.rs` |
 //! | `_core.PaperGame` | [`pe_sim::paper::PaperGame`] | `paper.rs` |
 //! | `_core.OptimalPlayer` | [`pe_value::OptimalPlayer`] (`pe_value::player`) | `player.rs` |
 //! | `_core.game_value`, `_core.game_value_slice` | [`pe_value::api`] | `api.rs` |
@@ -59,6 +60,7 @@ pub mod run_config;
 pub mod stats;
 pub mod strategy;
 pub mod suite_api;
+pub mod suite_vec;
 pub mod sweep;
 pub mod territory;
 pub mod train;
@@ -85,6 +87,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<game::Game>()?;
     m.add_class::<chauffeur::ChauffeurGame>()?;
     m.add_class::<territory::TerritoryGame>()?;
+    m.add_class::<suite_vec::ChauffeurVecGame>()?;
+    m.add_class::<suite_vec::TerritoryVecGame>()?;
     m.add_class::<strategy::Strategy>()?;
     m.add_class::<paper::PaperGame>()?;
     m.add_class::<run_config::RunConfig>()?;

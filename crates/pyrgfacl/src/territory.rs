@@ -40,6 +40,14 @@ impl TerritoryGame {
             .map_err(|e| arg(e.to_string()))
     }
 
+    /// Starts a new episode with each player at `(radius, bearing)` (m, rad) about the
+    /// territory's centre, placed by rgfacl's own `sin_cos`.
+    fn reset_polar(&mut self, defender: (f64, f64), invader: (f64, f64)) -> Result<()> {
+        self.inner
+            .reset_polar(defender, invader)
+            .map_err(|e| arg(e.to_string()))
+    }
+
     /// One sample with both headings (rad); returns `(captured, reached, truncated, payoff,
     /// reward_invader)`.
     fn step(&mut self, phi_d: f64, phi_i: f64) -> Result<(bool, bool, bool, f64, f64)> {

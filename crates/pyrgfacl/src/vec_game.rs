@@ -26,7 +26,7 @@ pub struct VecGame {
 }
 
 /// A seed as Gymnasium takes it: a whole number `>= 0`, here below `2**128`.
-fn seed_arg(obj: &Bound<'_, PyAny>, i: usize) -> Result<u128> {
+pub(crate) fn seed_arg(obj: &Bound<'_, PyAny>, i: usize) -> Result<u128> {
     match obj.extract::<u128>() {
         Ok(v) => Ok(v),
         Err(e) if e.is_instance_of::<PyOverflowError>(obj.py()) => Err(arg(format!(

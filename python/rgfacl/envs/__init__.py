@@ -1,7 +1,10 @@
 """Environments over the Rust game: :class:`PursuitEvasionEnv` (Gymnasium, registered as
 ``rgfacl/PursuitEvasion-v0``), :class:`PursuitEvasionVectorEnv` (its native Gymnasium vector
 environment, what ``gymnasium.make_vec`` returns for it) and :class:`PursuitEvasionParallelEnv`
-(PettingZoo, game 3; needs ``pettingzoo``, imported on first use)."""
+(PettingZoo, game 3; needs ``pettingzoo``, imported on first use); the suite's
+:class:`HomicidalChauffeurEnv` and :class:`GuardingTerritoryEnv` (``docs/suite.md``) with their
+native vector environments :class:`HomicidalChauffeurVectorEnv` and
+:class:`GuardingTerritoryVectorEnv` and PettingZoo versions."""
 
 from __future__ import annotations
 
@@ -10,8 +13,10 @@ from typing import Any
 __all__ = [
     "GuardingTerritoryEnv",
     "GuardingTerritoryParallelEnv",
+    "GuardingTerritoryVectorEnv",
     "HomicidalChauffeurEnv",
     "HomicidalChauffeurParallelEnv",
+    "HomicidalChauffeurVectorEnv",
     "PursuitEvasionEnv",
     "PursuitEvasionParallelEnv",
     "PursuitEvasionVectorEnv",
@@ -33,6 +38,10 @@ def _load(name: str) -> Any:
         except ImportError as e:
             raise ImportError(f"{name} needs pettingzoo: pip install 'rgfacl[pettingzoo]'") from e
         return getattr(suite_parallel, name)
+    if name in ("HomicidalChauffeurVectorEnv", "GuardingTerritoryVectorEnv"):
+        from rgfacl.envs import suite_vector
+
+        return getattr(suite_vector, name)
     if name == "GuardingTerritoryEnv":
         from rgfacl.envs.territory import GuardingTerritoryEnv
 

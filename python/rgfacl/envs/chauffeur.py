@@ -108,7 +108,7 @@ class HomicidalChauffeurEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
         super().reset(seed=seed)
         d = float(self.np_random.uniform(*self._start))
         b = float(self.np_random.uniform(-math.pi, math.pi))
-        self._game.reset((0.0, 0.0, 0.0), (d * math.cos(b), d * math.sin(b)))
+        self._game.reset_polar(d, b)  # rgfacl's own sin_cos, as the vector environment's
         return self._obs(), {"distance": self._game.distance}
 
     def step(

@@ -84,7 +84,7 @@ class HomicidalChauffeurParallelEnv(_SuiteParallel):
         self._seed(seed)
         d = float(self._rng.uniform(*self._start))
         b = float(self._rng.uniform(-math.pi, math.pi))
-        self._game.reset((0.0, 0.0, 0.0), (d * math.cos(b), d * math.sin(b)))
+        self._game.reset_polar(d, b)  # rgfacl's own sin_cos, as the vector environment's
         self.agents = list(self.possible_agents)
         return self._obs(), {a: {} for a in self.agents}
 
@@ -127,11 +127,10 @@ class GuardingTerritoryParallelEnv(_SuiteParallel):
 
     def reset(self, seed: int | None = None, options: dict[str, Any] | None = None):
         self._seed(seed)
-        tx, ty = self._game.territory
         ri, ai = self._rng.uniform(3.0, 5.0), self._rng.uniform(-math.pi, math.pi)
         rd, ad = self._rng.uniform(1.0, 3.0), self._rng.uniform(-math.pi, math.pi)
-        self._game.reset((tx + rd * math.cos(ad), ty + rd * math.sin(ad)),
-                         (tx + ri * math.cos(ai), ty + ri * math.sin(ai)))
+        # rgfacl's own sin_cos, as the vector environment's
+        self._game.reset_polar((float(rd), float(ad)), (float(ri), float(ai)))
         self.agents = list(self.possible_agents)
         value = self._game.value()
         return self._obs(), {a: {"value": value} for a in self.agents}

@@ -79,11 +79,10 @@ class GuardingTerritoryEnv(gym.Env[NDArray[np.float64], NDArray[np.float64]]):
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[NDArray[np.float64], dict[str, Any]]:
         super().reset(seed=seed)
-        tx, ty = self._game.territory
         ri, ai = self.np_random.uniform(3.0, 5.0), self.np_random.uniform(-math.pi, math.pi)
         rd, ad = self.np_random.uniform(1.0, 3.0), self.np_random.uniform(-math.pi, math.pi)
-        self._game.reset((tx + rd * math.cos(ad), ty + rd * math.sin(ad)),
-                         (tx + ri * math.cos(ai), ty + ri * math.sin(ai)))
+        # rgfacl's own sin_cos, as the vector environment's (rgfacl.envs.suite_vector)
+        self._game.reset_polar((float(rd), float(ad)), (float(ri), float(ai)))
         return self._obs(), {"payoff": self._game.payoff, "value": self._game.value()}
 
     def step(
