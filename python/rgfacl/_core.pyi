@@ -13,6 +13,7 @@ __all__ = [
     "DEFAULT_START_RANGE",
     "Agent",
     "ChauffeurGame",
+    "ChauffeurVecGame",
     "Fis",
     "Game",
     "GameConfig",
@@ -22,6 +23,7 @@ __all__ = [
     "RunConfig",
     "Strategy",
     "TerritoryGame",
+    "TerritoryVecGame",
     "VecGame",
     "__version__",
     "baird",
@@ -644,7 +646,7 @@ class ChauffeurVecGame:
         role: str = "pursuer",
         opponent: str | None = None,
         config: dict[str, float] | None = None,
-        start_distance: tuple[float, float] = (1.0, 3.0),
+        start_distance: tuple[float, float] = ...,
         level: int | str | None = None,
     ) -> ChauffeurVecGame: ...
     @property
