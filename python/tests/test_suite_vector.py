@@ -126,6 +126,7 @@ def test_spaces_shapes_dtypes_and_autoreset(env_id: str, obs_dim: int) -> None:
     env = gym.make_vec(env_id, num_envs=n, vectorization_mode="vector_entry_point",
                        config={"max_steps": 5})
     assert env.metadata["autoreset_mode"] == AutoresetMode.NEXT_STEP
+    assert isinstance(gym.make_vec(env_id, num_envs=2), NATIVE[env_id])  # the default mode
     assert env.num_envs == n
     assert env.single_observation_space.shape == (obs_dim,)
     assert env.observation_space.shape == (n, obs_dim)

@@ -46,10 +46,12 @@
 //! vec_game  VecGame::new(EnvSpec { .. }, n)                         // n of them, autoreset
 //!           VecGame::reset(seeds, start, mask), step(&actions, &mut StepOut)  // N games, autoreset
 //! np_random NpRandom::from_seed(u128), uniform(low, high)             // numpy's PCG64 stream
-//! chauffeur ChauffeurConfig::validate(), ChauffeurGame::{new, reset, step, observe}, // Isaacs' homicidal chauffeur
+//! chauffeur ChauffeurConfig::validate(), ChauffeurGame::{new, reset, reset_polar, step, observe}, // Isaacs' homicidal chauffeur
 //!           ChauffeurPursuer::PurePursuit, ChauffeurEvader::{Radial, Swerve}, play_chauffeur
-//! territory TerritoryConfig::validate(), TerritoryGame::{new, reset, step, observe}, // guarding a territory
+//! territory TerritoryConfig::validate(), TerritoryGame::{new, reset, reset_polar, step, observe}, // guarding a territory
 //!           Defender::{PurePursuit, Guard}, Invader::{Straight, Flank}, play_territory
+//! suite_vec SuiteBatch::new(ChauffeurEpisode | TerritoryEpisode, n, Opponent)  // n suite games
+//!           SuiteBatch::reset(seeds, mask), step(&actions, &mut SuiteOut)     // autoreset
 //! output    write_csv_atomic, write_json_atomic, write_atomic        // temp file + rename
 //! ```
 //!
