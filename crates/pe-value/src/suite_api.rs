@@ -41,6 +41,102 @@ pub enum SuiteError {
     /// Guarding a territory's value failed.
     #[error(transparent)]
     Territory(#[from] TerritoryValueError),
+    /// A player's numbers are not as many as the game takes.
+    #[error("{what} takes {want} numbers, found {found}")]
+    Count {
+        /// The argument (`--pursuer`, `evader`).
+        what: String,
+        /// The counts it takes (`3`, `2 or 3`).
+        want: &'static str,
+        /// How many were given.
+        found: usize,
+    },
+    /// A player's number is NaN or infinite.
+    #[error("{what} must be finite numbers, found {x}")]
+    NotFinite {
+        /// The argument.
+        what: String,
+        /// The first such number.
+        x: f64,
+    },
+    /// A grid level given for guarding a territory, whose value is in closed form.
+    #[error("the level does not apply to guarding a territory (its value is in closed form)")]
+    NoLevel,
+    /// The game of two cars asked of the suite's interface (`pe_value::api` is its own).
+    #[error("the game of two cars is valued by pe_value::api, not the suite's interface")]
+    TwoCars,
+}
+
+/// A suite game's value as `rgfacl value --game G` and `rgfacl.game_value(game=G)` ask it:
+/// the players' numbers (the chauffeur: the car's `(x, y, theta)` and the evader's `(x, y)` or
+/// `(x, y, heading)`; the territory: the defender's and the invader's `(x, y)`), the
+/// chauffeur's grid level (default `0`, the standard grid; none for the territory) and the
+/// game's keys. Each front end parses its arguments into one and calls [`Self::value`].
+#[derive(Debug, Clone, Copy)]
+pub struct SuiteValueRequest<'a> {
+    /// The game.
+    pub game: SuiteGame,
+    /// The pursuer's (the defender's) numbers.
+    pub pursuer: &'a [f64],
+    /// The evader's (the invader's) numbers.
+    pub evader: &'a [f64],
+    /// The chauffeur's grid level.
+    pub level: Option<GridLevel>,
+    /// The game's configuration keys.
+    pub config: &'a serde_json::Map<String, serde_json::Value>,
+    /// How the front end names the two players' arguments (`--pursuer`, `pursuer`).
+    pub names: [&'a str; 2],
+}
+
+impl SuiteValueRequest<'_> {
+    /// The value: the configuration, the level and the numbers checked, then solved (the
+    /// chauffeur's grid once per process) or given in closed form.
+    pub fn value(&self) -> Result<SuiteValue, SuiteError> {
+        let [p_name, e_name] = self.names;
+        match self.game {
+            SuiteGame::HomicidalChauffeur => {
+                let cfg = chauffeur_config(self.config)?;
+                let spec = chauffeur_spec(self.level.unwrap_or_default())?;
+                let p = check_numbers(p_name, self.pursuer, &[3], "3")?;
+                let e = check_numbers(e_name, self.evader, &[2, 3], "2 or 3")?;
+                chauffeur_value(&cfg, &spec, CarState::new(p[0], p[1], p[2]), (e[0], e[1]))
+            }
+            SuiteGame::GuardingTerritory => {
+                if self.level.is_some() {
+                    return Err(SuiteError::NoLevel);
+                }
+                let cfg = territory_config(self.config)?;
+                let d =
+                    check_numbers(&format!("{p_name} (the defender)"), self.pursuer, &[2], "2")?;
+                let i = check_numbers(&format!("{e_name} (the invader)"), self.evader, &[2], "2")?;
+                territory_value(&cfg, (d[0], d[1]), (i[0], i[1]))
+            }
+            SuiteGame::TwoCars => Err(SuiteError::TwoCars),
+        }
+    }
+}
+
+/// `xs` if it has one of `counts` numbers, all finite.
+fn check_numbers<'x>(
+    what: &str,
+    xs: &'x [f64],
+    counts: &[usize],
+    want: &'static str,
+) -> Result<&'x [f64], SuiteError> {
+    if !counts.contains(&xs.len()) {
+        return Err(SuiteError::Count {
+            what: what.to_string(),
+            want,
+            found: xs.len(),
+        });
+    }
+    if let Some(&x) = xs.iter().find(|x| !x.is_finite()) {
+        return Err(SuiteError::NotFinite {
+            what: what.to_string(),
+            x,
+        });
+    }
+    Ok(xs)
 }
 
 impl From<ChauffeurError> for SuiteError {

@@ -4,33 +4,15 @@
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use pe_value::suite_api::{
-    chauffeur_config, chauffeur_spec, chauffeur_value, territory_config, territory_value, SuiteGame,
-};
+use pe_value::suite_api::{SuiteGame, SuiteValueRequest};
 
 use crate::error::{arg, Result};
 use crate::level::grid_level;
 
 /// `n` numbers (one of `counts`) from a Python sequence, finite, or a `ValueError`.
-fn numbers(what: &str, v: &Bound<'_, PyAny>, counts: &[usize]) -> Result<Vec<f64>> {
-    let xs: Vec<f64> = v
-        .extract()
-        .map_err(|_| arg(format!("{what} must be a sequence of numbers")))?;
-    if !counts.contains(&xs.len()) {
-        return Err(arg(format!(
-            "{what} must have {} numbers, found {}",
-            counts
-                .iter()
-                .map(|c| c.to_string())
-                .collect::<Vec<_>>()
-                .join(" or "),
-            xs.len()
-        )));
-    }
-    if let Some(x) = xs.iter().find(|x| !x.is_finite()) {
-        return Err(arg(format!("{what} must be finite numbers, found {x}")));
-    }
-    Ok(xs)
+fn numbers(what: &str, v: &Bound<'_, PyAny>) -> Result<Vec<f64>> {
+    v.extract()
+        .map_err(|_| arg(format!("{what} must be a sequence of numbers")))
 }
 
 /// A `dict` of numbers (or pairs of numbers) as a JSON map, bools refused.
@@ -81,29 +63,17 @@ pub(crate) fn suite_game_value<'py>(
     details: bool,
 ) -> Result<Bound<'py, PyAny>> {
     let map = config_map(config)?;
-    let report = match game {
-        SuiteGame::HomicidalChauffeur => {
-            let cfg = chauffeur_config(&map).map_err(|e| arg(e.to_string()))?;
-            let spec = chauffeur_spec(grid_level(level)?).map_err(arg)?;
-            let p = numbers("pursuer", pursuer, &[3])?;
-            let e = numbers("evader", evader, &[2, 3])?;
-            let pose = pe_sim::dynamics::CarState::new(p[0], p[1], p[2]);
-            py.detach(|| chauffeur_value(&cfg, &spec, pose, (e[0], e[1])))
-        }
-        SuiteGame::GuardingTerritory => {
-            if level.is_some() {
-                return Err(arg(
-                    "level does not apply to guarding_territory (closed form)",
-                ));
-            }
-            let cfg = territory_config(&map).map_err(|e| arg(e.to_string()))?;
-            let d = numbers("pursuer (the defender)", pursuer, &[2])?;
-            let i = numbers("evader (the invader)", evader, &[2])?;
-            territory_value(&cfg, (d[0], d[1]), (i[0], i[1]))
-        }
-        SuiteGame::TwoCars => return Err(arg("internal: two_cars is game_value's own")),
-    }
-    .map_err(|e| arg(e.to_string()))?;
+    let level = level.map(|l| grid_level(Some(l))).transpose()?;
+    let (p, e) = (numbers("pursuer", pursuer)?, numbers("evader", evader)?);
+    let request = SuiteValueRequest {
+        game,
+        pursuer: &p,
+        evader: &e,
+        level,
+        config: &map,
+        names: ["pursuer", "evader"],
+    };
+    let report = py.detach(|| request.value()).map_err(arg)?;
     if details {
         let d = PyDict::new(py);
         d.set_item("value", report.value)?;

@@ -17,10 +17,7 @@ use anyhow::{anyhow, bail, Result};
 use clap::Args;
 use pe_value::GridLevel;
 
-use pe_sim::dynamics::CarState;
-use pe_value::suite_api::{
-    chauffeur_config, chauffeur_spec, chauffeur_value, territory_config, territory_value, SuiteGame,
-};
+use pe_value::suite_api::{SuiteGame, SuiteValueRequest};
 
 use crate::value::{run_value_cmd as run_two_cars, ValueArgs};
 
@@ -55,31 +52,21 @@ pub fn run_value_cmd(args: ValueCmd) -> Result<()> {
         );
     }
     let map = params(inner.grid.config.as_deref(), &args.set)?;
-    let report = match game {
-        SuiteGame::HomicidalChauffeur => {
-            let cfg = chauffeur_config(&map)?;
-            let level = inner.grid.level.unwrap_or_default();
-            let spec = chauffeur_spec(level)?;
-            let p = numbers("--pursuer", &inner.pursuer, &[3])?;
-            let e = numbers("--evader", &inner.evader, &[2, 3])?;
-            if !inner.grid.quiet && level != GridLevel::Ci {
-                eprintln!("rgfacl: solving the homicidal chauffeur's value (about 10 s in a release build)");
-            }
-            chauffeur_value(&cfg, &spec, CarState::new(p[0], p[1], p[2]), (e[0], e[1]))?
-        }
-        SuiteGame::GuardingTerritory => {
-            if inner.grid.level.is_some() {
-                bail!(
-                    "--level does not apply to guarding a territory (its value is in closed form)"
-                );
-            }
-            let cfg = territory_config(&map)?;
-            let d = numbers("--pursuer (the defender)", &inner.pursuer, &[2])?;
-            let i = numbers("--evader (the invader)", &inner.evader, &[2])?;
-            territory_value(&cfg, (d[0], d[1]), (i[0], i[1]))?
-        }
-        SuiteGame::TwoCars => unreachable!("handled above"),
-    };
+    let level = inner.grid.level;
+    if game == SuiteGame::HomicidalChauffeur && !inner.grid.quiet && level != Some(GridLevel::Ci) {
+        eprintln!(
+            "rgfacl: solving the homicidal chauffeur's value (about 10 s in a release build)"
+        );
+    }
+    let report = SuiteValueRequest {
+        game,
+        pursuer: &numbers("--pursuer", &inner.pursuer)?,
+        evader: &numbers("--evader", &inner.evader)?,
+        level,
+        config: &map,
+        names: ["--pursuer", "--evader"],
+    }
+    .value()?;
     if inner.json {
         println!("{}", serde_json::to_string(&report)?);
     } else if report.escapes {
@@ -95,25 +82,12 @@ pub fn run_value_cmd(args: ValueCmd) -> Result<()> {
     Ok(())
 }
 
-/// Comma-separated finite numbers, as many as one of `counts`.
-fn numbers(what: &str, s: &str, counts: &[usize]) -> Result<Vec<f64>> {
-    let xs: Vec<f64> = s
-        .split(',')
+/// Comma-separated numbers (their count and finiteness are the request's to check).
+fn numbers(what: &str, s: &str) -> Result<Vec<f64>> {
+    s.split(',')
         .map(|t| t.trim().parse::<f64>())
         .collect::<std::result::Result<_, _>>()
-        .map_err(|_| anyhow!("{what} must be comma-separated numbers, found `{s}`"))?;
-    if !counts.contains(&xs.len()) {
-        let want: Vec<String> = counts.iter().map(|c| c.to_string()).collect();
-        bail!(
-            "{what} takes {} numbers, found {} in `{s}`",
-            want.join(" or "),
-            xs.len()
-        );
-    }
-    if let Some(x) = xs.iter().find(|x| !x.is_finite()) {
-        bail!("{what} must be finite numbers, found {x}");
-    }
-    Ok(xs)
+        .map_err(|_| anyhow!("{what} must be comma-separated numbers, found `{s}`"))
 }
 
 /// The game's parameters from a TOML file and `--set` pairs, as a JSON map.
